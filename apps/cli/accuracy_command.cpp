@@ -10,8 +10,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <ostream>
-#include <sstream>
 
+#include "apps/cli/arguments.hpp"
 #include "apps/cli/command.hpp"
 #include "integrators/accuracy.hpp"
 #include "lib/core/errors.hpp"
@@ -22,8 +22,6 @@
 namespace abut::cli {
 
 namespace {
-
-constexpr const char* kSource = "<command line>";
 
 void printHelp(std::ostream& out) {
   out << "usage: abut accuracy --integrator NAME [--dt-over-T X[,X...]]... [--rho-inf R] [--json]\n"
@@ -38,19 +36,6 @@ void printHelp(std::ostream& out) {
          "  --scene FILE        every mode of every structure of a scene (K + G when P-Delta is on)\n"
          "  --dt S              step for --scene [s] (default: the scene's analysis dt)\n"
          "  --json              machine-readable output: one object, or an array for several ratios\n";
-}
-
-double parseNumber(const std::string& option, const std::string& text) {
-  std::size_t used = 0;
-  double x = 0.0;
-  try {
-    x = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || !std::isfinite(x))
-    throw InputError(kSource, option, text, "a number");
-  return x;
 }
 
 nlohmann::json finiteOrNull(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
@@ -70,47 +55,33 @@ int runAccuracy(const Args& args, std::ostream& out, std::ostream&) {
   std::string scene_path;
   double scene_dt = 0.0;
   integrators::IntegratorOptions options;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw InputError(kSource, a, "", "a value after " + a);
-      return args[++i];
-    };
+  for (Arguments cursor(args); cursor.Next();) {
+    const std::string& a = cursor.current();
     if (a == "--help" || a == "-h") {
       printHelp(out);
       return 0;
     } else if (a == "--integrator") {
-      name = value();
+      name = cursor.Value();
     } else if (a == "--dt-over-T") {
-      std::stringstream list(value());
-      for (std::string item; std::getline(list, item, ',');) {
-        const double x = parseNumber(a, item);
-        if (!(x > 0.0)) throw InputError(kSource, a, item, "a ratio dt/T > 0");
-        ratios.push_back(x);
-      }
+      for (double x : ParseNumberList(a, cursor.Value(), kPositive)) ratios.push_back(x);
     } else if (a == "--rho-inf") {
-      const std::string& text = value();
-      const double r = parseNumber(a, text);
-      if (!(r >= 0.0 && r <= 1.0)) throw InputError(kSource, a, text, "a spectral radius in [0, 1]");
-      options.generalized_alpha.rho_inf = r;
+      options.generalized_alpha.rho_inf = ParseNumber(a, cursor.Value(), {.min = 0.0, .max = 1.0});
       have_rho = true;
     } else if (a == "--scene") {
-      scene_path = value();
+      scene_path = cursor.Value();
     } else if (a == "--dt") {
-      const std::string& text = value();
-      scene_dt = parseNumber(a, text);
-      if (!(scene_dt > 0.0)) throw InputError(kSource, a, text, "a time step > 0 [s]");
+      scene_dt = ParsePositive(a, cursor.Value(), "s");
     } else if (a == "--json") {
       json = true;
     } else {
-      throw InputError(kSource, "argument", a, "--integrator, --dt-over-T, --rho-inf, --json or --help");
+      throw InputError(kCommandLine, "argument", a, "--integrator, --dt-over-T, --rho-inf, --scene, --dt, --json or --help");
     }
   }
   if (name.empty())
-    throw InputError(kSource, "--integrator", "", "an integrator name (houbolt, newmark, newmark-linear, generalized-alpha)");
+    throw InputError(kCommandLine, "--integrator", "", "an integrator name (houbolt, newmark, newmark-linear, generalized-alpha)");
   (void)integrators::makeIntegrator(name, options);  // validates the name
   if (have_rho && name != "generalized-alpha")
-    throw InputError(kSource, "--rho-inf", fmt::format("{}", options.generalized_alpha.rho_inf),
+    throw InputError(kCommandLine, "--rho-inf", fmt::format("{}", options.generalized_alpha.rho_inf),
                      "only with --integrator generalized-alpha");
   // Per mode of a scene: dt / T_i for every structure's modes.
   struct ModeLabel {
@@ -120,7 +91,7 @@ int runAccuracy(const Args& args, std::ostream& out, std::ostream&) {
   };
   std::vector<ModeLabel> modes;
   if (!scene_path.empty()) {
-    if (!ratios.empty()) throw InputError(kSource, "--dt-over-T", "given with --scene", "one of --scene or --dt-over-T");
+    if (!ratios.empty()) throw InputError(kCommandLine, "--dt-over-T", "given with --scene", "one of --scene or --dt-over-T");
     const Scene scene = ReadSceneFile(scene_path);
     const PreparedScene prepared(scene);
     const double dt = scene_dt > 0.0 ? scene_dt : scene.analysis.transient.dt;
@@ -132,7 +103,7 @@ int runAccuracy(const Args& args, std::ostream& out, std::ostream&) {
       }
     }
   } else if (scene_dt > 0.0) {
-    throw InputError(kSource, "--dt", fmt::format("{}", scene_dt), "--dt only with --scene");
+    throw InputError(kCommandLine, "--dt", fmt::format("{}", scene_dt), "--dt only with --scene");
   }
   const bool default_list = ratios.empty();
   if (default_list) ratios = {0.01, 0.05, 0.1, 0.2, 0.5};

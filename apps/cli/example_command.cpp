@@ -23,6 +23,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "apps/cli/arguments.hpp"
 #include "apps/cli/command.hpp"
 #include "apps/cli/gap_sweep_report.hpp"
 #include "apps/cli/table1.hpp"
@@ -39,7 +40,6 @@ namespace abut::cli {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr const char* kSource = "<command line>";
 
 void printHelp(std::ostream& out) {
   out << "usage: abut example liolios --out DIR [--integrator houbolt|newmark|generalized-alpha] [--dt S]\n"
@@ -61,18 +61,6 @@ void printHelp(std::ostream& out) {
          "  --step-control M     accept (default): contact changes take effect at the step end;\n"
          "                       locate: steps are split at contact events\n"
          "  --sweep-gap F:T:S    also the gap study: the coupled holonomic case for each gap F, F+S, ..., T [m]\n";
-}
-
-double parseNumber(const std::string& option, const std::string& text) {
-  std::size_t used = 0;
-  double x = 0.0;
-  try {
-    x = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (text.empty() || used != text.size() || !std::isfinite(x)) throw InputError(kSource, option, text, "a number");
-  return x;
 }
 
 struct ExampleOptions {
@@ -248,51 +236,36 @@ void plot(GnuplotPlotter& plotter, const Figure& figure, const std::string& name
 ExampleOptions parseArgs(const Args& args, std::ostream& out, bool* help) {
   ExampleOptions o;
   *help = false;
-  if (args.empty()) throw InputError(kSource, "example", "", "an example name: liolios");
+  if (args.empty()) throw InputError(kCommandLine, "example", "", "an example name: liolios");
   if (args[0] == "--help" || args[0] == "-h") {
     printHelp(out);
     *help = true;
     return o;
   }
-  if (args[0] != "liolios") throw InputError(kSource, "example", args[0], "an example name: liolios");
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw InputError(kSource, a, "", "a value after " + a);
-      return args[++i];
-    };
+  if (args[0] != "liolios") throw InputError(kCommandLine, "example", args[0], "an example name: liolios");
+  for (Arguments cursor(args, 1); cursor.Next();) {
+    const std::string& a = cursor.current();
     if (a == "--help" || a == "-h") {
       printHelp(out);
       *help = true;
       return o;
     } else if (a == "--out") {
-      o.out = value();
-      if (o.out.empty()) throw InputError(kSource, a, "", "an output folder");
+      o.out = cursor.Value();
+      if (o.out.empty()) throw InputError(kCommandLine, a, "", "an output folder");
     } else if (a == "--integrator") {
-      const std::string& v = value();
-      if (v != "houbolt" && v != "newmark" && v != "generalized-alpha")
-        throw InputError(kSource, a, v, "houbolt, newmark or generalized-alpha");
-      o.settings.integrator = v;
+      o.settings.integrator = ParseChoice(a, cursor.Value(), {"houbolt", "newmark", "generalized-alpha"});
     } else if (a == "--dt") {
-      const std::string& v = value();
-      const double dt = parseNumber(a, v);
-      if (!(dt > 0.0 && dt <= 0.01)) throw InputError(kSource, a, v, "a time step 0 < dt <= 0.01 s");
-      o.settings.dt = dt;
+      o.settings.dt = ParseNumber(a, cursor.Value(), {.min = 0.0, .max = 0.01, .min_open = true}, "s");
     } else if (a == "--step-control") {
-      const std::string& v = value();
-      if (v == "accept")
-        o.settings.step_control = StepControl::kAccept;
-      else if (v == "locate")
-        o.settings.step_control = StepControl::kLocate;
-      else
-        throw InputError(kSource, a, v, "accept or locate");
+      o.settings.step_control =
+          ParseChoice(a, cursor.Value(), {"accept", "locate"}) == "locate" ? StepControl::kLocate : StepControl::kAccept;
     } else if (a == "--sweep-gap") {
-      o.gaps = ParseGapRange(value(), kSource, a);
+      o.gaps = ParseGapRange(cursor.Value(), kCommandLine, a);
     } else {
-      throw InputError(kSource, "argument", a, "--out, --integrator, --dt, --step-control, --sweep-gap or --help");
+      throw InputError(kCommandLine, "argument", a, "--out, --integrator, --dt, --step-control, --sweep-gap or --help");
     }
   }
-  if (o.out.empty()) throw InputError(kSource, "--out", "", "an output folder (--out DIR)");
+  if (o.out.empty()) throw InputError(kCommandLine, "--out", "", "an output folder (--out DIR)");
   return o;
 }
 
@@ -304,7 +277,7 @@ int runExample(const Args& args, std::ostream& out, std::ostream& err) {
   if (help) return 0;
   std::error_code ec;
   if (fs::exists(opt.out, ec) && !fs::is_directory(opt.out, ec))  // checked before the long part
-    throw InputError(kSource, "--out", opt.out.string(), "a folder (it exists and is not one)");
+    throw InputError(kCommandLine, "--out", opt.out.string(), "a folder (it exists and is not one)");
   AtomicOutput output(opt.out);
   const auto& settings = opt.settings;
   const std::vector<double> dts = {settings.dt, settings.dt / 2, settings.dt / 4};

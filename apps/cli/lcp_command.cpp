@@ -12,6 +12,7 @@
 #include <optional>
 #include <ostream>
 
+#include "apps/cli/arguments.hpp"
 #include "apps/cli/command.hpp"
 #include "contact/lcp_file.hpp"
 #include "contact/lcp_solvers.hpp"
@@ -21,8 +22,6 @@
 namespace abut::cli {
 
 namespace {
-
-constexpr const char* kSource = "<command line>";
 
 void printHelp(std::ostream& out) {
   out << "usage: abut lcp FILE [--solver lemke|murty|bpp|pgs|enum] [--format siconos|plain] [--json]\n\n"
@@ -56,31 +55,27 @@ int runLcp(const Args& args, std::ostream& out, std::ostream&) {
   std::string file, solver_name = "lemke";
   std::optional<contact::LcpFileFormat> format;
   bool json = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw InputError(kSource, a, "", "a value after " + a);
-      return args[++i];
-    };
+  for (Arguments cursor(args); cursor.Next();) {
+    const std::string& a = cursor.current();
     if (a == "--help" || a == "-h") {
       printHelp(out);
       return 0;
     } else if (a == "--solver") {
-      solver_name = value();
+      solver_name = cursor.Value();
     } else if (a == "--format") {
-      format = contact::parseLcpFormat(value(), kSource, "--format");
+      format = contact::parseLcpFormat(cursor.Value(), kCommandLine, "--format");
     } else if (a == "--json") {
       json = true;
     } else if (!a.empty() && a[0] == '-') {
-      throw InputError(kSource, a, a, "one of --solver, --format, --json, --help");
+      throw InputError(kCommandLine, "argument", a, "--solver, --format, --json or --help");
     } else if (file.empty()) {
       file = a;
     } else {
-      throw InputError(kSource, "FILE", a, "a single problem file (already given: " + file + ")");
+      throw InputError(kCommandLine, "FILE", a, "a single problem file (already given: " + file + ")");
     }
   }
-  if (file.empty()) throw InputError(kSource, "FILE", "", "the problem file to solve");
-  const auto solver = contact::makeLcpSolver(solver_name, kSource, "--solver");
+  if (file.empty()) throw InputError(kCommandLine, "FILE", "", "the problem file to solve");
+  const auto solver = contact::makeLcpSolver(solver_name, kCommandLine, "--solver");
   const contact::LcpFileFormat fmt_used = format ? *format : contact::lcpFormatFromExtension(file);
   const contact::LcpProblem problem = contact::readLcpFile(file, fmt_used);
   const contact::LcpResult r = solver->Solve(problem.M, problem.q);

@@ -5,20 +5,31 @@
 //   abut run scenes/two-oscillators.json --out out/two-oscillators
 //   abut run scenes/liolios-two-buildings.json --out out/C-H-0 --dt 0.0005 --integrator newmark
 //   abut run scenes/liolios-two-buildings.json --out out/U0 --uncoupled --no-pdelta
+//   abut run scenes/two-oscillators.json --out out/osc-1e-3 --tolerance 1e-3 --initial-dt 0.002
 //
 // DIR/summary.json (lib/summary_json.hpp) and DIR/history.csv are written only
 // when the run succeeds, and then all at once (lib/atomic_output.hpp): a bad
 // scene or a numerical failure leaves DIR untouched (not even created).
+//
+// With --tolerance the step is chosen by step doubling (lib/step_doubling.hpp):
+// runs at dt0, dt0/2, dt0/4, ... until the estimated relative error of every peak
+// (Hx, Hy, Mz per structure, N per pair) is within the tolerance; the outputs are
+// those of that finest run (its own SceneResult, history included), and the
+// estimates go with them (printed, and "step_doubling" in summary.json). Not
+// reaching the tolerance within --max-halvings is a numerical failure: nothing is
+// written.
 // Exit codes: 0 success, 1 numerical failure, 2 bad input.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
 #include <sstream>
 
+#include "apps/cli/arguments.hpp"
 #include "apps/cli/command.hpp"
 #include "integrators/integrator_factory.hpp"
 #include "lib/atomic_output.hpp"
@@ -27,17 +38,17 @@
 #include "lib/scene_file.hpp"
 #include "lib/scene_file_reader.hpp"
 #include "lib/scene_runner.hpp"
+#include "lib/step_doubling.hpp"
 #include "lib/summary_json.hpp"
 
 namespace abut::cli {
 
 namespace {
 
-constexpr const char* kSource = "<command line>";
-
 void PrintHelp(std::ostream& out) {
-  out << "usage: abut run SCENE.json --out DIR [--dt S] [--duration S] [--integrator NAME]\n"
-         "                [--step-control accept|locate] [--uncoupled] [--no-pdelta] [--no-progress]\n\n"
+  out << "usage: abut run SCENE.json --out DIR [--dt S | --tolerance TOL [--initial-dt S] [--max-halvings N]]\n"
+         "                [--duration S] [--integrator NAME] [--step-control accept|locate]\n"
+         "                [--uncoupled] [--no-pdelta] [--no-progress]\n\n"
          "Runs the scene file and writes DIR/summary.json (peaks and their times of the base\n"
          "forces Hx, Hy [kN], Mz [kNm] and roof displacements Ux, Uy [m], Rz [rad] of every\n"
          "structure, the periods, every pair's peak forces N, T [kN], penetration [m], impacts\n"
@@ -45,36 +56,54 @@ void PrintHelp(std::ostream& out) {
          "Nothing is written unless the run succeeds. The options override the scene file:\n\n"
          "  --out DIR            output folder (created; files in an existing one are replaced)\n"
          "  --dt S               time step [s], > 0\n"
+         "  --tolerance TOL      choose dt by step doubling: dt0, dt0/2, ... until every peak (Hx, Hy, Mz\n"
+         "                       per structure, N per pair) has an estimated relative error <= TOL, in (0, 1);\n"
+         "                       the outputs are those of that run, with the estimates (not with --dt)\n"
+         "  --initial-dt S       with --tolerance: the first (coarsest) step dt0 [s] (default: the scene's dt)\n"
+         "  --max-halvings N     with --tolerance: give up (exit 1, nothing written) after N halvings (default 12)\n"
          "  --duration S         analysis duration [s], > 0\n"
          "  --integrator NAME    houbolt, newmark, newmark-linear, generalized-alpha\n"
          "  --step-control C     accept (fixed steps) or locate (split steps at contact events)\n"
          "  --uncoupled          ignore the interfaces (\"coupled\": false)\n"
          "  --no-pdelta          no geometric stiffness (\"pdelta\": false)\n"
-         "  --no-progress        no progress bar (it is shown only on a terminal, never in CI)\n\n"
+         "  --no-progress        no progress bar (it is shown only on a terminal, never in CI; none with\n"
+         "                       --tolerance)\n\n"
          "Exit codes: 0 success, 1 numerical failure, 2 bad input. Units: kN, m, s, t.\n";
 }
 
-double PositiveNumber(const std::string& option, const std::string& text) {
-  std::size_t used = 0;
-  double x = 0.0;
-  try {
-    x = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || !std::isfinite(x) || !(x > 0.0))
-    throw InputError(kSource, option, text, "a number > 0 [s]");
-  return x;
+// Peaks this small are reported but not part of the step-doubling criterion
+// (StepDoublingOptions::absolute_floor).
+bool BelowFloor(double peak, const StepDoublingOptions& options) { return std::abs(peak) <= options.absolute_floor; }
+
+nlohmann::json StepDoublingJson(const StepDoublingResult& d, const StepDoublingOptions& options) {
+  nlohmann::json peaks = nlohmann::json::array();
+  for (std::size_t i = 0; i < d.names.size(); ++i)
+    peaks.push_back({{"name", d.names[i]},
+                     {"peak", d.peaks[i]},
+                     {"estimated_error", BelowFloor(d.peaks[i], options) ? nlohmann::json(nullptr)
+                                                                         : nlohmann::json(d.estimated_error[i])}});
+  return {{"tolerance", options.tolerance},
+          {"order", options.order},
+          {"initial_dt", options.initial_dt},
+          {"dt", d.dt},
+          {"dts", d.dts},
+          {"converged", d.converged},
+          {"max_estimated_error", d.max_estimated_error},
+          {"peaks", peaks}};
 }
 
-std::string ListOf(const std::vector<std::string>& names) {
-  std::string s;
-  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s;
+void PrintStepDoubling(std::ostream& out, const StepDoublingResult& d, const StepDoublingOptions& options) {
+  out << fmt::format("step doubling: dt = {:g} s chosen (tried {:g} s), max estimated error {:.3e} <= tolerance {:g}\n",
+                     d.dt, fmt::join(d.dts, ", "), d.max_estimated_error, options.tolerance);
+  out << fmt::format("{:<16}{:>16}{:>18}\n", "peak", "value", "estimated error");
+  for (std::size_t i = 0; i < d.names.size(); ++i)
+    out << fmt::format("{:<16}{:>16.6g}{:>18}\n", d.names[i], d.peaks[i],
+                       BelowFloor(d.peaks[i], options) ? std::string("(not checked)")
+                                                       : fmt::format("{:.3e}", d.estimated_error[i]));
 }
 
 // A short human-readable account of the run.
-void PrintSummary(std::ostream& out, const SceneResult& r, const std::filesystem::path& folder) {
+void PrintSummary(std::ostream& out, const SceneResult& r) {
   out << fmt::format("scene {}: {} with dt = {:g} s, {}, {} steps (+{} sub-steps), {:.3f} s CPU\n", r.scene,
                      r.integrator, r.dt, r.coupled ? "coupled" : "uncoupled", r.stats.steps, r.stats.substeps,
                      r.cpu_seconds);
@@ -90,39 +119,37 @@ void PrintSummary(std::ostream& out, const SceneResult& r, const std::filesystem
       out << fmt::format("{:<16}{:>12.2f}{:>10.4f}{:>12.2f}{:>16.4f}{:>10}{:>12.4f}\n", p.name, p.N.peak, p.N.time,
                          p.T.peak, 1e3 * std::max(0.0, p.penetration.max), p.impacts, p.contact_time);
   }
-  out << "wrote " << (folder / "summary.json").string() << (r.history ? " and history.csv" : "") << "\n";
 }
 
 }  // namespace
 
 int runRun(const Args& args, std::ostream& out, std::ostream& err) {
-  std::optional<std::string> scene_path, out_dir, integrator, step_control;
-  std::optional<double> dt, duration;
+  std::optional<std::string> scene_path, out_dir, integrator, step_control, tolerance_text;
+  std::optional<double> dt, duration, tolerance, initial_dt;
+  std::optional<int> max_halvings;
   bool uncoupled = false, no_pdelta = false, progress = true;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw InputError(kSource, a, "", "a value after " + a);
-      return args[++i];
-    };
+  for (Arguments cursor(args); cursor.Next();) {
+    const std::string& a = cursor.current();
     if (a == "--help" || a == "-h") {
       PrintHelp(out);
       return 0;
     } else if (a == "--out") {
-      out_dir = value();
+      out_dir = cursor.Value();
     } else if (a == "--dt") {
-      dt = PositiveNumber(a, value());
+      dt = ParsePositive(a, cursor.Value(), "s");
     } else if (a == "--duration") {
-      duration = PositiveNumber(a, value());
+      duration = ParsePositive(a, cursor.Value(), "s");
+    } else if (a == "--tolerance") {
+      tolerance_text = cursor.Value();
+      tolerance = ParseNumber(a, *tolerance_text, {.min = 0.0, .max = 1.0, .min_open = true, .max_open = true});
+    } else if (a == "--initial-dt") {
+      initial_dt = ParsePositive(a, cursor.Value(), "s");
+    } else if (a == "--max-halvings") {
+      max_halvings = ParseInteger(a, cursor.Value(), 1);
     } else if (a == "--integrator") {
-      integrator = value();
-      const auto& names = integrators::integratorNames();
-      if (std::find(names.begin(), names.end(), *integrator) == names.end())
-        throw InputError(kSource, a, *integrator, "one of " + ListOf(names));
+      integrator = ParseChoice(a, cursor.Value(), integrators::integratorNames());
     } else if (a == "--step-control") {
-      step_control = value();
-      if (*step_control != "accept" && *step_control != "locate")
-        throw InputError(kSource, a, *step_control, "accept or locate");
+      step_control = ParseChoice(a, cursor.Value(), {"accept", "locate"});
     } else if (a == "--uncoupled") {
       uncoupled = true;
     } else if (a == "--no-pdelta") {
@@ -130,17 +157,24 @@ int runRun(const Args& args, std::ostream& out, std::ostream& err) {
     } else if (a == "--no-progress") {
       progress = false;
     } else if (!a.empty() && a[0] == '-') {
-      throw InputError(kSource, "argument", a,
-                       "--out, --dt, --duration, --integrator, --step-control, --uncoupled, --no-pdelta, "
-                       "--no-progress or --help");
+      throw InputError(kCommandLine, "argument", a,
+                       "--out, --dt, --tolerance, --initial-dt, --max-halvings, --duration, --integrator, "
+                       "--step-control, --uncoupled, --no-pdelta, --no-progress or --help");
     } else if (scene_path) {
-      throw InputError(kSource, "argument", a, "one scene file (a second one was given)");
+      throw InputError(kCommandLine, "argument", a, "one scene file (a second one was given)");
     } else {
       scene_path = a;
     }
   }
-  if (!scene_path) throw InputError(kSource, "SCENE.json", "(missing)", "a scene file (see `abut run --help`)");
-  if (!out_dir) throw InputError(kSource, "--out", "(missing)", "an output folder: --out DIR");
+  if (!scene_path) throw InputError(kCommandLine, "SCENE.json", "(missing)", "a scene file (see `abut run --help`)");
+  if (!out_dir) throw InputError(kCommandLine, "--out", "(missing)", "an output folder: --out DIR");
+  if (tolerance && dt)
+    throw InputError(kCommandLine, "--tolerance", *tolerance_text,
+                     fmt::format("either --tolerance (dt chosen by step doubling) or --dt {:g}, not both", *dt));
+  if (!tolerance && initial_dt)
+    throw InputError(kCommandLine, "--initial-dt", fmt::format("{:g}", *initial_dt), "only with --tolerance");
+  if (!tolerance && max_halvings)
+    throw InputError(kCommandLine, "--max-halvings", fmt::format("{}", *max_halvings), "only with --tolerance");
 
   // The scene, with the command line's overrides applied to the document.
   nlohmann::json document = LoadJsonFile(*scene_path);
@@ -158,18 +192,40 @@ int runRun(const Args& args, std::ostream& out, std::ostream& err) {
   if (uncoupled) overrides.push_back({"/coupled", false});
   if (no_pdelta) overrides.push_back({"/pdelta", false});
   ApplySceneOverrides(document, overrides, *scene_path);
-  const Scene scene = ParseScene(document, *scene_path,
-                                 std::filesystem::absolute(std::filesystem::path(*scene_path)).parent_path());
+  Scene scene = ParseScene(document, *scene_path,
+                           std::filesystem::absolute(std::filesystem::path(*scene_path)).parent_path());
   AtomicOutput output(*out_dir);  // checks the name; creates nothing yet
 
-  const PreparedScene prepared(scene);
-  std::optional<ProgressRecorder> bar;
-  if (progress && ShowProgressOnStderr())
-    bar.emplace(err, ProgressRecorder::Options{scene.analysis.transient.duration, 30, scene.name});
-  const SceneResult result = prepared.Run(scene.coupled, bar ? &*bar : nullptr);
+  SceneResult result;
+  std::optional<StepDoublingResult> doubling;
+  StepDoublingOptions doubling_options;
+  if (tolerance) {
+    doubling_options.tolerance = *tolerance;
+    doubling_options.initial_dt = initial_dt ? *initial_dt : scene.analysis.transient.dt;
+    if (max_halvings) doubling_options.max_halvings = *max_halvings;
+    // `result` is the SceneResult of the finest run, the one reported (its own history).
+    doubling = RunSceneToTolerance(scene, doubling_options, &result);
+    if (!doubling->converged) {
+      const auto& e = doubling->estimated_error;
+      const auto worst = static_cast<std::size_t>(std::max_element(e.begin(), e.end()) - e.begin());
+      throw NumericalError(fmt::format(
+          "step doubling did not reach --tolerance {:g} within {} halvings (dts {:g} s): best estimated error "
+          "{:.3e}{} at dt = {:g} s; try a larger --max-halvings or --tolerance",
+          doubling_options.tolerance, doubling_options.max_halvings, fmt::join(doubling->dts, ", "),
+          doubling->max_estimated_error, worst < doubling->names.size() ? " (peak " + doubling->names[worst] + ")" : "",
+          doubling->dt));
+    }
+  } else {
+    const PreparedScene prepared(scene);
+    std::optional<ProgressRecorder> bar;
+    if (progress && ShowProgressOnStderr())
+      bar.emplace(err, ProgressRecorder::Options{scene.analysis.transient.duration, 30, scene.name});
+    result = prepared.Run(scene.coupled, bar ? &*bar : nullptr);
+  }
 
   nlohmann::json summary = SummaryJson(result);
   summary["scene_file"] = *scene_path;
+  if (doubling) summary["step_doubling"] = StepDoublingJson(*doubling, doubling_options);
   output.Add("summary.json", summary.dump(2) + "\n");
   if (result.history) {
     std::ostringstream csv;
@@ -177,7 +233,9 @@ int runRun(const Args& args, std::ostream& out, std::ostream& err) {
     output.Add("history.csv", csv.str());
   }
   output.Commit();
-  PrintSummary(out, result, output.folder());
+  PrintSummary(out, result);
+  if (doubling) PrintStepDoubling(out, *doubling, doubling_options);
+  out << "wrote " << (output.folder() / "summary.json").string() << (result.history ? " and history.csv" : "") << "\n";
   return 0;
 }
 

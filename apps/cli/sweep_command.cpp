@@ -12,12 +12,13 @@
 // (lib/atomic_output.hpp).
 #include <fmt/format.h>
 
-#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
+#include "apps/cli/arguments.hpp"
 #include "apps/cli/command.hpp"
 #include "apps/cli/gap_sweep_report.hpp"
 #include "lib/atomic_output.hpp"
@@ -29,8 +30,6 @@
 namespace abut::cli {
 
 namespace {
-
-constexpr const char* kSource = "<command line>";
 
 void printHelp(std::ostream& out) {
   out << "usage: abut sweep SCENE.json --gap FROM:TO:STEP [--out DIR] [--dt S]\n\n"
@@ -52,45 +51,32 @@ int runSweep(const Args& args, std::ostream& out, std::ostream& err) {
   std::string scene_path, gap_text;
   std::optional<std::filesystem::path> out_dir;
   std::optional<double> dt;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw InputError(kSource, a, "", "a value after " + a);
-      return args[++i];
-    };
+  for (Arguments cursor(args); cursor.Next();) {
+    const std::string& a = cursor.current();
     if (a == "--help" || a == "-h") {
       printHelp(out);
       return 0;
     } else if (a == "--gap") {
-      gap_text = value();
+      gap_text = cursor.Value();
     } else if (a == "--out") {
-      out_dir = value();
+      out_dir = cursor.Value();
     } else if (a == "--dt") {
-      const std::string& v = value();
-      std::size_t used = 0;
-      double x = 0.0;
-      try {
-        x = std::stod(v, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != v.size() || !(x > 0.0) || !std::isfinite(x)) throw InputError(kSource, a, v, "a time step > 0 [s]");
-      dt = x;
+      dt = ParsePositive(a, cursor.Value(), "s");
     } else if (!a.empty() && a[0] == '-') {
-      throw InputError(kSource, "argument", a, "--gap, --out, --dt or --help");
+      throw InputError(kCommandLine, "argument", a, "--gap, --out, --dt or --help");
     } else if (scene_path.empty()) {
       scene_path = a;
     } else {
-      throw InputError(kSource, "argument", a, "one scene file");
+      throw InputError(kCommandLine, "argument", a, "one scene file");
     }
   }
-  if (scene_path.empty()) throw InputError(kSource, "SCENE.json", "", "a scene file (abut sweep SCENE.json --gap F:T:S)");
-  if (gap_text.empty()) throw InputError(kSource, "--gap", "", "a gap range FROM:TO:STEP [m]");
-  const std::vector<double> gaps = ParseGapRange(gap_text, kSource, "--gap");
+  if (scene_path.empty()) throw InputError(kCommandLine, "SCENE.json", "", "a scene file (abut sweep SCENE.json --gap F:T:S)");
+  if (gap_text.empty()) throw InputError(kCommandLine, "--gap", "", "a gap range FROM:TO:STEP [m]");
+  const std::vector<double> gaps = ParseGapRange(gap_text, kCommandLine, "--gap");
   if (out_dir) {
     std::error_code ec;
     if (std::filesystem::exists(*out_dir, ec) && !std::filesystem::is_directory(*out_dir, ec))
-      throw InputError(kSource, "--out", out_dir->string(), "a folder (it exists and is not one)");
+      throw InputError(kCommandLine, "--out", out_dir->string(), "a folder (it exists and is not one)");
   }
 
   SceneOverrides overrides;

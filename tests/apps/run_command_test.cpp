@@ -1,11 +1,14 @@
 // `abut run` (apps/cli/run_command.cpp): the summary and history it writes, the
-// command-line overrides, the exit codes, and no output folder unless the run
-// succeeds.
+// command-line overrides, the step chosen by --tolerance and the error it reports,
+// the exit codes, and no output folder unless the run succeeds.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -158,6 +161,136 @@ TEST_F(RunCommand, BadArgumentsAreExitTwo) {
   const Outcome help = Run({"run", "--help"});
   EXPECT_EQ(help.code, 0);
   EXPECT_NE(help.out.find("--step-control"), std::string::npos);
+}
+
+// --tolerance: step doubling from --initial-dt 20 ms (T_A = 0.31 s, so dt0/T ~ 0.06:
+// coarse enough that the estimate matters) on the first 1.5 s, which hold the
+// three impacts of the oscillators.
+TEST_F(RunCommand, ToleranceChoosesTheStepAndReportsTheEstimatedError) {
+  constexpr double kTolerance = 1e-2, kInitialDt = 0.02, kDuration = 1.5;
+  const fs::path out = root_ / "tol";
+  const Outcome r = Run({"run", kOscillators, "--out", out.string(), "--duration", "1.5", "--tolerance", "1e-2",
+                         "--initial-dt", "0.02"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json s = ReadJson(out / "summary.json");
+  const json& d = s["step_doubling"];
+  ASSERT_TRUE(d.is_object()) << s.dump(2);
+  EXPECT_EQ(d["converged"], true);
+  EXPECT_EQ(d["tolerance"].get<double>(), kTolerance);
+  EXPECT_EQ(d["initial_dt"].get<double>(), kInitialDt);
+  EXPECT_LE(d["max_estimated_error"].get<double>(), kTolerance);
+
+  // dt is initial_dt / 2^k, with dts = initial_dt / 2^i, i = 0..k (exact: powers of two),
+  // and k >= 2 (at least three runs, lib/step_doubling.hpp); the summary's own dt and
+  // step count are those of that run.
+  const double dt = d["dt"].get<double>();
+  const std::vector<double> dts = d["dts"].get<std::vector<double>>();
+  const int k = static_cast<int>(dts.size()) - 1;
+  ASSERT_GE(k, 2);
+  for (int i = 0; i <= k; ++i) EXPECT_EQ(dts[i], std::ldexp(kInitialDt, -i)) << i;
+  EXPECT_EQ(dt, dts.back());
+  EXPECT_EQ(s["dt"].get<double>(), dt);
+  EXPECT_EQ(s["statistics"]["steps"].get<long>(), std::lround(kDuration / dt));
+
+  // Per peak: Hx, Hy, Mz of A and B, N of the pair; Hy and Mz are zero (the roofs move
+  // along x only) and so not checked (null); every other estimate within the tolerance.
+  const std::vector<std::string> names = {"HxA", "HyA", "MzA", "HxB", "HyB", "MzB", "N AB"};
+  ASSERT_EQ(d["peaks"].size(), names.size());
+  double n_estimate = 0.0;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const json& p = d["peaks"][i];
+    EXPECT_EQ(p["name"], names[i]);
+    if (names[i].substr(0, 2) == "Hy" || names[i].substr(0, 2) == "Mz") {
+      EXPECT_EQ(p["peak"].get<double>(), 0.0) << names[i];
+      EXPECT_TRUE(p["estimated_error"].is_null()) << names[i];
+      continue;
+    }
+    EXPECT_GT(p["estimated_error"].get<double>(), 0.0) << names[i];
+    EXPECT_LE(p["estimated_error"].get<double>(), kTolerance) << names[i];
+    if (names[i] == "N AB") n_estimate = p["estimated_error"].get<double>();
+  }
+  EXPECT_EQ(d["peaks"][6]["peak"].get<double>(), s["pairs"]["AB"]["N"]["peak"].get<double>());
+  EXPECT_EQ(d["peaks"][0]["peak"].get<double>(), s["structures"]["A"]["Hx"]["peak"].get<double>());
+
+  // Against a run at dt/8: its error is ~1/64 of ours, so |N(dt) - N(dt/8)| is the error
+  // of N(dt). The estimate (N(dt) - N(2 dt))/3 assumes a ratio 4 of successive
+  // differences; if the impacts degrade it to 2 (first order), the error is
+  // |N(dt) - N(2 dt)| = 3 x the estimate. So: within 3 x the estimate <= 3 x tolerance.
+  const Scene fine_scene = ReadSceneFile(kOscillators, {{"/analysis/duration", kDuration}, {"/analysis/dt", dt / 8}});
+  const double n_fine = RunScene(fine_scene).pairs.at(0).N.peak;
+  const double n = s["pairs"]["AB"]["N"]["peak"].get<double>();
+  const double actual = std::abs(n - n_fine) / std::abs(n_fine);
+  std::printf("dt %.3e after %d halvings of %g s: N %.4f kN, estimated error %.3e, |N(dt) - N(dt/8)|/N %.3e (%.2f x)\n",
+              dt, k, kInitialDt, n, n_estimate, actual, actual / n_estimate);
+  EXPECT_LE(actual, 3.0 * n_estimate) << "N(dt) = " << n << ", N(dt/8) = " << n_fine;
+  EXPECT_LE(actual, 3.0 * kTolerance);
+
+  // The history is that of the chosen run: the same file as a run at that dt.
+  const Scene chosen = ReadSceneFile(kOscillators, {{"/analysis/duration", kDuration}, {"/analysis/dt", dt}});
+  std::ostringstream expected_csv;
+  RunScene(chosen).history->WriteCsv(expected_csv);
+  std::ifstream csv(out / "history.csv");
+  std::stringstream written;
+  written << csv.rdbuf();
+  EXPECT_EQ(written.str(), expected_csv.str());
+
+  // The printed summary: the step chosen, the steps tried, the largest estimate, the table.
+  EXPECT_NE(r.out.find(fmt::format("step doubling: dt = {:g} s chosen (tried {:g} s)", dt, fmt::join(dts, ", "))),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find(fmt::format("max estimated error {:.3e} <= tolerance 0.01",
+                                   d["max_estimated_error"].get<double>())),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find(fmt::format("{:.3e}", n_estimate)), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(not checked)"), std::string::npos) << r.out;
+}
+
+TEST_F(RunCommand, ToleranceNotReachedIsExitOneAndWritesNothing) {
+  // 1e-7 is out of reach of two halvings of 20 ms (the estimate is ~5e-3 at 1.25 ms).
+  const fs::path out = root_ / "parent" / "unconverged";
+  const Outcome r = Run({"run", kOscillators, "--out", out.string(), "--duration", "1.5", "--tolerance", "1e-7",
+                         "--initial-dt", "0.02", "--max-halvings", "2"});
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("did not reach --tolerance 1e-07 within 2 halvings (dts 0.02, 0.01, 0.005 s)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("best estimated error"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("at dt = 0.005 s"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(root_ / "parent"));
+}
+
+TEST_F(RunCommand, BadToleranceArgumentsAreExitTwoAndNameTheOptionAndValue) {
+  const fs::path out = root_ / "y";
+  const std::string base = kOscillators;
+  struct Case {
+    Args args;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {{"--tolerance", "0"}, "'--tolerance' has value '0'; expected a number in (0, 1)"},
+      {{"--tolerance", "1.5"}, "'--tolerance' has value '1.5'; expected a number in (0, 1)"},
+      {{"--tolerance", "abc"}, "'--tolerance' has value 'abc'; expected a number in (0, 1)"},
+      {{"--tolerance"}, "'--tolerance' has value '(missing)'; expected a value after --tolerance"},
+      {{"--tolerance", "1e-2", "--dt", "0.001"},
+       "'--tolerance' has value '1e-2'; expected either --tolerance (dt chosen by step doubling) or --dt 0.001"},
+      {{"--dt", "0.001", "--tolerance", "1e-2"}, "or --dt 0.001, not both"},
+      {{"--initial-dt", "0.01"}, "'--initial-dt' has value '0.01'; expected only with --tolerance"},
+      {{"--tolerance", "1e-2", "--initial-dt", "0"}, "'--initial-dt' has value '0'; expected a number > 0 [s]"},
+      {{"--tolerance", "1e-2", "--max-halvings", "0"}, "'--max-halvings' has value '0'; expected an integer >= 1"},
+      {{"--max-halvings", "3"}, "'--max-halvings' has value '3'; expected only with --tolerance"},
+  };
+  for (const auto& c : cases) {
+    Args args = {"run", base, "--out", out.string()};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const Outcome r = Run(args);
+    EXPECT_EQ(r.code, 2) << fmt::format("{}", fmt::join(args, " "));
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(out));
+  const Outcome help = Run({"run", "--help"});
+  EXPECT_NE(help.out.find("--tolerance TOL"), std::string::npos);
+  EXPECT_NE(help.out.find("--initial-dt S"), std::string::npos);
 }
 
 }  // namespace

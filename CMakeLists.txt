@@ -17,7 +17,9 @@ option(ABUT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" 
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  # The sloppiness lets ccache cache translation units that use the precompiled headers.
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env
+      CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${CCACHE_PROGRAM})
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -28,8 +30,14 @@ find_package(nlohmann_json 3.2 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(ABUT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # UBSan without the checks that instrument every pointer use (null, alignment,
+  # object-size, vptr): they made the Eigen-heavy translation units 2.3x slower to
+  # compile; a null dereference is still caught (ASan reports the SEGV with its
+  # stack) and Eigen's own assertions are on in this (Debug) build.
+  set(ABUT_UBSAN_OFF -fno-sanitize=vptr,alignment,null,object-size)
+  add_compile_options(-fsanitize=address,undefined ${ABUT_UBSAN_OFF} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined ${ABUT_UBSAN_OFF})
 endif()
 
 include(cmake/AbutTargets.cmake)

@@ -7,6 +7,7 @@ add_library(abut_cli STATIC ${cli_sources})
 target_include_directories(abut_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(abut_cli PUBLIC abut::abut)
 target_compile_definitions(abut_cli PRIVATE ABUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+abut_use_precompiled_headers(abut_cli library)
 
 add_executable(abut_exe abut_main.cpp)
 set_target_properties(abut_exe PROPERTIES OUTPUT_NAME abut RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -1,3 +1,5 @@
+include(${CMAKE_CURRENT_LIST_DIR}/AbutPrecompiledHeaders.cmake)
+
 # abut_add_folder_library(NAME DEPS...): one static library per source folder,
 # built from every .cpp in it; headers are included from the project root
 # ("contact/lemke_solver.hpp") and installed under include/abut/<folder>/.
@@ -6,6 +8,7 @@ function(abut_add_folder_library name)
   file(GLOB headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
   if(sources)
     add_library(${name} STATIC ${sources})
+    abut_use_precompiled_headers(${name} library)
     set(scope PUBLIC)
   else()
     add_library(${name} INTERFACE)
@@ -29,6 +32,7 @@ function(abut_add_test_folder name)
   endif()
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  abut_use_precompiled_headers(${name} test)
   target_compile_definitions(${name} PRIVATE
     ABUT_SHARED_DIR="${ABUT_SHARED_DIR}" ABUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -4,7 +4,9 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <fmt/format.h>
 #include <limits>
 
@@ -57,21 +59,33 @@ double stabilityMargin(const materials::PiecewiseLinearForm& form, double w) {
 
 }  // namespace
 
-// One assembled LCP and the affine maps back to the physical unknowns.
-struct ContactProblem::Lcp {
+// The assembled LCP of one set of pairs, split into the part that depends only
+// on W, the layout and the laws' committed forms (cached: `key`) and the part
+// that changes every step (q). All members keep their storage between steps.
+struct ContactProblem::Workspace {
+  // Per-step flags (per pair).
+  std::vector<bool> eligible, in_lcp, damped;
+  // Layout of the current set.
   std::vector<PairLayout> layout;
-  std::vector<int> F;      // global columns of the unknown forces r_F
-  Matrix R;                // r_F = R v + r0   (v in physical units)
-  Vector r0;
-  Matrix M;                // scaled LCP: M' = Dr M Dc, q' = Dr q / L
-  Vector q;
-  Vector col_scale;        // Dc
-  double L = 1.0;
+  std::vector<int> F;        // global columns of the unknown forces r_F
+  std::vector<int> T;        // tangential rows of r_F
+  int n = 0;                 // LCP order
+  // Cache key: everything the structure below is a function of, bitwise.
+  std::vector<double> key, cached_key;
+  bool cached = false;
+  // Structure (q-independent): r_F = R v + r0, z_F = z0 + Z v, scaled M' = Dr M Dc.
+  Matrix WFF, P, ES, A, rhs, WP, R, Z, M, Ms, block;
+  Eigen::PartialPivLU<Matrix> lu;  // of the stick system C_T + W_TT
+  Vector c_t, row_scale, col_scale;
   std::vector<int> normal_vars;  // lambda and mu variables (the normal block)
-};
-
-struct ContactProblem::SetSolution {
-  Vector r;  // global, size numColumns
+  PMatrixCheck check = PMatrixCheck::kNotChecked;
+  std::vector<int> failing;      // the failing minor's rows when check == kNotP
+  // Per step.
+  Vector zF, rhs0, r0T, r0, z0, q, qs, v, rF, r, z;
+  double L = 1.0;
+  std::vector<bool> warm;
+  LcpResult sol;
+  long assemblies = 0;
 };
 
 ContactProblem::ContactProblem(Interface& interface) : ContactProblem(interface, Options()) {}
@@ -81,7 +95,8 @@ ContactProblem::ContactProblem(Interface& interface, const Options& options)
       options_(options),
       committed_status_(static_cast<size_t>(interface.numPairs())),
       trial_status_(committed_status_),
-      warm_(static_cast<size_t>(interface.numPairs())) {
+      warm_(static_cast<size_t>(interface.numPairs())),
+      ws_(std::make_unique<Workspace>()) {
   if (options.p_exact_max < 0 || options.p_exact_max > 20)
     throw InputError("<api>", "ContactProblem::Options::p_exact_max", fmt::format("{}", options.p_exact_max), "0..20");
   if (!(options.status_tolerance >= 0.0) || !std::isfinite(options.status_tolerance))
@@ -89,19 +104,184 @@ ContactProblem::ContactProblem(Interface& interface, const Options& options)
                      "a finite length >= 0 [m]");
 }
 
-ContactProblem::SetSolution ContactProblem::solveSet(double time, const Vector& z_hat, const Matrix& W,
-                                                     const LcpSolver& solver, const RateMap* rate,
-                                                     const std::vector<bool>& in_lcp,
-                                                     const std::vector<bool>& damped, Result& result) {
+ContactProblem::~ContactProblem() = default;
+
+long ContactProblem::structureAssemblies() const { return ws_->assemblies; }
+ContactProblem::ContactProblem(ContactProblem&&) noexcept = default;
+
+void ContactProblem::assembleStructure(double time, const Matrix& W) {
+  Workspace& ws = *ws_;
+  const int n = ws.n;
+  const int nF = static_cast<int>(ws.F.size());
+  const Matrix& WFF = ws.WFF;
+
+  // ---- p = P v (normal rows of r_F) and the slip directions E sigma (tangential rows).
+  ws.P.setZero(nF, n);
+  ws.ES.setZero(nF, n);
+  ws.T.clear();
+  ws.c_t.resize(nF);
+  int nT = 0;
+  for (const PairLayout& pl : ws.layout) {
+    const ContactPair& pair = interface_.pair(PairId(pl.pair));
+    const auto& form = pair.normalLaw().piecewise();
+    if (pl.mu >= 0)
+      ws.P(pl.fN, pl.mu) = 1.0;
+    else
+      for (int i = 0; i < pl.kinks; ++i) ws.P(pl.fN, pl.lambda0 + i) = form.slope_changes[static_cast<size_t>(i)];
+    if (pl.n_t > 0) {
+      const auto& law = *pair.tangentialLaw();
+      const Matrix& E = law.directions();
+      for (int t = 0; t < pl.n_t; ++t) {
+        ws.T.push_back(pl.fT + t);
+        ws.c_t[nT++] = law.stickCompliance();
+        for (int k = 0; k < pl.faces; ++k) ws.ES(pl.fT + t, pl.sigma0 + k) = E(t, k);
+      }
+    }
+  }
+
+  // ---- r_F = R v + r0: normal rows explicit, tangential rows from the stick equations
+  //      (C_T + W_TT) q_T = z_hat_T - s_n - W_TN p - E sigma  (r0 is formed per step).
+  ws.R = ws.P;
+  if (nT > 0) {
+    ws.A.resize(nT, nT);
+    ws.rhs.resize(nT, n);
+    ws.WP.noalias() = WFF * ws.P;  // only the normal columns of W act on P
+    for (int a = 0; a < nT; ++a) {
+      const int ta = ws.T[static_cast<size_t>(a)];
+      for (int b = 0; b < nT; ++b) ws.A(a, b) = WFF(ta, ws.T[static_cast<size_t>(b)]);
+      ws.A(a, a) += ws.c_t[a];
+      ws.rhs.row(a) = -(ws.WP.row(ta) + ws.ES.row(ta));
+    }
+    ws.lu.compute(ws.A);
+    const double rcond = ws.lu.rcond();
+    if (!(rcond > 1e-13))
+      throw NumericalError(fmt::format(
+          "t = {:.6g} s: the stick equations (C_T + W_TT) q_T = ... of the frictional pairs are singular "
+          "(reciprocal condition {:.3g}); with rigid stick the tangential rows of B must be independent",
+          time, rcond));
+    ws.Z.noalias() = ws.lu.solve(ws.rhs);  // RT, reusing Z's storage
+    for (int a = 0; a < nT; ++a) ws.R.row(ws.T[static_cast<size_t>(a)]) = ws.Z.row(a);
+  }
+  // z_F = z0 + Z v
+  ws.Z.noalias() = -WFF * ws.R;
+
+  // ---- rows (physical units: lambda rows in m, mu and sigma rows in kN)
+  ws.M.setZero(n, n);
+  ws.row_scale.setOnes(n);
+  ws.col_scale.setOnes(n);
+  ws.normal_vars.clear();
+  for (const PairLayout& pl : ws.layout) {
+    const ContactPair& pair = interface_.pair(PairId(pl.pair));
+    const auto& form = pair.normalLaw().piecewise();
+    const int l0 = pl.lambda0;
+    // lambda_0 - (z_N - g)
+    ws.M(l0, l0) += 1.0;
+    ws.M.row(l0) -= ws.Z.row(pl.fN);
+    // lambda_i - lambda_{i-1} + (d_i - d_{i-1})
+    for (int i = 1; i < pl.kinks; ++i) {
+      ws.M(l0 + i, l0 + i) = 1.0;
+      ws.M(l0 + i, l0 + i - 1) = -1.0;
+    }
+    for (int i = 0; i < pl.kinks; ++i) ws.normal_vars.push_back(l0 + i);
+    if (pl.mu >= 0) {
+      // mu - (sum k lambda + c (a1 z_N + o)); a1 is part of the cache key.
+      const double c = pair.normalLaw().dampingCoefficient();
+      const double a1 = ws.key[0];
+      ws.M(pl.mu, pl.mu) += 1.0;
+      for (int i = 0; i < pl.kinks; ++i) ws.M(pl.mu, l0 + i) -= form.slope_changes[static_cast<size_t>(i)];
+      ws.M.row(pl.mu) -= c * a1 * ws.Z.row(pl.fN);
+      ws.row_scale[pl.mu] = 1.0 / pl.kappa;
+      ws.col_scale[pl.mu] = pl.kappa;
+      ws.normal_vars.push_back(pl.mu);
+    }
+    if (pl.n_t > 0) {
+      const auto& law = *pair.tangentialLaw();
+      const double hf = law.boundFactor() * law.coefficient();
+      const Matrix& E = law.directions();
+      for (int k = 0; k < pl.faces; ++k) {
+        const int row = pl.sigma0 + k;
+        // h f p - e_k^T q_T
+        ws.M.row(row) = hf * ws.R.row(pl.fN) - E.col(k).transpose() * ws.R.middleRows(pl.fT, pl.n_t);
+        ws.row_scale[row] = 1.0 / pl.kappa;
+      }
+    }
+  }
+  std::sort(ws.normal_vars.begin(), ws.normal_vars.end());
+  // Scaling: M' = Dr M Dc (q' = Dr q / L per step; v = L Dc v').
+  ws.Ms.noalias() = ws.row_scale.asDiagonal() * ws.M * ws.col_scale.asDiagonal();
+
+  // ---- uniqueness of the normal block (cached with the structure)
+  ws.check = PMatrixCheck::kNotChecked;
+  ws.failing.clear();
+  if (options_.check_p_matrix) {
+    const int nb = static_cast<int>(ws.normal_vars.size());
+    ws.block.resize(nb, nb);
+    for (int a = 0; a < nb; ++a)
+      for (int b = 0; b < nb; ++b)
+        ws.block(a, b) = ws.Ms(ws.normal_vars[static_cast<size_t>(a)], ws.normal_vars[static_cast<size_t>(b)]);
+    PMatrixOptions po;
+    po.exact_max_size = options_.p_exact_max;
+    const PMatrixReport report = isPMatrix(ws.block, po);
+    ws.check = report.verdict == PMatrixVerdict::kNo        ? PMatrixCheck::kNotP
+               : report.verdict == PMatrixVerdict::kUnknown ? PMatrixCheck::kUnknown
+                                                            : PMatrixCheck::kPMatrix;
+    if (ws.check == PMatrixCheck::kNotP) ws.failing = report.failing_set;
+  }
+  (void)W;
+}
+
+// The failing minor of a non-P normal block: blame the pair with the smallest
+// margin 1 + w S_r, then throw NotPMatrixError or (continue_on_non_p) warn.
+void ContactProblem::reportNotP(double time, const Matrix& W) {
+  Workspace& ws = *ws_;
+  const int nb = static_cast<int>(ws.normal_vars.size());
+  int blamed = -1;
+  double worst = std::numeric_limits<double>::infinity();
+  std::string rows;
+  for (int a : ws.failing) {
+    const int var = ws.normal_vars[static_cast<size_t>(a)];
+    for (const PairLayout& pl : ws.layout) {
+      if (var < pl.lambda0 || var >= pl.lambda0 + pl.numVariables()) continue;
+      const ContactPair& pair = interface_.pair(PairId(pl.pair));
+      const double w = W(pl.col, pl.col);
+      const double margin = stabilityMargin(pair.normalLaw().piecewise(), w);
+      rows += fmt::format("{}{}:{}", rows.empty() ? "" : ", ", pair.name(),
+                          var == pl.mu ? std::string("mu") : fmt::format("lambda{}", var - pl.lambda0));
+      if (margin < worst) {
+        worst = margin;
+        blamed = pl.pair;
+      }
+    }
+  }
+  const ContactPair& bp = interface_.pair(PairId(blamed));
+  const double w = W(interface_.column(PairId(blamed)), interface_.column(PairId(blamed)));
+  const double ks = -bp.normalLaw().piecewise().minSlope();
+  result_.critical_pair = blamed;
+  const std::string detail = fmt::format(
+      "normal block of order {} has a non-positive principal minor on rows {{{}}}; pair '{}': "
+      "1 - w k_s = {:.6g} (w = W_NN = {:.6g} m/kN, softening slope k_s = {:.6g} kN/m, 1/w = {:.6g} kN/m). "
+      "The softening is steeper than the structure can follow (snap-back): reduce dt, or make the law's "
+      "softening gentler than 1/w",
+      nb, rows, bp.name(), 1.0 - w * ks, w, ks, w > 0.0 ? 1.0 / w : std::numeric_limits<double>::infinity());
+  if (!options_.continue_on_non_p) throw NotPMatrixError(time, blamed, detail);
+  log().warn("t = {:.6g} s: interface '{}': LCP not a P-matrix, continuing with the solver's answer: {}", time,
+             interface_.name(), detail);
+}
+
+void ContactProblem::solveSet(double time, const Vector& z_hat, const Matrix& W, const LcpSolver& solver,
+                              const RateMap* rate) {
+  Workspace& ws = *ws_;
+  Result& result = result_;
   const int np = interface_.numPairs();
-  SetSolution out;
-  out.r = Vector::Zero(interface_.numColumns());
+  ws.r.setZero(interface_.numColumns());
 
   // ---- layout: variables [lambda (kinks), mu (if damped), sigma (faces)] per pair, pairs in id order.
-  Lcp lcp;
+  ws.layout.clear();
+  ws.F.clear();
   int n = 0;
+  bool any_mu = false;
   for (int j = 0; j < np; ++j) {
-    if (!in_lcp[static_cast<size_t>(j)]) continue;
+    if (!ws.in_lcp[static_cast<size_t>(j)]) continue;
     const ContactPair& pair = interface_.pair(PairId(j));
     const auto& form = pair.normalLaw().piecewise();
     PairLayout pl;
@@ -111,218 +291,138 @@ ContactProblem::SetSolution ContactProblem::solveSet(double time, const Vector& 
     pl.kappa = std::max(form.maxAbsSlope(), std::numeric_limits<double>::min());
     pl.lambda0 = n;
     n += pl.kinks;
-    if (damped[static_cast<size_t>(j)]) pl.mu = n++;
+    if (ws.damped[static_cast<size_t>(j)]) {
+      pl.mu = n++;
+      any_mu = true;
+    }
     if (frictional(pair)) {
       pl.n_t = pair.numTangents();
       pl.faces = static_cast<int>(pair.tangentialLaw()->directions().cols());
       pl.sigma0 = n;
       n += pl.faces;
     }
-    pl.fN = static_cast<int>(lcp.F.size());
-    lcp.F.push_back(pl.col);
+    pl.fN = static_cast<int>(ws.F.size());
+    ws.F.push_back(pl.col);
     if (pl.n_t > 0) {
-      pl.fT = static_cast<int>(lcp.F.size());
-      for (int t = 0; t < pl.n_t; ++t) lcp.F.push_back(pl.col + 1 + t);
+      pl.fT = static_cast<int>(ws.F.size());
+      for (int t = 0; t < pl.n_t; ++t) ws.F.push_back(pl.col + 1 + t);
     }
-    lcp.layout.push_back(pl);
+    ws.layout.push_back(pl);
   }
-  const int nF = static_cast<int>(lcp.F.size());
+  const int nF = static_cast<int>(ws.F.size());
+  ws.n = n;
   if (n == 0) {
     result.lcp_size = 0;
-    return out;
+    return;
   }
 
-  Matrix WFF(nF, nF);
-  for (int a = 0; a < nF; ++a)
-    for (int b = 0; b < nF; ++b) WFF(a, b) = W(lcp.F[static_cast<size_t>(a)], lcp.F[static_cast<size_t>(b)]);
-  Vector zF(nF);
-  for (int a = 0; a < nF; ++a) zF[a] = z_hat[lcp.F[static_cast<size_t>(a)]];
+  ws.WFF.resize(nF, nF);
+  for (int b = 0; b < nF; ++b)
+    for (int a = 0; a < nF; ++a) ws.WFF(a, b) = W(ws.F[static_cast<size_t>(a)], ws.F[static_cast<size_t>(b)]);
+  ws.zF.resize(nF);
+  for (int a = 0; a < nF; ++a) ws.zF[a] = z_hat[ws.F[static_cast<size_t>(a)]];
 
-  // ---- p = P v (normal rows of r_F) and the slip directions E sigma (tangential rows).
-  Matrix P = Matrix::Zero(nF, n), ES = Matrix::Zero(nF, n);
-  std::vector<int> T;  // tangential rows of r_F
-  Vector C_T, s_n;     // stick compliance and committed slip per tangential row
-  std::vector<double> c_t, s_t;
-  for (const PairLayout& pl : lcp.layout) {
+  // ---- cache key: a1 (damped rows), the layout, the laws' committed forms and
+  //      friction constants, W_FF. Equal key => equal structure, bit for bit.
+  auto& key = ws.key;
+  key.clear();
+  key.push_back(any_mu ? rate->a1 : 0.0);
+  key.push_back(static_cast<double>(n));
+  for (const PairLayout& pl : ws.layout) {
     const ContactPair& pair = interface_.pair(PairId(pl.pair));
     const auto& form = pair.normalLaw().piecewise();
-    if (pl.mu >= 0)
-      P(pl.fN, pl.mu) = 1.0;
-    else
-      for (int i = 0; i < pl.kinks; ++i) P(pl.fN, pl.lambda0 + i) = form.slope_changes[static_cast<size_t>(i)];
+    key.push_back(static_cast<double>(pl.pair));
+    key.push_back(pl.mu >= 0 ? pair.normalLaw().dampingCoefficient() : -1.0);
+    key.insert(key.end(), form.kinks.begin(), form.kinks.end());
+    key.insert(key.end(), form.slope_changes.begin(), form.slope_changes.end());
     if (pl.n_t > 0) {
       const auto& law = *pair.tangentialLaw();
+      key.push_back(law.stickCompliance());
+      key.push_back(law.boundFactor() * law.coefficient());
       const Matrix& E = law.directions();
-      for (int t = 0; t < pl.n_t; ++t) {
-        T.push_back(pl.fT + t);
-        c_t.push_back(law.stickCompliance());
-        s_t.push_back(law.slip()[t]);
-        for (int k = 0; k < pl.faces; ++k) ES(pl.fT + t, pl.sigma0 + k) = E(t, k);
-      }
+      key.insert(key.end(), E.data(), E.data() + E.size());
     }
   }
+  key.insert(key.end(), ws.WFF.data(), ws.WFF.data() + ws.WFF.size());
+  const bool hit = ws.cached && key.size() == ws.cached_key.size() &&
+                   std::equal(key.begin(), key.end(), ws.cached_key.begin(),
+                              [](double a, double b) { return std::bit_cast<std::uint64_t>(a) ==
+                                                              std::bit_cast<std::uint64_t>(b); });
+  if (!hit) {
+    ws.cached = false;
+    assembleStructure(time, W);
+    ++ws.assemblies;
+    ws.cached_key.assign(key.begin(), key.end());
+    ws.cached = true;
+  }
 
-  // ---- r_F = R v + r0: normal rows explicit, tangential rows from the stick equations
-  //      (C_T + W_TT) q_T = z_hat_T - s_n - W_TN p - E sigma.
-  lcp.R = P;
-  lcp.r0 = Vector::Zero(nF);
-  const int nT = static_cast<int>(T.size());
+  // ---- the per-step part: r0 (stick elimination of the committed slips), z0, q.
+  ws.r0.setZero(nF);
+  const int nT = static_cast<int>(ws.T.size());
   if (nT > 0) {
-    Matrix A(nT, nT);
-    Matrix rhs(nT, n);
-    Vector rhs0(nT);
-    const Matrix WP = WFF * P;  // only the normal columns of W act on P
-    for (int a = 0; a < nT; ++a) {
-      for (int b = 0; b < nT; ++b) A(a, b) = WFF(T[static_cast<size_t>(a)], T[static_cast<size_t>(b)]);
-      A(a, a) += c_t[static_cast<size_t>(a)];
-      rhs.row(a) = -(WP.row(T[static_cast<size_t>(a)]) + ES.row(T[static_cast<size_t>(a)]));
-      rhs0[a] = zF[T[static_cast<size_t>(a)]] - s_t[static_cast<size_t>(a)];
+    ws.rhs0.resize(nT);
+    int a = 0;
+    for (const PairLayout& pl : ws.layout) {
+      if (pl.n_t == 0) continue;
+      const Vector& slip = interface_.pair(PairId(pl.pair)).tangentialLaw()->slip();
+      for (int t = 0; t < pl.n_t; ++t, ++a) ws.rhs0[a] = ws.zF[pl.fT + t] - slip[t];
     }
-    const Eigen::PartialPivLU<Matrix> lu(A);
-    const double rcond = lu.rcond();
-    if (!(rcond > 1e-13))
-      throw NumericalError(fmt::format(
-          "t = {:.6g} s: the stick equations (C_T + W_TT) q_T = ... of the frictional pairs are singular "
-          "(reciprocal condition {:.3g}); with rigid stick the tangential rows of B must be independent",
-          time, rcond));
-    const Matrix RT = lu.solve(rhs);
-    const Vector r0T = lu.solve(rhs0);
-    for (int a = 0; a < nT; ++a) {
-      lcp.R.row(T[static_cast<size_t>(a)]) = RT.row(a);
-      lcp.r0[T[static_cast<size_t>(a)]] = r0T[a];
-    }
+    ws.r0T.noalias() = ws.lu.solve(ws.rhs0);
+    for (int b = 0; b < nT; ++b) ws.r0[ws.T[static_cast<size_t>(b)]] = ws.r0T[b];
   }
-  // z_F = z0 + Z v
-  const Matrix Z = -WFF * lcp.R;
-  const Vector z0 = zF - WFF * lcp.r0;
-
-  // ---- rows (physical units: lambda rows in m, mu and sigma rows in kN)
-  Matrix M = Matrix::Zero(n, n);
-  Vector q = Vector::Zero(n);
-  Vector row_scale = Vector::Ones(n), col_scale = Vector::Ones(n);
-  for (const PairLayout& pl : lcp.layout) {
+  ws.z0 = ws.zF;
+  ws.z0.noalias() -= ws.WFF * ws.r0;
+  ws.q.setZero(n);
+  for (const PairLayout& pl : ws.layout) {
     const ContactPair& pair = interface_.pair(PairId(pl.pair));
     const auto& form = pair.normalLaw().piecewise();
     const int l0 = pl.lambda0;
-    // lambda_0 - (z_N - g)
-    M(l0, l0) += 1.0;
-    M.row(l0) -= Z.row(pl.fN);
-    q[l0] = -(z0[pl.fN] - pair.gap());
-    // lambda_i - lambda_{i-1} + (d_i - d_{i-1})
-    for (int i = 1; i < pl.kinks; ++i) {
-      M(l0 + i, l0 + i) = 1.0;
-      M(l0 + i, l0 + i - 1) = -1.0;
-      q[l0 + i] = form.kinks[static_cast<size_t>(i)] - form.kinks[static_cast<size_t>(i) - 1];
-    }
-    for (int i = 0; i < pl.kinks; ++i) lcp.normal_vars.push_back(l0 + i);
+    ws.q[l0] = -(ws.z0[pl.fN] - pair.gap());
+    for (int i = 1; i < pl.kinks; ++i)
+      ws.q[l0 + i] = form.kinks[static_cast<size_t>(i)] - form.kinks[static_cast<size_t>(i) - 1];
     if (pl.mu >= 0) {
-      // mu - (sum k lambda + c (a1 z_N + o))
       const double c = pair.normalLaw().dampingCoefficient();
-      M(pl.mu, pl.mu) += 1.0;
-      for (int i = 0; i < pl.kinks; ++i) M(pl.mu, l0 + i) -= form.slope_changes[static_cast<size_t>(i)];
-      M.row(pl.mu) -= c * rate->a1 * Z.row(pl.fN);
-      q[pl.mu] = -c * (rate->a1 * z0[pl.fN] + rate->zdot_offset[pl.col]);
-      row_scale[pl.mu] = 1.0 / pl.kappa;
-      col_scale[pl.mu] = pl.kappa;
-      lcp.normal_vars.push_back(pl.mu);
+      ws.q[pl.mu] = -c * (rate->a1 * ws.z0[pl.fN] + rate->zdot_offset[pl.col]);
     }
     if (pl.n_t > 0) {
       const auto& law = *pair.tangentialLaw();
       const double hf = law.boundFactor() * law.coefficient();
       const Matrix& E = law.directions();
-      for (int k = 0; k < pl.faces; ++k) {
-        const int row = pl.sigma0 + k;
-        // h f p - e_k^T q_T
-        M.row(row) = hf * lcp.R.row(pl.fN) - E.col(k).transpose() * lcp.R.middleRows(pl.fT, pl.n_t);
-        q[row] = hf * lcp.r0[pl.fN] - E.col(k).dot(lcp.r0.segment(pl.fT, pl.n_t));
-        row_scale[row] = 1.0 / pl.kappa;
-      }
+      for (int k = 0; k < pl.faces; ++k)
+        ws.q[pl.sigma0 + k] = hf * ws.r0[pl.fN] - E.col(k).dot(ws.r0.segment(pl.fT, pl.n_t));
     }
   }
-  std::sort(lcp.normal_vars.begin(), lcp.normal_vars.end());
-  // Scaling: M' = Dr M Dc, q' = Dr q / L; v = L Dc v'.
-  lcp.M = row_scale.asDiagonal() * M * col_scale.asDiagonal();
-  lcp.q = row_scale.asDiagonal() * q;
-  const double qmax = lcp.q.lpNorm<Eigen::Infinity>();
-  lcp.L = qmax > 0.0 ? qmax : 1.0;
-  lcp.q /= lcp.L;
-  lcp.col_scale = col_scale;
+  ws.qs = ws.row_scale.cwiseProduct(ws.q);
+  const double qmax = ws.qs.lpNorm<Eigen::Infinity>();
+  ws.L = qmax > 0.0 ? qmax : 1.0;
+  ws.qs /= ws.L;
   result.lcp_size = n;
 
-  // ---- uniqueness of the normal block
+  // ---- uniqueness of the normal block (verdict cached with the structure)
   if (options_.check_p_matrix) {
-    const int nb = static_cast<int>(lcp.normal_vars.size());
-    Matrix block(nb, nb);
-    for (int a = 0; a < nb; ++a)
-      for (int b = 0; b < nb; ++b)
-        block(a, b) = lcp.M(lcp.normal_vars[static_cast<size_t>(a)], lcp.normal_vars[static_cast<size_t>(b)]);
-    PMatrixCheck check = PMatrixCheck::kPMatrix;
-    std::vector<int> failing;
-    if (!(checked_block_.rows() == nb && checked_block_.cols() == nb && checked_block_ == block)) {
-      PMatrixOptions po;
-      po.exact_max_size = options_.p_exact_max;
-      const PMatrixReport report = isPMatrix(block, po);
-      if (report.verdict == PMatrixVerdict::kNo) {
-        check = PMatrixCheck::kNotP;
-        failing = report.failing_set;
-      } else if (report.verdict == PMatrixVerdict::kUnknown) {
-        check = PMatrixCheck::kUnknown;
-      }
-      if (check == PMatrixCheck::kPMatrix) checked_block_ = block;
-    }
     const auto rank = [](PMatrixCheck c) {
       return c == PMatrixCheck::kNotP ? 3 : c == PMatrixCheck::kUnknown ? 2 : c == PMatrixCheck::kPMatrix ? 1 : 0;
     };
-    if (rank(check) > rank(result.p_matrix)) result.p_matrix = check;
-    if (check == PMatrixCheck::kUnknown)
-      log().debug("t = {:.6g} s: normal block of order {} not proven P (sufficient test failed)", time, nb);
-    if (check == PMatrixCheck::kNotP) {
-      // Blame the pair of the failing minor with the smallest margin 1 + w S_r.
-      int blamed = -1;
-      double worst = std::numeric_limits<double>::infinity();
-      std::string rows;
-      for (int a : failing) {
-        const int var = lcp.normal_vars[static_cast<size_t>(a)];
-        for (const PairLayout& pl : lcp.layout) {
-          if (var < pl.lambda0 || var >= pl.lambda0 + pl.numVariables()) continue;
-          const ContactPair& pair = interface_.pair(PairId(pl.pair));
-          const double w = W(pl.col, pl.col);
-          const double margin = stabilityMargin(pair.normalLaw().piecewise(), w);
-          rows += fmt::format("{}{}:{}", rows.empty() ? "" : ", ", pair.name(),
-                              var == pl.mu ? std::string("mu") : fmt::format("lambda{}", var - pl.lambda0));
-          if (margin < worst) {
-            worst = margin;
-            blamed = pl.pair;
-          }
-        }
-      }
-      const ContactPair& bp = interface_.pair(PairId(blamed));
-      const double w = W(interface_.column(PairId(blamed)), interface_.column(PairId(blamed)));
-      const double ks = -bp.normalLaw().piecewise().minSlope();
-      result.critical_pair = blamed;
-      const std::string detail = fmt::format(
-          "normal block of order {} has a non-positive principal minor on rows {{{}}}; pair '{}': "
-          "1 - w k_s = {:.6g} (w = W_NN = {:.6g} m/kN, softening slope k_s = {:.6g} kN/m, 1/w = {:.6g} kN/m). "
-          "The softening is steeper than the structure can follow (snap-back): reduce dt, or make the law's "
-          "softening gentler than 1/w",
-          nb, rows, bp.name(), 1.0 - w * ks, w, ks, w > 0.0 ? 1.0 / w : std::numeric_limits<double>::infinity());
-      if (!options_.continue_on_non_p) throw NotPMatrixError(time, blamed, detail);
-      log().warn("t = {:.6g} s: interface '{}': LCP not a P-matrix, continuing with the solver's answer: {}", time,
-                 interface_.name(), detail);
-    }
+    if (rank(ws.check) > rank(result.p_matrix)) result.p_matrix = ws.check;
+    if (ws.check == PMatrixCheck::kUnknown && !hit)
+      log().debug("t = {:.6g} s: normal block of order {} not proven P (sufficient test failed)", time,
+                  ws.normal_vars.size());
+    if (ws.check == PMatrixCheck::kNotP) reportNotP(time, W);
   }
 
   // ---- solve
-  std::vector<bool> warm;
+  ws.warm.clear();
   if (options_.warm_start) {
-    warm.assign(static_cast<size_t>(n), false);
-    for (const PairLayout& pl : lcp.layout) {
+    ws.warm.assign(static_cast<size_t>(n), false);
+    for (const PairLayout& pl : ws.layout) {
       const auto& flags = warm_[static_cast<size_t>(pl.pair)];
       if (static_cast<int>(flags.size()) == pl.numVariables())
-        for (int i = 0; i < pl.numVariables(); ++i) warm[static_cast<size_t>(pl.lambda0 + i)] = flags[static_cast<size_t>(i)];
+        for (int i = 0; i < pl.numVariables(); ++i)
+          ws.warm[static_cast<size_t>(pl.lambda0 + i)] = flags[static_cast<size_t>(i)];
     }
   }
-  const LcpResult sol = solver.Solve(lcp.M, lcp.q, warm);
+  LcpResult& sol = ws.sol;
+  solver.Solve(ws.Ms, ws.qs, ws.warm, sol);
   ++result.lcp_solves;
   result.iterations += sol.iterations;
   result.solver_status = sol.status;
@@ -330,9 +430,9 @@ ContactProblem::SetSolution ContactProblem::solveSet(double time, const Vector& 
   if (!sol.solved())
     throw DivergenceError(time, fmt::format("interface '{}': LCP of order {} ({} pairs) not solved by '{}': {} "
                                             "(residual {:.3g})",
-                                            interface_.name(), n, lcp.layout.size(), solver.name(),
+                                            interface_.name(), n, ws.layout.size(), solver.name(),
                                             toString(sol.status), sol.residual));
-  for (const PairLayout& pl : lcp.layout) {
+  for (const PairLayout& pl : ws.layout) {
     auto& flags = warm_[static_cast<size_t>(pl.pair)];
     flags.assign(static_cast<size_t>(pl.numVariables()), false);
     for (int i = 0; i < pl.numVariables(); ++i)
@@ -341,17 +441,21 @@ ContactProblem::SetSolution ContactProblem::solveSet(double time, const Vector& 
   }
 
   // ---- back to physical unknowns
-  const Vector v = lcp.L * lcp.col_scale.cwiseProduct(sol.v);
-  const Vector rF = lcp.R * v + lcp.r0;
-  for (int a = 0; a < nF; ++a) out.r[lcp.F[static_cast<size_t>(a)]] = rF[a];
-  return out;
+  ws.v = ws.L * ws.col_scale.cwiseProduct(sol.v);
+  ws.rF = ws.r0;
+  ws.rF.noalias() += ws.R * ws.v;
+  for (int a = 0; a < nF; ++a) ws.r[ws.F[static_cast<size_t>(a)]] = ws.rF[a];
 }
 
-ContactProblem::Result ContactProblem::Solve(double time, const Vector& z_hat, const Matrix& W,
-                                             const LcpSolver& solver, const RateMap* rate) {
+const ContactProblem::Result& ContactProblem::Solve(double time, const Vector& z_hat, const Matrix& W,
+                                                    const LcpSolver& solver, const RateMap* rate) {
   const int np = interface_.numPairs();
   const int nc = interface_.numColumns();
-  const std::string source = fmt::format("<api> ContactProblem({})", interface_.name());
+  // Formatted only on error (this is the per-step hot path).
+  struct Source {
+    const Interface& iface;
+    operator std::string() const { return fmt::format("<api> ContactProblem({})", iface.name()); }
+  } const source{interface_};
   if (!std::isfinite(time)) throw InputError(source, "time", fmt::format("{}", time), "a finite time [s]");
   if (z_hat.size() != nc)
     throw InputError(source, "z_hat", fmt::format("size {}", z_hat.size()), fmt::format("size {} (numColumns)", nc));
@@ -359,8 +463,12 @@ ContactProblem::Result ContactProblem::Solve(double time, const Vector& z_hat, c
   if (W.rows() != nc || W.cols() != nc)
     throw InputError(source, "W", fmt::format("{}x{}", W.rows(), W.cols()), fmt::format("{0}x{0} (numColumns)", nc));
   if (!W.allFinite()) throw InputError(source, "W", "non-finite entries", "a finite compliance [m/kN]");
-  const double wmax = W.lpNorm<Eigen::Infinity>();
-  const double asym = nc > 0 ? (W - W.transpose()).lpNorm<Eigen::Infinity>() : 0.0;
+  double wmax = 0.0, asym = 0.0;
+  for (int b = 0; b < nc; ++b)
+    for (int a = 0; a <= b; ++a) {
+      wmax = std::max({wmax, std::abs(W(a, b)), std::abs(W(b, a))});
+      asym = std::max(asym, std::abs(W(a, b) - W(b, a)));
+    }
   if (asym > 1e-8 * wmax)
     throw InputError(source, "W", fmt::format("max |W - W^T| = {:.3g} (max |W| = {:.3g})", asym, wmax),
                      "a symmetric compliance B^T K_hat^-1 B");
@@ -376,12 +484,22 @@ ContactProblem::Result ContactProblem::Solve(double time, const Vector& z_hat, c
                        fmt::format("{} finite rates [m/s]", nc));
   }
 
-  Result result;
+  Result& result = result_;
   result.pairs.resize(static_cast<size_t>(np));
+  result.lcp_size = result.lcp_solves = result.pairs_in_lcp = result.iterations = 0;
+  result.solver_status = LcpStatus::kSolved;
+  result.residual = 0.0;
+  result.p_matrix = PMatrixCheck::kNotChecked;
+  result.critical_pair.reset();
 
   // Pairs that can enter at all: unbroken, with a nonzero law.
-  std::vector<bool> eligible(static_cast<size_t>(np)), in_lcp(static_cast<size_t>(np), false),
-      damped(static_cast<size_t>(np), false);
+  Workspace& ws = *ws_;
+  auto& eligible = ws.eligible;
+  auto& in_lcp = ws.in_lcp;
+  auto& damped = ws.damped;
+  eligible.assign(static_cast<size_t>(np), false);
+  in_lcp.assign(static_cast<size_t>(np), false);
+  damped.assign(static_cast<size_t>(np), false);
   bool any_damping = false;
   for (int j = 0; j < np; ++j) {
     const ContactPair& pair = interface_.pair(PairId(j));
@@ -401,11 +519,13 @@ ContactProblem::Result ContactProblem::Solve(double time, const Vector& z_hat, c
   }
 
   // Screening by inclusion: solve, add the excluded pairs that would penetrate, repeat.
-  Vector r, z;
+  const Vector& r = ws.r;
+  Vector& z = ws.z;
   const auto solveScreened = [&] {
     for (;;) {
-      r = solveSet(time, z_hat, W, solver, rate, in_lcp, damped, result).r;
-      z = z_hat - W * r;
+      solveSet(time, z_hat, W, solver, rate);
+      z = z_hat;
+      z.noalias() -= W * r;
       bool added = false;
       for (int j = 0; j < np; ++j) {
         if (!eligible[static_cast<size_t>(j)] || in_lcp[static_cast<size_t>(j)]) continue;
@@ -472,6 +592,7 @@ ContactProblem::Result ContactProblem::Solve(double time, const Vector& z_hat, c
     }
 
     PairStatus& st = pr.status;
+    st = PairStatus{};
     if (law.broken() || law.trialBroken()) {
       st.normal = NormalState::kBroken;
     } else if (pr.penetration <= 0.0) {

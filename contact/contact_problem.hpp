@@ -94,10 +94,18 @@
 // Commit() accepts them, Revert() drops them. Solving again before Commit()
 // (event location, step halving) simply overwrites the trial.
 //
+// Cost: the part of the LCP that depends only on W, the pairs in the LCP and
+// their laws' committed forms (M, the stick elimination's LU factor, the
+// P-matrix verdict) is cached and reused while they are unchanged (a bitwise
+// comparison of those inputs every step, O(nF^2 + n)); each step then only forms
+// q (the free kinematics and the committed slips) and solves. All storage is
+// kept in the problem: steady-state steps allocate nothing.
+//
 // Per step, the transient analysis calls:
 //   auto res = problem.Solve(t_{n+1}, B^T u_hat, W, solver [, &rate]);
 //   u_{n+1} = u_hat - Phi res.r;   ... compare res.status with problem.committedStatus() ...
 //   problem.Commit();  (or problem.Revert() and re-solve a shorter step)
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -167,14 +175,20 @@ class ContactProblem {
   // pairs must not change while the problem is used).
   explicit ContactProblem(Interface& interface);
   ContactProblem(Interface& interface, const Options& options);
+  ~ContactProblem();
+  ContactProblem(ContactProblem&&) noexcept;
+  ContactProblem& operator=(ContactProblem&&) = delete;
+  ContactProblem(const ContactProblem&) = delete;
+  ContactProblem& operator=(const ContactProblem&) = delete;
 
   // One step (see above). Throws InputError for wrong sizes / non-finite inputs / a
   // non-symmetric W (|W - W^T| > 1e-8 max|W|) / a damped law without `rate`;
   // NotPMatrixError (unless continue_on_non_p); DivergenceError when the LCP solver
   // fails (the detail names the solver, its status and the LCP size); NumericalError
-  // for a singular rigid-stick system.
-  [[nodiscard]] Result Solve(double time, const Vector& z_hat, const Matrix& W, const LcpSolver& solver,
-                             const RateMap* rate = nullptr);
+  // for a singular rigid-stick system. The result is kept in the problem and
+  // overwritten by the next Solve() (copy it to keep it).
+  [[nodiscard]] const Result& Solve(double time, const Vector& z_hat, const Matrix& W, const LcpSolver& solver,
+                                    const RateMap* rate = nullptr);
 
   // Accept / drop the laws' trial state (slips, fracture) of the last Solve().
   void Commit();
@@ -184,19 +198,24 @@ class ContactProblem {
   [[nodiscard]] const InterfaceStatus& committedStatus() const { return committed_status_; }
   [[nodiscard]] const Interface& interface() const { return interface_; }
   [[nodiscard]] const Options& options() const { return options_; }
+  // How often the q-independent part of the LCP was assembled (cache misses).
+  [[nodiscard]] long structureAssemblies() const;
 
  private:
-  struct Lcp;  // one assembled LCP (contact_problem.cpp)
-  struct SetSolution;
-  SetSolution solveSet(double time, const Vector& z_hat, const Matrix& W, const LcpSolver& solver,
-                       const RateMap* rate, const std::vector<bool>& in_lcp, const std::vector<bool>& damped,
-                       Result& result);
+  struct Workspace;  // the assembled LCP, its cache key and all scratch (contact_problem.cpp)
+  // Solves the LCP of the pairs flagged in ws.in_lcp (ws.damped: with damping);
+  // the global forces go to ws.r.
+  void solveSet(double time, const Vector& z_hat, const Matrix& W, const LcpSolver& solver, const RateMap* rate);
+  // Builds the q-independent part of the LCP of the current layout (cache miss).
+  void assembleStructure(double time, const Matrix& W);
+  void reportNotP(double time, const Matrix& W);
 
   Interface& interface_;
   Options options_;
   InterfaceStatus committed_status_, trial_status_;
   std::vector<std::vector<bool>> warm_;  // per pair: its LCP variables' last active flags (a guess only)
-  Matrix checked_block_;                              // the last normal block proven P (cache)
+  std::unique_ptr<Workspace> ws_;
+  Result result_;
 };
 
 }  // namespace abut::contact

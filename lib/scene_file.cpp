@@ -257,6 +257,8 @@ void ReadAnalysis(ObjectReader& a, AnalysisSpec& spec) {
                                                                                          : StepControl::kLocate;
   t.event_tolerance = a.number("event_tolerance", t.event_tolerance);
   a.check(t.event_tolerance > 0.0, "event_tolerance", "an event-time tolerance > 0 [s]");
+  t.event_dead_band = a.number("event_dead_band", t.event_dead_band);
+  a.check(t.event_dead_band >= 0.0, "event_dead_band", "a length >= 0 [m]");
   t.min_substep_fraction = a.number("min_substep_fraction", t.min_substep_fraction);
   a.check(t.min_substep_fraction >= 0.0 && t.min_substep_fraction < 0.5, "min_substep_fraction",
           "a fraction of dt in [0, 0.5)");

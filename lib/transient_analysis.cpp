@@ -33,6 +33,8 @@ TransientAnalysis::TransientAnalysis(const integrators::SecondOrderSystem& syste
     throw InputError("<api>", "duration", std::to_string(options_.duration), "a duration > 0 [s]");
   if (!(options_.event_tolerance > 0.0))
     throw InputError("<api>", "event_tolerance", std::to_string(options_.event_tolerance), "> 0 [s]");
+  if (!(options_.event_dead_band >= 0.0) || !std::isfinite(options_.event_dead_band))
+    throw InputError("<api>", "event_dead_band", std::to_string(options_.event_dead_band), "a length >= 0 [m]");
   for (std::size_t k = 0; k < ground_.size(); ++k) {
     if (ground_[k].influence.size() != n)
       throw InputError("<api>", fmt::format("ground[{}].influence", k), std::to_string(ground_[k].influence.size()),
@@ -113,14 +115,26 @@ void TransientAnalysis::CommitStep(double h, Trial& trial, Recorder& recorder, b
   recorder.Record(sample);
 }
 
-// The first time in (0, h] at which an event function changes sign, given its
-// values phi0 at 0 (committed) and phi1 at h. Returns the right end of the
-// final bracket, so that a step of that size has the new status.
-double TransientAnalysis::LocateEvent(double h, const Vector& phi0, const Vector& phi1) {
-  auto changed = [&](double a, double b) { return (a > 0.0) != (b > 0.0); };
+bool TransientAnalysis::Crosses(double phi_a, double phi_b) const {
+  const double band = options_.event_dead_band;
+  return (phi_a > 0.0) != (phi_b > 0.0) && std::abs(phi_a) > band && std::abs(phi_b) > band;
+}
+
+// The first time in (0, h] at which an event function crosses (Crosses()), given
+// its values phi0 at 0 (committed) and phi1 at h. Returns the right end of the
+// final bracket, so that a step of that size has the new status. Trial steps
+// are never shorter than `shortest` (> 0): an event before it returns `shortest`
+// (the integrators' variable-step formulas need distinct times, and the caller
+// does not split off shorter sub-steps anyway).
+double TransientAnalysis::LocateEvent(double h, double shortest, const Vector& phi0, const Vector& phi1) {
+  auto changed = [&](double a, double b) { return Crosses(a, b); };
+  auto flipped = [](double a, double b) { return (a > 0.0) != (b > 0.0); };
   double hi = h;
   Vector phi_hi = phi1;
   Trial trial;
+  const double a = std::min(shortest, h);
+  TrialStep(a, trial);
+  const Vector phi_a = trial.contact->event_functions;
   for (int guard = 0; guard < 64; ++guard) {
     // The row whose linear estimate of the crossing is earliest.
     int row = -1;
@@ -131,6 +145,8 @@ double TransientAnalysis::LocateEvent(double h, const Vector& phi0, const Vector
       if (row < 0 || est < best) row = i, best = est;
     }
     if (row < 0) return hi;
+    // Already past it at the shortest step: the event is inside [0, a].
+    if (hi <= a || flipped(phi0(row), phi_a(row))) return a;
     auto f = [&](double tau) {
       TrialStep(tau, trial);
       return trial.contact->event_functions(row);
@@ -138,10 +154,10 @@ double TransientAnalysis::LocateEvent(double h, const Vector& phi0, const Vector
     boost::uintmax_t iters = 100;
     const double tol = options_.event_tolerance;
     const auto bracket = boost::math::tools::toms748_solve(
-        f, 0.0, hi, phi0(row), phi_hi(row), [tol](double a, double b) { return b - a <= tol; }, iters);
+        f, a, hi, phi_a(row), phi_hi(row), [tol](double x, double y) { return y - x <= tol; }, iters);
     // No other row may change before the bracket: check its left end.
     const double lo = bracket.first;
-    if (lo > 0.0) {
+    if (lo > a) {
       TrialStep(lo, trial);
       const Vector phi_lo = trial.contact->event_functions;
       bool earlier = false;
@@ -195,8 +211,16 @@ TransientStatistics TransientAnalysis::Run(Recorder& recorder) {
     while (true) {
       const double h = at_grid_start ? nominal : t_grid - t_;
       TrialStep(h, trial);
-      const bool locate = options_.step_control == StepControl::kLocate && contact_ &&
-                          trial.contact->status != status_committed_ && h > 2.0 * min_sub;
+      bool locate = options_.step_control == StepControl::kLocate && contact_ &&
+                    trial.contact->status != status_committed_ && h > 2.0 * min_sub;
+      if (locate) {
+        // Only a transversal crossing is an event (see the header): status changes
+        // within the dead band are taken with the step.
+        const Vector& phi0 = contact_->committedEventFunctions();
+        const Vector& phi1 = trial.contact->event_functions;
+        locate = false;
+        for (int i = 0; i < phi0.size() && !locate; ++i) locate = Crosses(phi0(i), phi1(i));
+      }
       if (!locate) {
         CommitStep(h, trial, recorder, true);
         t_ = t_grid;
@@ -204,7 +228,7 @@ TransientStatistics TransientAnalysis::Run(Recorder& recorder) {
       }
       const Vector phi0 = contact_->committedEventFunctions();
       const Vector phi1 = trial.contact->event_functions;
-      double tau = LocateEvent(h, phi0, phi1);
+      double tau = LocateEvent(h, min_sub, phi0, phi1);
       if (tau < min_sub) tau = std::min(min_sub, h);
       if (h - tau < min_sub) {
         TrialStep(h, trial);

@@ -18,8 +18,20 @@
 // status) evaluated by trial steps of size tau, and the step is split there so
 // that every sub-step keeps one status; the remainder of the step follows (it
 // may hold further events). Houbolt continues with its variable-step cubic.
-// Events closer than Options::event_tolerance to either end of a step are not
-// split off (the sub-step would be degenerate).
+// Events closer than Options::min_substep_fraction * dt to either end of a step
+// are not split off (the sub-step would be degenerate).
+//
+// Only transversal crossings are events: a row whose event function is within
+// Options::event_dead_band of zero at either end of the step (a pair touching
+// at rest with gap 0, a grazing contact, stick-slip under a vanishing normal
+// force) changes status without a split. Such a change moves the response by
+// less than the dead band (the event functions are lengths: penetration past a
+// kink, slip increment, or stick margin times the stick compliance), while a
+// split at it is wasted work: the status of a row sitting on its boundary flips
+// with round-off. Trial steps of the root finding are never shorter than
+// min_substep_fraction * dt (an event before that ends the first sub-step
+// there), so no step sees nearly coincident times. A true chatter (Zeno) still
+// stops with DivergenceError after max_events_per_step events in one step.
 //
 // Numerical trouble is reported, never hidden: a non-finite or exploding
 // displacement throws DivergenceError with the time; a loss of P-property is
@@ -49,6 +61,7 @@ struct TransientOptions {
   double duration = 5.0;    // [s], > 0
   StepControl step_control = StepControl::kAccept;
   double event_tolerance = 1e-9;  // [s] width of the bracket the event time is located to
+  double event_dead_band = 1e-9;  // [m] |phi| at most this at a step end is not a crossing (>= 0)
   double min_substep_fraction = 1e-3;  // events closer than this * dt to a step end are not split off
   int max_events_per_step = 32;  // more events in one step than this: DivergenceError (chattering)
   double divergence_limit = 1e3;  // [m, rad] |u| beyond it is a divergence
@@ -86,7 +99,10 @@ class TransientAnalysis final {
   void TrialStep(double h, Trial& trial);
   void CommitStep(double h, Trial& trial, Recorder& recorder, bool on_grid);
   void Load(double t, Vector& f, Vector& ag) const;
-  double LocateEvent(double h, const Vector& phi0, const Vector& phi1);
+  double LocateEvent(double h, double shortest, const Vector& phi0, const Vector& phi1);
+  // Row i crosses transversally between phi_a and phi_b (opposite signs, both
+  // beyond the dead band).
+  bool Crosses(double phi_a, double phi_b) const;
 
   integrators::SecondOrderSystem system_;
   std::vector<GroundInput> ground_;

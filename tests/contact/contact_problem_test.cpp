@@ -433,6 +433,54 @@ TEST(ContactProblem, LioliosTwoPairsAgreeWithEnumerationForEverySolver) {
   EXPECT_GT(softening, 5);
 }
 
+TEST(ContactProblem, CachedStructureGivesBitForBitTheAnswerOfAFreshProblem) {
+  // The q-independent part of the LCP (M, the stick LU, the P verdict) is cached
+  // between steps. Over a run whose active set, W (two time steps), committed
+  // slips and law states (fracture memory) all change, a problem that keeps its
+  // cache must give exactly (bit for bit: the same arithmetic) the forces of a
+  // problem built fresh at every step, and must actually reuse its cache.
+  Interface itf("AB", 4);
+  {
+    const Matrix I = Matrix::Identity(4, 4);
+    itf.addPair("south", I.col(0), I.middleCols(1, 1), 0.0, crushing(true), coulomb(0.4, kKn));
+    itf.addPair("north", I.col(2), I.middleCols(3, 1), 0.0, crushing(false), coulomb(0.4, kKn));
+  }
+  std::mt19937 rng(7);
+  const Matrix W1 = randomSpd(4, 1e-7, 4e-7, rng), W2 = randomSpd(4, 2e-7, 6e-7, rng);
+  ContactProblem::Options o;
+  o.screen_pairs = false;  // a fresh problem has no committed status to screen with
+  o.warm_start = false;
+  ContactProblem kept(itf, o);
+  const LemkeSolver lemke;
+  long hits_possible = 0;
+  bool broke = false;
+  for (int step = 0; step < 400; ++step) {
+    const double t = 0.01 * step;
+    const Matrix& W = (step / 50) % 2 == 0 ? W1 : W2;
+    Vector zh(4);
+    zh << 2.5e-3 * std::sin(3.0 * t) + 1e-3, 1e-3 * std::cos(5.0 * t), 1.5e-3 * std::sin(2.0 * t + 1.0),
+        8e-4 * std::sin(7.0 * t);
+    ContactProblem fresh(itf, o);
+    const ContactProblem::Result expected = fresh.Solve(t, zh, W, lemke);
+    fresh.Revert();
+    const ContactProblem::Result& got = kept.Solve(t, zh, W, lemke);
+    ASSERT_EQ(got.lcp_size, expected.lcp_size) << "step " << step;
+    for (int c = 0; c < 4; ++c) {
+      EXPECT_EQ(got.r[c], expected.r[c]) << "step " << step << " column " << c;
+      EXPECT_EQ(got.z[c], expected.z[c]) << "step " << step << " column " << c;
+    }
+    EXPECT_EQ(got.status, expected.status) << "step " << step;
+    EXPECT_EQ(got.p_matrix, expected.p_matrix);
+    hits_possible += got.lcp_size > 0;
+    kept.Commit();
+    broke = broke || itf.pair(PairId(0)).normalLaw().broken();
+  }
+  EXPECT_TRUE(broke);  // the layout changed when the south pair fractured
+  // One assembly per distinct (layout, W) at least, far fewer than the solves.
+  EXPECT_GE(kept.structureAssemblies(), 3);
+  EXPECT_LT(kept.structureAssemblies(), hits_possible / 4);
+}
+
 // ------------------------------------------------------------------ uniqueness diagnostics
 
 TEST(ContactProblem, SofteningPastTheStabilityLimitNamesPairAndTime) {

@@ -16,6 +16,8 @@
 #include "lib/contact_coupling.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/exact_pounding.hpp"
+#include "lib/scene_file.hpp"
+#include "lib/scene_runner.hpp"
 #include "lib/transient_analysis.hpp"
 #include "materials/normal_law_linear.hpp"
 #include "materials/section.hpp"
@@ -180,6 +182,39 @@ TEST(Extremes, HugeGapGivesTheUncoupledRunToRoundOff) {
     // r = 0 exactly, so u = u_hat with the same operations: identical bits.
     EXPECT_EQ(c.uA, u.uA) << integ;
     EXPECT_EQ(c.uB, u.uB) << integ;
+  }
+}
+
+// Pairs touching at rest with friction (the paper's scene: gap 0, f = 0.4) under
+// event location. At t = 0 both pairs sit exactly on d = 0, so the first event of
+// every pair is at the very start of a step, and while the ground motion is still
+// tiny their status flips with round-off. The analysis must neither chatter
+// (more than max_events_per_step events in a step: DivergenceError) nor probe
+// degenerate sub-steps (Houbolt's cubic through coincident times: NumericalError),
+// which both happened before trial steps were bounded below by the shortest
+// sub-step; it must locate the real impacts and agree with fine fixed steps.
+TEST(Extremes, PaperSceneTouchingAtRestIsLocatedWithoutChatter) {
+  const std::string file = std::string(ABUT_SOURCE_DIR) + "/scenes/liolios-two-buildings.json";
+  const auto located = [&](double band) {
+    return RunScene(ReadSceneFile(file, {{"/analysis/step_control", "locate"}, {"/analysis/event_dead_band", band}}));
+  };
+  const SceneResult every = located(0.0);  // every status change located
+  const SceneResult loc = located(1e-9);   // the default dead band
+  EXPECT_GT(loc.stats.substeps, 50);       // the impacts and crushing kinks are located
+  // The dead band only drops splits at changes within 1e-9 m of a boundary.
+  EXPECT_LE(loc.stats.substeps, every.stats.substeps);
+  const SceneResult fixed = RunScene(ReadSceneFile(file));
+  const SceneResult fine = RunScene(ReadSceneFile(file, {{"/analysis/dt", 1.25e-4}}));
+  for (const char* s : {"A", "B"}) {
+    for (const auto pick : {&StructureResult::Hx, &StructureResult::Mz}) {
+      const double ref = (fine.structure(s).*pick).peak;
+      // Houbolt at 1 ms is within ~1 % of converged on these peaks (docs/benchmarks.md,
+      // paper-scene grid); 2 % allowed, for located and fixed steps alike.
+      EXPECT_NEAR((loc.structure(s).*pick).peak, ref, 2e-2 * ref) << s;
+      EXPECT_NEAR((fixed.structure(s).*pick).peak, ref, 2e-2 * ref) << s;
+      // Splits within the dead band move the peaks by far less than the step error.
+      EXPECT_NEAR((loc.structure(s).*pick).peak, (every.structure(s).*pick).peak, 1e-4 * ref) << s;
+    }
   }
 }
 
@@ -353,7 +388,9 @@ TEST(Extremes, MillionStepsKeepMemoryFlatAndEnergyConstant) {
   const long after = residentKb();
   // ASan's quarantine keeps freed blocks resident by design: the memory check is
   // meaningful only without it.
-  if (!kSanitized) EXPECT_LT(after - before, 1024) << "resident memory grew by " << after - before << " kB";
+  if (!kSanitized) {
+    EXPECT_LT(after - before, 1024) << "resident memory grew by " << after - before << " kB";
+  }
   EXPECT_LT(energy.umax, 1.0);
   ASSERT_GT(energy.emin, 0.0);
   // Exact conservation up to round-off accumulated over ~1e6 steps (~1e-10).

@@ -86,6 +86,13 @@ struct ContactProblem::Workspace {
   std::vector<bool> warm;
   LcpResult sol;
   long assemblies = 0;
+  // The last solution's active set within the cached structure and the LU of its
+  // principal block of Ms (valid while the structure and the set are unchanged).
+  std::vector<int> guess;
+  bool guess_valid = false, guess_lu_ready = false;
+  Matrix M_AA;
+  Eigen::PartialPivLU<Matrix> guess_lu;
+  Vector q_A, v_A;
 };
 
 ContactProblem::ContactProblem(Interface& interface) : ContactProblem(interface, Options()) {}
@@ -268,6 +275,45 @@ void ContactProblem::reportNotP(double time, const Matrix& W) {
              interface_.name(), detail);
 }
 
+// v_A = -M_AA^-1 q_A on the remembered active set A, v = 0 elsewhere: accepted
+// into ws.sol if v >= 0 and w = M v + q >= 0 within the solver's tolerance.
+bool ContactProblem::TryActiveSet(const LcpSolver& solver) {
+  Workspace& ws = *ws_;
+  const int n = ws.n, m = static_cast<int>(ws.guess.size());
+  if (!ws.guess_lu_ready) {
+    ws.M_AA.resize(m, m);
+    for (int b = 0; b < m; ++b)
+      for (int a = 0; a < m; ++a) ws.M_AA(a, b) = ws.Ms(ws.guess[static_cast<size_t>(a)], ws.guess[static_cast<size_t>(b)]);
+    if (m > 0) ws.guess_lu.compute(ws.M_AA);
+    ws.guess_lu_ready = true;
+    if (m > 0 && !(ws.guess_lu.rcond() > 1e-12)) {
+      ws.guess_valid = false;  // a singular block: leave it to the solver
+      return false;
+    }
+  }
+  LcpResult& sol = ws.sol;
+  sol.v.setZero(n);
+  if (m > 0) {
+    ws.q_A.resize(m);
+    for (int a = 0; a < m; ++a) ws.q_A[a] = -ws.qs[ws.guess[static_cast<size_t>(a)]];
+    ws.v_A.noalias() = ws.guess_lu.solve(ws.q_A);
+    for (int a = 0; a < m; ++a) {
+      if (!(ws.v_A[a] >= 0.0)) return false;
+      sol.v[ws.guess[static_cast<size_t>(a)]] = ws.v_A[a];
+    }
+  }
+  sol.w = ws.qs;
+  sol.w.noalias() += ws.Ms * sol.v;
+  const double residual = complementarityResidual(sol.v, sol.w);
+  if (!(residual <= solver.tolerance() * (1.0 + ws.qs.lpNorm<Eigen::Infinity>()))) return false;
+  sol.status = LcpStatus::kSolved;
+  sol.residual = residual;
+  sol.iterations = 0;
+  sol.active.assign(static_cast<size_t>(n), false);
+  for (int a = 0; a < m; ++a) sol.active[static_cast<size_t>(ws.guess[static_cast<size_t>(a)])] = true;
+  return true;
+}
+
 void ContactProblem::solveSet(double time, const Vector& z_hat, const Matrix& W, const LcpSolver& solver,
                               const RateMap* rate) {
   Workspace& ws = *ws_;
@@ -349,6 +395,7 @@ void ContactProblem::solveSet(double time, const Vector& z_hat, const Matrix& W,
                               [](double a, double b) { return std::bit_cast<std::uint64_t>(a) ==
                                                               std::bit_cast<std::uint64_t>(b); });
   if (!hit) {
+    ws.guess_valid = ws.guess_lu_ready = false;
     ws.cached = false;
     assembleStructure(time, W);
     ++ws.assemblies;
@@ -422,7 +469,26 @@ void ContactProblem::solveSet(double time, const Vector& z_hat, const Matrix& W,
     }
   }
   LcpResult& sol = ws.sol;
-  solver.Solve(ws.Ms, ws.qs, ws.warm, sol);
+  if (options_.reuse_active_set && ws.guess_valid && TryActiveSet(solver)) {
+    ++result.reused_active_sets;
+  } else {
+    solver.Solve(ws.Ms, ws.qs, ws.warm, sol);
+    if (sol.solved()) {
+      // Remember the active set for the next step.
+      int count = 0;
+      for (int i = 0; i < n; ++i) count += sol.v[i] > 0.0;
+      bool same = ws.guess_valid && static_cast<int>(ws.guess.size()) == count;
+      for (int i = 0, k = 0; same && i < n; ++i)
+        if (sol.v[i] > 0.0) same = ws.guess[static_cast<size_t>(k++)] == i;
+      if (!same) {
+        ws.guess.clear();
+        for (int i = 0; i < n; ++i)
+          if (sol.v[i] > 0.0) ws.guess.push_back(i);
+        ws.guess_lu_ready = false;
+      }
+      ws.guess_valid = true;
+    }
+  }
   ++result.lcp_solves;
   result.iterations += sol.iterations;
   result.solver_status = sol.status;
@@ -486,7 +552,7 @@ const ContactProblem::Result& ContactProblem::Solve(double time, const Vector& z
 
   Result& result = result_;
   result.pairs.resize(static_cast<size_t>(np));
-  result.lcp_size = result.lcp_solves = result.pairs_in_lcp = result.iterations = 0;
+  result.lcp_size = result.lcp_solves = result.pairs_in_lcp = result.iterations = result.reused_active_sets = 0;
   result.solver_status = LcpStatus::kSolved;
   result.residual = 0.0;
   result.p_matrix = PMatrixCheck::kNotChecked;

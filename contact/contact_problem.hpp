@@ -98,8 +98,13 @@
 // their laws' committed forms (M, the stick elimination's LU factor, the
 // P-matrix verdict) is cached and reused while they are unchanged (a bitwise
 // comparison of those inputs every step, O(nF^2 + n)); each step then only forms
-// q (the free kinematics and the committed slips) and solves. All storage is
-// kept in the problem: steady-state steps allocate nothing.
+// q (the free kinematics and the committed slips) and solves. The solve first
+// tries the active set of the last solution (Options::reuse_active_set): with the
+// LU of its principal block cached too, a step that stays on the same contact
+// segments and stick/slip faces costs one small triangular solve and the check
+// of w = M v + q; it is accepted only when it solves the LCP, so the answer is a
+// solution exactly as the solver's would be (the same one when M is P). All
+// storage is kept in the problem: steady-state steps allocate nothing.
 //
 // Per step, the transient analysis calls:
 //   auto res = problem.Solve(t_{n+1}, B^T u_hat, W, solver [, &rate]);
@@ -135,6 +140,10 @@ class ContactProblem {
     int p_exact_max = 16;            // largest normal block tested exactly (2^n minors); 0..20
     double status_tolerance = 1e-12;  // [m] a slip increment at most this counts as stick; >= 0
     bool warm_start = true;          // pass the previous active set to the solver
+    // Try the last solution's active set first: one solve with the cached LU of its
+    // principal block, accepted only if the result satisfies the LCP (v >= 0,
+    // w >= 0, v^T w = 0 within the solver's tolerance); else the solver runs.
+    bool reuse_active_set = true;
   };
 
   // zdot_{n+1} = a1 z_{n+1} + zdot_offset (the integrator's velocity formula applied
@@ -166,6 +175,7 @@ class ContactProblem {
     int pairs_in_lcp = 0;
     LcpStatus solver_status = LcpStatus::kSolved;  // of the last LCP
     int iterations = 0;         // solver pivots / sweeps, summed over the LCPs
+    int reused_active_sets = 0; // LCPs answered by the last active set (no solver call)
     double residual = 0.0;      // complementarity residual of the last LCP (scaled, see above)
     PMatrixCheck p_matrix = PMatrixCheck::kNotChecked;  // worst over this step's LCPs
     std::optional<int> critical_pair;  // the pair blamed when p_matrix == kNotP
@@ -209,6 +219,8 @@ class ContactProblem {
   // Builds the q-independent part of the LCP of the current layout (cache miss).
   void assembleStructure(double time, const Matrix& W);
   void reportNotP(double time, const Matrix& W);
+  // The last solution's active set applied to this step's LCP (true: ws.sol holds a solution).
+  bool TryActiveSet(const LcpSolver& solver);
 
   Interface& interface_;
   Options options_;

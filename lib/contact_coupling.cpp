@@ -113,6 +113,8 @@ ContactCoupling::ContactCoupling(contact::Interface& interface, const contact::L
     pr.z_t = Vector::Zero(nt);
     pr.slip = Vector::Zero(nt);
   }
+  // Commit() swaps the two: both keep the full shape (all-open status, zero forces).
+  committed_detail_ = trial_detail_;
 }
 
 ContactCoupling::~ContactCoupling() = default;
@@ -379,7 +381,7 @@ void ContactCoupling::FinishTrial() {
   trial_.r = trial_detail_.r;
   trial_.status.resize(trial_detail_.status.size());
   for (std::size_t j = 0; j < trial_detail_.status.size(); ++j) trial_.status[j] = StatusCode(trial_detail_.status[j]);
-  EventFunctions(trial_detail_, trial_.event_functions);
+  if (event_functions_wanted_) EventFunctions(trial_detail_, trial_.event_functions);
   trial_.lcp_size = trial_detail_.lcp_size;
   trial_.lcp_iterations = trial_detail_.iterations;
 }
@@ -428,7 +430,8 @@ void ContactCoupling::Commit() {
   }
   committed_status_ = trial_detail_.status;
   committed_ = trial_;
-  committed_detail_ = trial_detail_;
+  // The next Solve() rewrites every field of the trial detail: a swap saves a copy.
+  std::swap(committed_detail_, trial_detail_);
 }
 
 void ContactCoupling::Revert() {

@@ -69,6 +69,7 @@ class ContactCoupling final : public StepContact {
   // Pre-compressed pairs carry p = law(z0_N - g) at t = 0 (no tangential force:
   // nothing has slipped yet).
   Vector InitialForces(const Vector& z0) override;
+  void SetEventFunctionsWanted(bool wanted) override { event_functions_wanted_ = wanted; }
   void SetRate(double a1, const Vector& zdot_offset) override {
     rate_.a1 = a1;
     rate_.zdot_offset = zdot_offset;
@@ -115,6 +116,7 @@ class ContactCoupling final : public StepContact {
   StepContactResult trial_, committed_;
   contact::ContactProblem::Result trial_detail_, committed_detail_;
   contact::InterfaceStatus committed_status_;
+  bool event_functions_wanted_ = true;
   bool trial_direct_ = false;  // the trial was answered here (all open / by components), not by problem_
 
   // Small interfaces: the dense W of the last sparse W seen.

@@ -52,6 +52,9 @@ class StepContact {
   // initial load so that the start is in equilibrium, and become the committed
   // state (status and event functions) of t = 0.
   virtual Vector InitialForces(const Vector& z0) { return Vector::Zero(z0.size()); }
+  // Fixed steps never look at the event functions: an analysis without step
+  // control says so, and a model may then leave them unevaluated (stale).
+  virtual void SetEventFunctionsWanted(bool /*wanted*/) {}
   virtual void SetRate(double /*a1*/, const Vector& /*zdot_offset*/) {}
 };
 

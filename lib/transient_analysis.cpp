@@ -44,6 +44,7 @@ TransientAnalysis::TransientAnalysis(const integrators::SecondOrderSystem& syste
   if (contact_ && contact_->columns() != B_.cols())
     throw InputError("<api>", "contact columns", std::to_string(contact_->columns()),
                      fmt::format("the {} columns of B", B_.cols()));
+  if (contact_) contact_->SetEventFunctionsWanted(options_.step_control == StepControl::kLocate);
 }
 
 void TransientAnalysis::Load(double t, Vector& f, Vector& ag) const {

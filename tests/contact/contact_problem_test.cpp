@@ -433,12 +433,11 @@ TEST(ContactProblem, LioliosTwoPairsAgreeWithEnumerationForEverySolver) {
   EXPECT_GT(softening, 5);
 }
 
-TEST(ContactProblem, CachedStructureGivesBitForBitTheAnswerOfAFreshProblem) {
-  // The q-independent part of the LCP (M, the stick LU, the P verdict) is cached
-  // between steps. Over a run whose active set, W (two time steps), committed
-  // slips and law states (fracture memory) all change, a problem that keeps its
-  // cache must give exactly (bit for bit: the same arithmetic) the forces of a
-  // problem built fresh at every step, and must actually reuse its cache.
+// A run whose active set, W (two time steps), committed slips and law states
+// (fracture memory) all change, solved by a problem that keeps its caches and by
+// one built fresh at every step. Returns the number of LCPs the kept problem
+// answered from its last active set.
+int compareKeptAndFresh(bool reuse_active_set) {
   Interface itf("AB", 4);
   {
     const Matrix I = Matrix::Identity(4, 4);
@@ -450,9 +449,11 @@ TEST(ContactProblem, CachedStructureGivesBitForBitTheAnswerOfAFreshProblem) {
   ContactProblem::Options o;
   o.screen_pairs = false;  // a fresh problem has no committed status to screen with
   o.warm_start = false;
+  o.reuse_active_set = reuse_active_set;
   ContactProblem kept(itf, o);
   const LemkeSolver lemke;
-  long hits_possible = 0;
+  long solves = 0;
+  int reused = 0;
   bool broke = false;
   for (int step = 0; step < 400; ++step) {
     const double t = 0.01 * step;
@@ -464,21 +465,39 @@ TEST(ContactProblem, CachedStructureGivesBitForBitTheAnswerOfAFreshProblem) {
     const ContactProblem::Result expected = fresh.Solve(t, zh, W, lemke);
     fresh.Revert();
     const ContactProblem::Result& got = kept.Solve(t, zh, W, lemke);
-    ASSERT_EQ(got.lcp_size, expected.lcp_size) << "step " << step;
+    EXPECT_EQ(got.lcp_size, expected.lcp_size) << "step " << step;
     for (int c = 0; c < 4; ++c) {
-      EXPECT_EQ(got.r[c], expected.r[c]) << "step " << step << " column " << c;
-      EXPECT_EQ(got.z[c], expected.z[c]) << "step " << step << " column " << c;
+      if (reuse_active_set) {
+        // Another pivoting path to the same basic solution: rounding only (kRel, above).
+        EXPECT_NEAR(got.r[c], expected.r[c], kRel * kFc) << "step " << step << " column " << c;
+        EXPECT_NEAR(got.z[c], expected.z[c], kRel * kD2) << "step " << step << " column " << c;
+      } else {
+        EXPECT_EQ(got.r[c], expected.r[c]) << "step " << step << " column " << c;
+        EXPECT_EQ(got.z[c], expected.z[c]) << "step " << step << " column " << c;
+      }
     }
     EXPECT_EQ(got.status, expected.status) << "step " << step;
     EXPECT_EQ(got.p_matrix, expected.p_matrix);
-    hits_possible += got.lcp_size > 0;
+    EXPECT_EQ(expected.reused_active_sets, 0);  // a fresh problem has nothing to reuse
+    solves += got.lcp_size > 0;
+    reused += got.reused_active_sets;
     kept.Commit();
     broke = broke || itf.pair(PairId(0)).normalLaw().broken();
   }
   EXPECT_TRUE(broke);  // the layout changed when the south pair fractured
   // One assembly per distinct (layout, W) at least, far fewer than the solves.
   EXPECT_GE(kept.structureAssemblies(), 3);
-  EXPECT_LT(kept.structureAssemblies(), hits_possible / 4);
+  EXPECT_LT(kept.structureAssemblies(), solves / 4);
+  return reused;
+}
+
+TEST(ContactProblem, CachedStructureGivesBitForBitTheAnswerOfAFreshProblem) {
+  EXPECT_EQ(compareKeptAndFresh(false), 0);
+}
+
+TEST(ContactProblem, ReusedActiveSetGivesTheSolversAnswer) {
+  // Smooth kinematics: most steps keep their active set.
+  EXPECT_GT(compareKeptAndFresh(true), 100);
 }
 
 // ------------------------------------------------------------------ uniqueness diagnostics

@@ -97,11 +97,13 @@ Vector Houbolt::DoEffectiveLoad(double dt, const Vector& f_next) const {
 
 void Houbolt::DoCommit(double dt, const Vector& u_next, const Vector&) {
   const Weights w = WeightsFor(dt);
-  Vector v = w.a1 * u_next;
-  Vector a = w.a0 * u_next;
+  // v and a are formed in place (same size every step: no allocation); the
+  // history they read (u_, v0_, a0_) is distinct from state_.
+  state_.v = w.a1 * u_next;
+  state_.a = w.a0 * u_next;
   for (std::size_t j = 0; j < w.known.size(); ++j) {
-    v += w.w1[j] * (*w.known[j].x);
-    a += w.w2[j] * (*w.known[j].x);
+    state_.v += w.w1[j] * (*w.known[j].x);
+    state_.a += w.w2[j] * (*w.known[j].x);
   }
   std::swap(u_[2], u_[1]);  // the oldest buffer is reused for u_{n+1}
   std::swap(u_[1], u_[0]);
@@ -110,8 +112,6 @@ void Houbolt::DoCommit(double dt, const Vector& u_next, const Vector&) {
   t_[1] = t_[0];
   t_[0] += dt;
   state_.u = u_next;
-  state_.v = std::move(v);
-  state_.a = std::move(a);
   ++steps_;
 }
 

@@ -24,8 +24,16 @@
 // Each pair owns its NormalLaw and, when n_t > 0, its TangentialLaw (clone() them
 // from a prototype to share parameters). A pair with n_t = 0 is frictionless in the
 // sense of having no tangential unknown at all (1D pounding).
+//
+// Storage: b_N and b_T are SPARSE (a pair's rows touch the few DOFs of the two
+// bodies it joins, e.g. 4 of a city block's thousands), so an interface of P
+// pairs holds O(sum of the rows' nonzeros) numbers, B is assembled from them
+// directly, and z = B^T u, -B r cost O(nnz(B)). Entries that are exactly zero are
+// never stored. The dense addPair overloads are kept for small models and tests;
+// they drop the exact zeros of the given rows.
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "lib/core/types.hpp"
@@ -36,13 +44,17 @@ namespace abut::contact {
 
 class ContactPair {
  public:
-  ContactPair(std::string name, Vector b_n, Matrix b_t, double gap, std::unique_ptr<materials::NormalLaw> normal,
-              std::unique_ptr<materials::TangentialLaw> tangential);
+  // b_n: ndof, b_t: ndof x n_t (exact zeros already dropped by Interface::addPair).
+  ContactPair(std::string name, SparseVector b_n, SparseMatrix b_t, double gap,
+              std::unique_ptr<materials::NormalLaw> normal, std::unique_ptr<materials::TangentialLaw> tangential);
 
   [[nodiscard]] const std::string& name() const { return name_; }
-  [[nodiscard]] const Vector& bN() const { return b_n_; }
-  [[nodiscard]] const Matrix& bT() const { return b_t_; }
+  // The normal row b_N (size ndof) and the tangent rows b_T (ndof x n_t), sparse.
+  [[nodiscard]] const SparseVector& bN() const { return b_n_; }
+  [[nodiscard]] const SparseMatrix& bT() const { return b_t_; }
   [[nodiscard]] int numTangents() const { return static_cast<int>(b_t_.cols()); }
+  // Stored entries of b_N and b_T together (the pair's share of nnz(B)).
+  [[nodiscard]] int nonZeros() const { return static_cast<int>(b_n_.nonZeros() + b_t_.nonZeros()); }
   [[nodiscard]] double gap() const { return gap_; }
   [[nodiscard]] materials::NormalLaw& normalLaw() { return *normal_; }
   [[nodiscard]] const materials::NormalLaw& normalLaw() const { return *normal_; }
@@ -52,8 +64,8 @@ class ContactPair {
 
  private:
   std::string name_;
-  Vector b_n_;
-  Matrix b_t_;
+  SparseVector b_n_;
+  SparseMatrix b_t_;
   double gap_;
   std::unique_ptr<materials::NormalLaw> normal_;
   std::unique_ptr<materials::TangentialLaw> tangential_;
@@ -68,11 +80,14 @@ class Interface {
   // for: an empty or duplicate name, b_n not of size ndof or zero or non-finite, b_t
   // not ndof x {0,1,2} or non-finite, a non-finite gap, a null normal law, a
   // tangential law missing when n_t > 0 (or given when n_t = 0) or with another
-  // number of tangents.
-  PairId addPair(std::string name, Vector b_n, Matrix b_t, double gap, std::unique_ptr<materials::NormalLaw> normal,
-                 std::unique_ptr<materials::TangentialLaw> tangential);
+  // number of tangents. Cost O(nonzeros of the rows) (O(ndof) for the dense overloads).
+  PairId addPair(std::string name, const SparseVector& b_n, const SparseMatrix& b_t, double gap,
+                 std::unique_ptr<materials::NormalLaw> normal, std::unique_ptr<materials::TangentialLaw> tangential);
+  PairId addPair(std::string name, const Vector& b_n, const Matrix& b_t, double gap,
+                 std::unique_ptr<materials::NormalLaw> normal, std::unique_ptr<materials::TangentialLaw> tangential);
   // Frictionless pair without tangential rows.
-  PairId addPair(std::string name, Vector b_n, double gap, std::unique_ptr<materials::NormalLaw> normal);
+  PairId addPair(std::string name, const SparseVector& b_n, double gap, std::unique_ptr<materials::NormalLaw> normal);
+  PairId addPair(std::string name, const Vector& b_n, double gap, std::unique_ptr<materials::NormalLaw> normal);
 
   [[nodiscard]] const std::string& name() const { return name_; }
   [[nodiscard]] int ndof() const { return ndof_; }
@@ -82,13 +97,19 @@ class Interface {
   [[nodiscard]] const ContactPair& pair(PairId id) const;
   // Column of b_N,j in B (its tangents follow): the position of p_j in r.
   [[nodiscard]] int column(PairId id) const;
-  // The pair of a given name; throws InputError if none.
+  // The pair of a given name (O(1)); throws InputError if none.
   [[nodiscard]] PairId find(const std::string& name) const;
 
-  // B (ndof x numColumns), sparse (entries that are exactly zero are dropped) and dense.
+  // Stored entries of all rows (= B().nonZeros()) and the heap bytes the rows
+  // occupy (values, indices, column starts): O(nonZeros() + pairs), not O(pairs x ndof).
+  [[nodiscard]] long nonZeros() const { return nonzeros_; }
+  [[nodiscard]] long rowBytes() const;
+
+  // B (ndof x numColumns), assembled from the sparse rows (O(nnz(B))).
   [[nodiscard]] SparseMatrix B() const;
+  // The same, dense (ndof x numColumns): for tests and small models only.
   [[nodiscard]] Matrix denseB() const;
-  // z = B^T u; nodal forces -B r.
+  // z = B^T u; nodal forces -B r; both O(nnz(B) + ndof).
   [[nodiscard]] Vector kinematics(const Vector& u) const;
   [[nodiscard]] Vector nodalForces(const Vector& r) const;
 
@@ -97,8 +118,10 @@ class Interface {
   std::string name_;
   int ndof_;
   int num_columns_ = 0;
+  long nonzeros_ = 0;
   std::vector<ContactPair> pairs_;
   std::vector<int> columns_;
+  std::unordered_map<std::string, int> index_;  // pair name -> id
 };
 
 }  // namespace abut::contact

@@ -166,6 +166,7 @@ ReducedModel Assemble(const Domain& domain, const AssemblyOptions& options) {
   rm.M = Symmetrized(Tcondt * Mf * Tcond);
   rm.C = SparseMatrix(nred, nred);
   rm.T = Tc * Tcond;
+  rm.T_rows = rm.T;
 
   for (int i = 0; i < domain.numNodes(); ++i) {
     const Node& n = domain.node(NodeId(i));
@@ -202,6 +203,14 @@ ReducedModel Assemble(const Domain& domain, const AssemblyOptions& options) {
         sy[s] += it.value() * b.coordinates.y();
       }
     }
+  // Node centroids of all structures in one pass over the nodes.
+  std::vector<Vec3> centroids(static_cast<std::size_t>(ns), Vec3::Zero());
+  std::vector<int> counts(static_cast<std::size_t>(ns), 0);
+  for (int i = 0; i < domain.numNodes(); ++i) {
+    const Node& node = domain.node(NodeId(i));
+    centroids[static_cast<std::size_t>(node.structure.value)] += node.coordinates;
+    ++counts[static_cast<std::size_t>(node.structure.value)];
+  }
   for (int s = 0; s < ns; ++s) {
     ReducedStructure& rs = rm.structures[static_cast<std::size_t>(s)];
     const auto si = static_cast<std::size_t>(s);
@@ -210,14 +219,8 @@ ReducedModel Assemble(const Domain& domain, const AssemblyOptions& options) {
       rs.centre = *p;
       continue;
     }
-    Vec3 centroid = Vec3::Zero();
-    int count = 0;
-    for (int i = 0; i < domain.numNodes(); ++i)
-      if (domain.node(NodeId(i)).structure == StructureId(s)) {
-        centroid += domain.node(NodeId(i)).coordinates;
-        ++count;
-      }
-    if (count > 0) centroid /= count;
+    Vec3 centroid = centroids[si];
+    if (counts[si] > 0) centroid /= counts[si];
     rs.centre = centroid;
     if (mx[si] > 0.0) rs.centre.x() = sx[si] / mx[si];
     if (my[si] > 0.0) rs.centre.y() = sy[si] / my[si];

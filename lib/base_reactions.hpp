@@ -23,6 +23,8 @@
 // fixed uz, rx, ry but no elements and contributes nothing). For a 2D node
 // (ux, uy, rz) the same formula uses its three DOFs.
 // Units: kN, kNm.
+#include <vector>
+
 #include "lib/domain.hpp"
 #include "lib/reduced_model.hpp"
 
@@ -37,5 +39,15 @@ Matrix NodeReactionMatrix(const Domain& domain, const ReducedModel& model, NodeI
 // 3 x n: R_s with (Hx, Hy, Mz) = R_s u for structure s (columns outside the
 // structure's DOF range are zero).
 Matrix BaseReactionMatrix(const Domain& domain, const ReducedModel& model, StructureId structure);
+
+// The same maps, sparse: built in O(the nonzeros of the rows involved), never
+// O(n) (the dense forms above convert these). For a row of many structures (a
+// city block) the base rows of all structures then cost O(total DOFs), and a
+// base force per step O(the structure's DOFs).
+SparseRowMatrix ElementEndForceRows(const Domain& domain, const ReducedModel& model, ElementId element);
+SparseRowMatrix NodeReactionRows(const Domain& domain, const ReducedModel& model, NodeId node);
+SparseRowMatrix BaseReactionRows(const Domain& domain, const ReducedModel& model, StructureId structure);
+// The base rows of every structure (by StructureId) in one pass over the nodes.
+std::vector<SparseRowMatrix> BaseReactionRows(const Domain& domain, const ReducedModel& model);
 
 }  // namespace abut

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "lib/core/errors.hpp"
 #include "lib/modal_analysis.hpp"
@@ -54,31 +56,54 @@ Matrix ModalDampingMatrix(const Matrix& K, const Matrix& M, const ModalDamping& 
   return 0.5 * (C + C.transpose());
 }
 
-void SetDamping(ReducedModel& model, StructureId structure, const DampingModel& damping) {
-  const DofRange r = model.range(structure);
-  const Matrix K = model.block(model.effectiveStiffness(), structure);
+namespace {
+
+// The damping block of one structure from the blocks of K_eff and M (dense, O(block)).
+Matrix StructureDamping(const ReducedModel& model, const SparseMatrix& K_eff, StructureId structure,
+                        const DampingModel& damping) {
+  const Matrix K = model.block(K_eff, structure);
   const Matrix M = model.block(model.M, structure);
-  const Matrix Cs = std::holds_alternative<RayleighDamping>(damping)
-                        ? RayleighDampingMatrix(K, M, std::get<RayleighDamping>(damping))
-                        : ModalDampingMatrix(K, M, std::get<ModalDamping>(damping));
+  return std::holds_alternative<RayleighDamping>(damping)
+             ? RayleighDampingMatrix(K, M, std::get<RayleighDamping>(damping))
+             : ModalDampingMatrix(K, M, std::get<ModalDamping>(damping));
+}
+
+// Replaces the diagonal blocks of model.C on the given ranges, in one pass over C.
+void ReplaceBlocks(ReducedModel& model, const std::vector<std::pair<DofRange, Matrix>>& blocks) {
+  std::vector<int> block_of(static_cast<std::size_t>(model.size()), -1);
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+    for (int k = 0; k < blocks[b].first.count; ++k)
+      block_of[static_cast<std::size_t>(blocks[b].first.offset + k)] = static_cast<int>(b);
   std::vector<Triplet> t;
   for (int c = 0; c < model.C.outerSize(); ++c)
     for (SparseMatrix::InnerIterator it(model.C, c); it; ++it) {
-      const bool inside = it.row() >= r.offset && it.row() < r.offset + r.count && it.col() >= r.offset &&
-                          it.col() < r.offset + r.count;
+      const int b = block_of[static_cast<std::size_t>(it.row())];
+      const bool inside = b >= 0 && b == block_of[static_cast<std::size_t>(it.col())];
       if (!inside) t.emplace_back(it.row(), it.col(), it.value());
     }
-  for (int j = 0; j < r.count; ++j)
-    for (int i = 0; i < r.count; ++i)
-      if (Cs(i, j) != 0.0) t.emplace_back(r.offset + i, r.offset + j, Cs(i, j));
+  for (const auto& [r, Cs] : blocks)
+    for (int j = 0; j < r.count; ++j)
+      for (int i = 0; i < r.count; ++i)
+        if (Cs(i, j) != 0.0) t.emplace_back(r.offset + i, r.offset + j, Cs(i, j));
   SparseMatrix C(model.size(), model.size());
   C.setFromTriplets(t.begin(), t.end());
   model.C = C;
 }
 
+}  // namespace
+
+void SetDamping(ReducedModel& model, StructureId structure, const DampingModel& damping) {
+  const DofRange r = model.range(structure);
+  ReplaceBlocks(model, {{r, StructureDamping(model, model.effectiveStiffness(), structure, damping)}});
+}
+
 void SetDamping(ReducedModel& model, const DampingModel& damping) {
+  // One K + G and one pass over C for all structures (O(total DOFs), not O(structures x DOFs)).
+  const SparseMatrix K_eff = model.effectiveStiffness();
+  std::vector<std::pair<DofRange, Matrix>> blocks;
   for (const ReducedStructure& s : model.structures)
-    if (s.range.count > 0) SetDamping(model, s.id, damping);
+    if (s.range.count > 0) blocks.emplace_back(s.range, StructureDamping(model, K_eff, s.id, damping));
+  ReplaceBlocks(model, blocks);
 }
 
 }  // namespace abut

@@ -6,6 +6,47 @@
 
 namespace abut {
 
+namespace {
+
+// W <- (W + W^T) / 2 against round-off (W = B^T K_hat^-1 B is symmetric in exact
+// arithmetic). In place when the pattern is symmetric (it is structurally: W_ij
+// and W_ji are both stored iff columns i and j touch a common block), so that no
+// transposed copy of the largest per-step matrix is made; otherwise by a copy.
+void SymmetrizeInPlace(SparseMatrix& W) {
+  const auto* outer = W.outerIndexPtr();
+  const auto* inner = W.innerIndexPtr();
+  double* values = W.valuePtr();
+  // Position of entry (row, col) in the compressed storage, -1 if not stored.
+  const auto find = [&](int row, int col) -> Eigen::Index {
+    const auto* first = inner + outer[col];
+    const auto* last = inner + outer[col + 1];
+    const auto* it = std::lower_bound(first, last, row);
+    return it != last && *it == row ? it - inner : -1;
+  };
+  bool symmetric = W.rows() == W.cols();
+  for (int j = 0; symmetric && j < W.cols(); ++j)
+    for (auto k = outer[j]; k < outer[j + 1]; ++k)
+      if (find(j, inner[k]) < 0) {
+        symmetric = false;
+        break;
+      }
+  if (!symmetric) {
+    const SparseMatrix Wt = W.transpose();
+    W = 0.5 * (W + Wt);
+    return;
+  }
+  for (int j = 0; j < W.cols(); ++j)
+    for (auto k = outer[j]; k < outer[j + 1]; ++k) {
+      const int i = inner[k];
+      if (i <= j) continue;  // each off-diagonal pair once, from its lower entry
+      const Eigen::Index m = find(j, i);
+      const double mean = 0.5 * (values[k] + values[m]);
+      values[k] = values[m] = mean;
+    }
+}
+
+}  // namespace
+
 EffectiveStiffness::EffectiveStiffness(const SparseMatrix& M, const SparseMatrix& C, const SparseMatrix& K,
                                        std::vector<DofBlock> blocks, const SparseMatrix& B, Options options)
     : M_(M), C_(C), K_(K), blocks_(std::move(blocks)), B_(B), options_(options) {
@@ -64,25 +105,42 @@ std::unique_ptr<EffectiveStiffness::Factor> EffectiveStiffness::Build(
       f->sparse.emplace_back(std::move(ldlt));
     }
   }
-  // Phi column by column, only on the blocks the column touches.
+  // Phi column by column, only on the blocks the column touches: the column's
+  // nonzeros name them (O(nnz(B) + sum of the touched blocks' solves), never a
+  // scan of every block for every column).
   const int n = size(), nc = interfaceColumns();
+  std::vector<int> block_of(static_cast<std::size_t>(n));
+  for (std::size_t k = 0; k < blocks_.size(); ++k)
+    std::fill_n(block_of.begin() + blocks_[k].offset, blocks_[k].size, static_cast<int>(k));
   std::vector<Triplet> phi;
-  Vector rhs(n), x(n);
+  std::vector<int> touched;
   for (int j = 0; j < nc; ++j) {
-    for (std::size_t k = 0; k < blocks_.size(); ++k) {
-      const auto& b = blocks_[k];
-      const SparseMatrix col = B_.block(b.offset, j, b.size, 1);
-      if (col.nonZeros() == 0) continue;
-      Vector xb = f->sparse[k] ? Vector(f->sparse[k]->solve(Vector(col))) : Vector(f->dense[k].solve(Vector(col)));
+    touched.clear();
+    for (SparseMatrix::InnerIterator it(B_, j); it; ++it) touched.push_back(block_of[static_cast<std::size_t>(it.row())]);
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    for (const int k : touched) {
+      const auto& b = blocks_[static_cast<std::size_t>(k)];
+      Vector rhs = Vector::Zero(b.size);
+      for (SparseMatrix::InnerIterator it(B_, j); it; ++it)
+        if (block_of[static_cast<std::size_t>(it.row())] == k) rhs(it.row() - b.offset) = it.value();
+      const auto ks = static_cast<std::size_t>(k);
+      const Vector xb = f->sparse[ks] ? Vector(f->sparse[ks]->solve(rhs)) : Vector(f->dense[ks].solve(rhs));
       for (int i = 0; i < b.size; ++i)
         if (xb(i) != 0.0) phi.emplace_back(b.offset + i, j, xb(i));
     }
   }
   f->Phi.resize(n, nc);
   f->Phi.setFromTriplets(phi.begin(), phi.end());
-  f->W = (SparseMatrix(B_.transpose()) * f->Phi).pruned();
-  // Symmetrize against round-off: W is symmetric in exact arithmetic.
-  f->W = 0.5 * (f->W + SparseMatrix(f->W.transpose()));
+  // W = B^T Phi by the plain sparse product (Eigen's pruning product, `.pruned()`
+  // on the product, is several times slower), then exact zeros dropped in place.
+  {
+    const SparseMatrix Bt = B_.transpose();
+    f->W = Bt * f->Phi;
+  }
+  f->W.makeCompressed();
+  SymmetrizeInPlace(f->W);
+  f->W.prune(0.0, 0.0);
   return f;
 }
 

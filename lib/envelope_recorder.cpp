@@ -7,7 +7,10 @@
 namespace abut {
 
 EnvelopeRecorder::EnvelopeRecorder(std::vector<ResponseQuantity> quantities) : quantities_(std::move(quantities)) {
-  for (const auto& q : quantities_) envelopes_.push_back({q.name, q.unit});
+  for (const auto& q : quantities_) {
+    index_.emplace(q.name, envelopes_.size());  // keeps the first of a repeated name
+    envelopes_.push_back({q.name, q.unit});
+  }
 }
 
 void EnvelopeRecorder::Record(const StepSample& sample) {
@@ -24,8 +27,7 @@ void EnvelopeRecorder::Record(const StepSample& sample) {
 }
 
 const Envelope& EnvelopeRecorder::operator[](const std::string& name) const {
-  for (const auto& e : envelopes_)
-    if (e.name == name) return e;
+  if (const auto it = index_.find(name); it != index_.end()) return envelopes_[it->second];
   throw InputError("<api>", "envelope", name, "the name of a recorded quantity");
 }
 

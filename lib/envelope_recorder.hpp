@@ -1,6 +1,8 @@
 #pragma once
 // EnvelopeRecorder: peak absolute value of each quantity over the run and the
 // time it occurs (every committed step and sub-step counts, on the grid or not).
+#include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "lib/recorder.hpp"
@@ -20,12 +22,13 @@ class EnvelopeRecorder final : public Recorder {
   explicit EnvelopeRecorder(std::vector<ResponseQuantity> quantities);
   void Record(const StepSample& sample) override;
   const std::vector<Envelope>& envelopes() const { return envelopes_; }
-  // Throws InputError if there is no quantity of that name.
+  // The first quantity of that name (O(1)); throws InputError if there is none.
   const Envelope& operator[](const std::string& name) const;
 
  private:
   std::vector<ResponseQuantity> quantities_;
   std::vector<Envelope> envelopes_;
+  std::unordered_map<std::string, std::size_t> index_;  // name -> first envelope of that name
 };
 
 }  // namespace abut

@@ -157,8 +157,8 @@ std::vector<PairSeparation> UncoupledSeparation(const PreparedScene& prepared, c
     const ReducedStructure& A = model.structure(sa);
     const ReducedStructure& B = model.structure(sb);
     // bN = n.(rows_a - rows_b): its A block is n.u_a, its B block -n.u_b.
-    const auto ca = roofCombination(roofRows(model, scene.domain, sa), rows.bN, A.range);
-    const auto cb = roofCombination(roofRows(model, scene.domain, sb), rows.bN, B.range);
+    const auto ca = roofCombination(roofRows(model, scene.domain, sa), Vector(rows.bN), A.range);
+    const auto cb = roofCombination(roofRows(model, scene.domain, sb), Vector(rows.bN), B.range);
     if (!ca || !cb)
       throw InputError(kApi, field, "a point that does not move with its structure's roof",
                        "attachment points on the roof (slab point or roof node) for the separation study");

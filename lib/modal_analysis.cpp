@@ -52,21 +52,24 @@ ModalResult ModalAnalysis(const Matrix& K, const Matrix& M, const Matrix& influe
 }
 
 namespace {
-Matrix Influence(const ReducedModel& model) {
-  Matrix iota(model.size(), 4);
-  iota.col(0) = model.influenceVector(Dof::kUx);
-  iota.col(1) = model.influenceVector(Dof::kUy);
-  iota.col(2) = model.influenceVector(Dof::kUz);
-  iota.col(3) = model.influenceVector(Dof::kRz);
+// The influence vectors (ux, uy, uz, rz) on the DOFs `rows`.
+Matrix Influence(const ReducedModel& model, DofRange rows) {
+  Matrix iota(rows.count, 4);
+  iota.col(0) = model.influenceVector(Dof::kUx, rows);
+  iota.col(1) = model.influenceVector(Dof::kUy, rows);
+  iota.col(2) = model.influenceVector(Dof::kUz, rows);
+  iota.col(3) = model.influenceVector(Dof::kRz, rows);
   return iota;
 }
+Matrix Influence(const ReducedModel& model) { return Influence(model, DofRange{0, model.size()}); }
 }  // namespace
 
 ModalResult ModalAnalysis(const ReducedModel& model, StructureId structure, const ModalOptions& options) {
-  const SparseMatrix K = options.include_geometric ? model.effectiveStiffness() : model.K;
+  // The structure's blocks only (O(its DOFs^2 + its nonzeros), whatever the model's size).
   const DofRange r = model.range(structure);
-  const Matrix iota = Influence(model).middleRows(r.offset, r.count);
-  return ModalAnalysis(model.block(K, structure), model.block(model.M, structure), iota);
+  Matrix K = model.block(model.K, structure);
+  if (options.include_geometric && model.includes_geometric) K += model.block(model.G, structure);
+  return ModalAnalysis(K, model.block(model.M, structure), Influence(model, r));
 }
 
 ModalResult ModalAnalysis(const ReducedModel& model, const ModalOptions& options) {

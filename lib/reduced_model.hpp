@@ -46,6 +46,9 @@ struct ReducedModel {
   SparseMatrix M;  // mass
   SparseMatrix C;  // damping (zero until set)
   SparseMatrix T;  // u_full = T u
+  // T in row-major storage (set by Assemble), so that the rows of one node are
+  // read in O(their nonzeros) rather than by a scan of the whole T.
+  SparseRowMatrix T_rows;
   std::vector<DofLabel> labels;           // one per reduced DOF
   std::vector<ReducedStructure> structures;
   bool includes_geometric = false;
@@ -61,24 +64,30 @@ struct ReducedModel {
   DofRange range(StructureId s) const { return structure(s).range; }
   // K + G if the geometric stiffness is included, else K.
   SparseMatrix effectiveStiffness() const { return includes_geometric ? SparseMatrix(K + G) : K; }
-  // Dense diagonal block of a reduced matrix for one structure.
+  // Dense diagonal block of a reduced matrix for one structure (O(the block), the
+  // rest of `a` is never densified).
   Matrix block(const SparseMatrix& a, StructureId s) const;
 
   // Reduced index of a retained DOF, -1 if that DOF is not retained.
   int index(NodeId node, Dof dof) const;
   // Rows of T for a node: ndof x n, u_node = nodeRows(node) u (the node's DOFs in
   // its local order). Works for any node: free, slaved, condensed or fixed.
-  Matrix nodeRows(NodeId node) const;
+  // The sparse form costs O(its nonzeros) (T_rows); the dense one O(ndof x n).
+  SparseRowMatrix nodeRowsSparse(NodeId node) const;
+  Matrix nodeRows(NodeId node) const { return Matrix(nodeRowsSparse(node)); }
   // Rows (ux, uy, rz) at any point p of a rigid slab (3 x n), by (1) of
   // elements/rigid_slab.hpp from the slab's master node.
-  Matrix slabPointRows(SlabId slab, const Vec3& p) const;
+  SparseRowMatrix slabPointRowsSparse(SlabId slab, const Vec3& p) const;
+  Matrix slabPointRows(SlabId slab, const Vec3& p) const { return Matrix(slabPointRowsSparse(slab, p)); }
   Vector nodeDisplacement(NodeId node, const Vector& u) const;
 
   // Ground-motion influence vector: the reduced displacements of a unit rigid
   // ground motion: kUx, kUy, kUz translations (1 on that DOF everywhere), kRz a
   // unit rotation about the vertical axis through each structure's centre
   // (ux = -(y - yc), uy = x - xc, rz = 1). Exact for retained DOFs.
-  Vector influenceVector(Dof direction) const;
+  Vector influenceVector(Dof direction) const { return influenceVector(direction, DofRange{0, size()}); }
+  // Its entries on the DOFs `rows` only (O(rows.count)).
+  Vector influenceVector(Dof direction, DofRange rows) const;
 
  private:
   void CheckNode(NodeId node) const;

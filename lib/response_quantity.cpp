@@ -6,6 +6,15 @@ ResponseQuantity ResponseQuantity::Linear(std::string name, std::string unit, Ve
   return {std::move(name), std::move(unit), [row = std::move(row)](const StepSample& s) { return row.dot(*s.u); }};
 }
 
+ResponseQuantity ResponseQuantity::Linear(std::string name, std::string unit, SparseVector row) {
+  return {std::move(name), std::move(unit), [row = std::move(row)](const StepSample& s) {
+            const Vector& u = *s.u;
+            double q = 0.0;
+            for (SparseVector::InnerIterator it(row); it; ++it) q += it.value() * u[it.index()];
+            return q;
+          }};
+}
+
 ResponseQuantity ResponseQuantity::LinearVelocity(std::string name, std::string unit, Vector row) {
   return {std::move(name), std::move(unit), [row = std::move(row)](const StepSample& s) { return row.dot(*s.v); }};
 }

@@ -20,6 +20,9 @@ struct ResponseQuantity {
 
   // q = row . u (displacements, drifts as differences of rows, base forces R_s u).
   static ResponseQuantity Linear(std::string name, std::string unit, Vector row);
+  // The same with a sparse row: O(its nonzeros) per sample (e.g. a base force of
+  // one building of a long row touches that building's DOFs only).
+  static ResponseQuantity Linear(std::string name, std::string unit, SparseVector row);
   // q = row . u' and q = row . u'' (node velocities and accelerations relative to the ground).
   static ResponseQuantity LinearVelocity(std::string name, std::string unit, Vector row);
   static ResponseQuantity LinearAcceleration(std::string name, std::string unit, Vector row);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <utility>
 
 #include "contact/lcp_solvers.hpp"
 #include "lib/base_reactions.hpp"
@@ -12,31 +14,56 @@ namespace abut {
 
 namespace {
 
-// Translation rows (3 x n: ux, uy, uz) of an attachment point.
-Matrix translationRows(const ReducedModel& model, const Domain& domain, const AttachPoint& p, const Vec3& normal,
-                       const std::vector<Vec3>& tangents, const std::string& field) {
+// Translation rows (3 x n: ux, uy, uz) of an attachment point, sparse.
+SparseRowMatrix translationRows(const ReducedModel& model, const Domain& domain, const AttachPoint& p,
+                                const Vec3& normal, const std::vector<Vec3>& tangents, const std::string& field) {
   const int n = model.size();
-  Matrix rows = Matrix::Zero(3, n);
+  std::vector<Triplet> t;
+  const auto copy = [&t](int to, const SparseRowMatrix& from, int row) {
+    for (SparseRowMatrix::InnerIterator it(from, row); it; ++it) t.emplace_back(to, static_cast<int>(it.col()), it.value());
+  };
+  SparseRowMatrix rows(3, n);
   if (p.node) {
-    const Matrix nr = model.nodeRows(*p.node);
+    const SparseRowMatrix nr = model.nodeRowsSparse(*p.node);
     const int ndof = domain.node(*p.node).ndof;
     for (Dof d : {Dof::kUx, Dof::kUy, Dof::kUz}) {
       const int i = DofIndex(ndof, d);
-      if (i >= 0) rows.row(static_cast<int>(d)) = nr.row(i);
+      if (i >= 0) copy(static_cast<int>(d), nr, i);
     }
+    rows.setFromTriplets(t.begin(), t.end());
     return rows;
   }
   if (!p.slab) throw InputError("<api>", field, "(none)", "a node or a slab point");
   auto horizontal = [](const Vec3& v) { return std::abs(v.z()) <= 1e-12 * v.norm(); };
   bool ok = horizontal(normal);
-  for (const auto& t : tangents) ok = ok && horizontal(t);
+  for (const auto& tg : tangents) ok = ok && horizontal(tg);
   if (!ok)
     throw InputError("<api>", field, "slab point",
                      "horizontal normal and tangents at a rigid-slab point (the slab carries ux, uy, rz only)");
-  const Matrix sr = model.slabPointRows(*p.slab, p.point);
-  rows.row(0) = sr.row(0);
-  rows.row(1) = sr.row(1);
+  const SparseRowMatrix sr = model.slabPointRowsSparse(*p.slab, p.point);
+  copy(0, sr, 0);
+  copy(1, sr, 1);
+  rows.setFromTriplets(t.begin(), t.end());
   return rows;
+}
+
+// The row w^T D (n) of a 3 x n difference of translation rows, sparse (exact
+// zeros dropped), summed over the components in the order x, y, z.
+SparseVector directionRow(const SparseRowMatrix& D, const Vec3& w) {
+  std::vector<std::pair<int, double>> e;
+  for (int k = 0; k < 3; ++k)
+    if (w[k] != 0.0)
+      for (SparseRowMatrix::InnerIterator it(D, k); it; ++it) e.emplace_back(static_cast<int>(it.col()), w[k] * it.value());
+  std::stable_sort(e.begin(), e.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  SparseVector row(D.cols());
+  row.reserve(static_cast<Eigen::Index>(e.size()));
+  for (std::size_t i = 0; i < e.size();) {
+    double v = 0.0;
+    const int c = e[i].first;
+    for (; i < e.size() && e[i].first == c; ++i) v += e[i].second;
+    if (v != 0.0) row.insertBack(c) = v;
+  }
+  return row;
 }
 
 // Counts contact episodes and contact time of each pair from the committed steps.
@@ -88,57 +115,69 @@ PreparedScene::PreparedScene(const Scene& scene) : scene_(scene) {
       const std::string field = fmt::format("interfaces[{}].pairs[{}]", i, j);
       if (std::abs(p.normal.norm() - 1.0) > 1e-9)
         throw InputError("<api>", field + ".normal", fmt::format("{}", p.normal.norm()), "a unit vector");
-      const Matrix ra = translationRows(model_, scene.domain, p.a, p.normal, p.tangents, field + ".a");
-      const Matrix rb = translationRows(model_, scene.domain, p.b, p.normal, p.tangents, field + ".b");
-      PairRows rows{p.name.empty() ? fmt::format("{}/{}", iface.name, j + 1) : p.name, Vector(n),
-                    Matrix(n, static_cast<int>(p.tangents.size())), &p};
-      rows.bN = (ra - rb).transpose() * p.normal;
+      const SparseRowMatrix ra = translationRows(model_, scene.domain, p.a, p.normal, p.tangents, field + ".a");
+      const SparseRowMatrix rb = translationRows(model_, scene.domain, p.b, p.normal, p.tangents, field + ".b");
+      const SparseRowMatrix D = ra - rb;
+      PairRows rows{p.name.empty() ? fmt::format("{}/{}", iface.name, j + 1) : p.name, directionRow(D, p.normal),
+                    SparseMatrix(n, static_cast<int>(p.tangents.size())), &p};
+      std::vector<Triplet> bt;
       for (std::size_t k = 0; k < p.tangents.size(); ++k) {
         if (std::abs(p.tangents[k].dot(p.normal)) > 1e-9 || std::abs(p.tangents[k].norm() - 1.0) > 1e-9)
           throw InputError("<api>", fmt::format("{}.tangents[{}]", field, k), "not unit / not normal to n",
                            "unit tangents orthogonal to the normal");
-        rows.bT.col(static_cast<int>(k)) = (ra - rb).transpose() * p.tangents[k];
+        const SparseVector t = directionRow(D, p.tangents[k]);
+        for (SparseVector::InnerIterator it(t); it; ++it)
+          bt.emplace_back(static_cast<int>(it.index()), static_cast<int>(k), it.value());
       }
+      rows.bT.setFromTriplets(bt.begin(), bt.end());
       rows_.push_back(std::move(rows));
     }
   }
-  // B in the Interface's column order: [bN_1, bT_1, bN_2, bT_2, ...].
+  // B in the Interface's column order: [bN_1, bT_1, bN_2, bT_2, ...], from the
+  // rows' nonzeros directly.
   int nc = 0;
-  for (const auto& r : rows_) nc += 1 + static_cast<int>(r.bT.cols());
-  Matrix Bd = Matrix::Zero(n, nc);
-  int c = 0;
+  std::vector<Triplet> tb;
   for (const auto& r : rows_) {
-    Bd.col(c++) = r.bN;
-    for (int k = 0; k < r.bT.cols(); ++k) Bd.col(c++) = r.bT.col(k);
+    for (SparseVector::InnerIterator it(r.bN); it; ++it) tb.emplace_back(static_cast<int>(it.index()), nc, it.value());
+    for (int k = 0; k < r.bT.cols(); ++k)
+      for (SparseMatrix::InnerIterator it(r.bT, k); it; ++it) tb.emplace_back(it.row(), nc + 1 + k, it.value());
+    nc += 1 + static_cast<int>(r.bT.cols());
   }
-  B_ = Bd.sparseView();
-  for (const auto& s : model_.structures) {
-    base_rows_.push_back(BaseReactionMatrix(scene.domain, model_, s.id));
-    // Roof: the master of the structure's highest slab, else its highest node.
-    Matrix roof = Matrix::Zero(3, n);
-    std::optional<NodeId> top;
-    double z = -1e300;
-    for (int k = 0; k < scene.domain.numSlabs(); ++k)
-      if (scene.domain.slabStructure(SlabId(k)) == s.id && scene.domain.slab(SlabId(k)).masterPoint().z() > z) {
-        z = scene.domain.slab(SlabId(k)).masterPoint().z();
-        top = scene.domain.slab(SlabId(k)).masterNode();
-      }
-    if (!top)
-      for (int k = 0; k < scene.domain.numNodes(); ++k) {
-        const auto& node = scene.domain.node(NodeId(k));
-        if (node.structure == s.id && node.coordinates.z() >= z) z = node.coordinates.z(), top = NodeId(k);
-      }
-    if (top) {
-      const Matrix nr = model_.nodeRows(*top);
-      const int ndof = scene.domain.node(*top).ndof;
+  B_.resize(n, nc);
+  B_.setFromTriplets(tb.begin(), tb.end());
+  base_rows_ = BaseReactionRows(scene.domain, model_);
+  // Roof: the master of the structure's highest slab, else its highest node (the
+  // last one at that height); one pass over the slabs and one over the nodes.
+  const std::size_t ns = model_.structures.size();
+  std::vector<std::optional<NodeId>> top(ns);
+  std::vector<double> top_z(ns, -1e300);
+  std::vector<bool> on_slab(ns, false);
+  for (int k = 0; k < scene.domain.numSlabs(); ++k) {
+    const auto s = static_cast<std::size_t>(scene.domain.slabStructure(SlabId(k)).value);
+    const auto& slab = scene.domain.slab(SlabId(k));
+    if (slab.masterPoint().z() > top_z[s]) top_z[s] = slab.masterPoint().z(), top[s] = slab.masterNode(), on_slab[s] = true;
+  }
+  for (int k = 0; k < scene.domain.numNodes(); ++k) {
+    const auto& node = scene.domain.node(NodeId(k));
+    const auto s = static_cast<std::size_t>(node.structure.value);
+    if (!on_slab[s] && node.coordinates.z() >= top_z[s]) top_z[s] = node.coordinates.z(), top[s] = NodeId(k);
+  }
+  for (std::size_t s = 0; s < ns; ++s) {
+    std::vector<Triplet> t;
+    if (top[s]) {
+      const SparseRowMatrix nr = model_.nodeRowsSparse(*top[s]);
+      const int ndof = scene.domain.node(*top[s]).ndof;
       int r = 0;
       for (Dof d : {Dof::kUx, Dof::kUy, Dof::kRz}) {
         const int i = DofIndex(ndof, d);
-        if (i >= 0) roof.row(r) = nr.row(i);
+        if (i >= 0)
+          for (SparseRowMatrix::InnerIterator it(nr, i); it; ++it) t.emplace_back(r, static_cast<int>(it.col()), it.value());
         ++r;
       }
     }
-    roof_rows_.push_back(roof);
+    SparseRowMatrix roof(3, n);
+    roof.setFromTriplets(t.begin(), t.end());
+    roof_rows_.push_back(std::move(roof));
   }
 }
 
@@ -192,11 +231,11 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
   for (std::size_t s = 0; s < model_.structures.size(); ++s)
     for (int i = 0; i < 3; ++i)
       q.push_back(ResponseQuantity::Linear(roof_names[i] + model_.structures[s].name, roof_units[i],
-                                           roof_rows_[s].row(i).transpose()));
+                                           SparseVector(roof_rows_[s].row(i).transpose())));
   for (std::size_t s = 0; s < model_.structures.size(); ++s)
     for (int i = 0; i < 3; ++i)
       q.push_back(ResponseQuantity::Linear(base_names[i] + model_.structures[s].name, base_units[i],
-                                           base_rows_[s].row(i).transpose()));
+                                           SparseVector(base_rows_[s].row(i).transpose())));
   std::vector<int> normal_columns;
   for (int j = 0; j < iface.numPairs(); ++j) normal_columns.push_back(iface.column(PairId(j)));
   if (result.coupled) {

@@ -8,6 +8,9 @@
 //
 // PreparedScene keeps the assembled model, B and the interface so that several
 // runs (coupled / uncoupled, gap sweeps, benchmarks) reuse the assembly.
+// Every map it keeps (pair rows, B, roof and base rows) is sparse and built
+// without any n-sized dense intermediate, so preparing a row of N buildings and
+// each recorded step cost O(N), not O(N^2) (issue 6, city blocks).
 #include <chrono>
 #include <memory>
 #include <string>
@@ -64,11 +67,12 @@ class PreparedScene {
   const ReducedModel& model() const { return model_; }
   const Scene& scene() const { return scene_; }
   const SparseMatrix& B() const { return B_; }
-  // The interface kinematic rows of every pair of every interface spec, in order.
+  // The interface kinematic rows of every pair of every interface spec, in order;
+  // sparse (a pair touches the DOFs of its two bodies only): bN n, bT n x n_t.
   struct PairRows {
     std::string name;
-    Vector bN;
-    Matrix bT;
+    SparseVector bN;
+    SparseMatrix bT;
     const PairSpec* spec;
   };
   const std::vector<PairRows>& pairRows() const { return rows_; }
@@ -79,8 +83,8 @@ class PreparedScene {
   SparseMatrix K_eff_;
   std::vector<PairRows> rows_;
   SparseMatrix B_;
-  std::vector<Matrix> base_rows_;  // per structure 3 x n
-  std::vector<Matrix> roof_rows_;  // per structure 3 x n (Ux, Uy, Rz)
+  std::vector<SparseRowMatrix> base_rows_;  // per structure 3 x n (Hx, Hy, Mz)
+  std::vector<SparseRowMatrix> roof_rows_;  // per structure 3 x n (Ux, Uy, Rz)
 };
 
 inline SceneResult RunScene(const Scene& scene) { return PreparedScene(scene).Run(); }

@@ -26,8 +26,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <fmt/format.h>
 #include <fstream>
+#include <malloc.h>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -64,6 +66,14 @@ double paperGroundAcc(double t) {
 
 double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// CPU time of the calling thread [s]: unlike the wall clock it does not count the
+// time the shared machine gives to other processes (used by the scaling section).
+double cpuNow() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
 std::string controlName(StepControl c) { return c == StepControl::kLocate ? "locate" : "accept"; }
@@ -556,6 +566,18 @@ long peakRssKb() {
   return -1;
 }
 
+// Returns the freed heap to the system and restarts the peak-RSS count (Linux
+// >= 4.0: "5" > /proc/self/clear_refs resets VmHWM to the current RSS), so that
+// VmHWM after a measurement is the peak of that measurement (plus the little the
+// process holds anyway). False if the kernel refuses (then VmHWM stays monotone).
+bool resetPeakRss() {
+  malloc_trim(0);
+  std::ofstream f("/proc/self/clear_refs");
+  f << "5";
+  f.flush();
+  return static_cast<bool>(f);
+}
+
 // The city block's stepping loop alone (TransientAnalysis with a recorder of the
 // peak pair force only), as PreparedScene::Run() builds it.
 struct BlockRun {
@@ -587,9 +609,9 @@ BlockRun runBlockAnalysis(const PreparedScene& prepared) {
       if (s.r && s.r->size() > 0) peak = std::max(peak, s.r->maxCoeff());
     }
   } rec;
-  const double t0 = now();
+  const double t0 = cpuNow();
   const TransientStatistics st = analysis.Run(rec);
-  const double cpu = now() - t0;
+  const double cpu = cpuNow() - t0;
   BlockRun out;
   out.steps = st.steps;
   out.us_per_step = 1e6 * cpu / double(st.steps);
@@ -604,60 +626,78 @@ json sectionScaling(const Config& cfg, std::ostream& os) {
   const double duration = cfg.quick ? 0.5 : 1.0;
   os << fmt::format("\n(scaling) City blocks: N buildings x S storeys, Houbolt dt = 1 ms, fixed steps, {} s\n",
                     duration);
-  os << "  loop = the stepping loop alone; run = PreparedScene::Run (with its envelope recorders)\n";
-  os << fmt::format("  {:>4} {:>4} {:>6} {:>6} {:>10} {:>10} {:>10} {:>8} {:>7} {:>9} {:>10} {:>8}\n", "N", "S",
-                    "DOF", "pairs", "loop us/st", "us/st/bld", "run us/st", "piv/st", "comp", "peak kN",
-                    "factor MB", "RSS MB");
+  os << "  times are thread CPU times (the machine is shared), loop: the minimum of up to 3 runs\n";
+  os << "  prep = PreparedScene (assembly, damping, rows, B); loop = the stepping loop alone;\n"
+        "  run us/st = SceneResult::cpu_seconds of PreparedScene::Run (wall clock of its loop with the\n"
+        "  envelope recorders); run s = the whole Run call (CPU, its own set-up included);\n"
+        "  rows = the interface rows (Interface::rowBytes); RSS = peak resident set of this size alone\n";
+  os << fmt::format("  {:>4} {:>4} {:>6} {:>6} {:>7} {:>7} {:>10} {:>9} {:>10} {:>7} {:>7} {:>5} {:>8} {:>8} {:>9} {:>7}\n",
+                    "N", "S", "DOF", "pairs", "nnz(B)", "prep s", "loop us/st", "us/st/bld", "run us/st", "run s",
+                    "piv/st", "comp", "peak kN", "rows MB", "factor MB", "RSS MB");
   const auto measure = [&](int N, int S) {
+    const bool reset = resetPeakRss();
     CityBlockSpec spec;
     spec.buildings = N;
     spec.storeys = S;
     spec.duration = duration;
     Scene scene = BuildCityBlock(spec);
+    const double t_prep = cpuNow();
     const PreparedScene prepared(scene);
+    const double prep_s = cpuNow() - t_prep;
     // The machine is shared: the minimum of up to 3 runs (within ~3 s) is kept.
     BlockRun b = runBlockAnalysis(prepared);
     for (int rep = 1; rep < 3 && b.us_per_step * double(b.steps) < 1e6; ++rep) {
       const BlockRun again = runBlockAnalysis(prepared);
       if (again.us_per_step < b.us_per_step) b = again;
     }
+    const double t_run = cpuNow();
     const SceneResult r = prepared.Run(true);
+    const double run_s = cpuNow() - t_run;
     const double run_us = 1e6 * r.cpu_seconds / double(r.stats.steps);
     const CityBlockStatistics st = CityBlockStatisticsOf(prepared);
+    contact::Interface rows("rows", prepared.model().size());
+    for (const auto& pr : prepared.pairRows())
+      rows.addPair(pr.name, pr.bN, pr.bT, pr.spec->gap, pr.spec->normal_law->clone(), pr.spec->tangential_law->clone());
     const double rss = double(peakRssKb()) / 1024.0;
-    os << fmt::format("  {:>4} {:>4} {:>6} {:>6} {:>10.1f} {:>10.2f} {:>10.1f} {:>8.1f} {:>7} {:>9.1f} {:>10.2f} {:>8.1f}\n",
-                      N, S, st.dof, st.pairs, b.us_per_step, b.us_per_step / N, run_us, b.lcp_per_step,
-                      b.largest_component, b.peak_force, double(st.factor_bytes) / 1e6, rss);
-    return json{{"N", N}, {"S", S}, {"dof", st.dof}, {"pairs", st.pairs}, {"steps", b.steps},
-                {"loop_us_per_step", b.us_per_step}, {"run_us_per_step", run_us},
-                {"lcp_pivots_per_step", b.lcp_per_step}, {"largest_component_pairs", b.largest_component},
-                {"peak_pair_force_kN", b.peak_force}, {"factor_phi_w_bytes", st.factor_bytes},
-                {"peak_rss_MB", rss}};
+    os << fmt::format("  {:>4} {:>4} {:>6} {:>6} {:>7} {:>7.3f} {:>10.1f} {:>9.2f} {:>10.1f} {:>7.2f} {:>7.1f} {:>5} "
+                      "{:>8.1f} {:>8.3f} {:>9.2f} {:>7.1f}{}\n",
+                      N, S, st.dof, st.pairs, prepared.B().nonZeros(), prep_s, b.us_per_step, b.us_per_step / N,
+                      run_us, run_s, b.lcp_per_step, b.largest_component, b.peak_force, double(rows.rowBytes()) / 1e6,
+                      double(st.factor_bytes) / 1e6, rss, reset ? "" : " (monotone)");
+    return json{{"N", N}, {"S", S}, {"dof", st.dof}, {"pairs", st.pairs}, {"nnz_B", prepared.B().nonZeros()},
+                {"steps", b.steps}, {"prepare_s", prep_s}, {"loop_us_per_step", b.us_per_step},
+                {"run_us_per_step", run_us}, {"run_s", run_s}, {"lcp_pivots_per_step", b.lcp_per_step},
+                {"largest_component_pairs", b.largest_component}, {"peak_pair_force_kN", b.peak_force},
+                {"interface_row_bytes", rows.rowBytes()}, {"factor_phi_w_bytes", st.factor_bytes},
+                {"peak_rss_MB", rss}, {"peak_rss_per_size", reset}};
   };
   const auto fit = [&](const char* key, const std::vector<int>& sizes, int fixed, bool vary_n) {
-    std::vector<double> xs, t, tr, mem;
+    std::vector<double> xs, t, tr, mem, prep, rss;
     json rows = json::array();
     for (int v : sizes) {
       const json j = vary_n ? measure(v, fixed) : measure(fixed, v);
       rows.push_back(j);
       xs.push_back(v), t.push_back(j["loop_us_per_step"]), tr.push_back(j["run_us_per_step"]);
-      mem.push_back(j["factor_phi_w_bytes"]);
+      mem.push_back(j["factor_phi_w_bytes"]), prep.push_back(j["prepare_s"]), rss.push_back(j["peak_rss_MB"]);
     }
-    const double et = fitExponent(xs, t), er = fitExponent(xs, tr), em = fitExponent(xs, mem);
-    os << fmt::format("  fit over {} = {}..{}: loop time ~ {}^{:.2f}, run time ~ {}^{:.2f}, factor+Phi+W ~ {}^{:.2f}\n",
-                      key, sizes.front(), sizes.back(), key, et, key, er, key, em);
-    if (xs.size() > 3) {  // without the smallest sizes (boundary effects: end buildings, little contact)
-      const std::vector<double> x2(xs.begin() + 2, xs.end()), t2(t.begin() + 2, t.end()), m2(mem.begin() + 2, mem.end());
-      const double et2 = fitExponent(x2, t2), em2 = fitExponent(x2, m2);
-      os << fmt::format("  fit over {} = {}..{}: loop time ~ {}^{:.2f}, factor+Phi+W ~ {}^{:.2f}\n", key, sizes[2],
-                        sizes.back(), key, et2, key, em2);
-      out[std::string("exponent_loop_time_vs_") + key + "_large"] = et2;
-      out[std::string("exponent_memory_vs_") + key + "_large"] = em2;
-    }
+    const auto report = [&](std::size_t from, const std::string& suffix) {
+      const auto tail = [&](const std::vector<double>& v) { return std::vector<double>(v.begin() + from, v.end()); };
+      const std::vector<double> x = tail(xs);
+      const double et = fitExponent(x, tail(t)), er = fitExponent(x, tail(tr)), em = fitExponent(x, tail(mem)),
+                   ep = fitExponent(x, tail(prep)), es = fitExponent(x, tail(rss));
+      os << fmt::format("  fit over {} = {}..{}: loop ~ {}^{:.2f}, run ~ {}^{:.2f}, prep ~ {}^{:.2f}, "
+                        "factor+Phi+W ~ {}^{:.2f}, RSS ~ {}^{:.2f}\n",
+                        key, sizes[from], sizes.back(), key, et, key, er, key, ep, key, em, key, es);
+      out[std::string("exponent_loop_time_vs_") + key + suffix] = et;
+      out[std::string("exponent_run_time_vs_") + key + suffix] = er;
+      out[std::string("exponent_prepare_time_vs_") + key + suffix] = ep;
+      out[std::string("exponent_memory_vs_") + key + suffix] = em;
+      out[std::string("exponent_rss_vs_") + key + suffix] = es;
+    };
+    report(0, "");
+    // Without the smallest sizes (boundary effects: end buildings, little contact).
+    if (xs.size() > 3) report(2, "_large");
     out[std::string("vs_") + key] = rows;
-    out[std::string("exponent_loop_time_vs_") + key] = et;
-    out[std::string("exponent_run_time_vs_") + key] = er;
-    out[std::string("exponent_memory_vs_") + key] = em;
   };
   fit("N", cfg.quick ? std::vector<int>{2, 5, 10, 20} : std::vector<int>{2, 5, 10, 20, 50, 100}, 10, true);
   fit("S", cfg.quick ? std::vector<int>{2, 5, 10} : std::vector<int>{2, 5, 10, 20}, 10, false);

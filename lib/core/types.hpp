@@ -12,6 +12,8 @@ namespace abut {
 using Vector = Eigen::VectorXd;
 using Matrix = Eigen::MatrixXd;
 using SparseMatrix = Eigen::SparseMatrix<double>;
+using SparseRowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;  // cheap row extraction
+using SparseVector = Eigen::SparseVector<double>;
 using Triplet = Eigen::Triplet<double>;
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;

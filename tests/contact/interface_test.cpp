@@ -40,9 +40,9 @@ TEST(Interface, ColumnOrderIsNormalThenTangentsPerPair) {
   EXPECT_EQ(itf.column(PairId(0)), 0);
   EXPECT_EQ(itf.column(PairId(1)), 2);
   const Matrix B = itf.denseB();
-  EXPECT_EQ(B.col(0), itf.pair(PairId(0)).bN());
-  EXPECT_EQ(B.col(1), itf.pair(PairId(0)).bT().col(0));
-  EXPECT_EQ(B.col(2), itf.pair(PairId(1)).bN());
+  EXPECT_EQ(B.col(0), Vector(itf.pair(PairId(0)).bN()));
+  EXPECT_EQ(B.col(1), Matrix(itf.pair(PairId(0)).bT()).col(0));
+  EXPECT_EQ(B.col(2), Vector(itf.pair(PairId(1)).bN()));
   EXPECT_EQ(Matrix(itf.B()), B);
   EXPECT_EQ(itf.find("north"), PairId(1));
   EXPECT_THROW((void)itf.find("east"), InputError);
@@ -71,6 +71,75 @@ TEST(Interface, KinematicsAndForcesAreTransposes) {
   const Vector f1 = itf.nodalForces(r1);
   EXPECT_EQ(f1[0], -10.0);
   EXPECT_EQ(f1[3], 10.0);
+}
+
+TEST(Interface, StoresOnlyTheNonzerosOfTheRows) {
+  // The scene-like rows have 4 nonzeros each (Ux, Rz of both bodies; Uy, Rz for
+  // the tangent): the dense overload drops the exact zeros.
+  Interface itf = sceneLike();
+  for (int j = 0; j < 2; ++j) {
+    EXPECT_EQ(itf.pair(PairId(j)).bN().nonZeros(), 4);
+    EXPECT_EQ(itf.pair(PairId(j)).bT().nonZeros(), 4);
+    EXPECT_EQ(itf.pair(PairId(j)).nonZeros(), 8);
+  }
+  EXPECT_EQ(itf.nonZeros(), 16);
+  EXPECT_EQ(itf.B().nonZeros(), 16);
+  // A pair far apart in a large DOF space: its storage does not grow with ndof.
+  const int n = 100000;
+  Interface big("big", n);
+  SparseVector bn(n);
+  bn.insert(7) = 1.0;
+  bn.insert(n - 1) = -1.0;
+  SparseMatrix bt(n, 1);
+  bt.insert(8, 0) = 1.0;
+  bt.insert(n - 2, 0) = 0.0;  // an explicit zero is not kept
+  big.addPair("far", bn, bt, 0.01, linear(), coulomb(1));
+  big.addPair("normal only", bn, 0.01, linear());
+  EXPECT_EQ(big.nonZeros(), 2 + 1 + 2);
+  // Exactly the 5 entries (8-byte value + 4-byte index each) and the column starts
+  // of the two tangent matrices (n_t + 1 = 2 and 1 ints): 5 x 12 + 3 x 4 = 72
+  // bytes, against 8 n = 800 kB for one dense row.
+  EXPECT_EQ(big.rowBytes(), 5 * 12 + 3 * 4);
+  Vector u = Vector::Zero(n);
+  u[7] = 3e-3;
+  u[n - 1] = -1e-3;
+  u[8] = 2e-3;
+  const Vector z = big.kinematics(u);
+  EXPECT_EQ(z.size(), 3);
+  EXPECT_DOUBLE_EQ(z[0], 4e-3);
+  EXPECT_DOUBLE_EQ(z[1], 2e-3);
+  EXPECT_DOUBLE_EQ(z[2], 4e-3);
+  Vector r(3);
+  r << 10, -2, 5;
+  const Vector f = big.nodalForces(r);
+  EXPECT_EQ(f[7], -15.0);
+  EXPECT_EQ(f[n - 1], 15.0);
+  EXPECT_EQ(f[8], 2.0);
+  EXPECT_EQ(f.cwiseAbs().sum(), 32.0);
+  EXPECT_EQ(big.B().nonZeros(), 5);
+}
+
+TEST(Interface, SparseAndDenseOverloadsAgree) {
+  Interface dense = sceneLike();
+  Interface sparse("AB", 6);
+  for (int j = 0; j < 2; ++j) {
+    const auto& p = dense.pair(PairId(j));
+    sparse.addPair(p.name(), p.bN(), p.bT(), p.gap(), linear(), coulomb(1));
+  }
+  EXPECT_EQ(Matrix(sparse.B()), dense.denseB());
+  // The sparse overloads check like the dense ones (same fields).
+  SparseVector wrong(5), zero(6), nan(6);
+  wrong.insert(0) = 1.0;
+  zero.insert(1) = 0.0;
+  nan.insert(2) = std::nan("");
+  EXPECT_THROW(sparse.addPair("w", wrong, 0.0, linear()), InputError);
+  EXPECT_THROW(sparse.addPair("z", zero, 0.0, linear()), InputError);
+  EXPECT_THROW(sparse.addPair("n", nan, 0.0, linear()), InputError);
+  SparseVector ok(6);
+  ok.insert(0) = 1.0;
+  EXPECT_THROW(sparse.addPair("t", ok, SparseMatrix(6, 3), 0.0, linear(), coulomb(2)), InputError);
+  EXPECT_THROW(sparse.addPair("north", ok, 0.0, linear()), InputError);  // duplicate name
+  EXPECT_EQ(sparse.numPairs(), 2);
 }
 
 TEST(Interface, RejectsInconsistentPairs) {

@@ -1,7 +1,10 @@
 // City block generator (lib/city_block.hpp) and the component-wise contact
 // solution of large interfaces (lib/contact_coupling.hpp): the block has the
 // stated size, and solving the LCP by connected components gives the same run
-// as one ContactProblem over the whole interface.
+// as one ContactProblem over the whole interface. The structure of the per-step
+// work is linear in the row: the interface rows are sparse (nnz(B) = the pairs'
+// own nonzeros, a constant per pair), the rows' memory is O(nnz), and the
+// sparse set-up (PreparedScene) gives the run of a dense reference set-up.
 #include "lib/city_block.hpp"
 
 #include <gtest/gtest.h>
@@ -10,9 +13,16 @@
 #include "lib/contact_coupling.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/envelope_recorder.hpp"
+#include "lib/response_quantity.hpp"
 
 namespace abut {
 namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
 
 TEST(CityBlock, HasTheStatedBuildingsStoreysAndPairs) {
   CityBlockSpec spec;
@@ -62,6 +72,152 @@ TEST(CityBlock, PerStepMemoryGrowsLinearlyWithTheRow) {
   const double ratio = double(bytes[1]) / double(bytes[0]);
   EXPECT_GT(ratio, 1.9);
   EXPECT_LT(ratio, 2.25);
+}
+
+TEST(CityBlock, InterfaceRowsAreSparseAndBHoldsExactlyTheirNonzeros) {
+  // A slab-point pair's rows touch the two slab masters only: b_N = (ux_a - ux_b)
+  // with ux = Ux - (y - y_c) Rz, so 4 entries (Ux, Rz of both slabs), or 2 for the
+  // pair at the plan centre y = y_c (its Rz coefficient is exactly 0); b_T =
+  // (uy_a - uy_b) with uy = Uy + (x - x_c) Rz, x - x_c = +-L_x/2: always 4. With 3
+  // pairs per storey that is 10 + 12 = 22 entries per storey and interface, so
+  // nnz(B) = 22 S (N - 1): linear in N, independent of the DOF count 3 N S.
+  for (int n : {3, 6}) {
+    CityBlockSpec spec;
+    spec.buildings = n;
+    spec.storeys = 3;
+    spec.pairs_per_storey = 3;
+    const Scene scene = BuildCityBlock(spec);
+    const PreparedScene prepared(scene);
+    long sum = 0;
+    int centre = 0;
+    for (const auto& r : prepared.pairRows()) {
+      EXPECT_TRUE(r.bN.nonZeros() == 4 || r.bN.nonZeros() == 2) << r.name;
+      EXPECT_EQ(r.bT.nonZeros(), 4) << r.name;
+      centre += r.bN.nonZeros() == 2;
+      sum += r.bN.nonZeros() + r.bT.nonZeros();
+    }
+    EXPECT_EQ(centre, spec.storeys * (n - 1));  // the middle one of the 3 per storey
+    EXPECT_EQ(prepared.B().nonZeros(), sum);
+    EXPECT_EQ(sum, 22L * spec.storeys * (n - 1));
+    // The interface of a run holds those entries and nothing of size ndof: 12
+    // bytes per entry (value + index) and the 2 column starts of each pair's
+    // one-column b_T.
+    contact::Interface iface("block", prepared.model().size());
+    for (const auto& r : prepared.pairRows())
+      iface.addPair(r.name, r.bN, r.bT, r.spec->gap, r.spec->normal_law->clone(), r.spec->tangential_law->clone());
+    EXPECT_EQ(iface.nonZeros(), sum);
+    EXPECT_EQ(iface.rowBytes(), 12L * sum + 8L * iface.numPairs());
+    EXPECT_EQ(iface.B().nonZeros(), sum);
+    EXPECT_EQ(Matrix(iface.B()), Matrix(prepared.B()));
+  }
+}
+
+// The dense reference set-up of a city block: pair rows by the formula of the
+// slab point from the dense rows of T (no sparse code of the model), B = their
+// dense matrix, the interface by the dense addPair overloads, the same analysis.
+struct ReferenceRun {
+  std::vector<Vector> bN, bT;  // per pair
+  std::vector<double> peak_N, peak_T, roof_Ux;
+};
+ReferenceRun runDenseReference(const Scene& scene, const PreparedScene& prepared) {
+  const ReducedModel& m = prepared.model();
+  const int n = m.size();
+  const Matrix T(m.T);  // n_full x n, dense
+  // Rows (ux, uy, rz) of a slab's master node, read from the dense T.
+  const auto masterRows = [&](SlabId s) {
+    const auto master = static_cast<std::size_t>(m.slab_masters[static_cast<std::size_t>(s.value)].value);
+    const int o = m.node_offsets[master], nd = m.node_ndof[master];
+    Matrix rows(3, n);
+    rows.row(0) = T.row(o + DofIndex(nd, Dof::kUx));
+    rows.row(1) = T.row(o + DofIndex(nd, Dof::kUy));
+    rows.row(2) = T.row(o + DofIndex(nd, Dof::kRz));
+    return rows;
+  };
+  // Translation rows (ux, uy) of a slab point, (1) of elements/rigid_slab.hpp.
+  const auto pointRows = [&](const AttachPoint& p) {
+    const Matrix mr = masterRows(*p.slab);
+    const Vec3& c = m.node_coordinates[static_cast<std::size_t>(
+        m.slab_masters[static_cast<std::size_t>(p.slab->value)].value)];
+    Matrix rows(2, n);
+    rows.row(0) = mr.row(0) - (p.point.y() - c.y()) * mr.row(2);
+    rows.row(1) = mr.row(1) + (p.point.x() - c.x()) * mr.row(2);
+    return rows;
+  };
+  ReferenceRun ref;
+  contact::Interface iface("reference", n);
+  for (const auto& spec : scene.interfaces)
+    for (const auto& p : spec.pairs) {
+      const Matrix d = pointRows(p.a) - pointRows(p.b);
+      const Vector bn = d.transpose() * p.normal.head<2>();
+      const Vector bt = d.transpose() * p.tangents.front().head<2>();
+      iface.addPair(p.name, bn, Matrix(bt), p.gap, p.normal_law->clone(), p.tangential_law->clone());
+      ref.bN.push_back(bn);
+      ref.bT.push_back(bt);
+    }
+  const SparseMatrix B = iface.denseB().sparseView();
+  const auto solver = contact::makeLcpSolver(scene.analysis.lcp_solver);
+  ContactCoupling coupling(iface, *solver, scene.analysis.contact);
+  std::vector<DofBlock> blocks;
+  for (const auto& s : m.structures) blocks.push_back({s.range.offset, s.range.count, s.name});
+  const SparseMatrix K = m.effectiveStiffness();
+  const auto& g = scene.ground.front();
+  std::vector<GroundInput> ground{{[mo = g.motion](double t) { return mo->acceleration(t); },
+                                   m.influenceVector(Dof::kUx)}};
+  auto integ = integrators::makeIntegrator(scene.analysis.integrator, scene.analysis.integrator_options);
+  const integrators::SecondOrderSystem sys{&m.M, &m.C, &K};
+  TransientAnalysis analysis(sys, blocks, ground, B, &coupling, *integ, scene.analysis.transient);
+  std::vector<ResponseQuantity> q;
+  for (int j = 0; j < iface.numPairs(); ++j) {
+    q.push_back(ResponseQuantity::InterfaceForce(fmt::format("N{}", j), iface.column(PairId(j))));
+    q.push_back(ResponseQuantity::InterfaceForce(fmt::format("T{}", j), iface.column(PairId(j)) + 1));
+  }
+  // Roof Ux: the top slab's master (the last slab of each building).
+  for (std::size_t s = 0; s < m.structures.size(); ++s) {
+    const SlabId top(static_cast<int>((s + 1) * static_cast<std::size_t>(scene.domain.numSlabs()) /
+                                      m.structures.size()) - 1);
+    q.push_back(ResponseQuantity::Linear(fmt::format("Ux{}", s), "m", Vector(masterRows(top).row(0).transpose())));
+  }
+  EnvelopeRecorder env(q);
+  (void)analysis.Run(env);
+  for (int j = 0; j < iface.numPairs(); ++j) {
+    ref.peak_N.push_back(env[fmt::format("N{}", j)].peak);
+    ref.peak_T.push_back(env[fmt::format("T{}", j)].peak);
+  }
+  for (std::size_t s = 0; s < m.structures.size(); ++s) ref.roof_Ux.push_back(env[fmt::format("Ux{}", s)].peak);
+  return ref;
+}
+
+TEST(CityBlock, SparseSetUpRunsLikeADenseReference) {
+  CityBlockSpec spec;
+  spec.buildings = kSanitized ? 3 : 4;
+  spec.storeys = 2;
+  spec.gap = 0.001;  // pounding at every interface
+  spec.duration = kSanitized ? 0.6 : 1.0;
+  const Scene scene = BuildCityBlock(spec);
+  const PreparedScene prepared(scene);
+  const ReferenceRun ref = runDenseReference(scene, prepared);
+  // Same rows: the sparse ones are the dense formula's nonzeros (both are one
+  // product and one sum per entry: equal to the last bit or within an ulp).
+  ASSERT_EQ(ref.bN.size(), prepared.pairRows().size());
+  for (std::size_t j = 0; j < ref.bN.size(); ++j) {
+    const auto& r = prepared.pairRows()[j];
+    EXPECT_LE((Vector(r.bN) - ref.bN[j]).lpNorm<Eigen::Infinity>(), 1e-15 * ref.bN[j].lpNorm<Eigen::Infinity>());
+    EXPECT_LE((Vector(Matrix(r.bT).col(0)) - ref.bT[j]).lpNorm<Eigen::Infinity>(),
+              1e-15 * ref.bT[j].lpNorm<Eigen::Infinity>());
+  }
+  const SceneResult run = prepared.Run(true);
+  ASSERT_EQ(run.pairs.size(), ref.peak_N.size());
+  double max_force = 0.0;
+  for (double p : ref.peak_N) max_force = std::max(max_force, p);
+  EXPECT_GT(max_force, 1.0);  // pounding happened [kN]
+  // Same LCPs from rows equal to round-off: the runs agree to round-off, amplified
+  // at most by the contact events (as in the component test below, 1e-8).
+  for (std::size_t j = 0; j < run.pairs.size(); ++j) {
+    EXPECT_NEAR(run.pairs[j].N.peak, ref.peak_N[j], 1e-8 * std::max(1.0, ref.peak_N[j])) << j;
+    EXPECT_NEAR(run.pairs[j].T.peak, ref.peak_T[j], 1e-8 * std::max(1.0, ref.peak_T[j])) << j;
+  }
+  for (std::size_t s = 0; s < run.structures.size(); ++s)
+    EXPECT_NEAR(run.structures[s].Ux.peak, ref.roof_Ux[s], 1e-8 * ref.roof_Ux[s]) << s;
 }
 
 // Runs the block's transient with the contact solved by components or whole.

@@ -414,9 +414,9 @@ json sectionOscillators(const Config& cfg, std::ostream& os) {
 
 json sectionPaper(const Config& cfg, std::ostream& os) {
   json out;
-  // Reference: Newmark with fixed steps at dt_ref, checked against 2 dt_ref. (Event
-  // location cannot be the reference here: at gap 0 the pairs touch at rest and the
-  // status chatters at fine steps, more than max_events_per_step events per step.)
+  // Reference: Newmark with fixed steps at dt_ref, checked against 2 dt_ref (fixed
+  // steps: the reference must not depend on the event location it is used to rate;
+  // the located runs converge to it, see the grid).
   const double dt_ref = cfg.quick ? 5e-5 : 1.25e-5;
   const PaperPeaks ref = runPaper("newmark", dt_ref, StepControl::kAccept, 0.0);
   const PaperPeaks ref2 = runPaper("newmark", 2 * dt_ref, StepControl::kAccept, 0.0);

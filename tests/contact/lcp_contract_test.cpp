@@ -107,8 +107,8 @@ Matrix randomNonsymmetricP(int n, std::mt19937& rng) {
   Matrix U = Matrix::Identity(n, n);
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < j; ++i) U(i, j) = 2.0 * u(rng);
-  std::vector<int> perm(static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i) perm[static_cast<size_t>(i)] = i;
+  std::vector<int> perm;  // (push_back: GCC 12 warns on vector(size_t(n)) with a signed n)
+  for (int i = 0; i < n; ++i) perm.push_back(i);
   std::shuffle(perm.begin(), perm.end(), rng);
   Matrix M(n, n);
   Vector d1(n), d2(n);

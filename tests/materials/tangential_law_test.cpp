@@ -1,99 +1,75 @@
-// Coulomb friction: the friction polygon (directions, bound factor), validation
-// and the slip state (trial / commit / revert).
-#include "materials/tangential_law_coulomb.hpp"
+// TangentialLaw, the base of every friction law: the committed / trial slip
+// state machine (OpenSees style) and its input checks, through a minimal law
+// written here the way a user extends the hierarchy.
+#include "materials/tangential_law.hpp"
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <limits>
-#include <numbers>
+#include <memory>
 
 #include "lib/core/errors.hpp"
 
 namespace abut::materials {
 namespace {
 
-constexpr double kEps = std::numeric_limits<double>::epsilon();
-
-TEST(CoulombFriction, OneTangentIsTheExactInterval) {
-  CoulombFriction::Options o;
-  o.f = 0.4;
-  o.k_t = 1.875e6;
-  CoulombFriction law(o);
-  EXPECT_EQ(law.numTangents(), 1);
-  ASSERT_EQ(law.directions().cols(), 2);
-  EXPECT_EQ(law.directions()(0, 0), 1.0);
-  EXPECT_EQ(law.directions()(0, 1), -1.0);
-  EXPECT_EQ(law.boundFactor(), 1.0);
-  EXPECT_EQ(law.coefficient(), 0.4);
-  EXPECT_EQ(law.stickCompliance(), 1.0 / 1.875e6);
-  EXPECT_FALSE(law.rigidStick());
-}
-
-TEST(CoulombFriction, TwoTangentsUseTheInscribedPolygon) {
-  CoulombFriction::Options o;
-  o.f = 0.3;
-  o.stick = CoulombFriction::Stick::kRigid;
-  o.tangents = 2;
-  o.directions = 6;
-  CoulombFriction law(o);
-  EXPECT_TRUE(law.rigidStick());
-  ASSERT_EQ(law.directions().rows(), 2);
-  ASSERT_EQ(law.directions().cols(), 6);
-  const double h = law.boundFactor();
-  EXPECT_NEAR(h, std::cos(std::numbers::pi / 6), kEps);
-  // Vertices of {q : e_k^T q <= h} lie on the unit circle: between faces k and k+1
-  // the vertex is at angle (a_k + a_k+1) / 2 and radius h / cos(pi / n_d) = 1.
-  for (int k = 0; k < 6; ++k) {
-    EXPECT_NEAR(law.directions().col(k).norm(), 1.0, 2 * kEps);
-    const double a = (2 * k + 1) * std::numbers::pi / 6;
-    const Eigen::Vector2d v(std::cos(a), std::sin(a));
-    EXPECT_NEAR(law.directions().col(k).dot(v), h, 4 * kEps);
+// A user law: a square friction set |q_T,i| <= f p in 2D, elastic or rigid stick.
+class SquareFriction final : public TangentialLaw {
+ public:
+  SquareFriction(double f, double k_t) : TangentialLaw(2), f_(f), k_t_(k_t), e_(2, 4) {
+    e_ << 1, -1, 0, 0, 0, 0, 1, -1;
   }
-}
+  std::string name() const override { return "square"; }
+  std::unique_ptr<TangentialLaw> clone() const override { return std::make_unique<SquareFriction>(*this); }
+  double coefficient() const override { return f_; }
+  const Matrix& directions() const override { return e_; }
+  double boundFactor() const override { return 1.0; }
+  double stickCompliance() const override { return k_t_ > 0.0 ? 1.0 / k_t_ : 0.0; }
 
-TEST(CoulombFriction, RejectsBadParametersNamingTheField) {
-  const auto field = [](CoulombFriction::Options o) {
-    try {
-      CoulombFriction law(o);
-    } catch (const InputError& e) {
-      return e.field();
-    }
-    return std::string("(accepted)");
-  };
-  CoulombFriction::Options o;
-  o.f = -0.1;
-  o.k_t = 1.0;
-  EXPECT_EQ(field(o), "f");
-  o.f = 0.4;
-  o.k_t = 0.0;
-  EXPECT_EQ(field(o), "kt");
-  o.k_t = 1.0;
-  o.tangents = 3;
-  EXPECT_EQ(field(o), "tangents");
-  o.tangents = 2;
-  o.directions = 2;
-  EXPECT_EQ(field(o), "directions");
-  o.directions = 4;
-  EXPECT_EQ(field(o), "(accepted)");
-}
+ private:
+  double f_, k_t_;
+  Matrix e_;
+};
 
-TEST(CoulombFriction, SlipStateCommitsAndReverts) {
-  CoulombFriction::Options o;
-  o.f = 0.4;
-  o.k_t = 1e6;
-  o.tangents = 2;
-  CoulombFriction law(o);
-  EXPECT_EQ(law.slip(), Vector::Zero(2));
-  law.SetTrialSlip(Vector::Constant(2, 1e-3));
-  EXPECT_EQ(law.slip(), Vector::Zero(2));
-  law.Revert();
-  EXPECT_EQ(law.trialSlip(), Vector::Zero(2));
-  law.SetTrialSlip(Vector::Constant(2, 2e-3));
+TEST(TangentialLaw, TrialSlipIsCommittedOrDropped) {
+  SquareFriction law(0.4, 1e6);
+  EXPECT_EQ(law.numTangents(), 2);
+  EXPECT_EQ(law.slip(), Vector::Zero(2));  // a fresh law has not slipped
+  const Vector s1 = Vector(Eigen::Vector2d(1e-3, -2e-3));
+  law.SetTrialSlip(s1);
+  EXPECT_EQ(law.trialSlip(), s1);
+  EXPECT_EQ(law.slip(), Vector::Zero(2));  // not before Commit()
   law.Commit();
-  EXPECT_EQ(law.slip(), Vector::Constant(2, 2e-3));
-  EXPECT_EQ(law.clone()->slip(), Vector::Constant(2, 2e-3));
-  EXPECT_THROW(law.SetTrialSlip(Vector::Zero(1)), InputError);
+  EXPECT_EQ(law.slip(), s1);
+  law.SetTrialSlip(Vector(Eigen::Vector2d(5e-3, 0.0)));
+  law.Revert();
+  EXPECT_EQ(law.trialSlip(), s1);  // back to the committed slip
+  EXPECT_EQ(law.slip(), s1);
+  // A clone carries the committed state (a pair built from a used prototype).
+  const auto copy = law.clone();
+  EXPECT_EQ(copy->slip(), s1);
+  EXPECT_EQ(copy->name(), "square");
+}
+
+TEST(TangentialLaw, RigidStickIsZeroCompliance) {
+  EXPECT_TRUE(SquareFriction(0.4, 0.0).rigidStick());
+  EXPECT_FALSE(SquareFriction(0.4, 1e6).rigidStick());
+  EXPECT_DOUBLE_EQ(SquareFriction(0.4, 1e6).stickCompliance(), 1e-6);
+}
+
+TEST(TangentialLaw, RejectsWrongSizeAndNonFiniteSlips) {
+  SquareFriction law(0.4, 1e6);
+  try {
+    law.SetTrialSlip(Vector::Zero(1));
+    FAIL() << "no error for a slip of size 1";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("size 1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("size 2 (the number of tangents)"), std::string::npos) << e.what();
+  }
+  Vector bad = Vector::Zero(2);
+  bad[1] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(law.SetTrialSlip(bad), InputError);
+  EXPECT_EQ(law.trialSlip(), Vector::Zero(2));  // nothing recorded on error
 }
 
 }  // namespace

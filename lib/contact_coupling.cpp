@@ -213,7 +213,10 @@ void ContactCoupling::SetOpenPair(int j, const Vector& z, const SparseMatrix& W)
   pr.slip = pr.z_t;
   pr.in_lcp = false;
   pr.damped = false;
-  pr.stability_margin = stabilityMargin(pair.normalLaw().piecewise(), W.coeff(c, c));
+  // Only a softening law has a margin below 1: look up W_cc (a search in W's
+  // column) only then.
+  const auto& form = pair.normalLaw().piecewise();
+  pr.stability_margin = stabilityMargin(form, 1.0) < 1.0 ? stabilityMargin(form, W.coeff(c, c)) : 1.0;
   auto& law = pair.normalLaw();
   if (!law.broken()) law.SetTrialPenetration(pr.penetration);
   if (auto* tl = pair.tangentialLaw()) tl->SetTrialSlip(pr.slip);
@@ -255,10 +258,12 @@ void ContactCoupling::SolveByComponents(const Vector& z_hat, const SparseMatrix&
   ++solve_stamp_;
   std::vector<char> cand(static_cast<std::size_t>(np), 0);
   for (int j = 0; j < np; ++j) {
-    if (!eligible(j)) continue;
+    // The cheap kinematic test first: eligible() asks the law (virtual calls).
     const bool was_contact = committed_status_[static_cast<std::size_t>(j)].normal == contact::NormalState::kContact;
-    cand[static_cast<std::size_t>(j)] = !problem_options_.screen_pairs || was_contact ||
-                                        z_hat[columns_[static_cast<std::size_t>(j)]] - interface_.pair(PairId(j)).gap() > 0.0;
+    cand[static_cast<std::size_t>(j)] =
+        (!problem_options_.screen_pairs || was_contact ||
+         z_hat[columns_[static_cast<std::size_t>(j)]] - interface_.pair(PairId(j)).gap() > 0.0) &&
+        eligible(j);
   }
   std::vector<int> parent(static_cast<std::size_t>(np));
   std::vector<int> local(static_cast<std::size_t>(nc), -1);  // column -> column of its component
@@ -349,8 +354,8 @@ void ContactCoupling::SolveByComponents(const Vector& z_hat, const SparseMatrix&
     // Exact inclusion: an excluded pair that would penetrate joins the candidates.
     bool added = false;
     for (int j = 0; j < np; ++j) {
-      if (cand[static_cast<std::size_t>(j)] || !eligible(j)) continue;
-      if (d.z[columns_[static_cast<std::size_t>(j)]] - interface_.pair(PairId(j)).gap() > 0.0) {
+      if (cand[static_cast<std::size_t>(j)]) continue;
+      if (d.z[columns_[static_cast<std::size_t>(j)]] - interface_.pair(PairId(j)).gap() > 0.0 && eligible(j)) {
         cand[static_cast<std::size_t>(j)] = 1;
         added = true;
       }

@@ -47,7 +47,8 @@ bool frictional(const ContactPair& pair) {
   return pair.tangentialLaw() != nullptr && pair.tangentialLaw()->coefficient() > 0.0;
 }
 
-// min over the softening segments of 1 + w S_r (1 if the law never softens).
+}  // namespace
+
 double stabilityMargin(const materials::PiecewiseLinearForm& form, double w) {
   double margin = 1.0, s = 0.0;
   for (double k : form.slope_changes) {
@@ -56,8 +57,6 @@ double stabilityMargin(const materials::PiecewiseLinearForm& form, double w) {
   }
   return margin;
 }
-
-}  // namespace
 
 // The assembled LCP of one set of pairs, split into the part that depends only
 // on W, the layout and the laws' committed forms (cached: `key`) and the part

@@ -131,6 +131,11 @@ enum class [[nodiscard]] PMatrixCheck {
 };
 const char* toString(PMatrixCheck check);
 
+// The stability margin of a pair with diagonal compliance w [m/kN]: the minimum
+// over the law's softening segments of 1 + w S_r (S_r = k_0 + ... + k_r < 0 the
+// segment slopes); 1 if the law never softens. <= 0: the pair's LCP block is not P.
+double stabilityMargin(const materials::PiecewiseLinearForm& form, double w);
+
 class ContactProblem {
  public:
   struct Options {

@@ -11,17 +11,6 @@ namespace abut {
 
 namespace {
 
-// min over the softening segments of 1 + w S_r (1 if the law never softens), as
-// contact/contact_problem.cpp reports it per pair.
-double stabilityMargin(const materials::PiecewiseLinearForm& form, double w) {
-  double margin = 1.0, s = 0.0;
-  for (double k : form.slope_changes) {
-    s += k;
-    if (s < 0.0) margin = std::min(margin, 1.0 + w * s);
-  }
-  return margin;
-}
-
 bool sameMatrix(const SparseMatrix& a, const SparseMatrix& b) {
   if (a.rows() != b.rows() || a.cols() != b.cols() || a.nonZeros() != b.nonZeros()) return false;
   if (!a.isCompressed() || !b.isCompressed()) return false;
@@ -216,7 +205,7 @@ void ContactCoupling::SetOpenPair(int j, const Vector& z, const SparseMatrix& W)
   // Only a softening law has a margin below 1: look up W_cc (a search in W's
   // column) only then.
   const auto& form = pair.normalLaw().piecewise();
-  pr.stability_margin = stabilityMargin(form, 1.0) < 1.0 ? stabilityMargin(form, W.coeff(c, c)) : 1.0;
+  pr.stability_margin = contact::stabilityMargin(form, 1.0) < 1.0 ? contact::stabilityMargin(form, W.coeff(c, c)) : 1.0;
   auto& law = pair.normalLaw();
   if (!law.broken()) law.SetTrialPenetration(pr.penetration);
   if (auto* tl = pair.tangentialLaw()) tl->SetTrialSlip(pr.slip);

@@ -31,6 +31,8 @@ Scene BuildCityBlock(const CityBlockSpec& spec) {
   require(spec.storeys >= 1 && spec.storeys <= 20, "storeys", spec.storeys, "1 ... 20");
   require(spec.pairs_per_storey == 2 || spec.pairs_per_storey == 3, "pairs_per_storey", spec.pairs_per_storey,
           "2 or 3");
+  require(spec.row_length >= 0 && (spec.row_length == 0 || spec.buildings % spec.row_length == 0), "row_length",
+          spec.row_length, fmt::format("0 or a divisor of buildings = {}", spec.buildings));
   require(spec.storey_height > 0, "storey_height", spec.storey_height, "> 0 [m]");
   require(spec.bay_x > 0, "bay_x", spec.bay_x, "> 0 [m]");
   require(spec.bay_y > 0, "bay_y", spec.bay_y, "> 0 [m]");
@@ -46,14 +48,16 @@ Scene BuildCityBlock(const CityBlockSpec& spec) {
   scene.name = fmt::format("city-block/{}x{}", spec.buildings, spec.storeys);
   Domain& d = scene.domain;
   const int N = spec.buildings, S = spec.storeys;
+  const int row = spec.row_length > 0 ? spec.row_length : N;  // index within the row: i % row
   const double h = spec.storey_height, Lx = spec.bay_x, Ly = spec.bay_y;
 
   // --- buildings: columns storey by storey, perimeter beams, one rigid slab per floor.
   std::vector<std::vector<SlabId>> slabs(static_cast<std::size_t>(N));
   for (int i = 0; i < N; ++i) {
     const StructureId b = d.AddStructure(fmt::format("B{}", i + 1));
-    const double a = spec.column_side * (1.0 + 0.25 * ((i % 3) - 1));
-    const double ms = spec.floor_mass * (1.0 + 0.2 * ((i % 2) ? 1.0 : -1.0));
+    const int li = i % row;
+    const double a = spec.column_side * (1.0 + 0.25 * ((li % 3) - 1));
+    const double ms = spec.floor_mass * (1.0 + 0.2 * ((li % 2) ? 1.0 : -1.0));
     const auto column = materials::RectangularSection(a, a, kE, kG);
     const auto beam = materials::RectangularSection(0.3, 0.6, kE, kG);
     const double x0 = i * Lx, x1 = (i + 1) * Lx;
@@ -93,8 +97,10 @@ Scene BuildCityBlock(const CityBlockSpec& spec) {
 
   // --- interfaces between neighbours.
   for (int i = 0; i + 1 < N; ++i) {
-    const double gap = spec.gap * (1.0 + 0.5 * std::sin(1.7 * i));
-    const double kc = spec.contact_stiffness * (1.0 + 0.5 * std::cos(1.3 * i));
+    if ((i + 1) % row == 0) continue;  // the next row starts: no neighbour
+    const int li = i % row;
+    const double gap = spec.gap * (1.0 + 0.5 * std::sin(1.7 * li));
+    const double kc = spec.contact_stiffness * (1.0 + 0.5 * std::cos(1.3 * li));
     materials::CoulombFriction::Options fo;
     fo.f = spec.friction;
     fo.k_t = kc;
@@ -117,7 +123,7 @@ Scene BuildCityBlock(const CityBlockSpec& spec) {
       }
     scene.interfaces.push_back(std::move(iface));
   }
-  scene.coupled = N > 1;
+  scene.coupled = !scene.interfaces.empty();
 
   AnalyticDecayingSine::Options g;
   g.u0 = spec.u0;

@@ -22,6 +22,12 @@
 // (from building i to i+1), tangent +Y; linear elastic no-tension normal law k_i,
 // Coulomb friction f with elastic stick k_t = k_i.
 //
+// Rows of `row_length` (0: one row of N): buildings i and i+1 with (i+1) a multiple
+// of it stand apart (no interface between them), and the variation above uses the
+// index within the row, so N = m * row_length gives m identical, independent rows.
+// That separates the cost of the implementation (it must be m times that of one
+// row) from the physics of longer rows (longer chains of pounding buildings).
+//
 // Ground motion: u_g = u0 exp(-2t) sin(4 pi t) along X (lib/ground_motion_analytic.hpp).
 // Units: kN, m, s, tonne.
 #include "lib/scene.hpp"
@@ -33,6 +39,7 @@ struct CityBlockSpec {
   int buildings = 10;            // N, 1 ... 100
   int storeys = 10;              // S, 1 ... 20
   int pairs_per_storey = 3;      // 2 or 3
+  int row_length = 0;            // 0: one row; else independent rows of this many (N a multiple)
   double storey_height = 3.2;    // [m]
   double bay_x = 8.0;            // L_x [m]
   double bay_y = 12.0;           // L_y [m]
@@ -50,7 +57,7 @@ struct CityBlockSpec {
 };
 
 // Throws InputError for N outside 1..100, S outside 1..20, pairs_per_storey not 2
-// or 3, non-positive sizes, masses, stiffnesses or dt.
+// or 3, row_length < 0 or not dividing N, non-positive sizes, masses, stiffnesses or dt.
 Scene BuildCityBlock(const CityBlockSpec& spec);
 
 // What the per-step work holds in memory for a prepared city block (exact counts

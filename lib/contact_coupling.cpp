@@ -41,6 +41,8 @@ struct ContactCoupling::Component {
   Vector z_hat;
   contact::ContactProblem::Result result;
   long stamp = -1;  // the SolveByComponents() call that last solved it
+  long w_id = -1;   // compliance id W was filled from (-1: none)
+  bool keep = false;  // in the trial being committed (Commit() drops the others)
 
   Component(const contact::Interface& full, std::vector<int> ids, const contact::ContactProblem::Options& options)
       : pairs(std::move(ids)), iface(full.name(), 1) {
@@ -80,12 +82,21 @@ ContactCoupling::ContactCoupling(contact::Interface& interface, const contact::L
     faces_per_pair_.push_back(t ? static_cast<int>(t->directions().cols()) : 0);
     num_functions_ += kinks_per_pair_.back() + faces_per_pair_.back();
     columns_.push_back(interface_.column(PairId(j)));
+    gap_.push_back(pair.gap());
     for (int k = 0; k <= pair.numTangents(); ++k) column_pair_.push_back(j);
     needs_rate_ = needs_rate_ || pair.normalLaw().dampingCoefficient() > 0.0;
   }
   // Damped interfaces are solved whole: the rate map is global (a simplification
   // that costs nothing for the few-pair scenes damping is used in).
   by_components_ = !needs_rate_ && interface_.numColumns() > coupling_options.component_columns;
+  lazy_open_pairs_ = by_components_ && !coupling_options.visit_open_pairs;
+  eligible_.resize(static_cast<std::size_t>(np));
+  for (int j = 0; j < np; ++j) eligible_[static_cast<std::size_t>(j)] = eligible(j) ? 1 : 0;
+  lagging_.assign(static_cast<std::size_t>(np), 0);
+  cand_.assign(static_cast<std::size_t>(np), 0);
+  parent_.resize(static_cast<std::size_t>(np));
+  groups_.resize(static_cast<std::size_t>(np));
+  local_.assign(static_cast<std::size_t>(interface_.numColumns()), -1);
   committed_status_ = problem_.committedStatus();
   committed_.r = Vector::Zero(interface_.numColumns());
   committed_.event_functions = -Vector::Ones(num_functions_);
@@ -158,8 +169,16 @@ void ContactCoupling::EventFunctions(const contact::ContactProblem::Result& res,
   int row = 0;
   for (int j = 0; j < interface_.numPairs(); ++j) {
     const auto& pair = interface_.pair(PairId(j));
-    const auto& pr = res.pairs[static_cast<std::size_t>(j)];
     const auto& form = pair.normalLaw().piecewise();
+    if (lagging_[static_cast<std::size_t>(j)] && res.status[static_cast<std::size_t>(j)] == contact::PairStatus{}) {
+      // Open and not visited (its PairResult is stale): phi from z; friction 0 (open).
+      const double pen = res.z[columns_[static_cast<std::size_t>(j)]] - gap_[static_cast<std::size_t>(j)];
+      for (int i = 0; i < kinks_per_pair_[static_cast<std::size_t>(j)]; ++i, ++row)
+        phi(row) = i >= form.numKinks() ? -1.0 : pen - form.kinks[static_cast<std::size_t>(i)];
+      for (int k = 0; k < faces_per_pair_[static_cast<std::size_t>(j)]; ++k, ++row) phi(row) = 0.0;
+      continue;
+    }
+    const auto& pr = res.pairs[static_cast<std::size_t>(j)];
     const bool broken = pr.status.normal == contact::NormalState::kBroken;
     for (int i = 0; i < kinks_per_pair_[static_cast<std::size_t>(j)]; ++i, ++row)
       phi(row) = (broken || i >= form.numKinks()) ? -1.0 : pr.penetration - form.kinks[static_cast<std::size_t>(i)];
@@ -182,7 +201,8 @@ bool ContactCoupling::AllOpen(const Vector& z_hat) const {
   if (!problem_options_.screen_pairs) return false;
   for (int j = 0; j < interface_.numPairs(); ++j) {
     if (committed_status_[static_cast<std::size_t>(j)].normal == contact::NormalState::kContact) return false;
-    if (z_hat[columns_[static_cast<std::size_t>(j)]] - interface_.pair(PairId(j)).gap() > 0.0 && eligible(j))
+    if (z_hat[columns_[static_cast<std::size_t>(j)]] - gap_[static_cast<std::size_t>(j)] > 0.0 &&
+        eligible_[static_cast<std::size_t>(j)])
       return false;
   }
   return true;
@@ -226,7 +246,16 @@ void ContactCoupling::SolveAllOpen(const Vector& z_hat, const SparseMatrix& W) {
   d.z = z_hat;
   d.pairs.resize(static_cast<std::size_t>(interface_.numPairs()));
   d.status.resize(static_cast<std::size_t>(interface_.numPairs()));
-  for (int j = 0; j < interface_.numPairs(); ++j) SetOpenPair(j, d.z, W);
+  touched_.clear();
+  for (int j = 0; j < interface_.numPairs(); ++j) {
+    if (lazy_open_pairs_ && eligible_[static_cast<std::size_t>(j)]) {
+      lagging_[static_cast<std::size_t>(j)] = 1;  // open and staying open: nothing to set
+      d.status[static_cast<std::size_t>(j)] = contact::PairStatus{};
+    } else {
+      SetOpenPair(j, d.z, W);
+      touched_.push_back(j);
+    }
+  }
   d.lcp_size = 0;
   d.lcp_solves = 0;
   d.pairs_in_lcp = 0;
@@ -245,40 +274,57 @@ void ContactCoupling::SolveByComponents(const Vector& z_hat, const SparseMatrix&
   if (!z_hat.allFinite()) throw InputError("<api> ContactCoupling", "z_hat", "non-finite entries", "finite kinematics [m]");
   auto& d = trial_detail_;
   ++solve_stamp_;
-  std::vector<char> cand(static_cast<std::size_t>(np), 0);
+  touched_.clear();
+  std::fill(cand_.begin(), cand_.end(), 0);
   for (int j = 0; j < np; ++j) {
-    // The cheap kinematic test first: eligible() asks the law (virtual calls).
-    const bool was_contact = committed_status_[static_cast<std::size_t>(j)].normal == contact::NormalState::kContact;
-    cand[static_cast<std::size_t>(j)] =
-        (!problem_options_.screen_pairs || was_contact ||
-         z_hat[columns_[static_cast<std::size_t>(j)]] - interface_.pair(PairId(j)).gap() > 0.0) &&
-        eligible(j);
+    const auto uj = static_cast<std::size_t>(j);
+    const bool was_contact = committed_status_[uj].normal == contact::NormalState::kContact;
+    if ((!problem_options_.screen_pairs || was_contact || z_hat[columns_[uj]] - gap_[uj] > 0.0) && eligible_[uj])
+      MakeCandidate(j);
   }
-  std::vector<int> parent(static_cast<std::size_t>(np));
-  std::vector<int> local(static_cast<std::size_t>(nc), -1);  // column -> column of its component
+  const bool by_structures = num_structures_ > 0;
+  parent_.resize(static_cast<std::size_t>(np + num_structures_));
+  auto& parent = parent_;
+  auto& local = local_;  // column -> column of its component (-1 between uses)
   const auto find = [&](int a) {
     while (parent[static_cast<std::size_t>(a)] != a)
       a = parent[static_cast<std::size_t>(a)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(a)])];
     return a;
   };
   for (;;) {
-    // Connected components of the candidates through W's sparsity.
+    // Connected components of the candidates: through the structures they touch
+    // (nodes np + s; a root is always the smallest pair id of its component), or
+    // else through W's sparsity.
     std::iota(parent.begin(), parent.end(), 0);
     for (int j = 0; j < np; ++j) {
-      if (!cand[static_cast<std::size_t>(j)]) continue;
+      if (!cand_[static_cast<std::size_t>(j)]) continue;
+      if (by_structures) {
+        for (int e = pair_structure_offsets_[static_cast<std::size_t>(j)];
+             e < pair_structure_offsets_[static_cast<std::size_t>(j) + 1]; ++e) {
+          const int a = find(j), b = find(np + pair_structures_[static_cast<std::size_t>(e)]);
+          if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+        }
+        continue;
+      }
       const int c0 = columns_[static_cast<std::size_t>(j)];
       const int c1 = c0 + interface_.pair(PairId(j)).numTangents();
       for (int c = c0; c <= c1; ++c)
         for (SparseMatrix::InnerIterator it(W, c); it; ++it) {
           const int k = column_pair_[static_cast<std::size_t>(it.row())];
-          if (k == j || !cand[static_cast<std::size_t>(k)] || it.value() == 0.0) continue;
+          if (k == j || !cand_[static_cast<std::size_t>(k)] || it.value() == 0.0) continue;
           const int a = find(j), b = find(k);
           if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
         }
     }
-    std::map<int, std::vector<int>> groups;
-    for (int j = 0; j < np; ++j)
-      if (cand[static_cast<std::size_t>(j)]) groups[find(j)].push_back(j);
+    // Grouped by root, the smallest pair id of a component: roots_ comes out ascending.
+    for (int root : roots_) groups_[static_cast<std::size_t>(root)].clear();
+    roots_.clear();
+    for (int j = 0; j < np; ++j) {
+      if (!cand_[static_cast<std::size_t>(j)]) continue;
+      const int root = find(j);
+      if (root == j) roots_.push_back(j);
+      groups_[static_cast<std::size_t>(root)].push_back(j);
+    }
 
     // Solve each component on its own.
     d.r.setZero(nc);
@@ -288,7 +334,8 @@ void ContactCoupling::SolveByComponents(const Vector& z_hat, const SparseMatrix&
     d.solver_status = contact::LcpStatus::kSolved;
     d.p_matrix = contact::PMatrixCheck::kNotChecked;
     d.critical_pair.reset();
-    for (auto& [root, ids] : groups) {
+    for (int root : roots_) {
+      const std::vector<int>& ids = groups_[static_cast<std::size_t>(root)];
       auto& slot = components_[ids];
       if (!slot) slot = std::make_unique<Component>(interface_, ids, problem_options_);
       Component& comp = *slot;
@@ -297,17 +344,18 @@ void ContactCoupling::SolveByComponents(const Vector& z_hat, const SparseMatrix&
       // the same z_hat and W block: its answer stands (only the components that
       // grew are solved again, so the rounds cost O(what changed), not O(all)).
       if (comp.stamp != solve_stamp_) {
-        for (int a = 0; a < m; ++a) local[static_cast<std::size_t>(comp.columns[static_cast<std::size_t>(a)])] = a;
-        comp.W.setZero();
-        for (int a = 0; a < m; ++a) {
-          const int c = comp.columns[static_cast<std::size_t>(a)];
-          comp.z_hat[a] = z_hat[c];
-          for (SparseMatrix::InnerIterator it(W, c); it; ++it) {
-            const int b = local[static_cast<std::size_t>(it.row())];
-            if (b >= 0) comp.W(b, a) = it.value();
-          }
+        for (int a = 0; a < m; ++a) comp.z_hat[a] = z_hat[comp.columns[static_cast<std::size_t>(a)]];
+        if (compliance_id_ < 0 || comp.w_id != compliance_id_) {  // the block of this W
+          for (int a = 0; a < m; ++a) local[static_cast<std::size_t>(comp.columns[static_cast<std::size_t>(a)])] = a;
+          comp.W.setZero();
+          for (int a = 0; a < m; ++a)
+            for (SparseMatrix::InnerIterator it(W, comp.columns[static_cast<std::size_t>(a)]); it; ++it) {
+              const int b = local[static_cast<std::size_t>(it.row())];
+              if (b >= 0) comp.W(b, a) = it.value();
+            }
+          for (int a = 0; a < m; ++a) local[static_cast<std::size_t>(comp.columns[static_cast<std::size_t>(a)])] = -1;
+          comp.w_id = compliance_id_;
         }
-        for (int a = 0; a < m; ++a) local[static_cast<std::size_t>(comp.columns[static_cast<std::size_t>(a)])] = -1;
         try {
           comp.result = comp.problem->Solve(t, comp.z_hat, comp.W, solver_);
         } catch (const NotPMatrixError& e) {
@@ -335,25 +383,24 @@ void ContactCoupling::SolveByComponents(const Vector& z_hat, const SparseMatrix&
 
     // z = z_hat - W r from the nonzero forces only (W is symmetric: column c is row c).
     d.z = z_hat;
-    for (int c = 0; c < nc; ++c) {
-      const double rc = d.r[c];
-      if (rc == 0.0) continue;
-      for (SparseMatrix::InnerIterator it(W, c); it; ++it) d.z[it.row()] -= it.value() * rc;
-    }
+    for (const Component* comp : trial_components_)
+      for (int c : comp->columns) {
+        const double rc = d.r[c];
+        if (rc == 0.0) continue;
+        for (SparseMatrix::InnerIterator it(W, c); it; ++it) d.z[it.row()] -= it.value() * rc;
+      }
     // Exact inclusion: an excluded pair that would penetrate joins the candidates.
     bool added = false;
     for (int j = 0; j < np; ++j) {
-      if (cand[static_cast<std::size_t>(j)]) continue;
-      if (d.z[columns_[static_cast<std::size_t>(j)]] - interface_.pair(PairId(j)).gap() > 0.0 && eligible(j)) {
-        cand[static_cast<std::size_t>(j)] = 1;
-        added = true;
-      }
+      const auto uj = static_cast<std::size_t>(j);
+      if (cand_[uj] || !eligible_[uj] || d.z[columns_[uj]] - gap_[uj] <= 0.0) continue;
+      MakeCandidate(j);
+      added = true;
     }
     if (!added) break;
   }
 
   // Per pair: the component's answer (and the same trial state on the real laws), else open.
-  std::vector<char> done(static_cast<std::size_t>(np), 0);
   for (Component* comp : trial_components_) {
     for (std::size_t a = 0; a < comp->pairs.size(); ++a) {
       const int j = comp->pairs[a];
@@ -364,11 +411,66 @@ void ContactCoupling::SolveByComponents(const Vector& z_hat, const SparseMatrix&
       if (!law.broken()) law.SetTrialPenetration(pr.penetration);
       if (auto* tl = pair.tangentialLaw()) tl->SetTrialSlip(pr.slip);
       d.status[static_cast<std::size_t>(j)] = pr.status;
-      done[static_cast<std::size_t>(j)] = 1;
+      touched_.push_back(j);
     }
   }
-  for (int j = 0; j < np; ++j)
-    if (!done[static_cast<std::size_t>(j)]) SetOpenPair(j, d.z, W);
+  // The others are open: eligible ones lag (nothing to set), the rest (broken, or
+  // laws without kinks) are set as before.
+  for (int j = 0; j < np; ++j) {
+    const auto uj = static_cast<std::size_t>(j);
+    if (cand_[uj]) continue;
+    if (lazy_open_pairs_ && eligible_[uj]) {
+      lagging_[uj] = 1;
+      d.status[uj] = contact::PairStatus{};
+    } else {
+      SetOpenPair(j, d.z, W);
+      touched_.push_back(j);
+    }
+  }
+}
+
+void ContactCoupling::SetDofStructures(const std::vector<int>& structure_of_dof) {
+  const int np = interface_.numPairs();
+  pair_structure_offsets_.assign(1, 0);
+  pair_structures_.clear();
+  num_structures_ = 0;
+  std::vector<int> mine;
+  for (int j = 0; j < np; ++j) {
+    const auto& pair = interface_.pair(PairId(j));
+    mine.clear();
+    const auto add = [&](Eigen::Index dof) {
+      if (dof < 0 || dof >= static_cast<Eigen::Index>(structure_of_dof.size()))
+        throw InputError("<api> ContactCoupling", "structure_of_dof", std::to_string(structure_of_dof.size()),
+                         fmt::format("a structure for DOF {} of pair {}", dof, pair.name()));
+      const int s = structure_of_dof[static_cast<std::size_t>(dof)];
+      if (s < 0) throw InputError("<api> ContactCoupling", "structure_of_dof", std::to_string(s), "a structure >= 0");
+      if (std::find(mine.begin(), mine.end(), s) == mine.end()) mine.push_back(s);
+      num_structures_ = std::max(num_structures_, s + 1);
+    };
+    for (SparseVector::InnerIterator it(pair.bN()); it; ++it) add(it.index());
+    for (int k = 0; k < pair.bT().outerSize(); ++k)
+      for (SparseMatrix::InnerIterator it(pair.bT(), k); it; ++it) add(it.row());
+    pair_structures_.insert(pair_structures_.end(), mine.begin(), mine.end());
+    pair_structure_offsets_.push_back(static_cast<int>(pair_structures_.size()));
+  }
+}
+
+void ContactCoupling::CatchUp(int j) {
+  const auto uj = static_cast<std::size_t>(j);
+  if (!lagging_[uj]) return;
+  lagging_[uj] = 0;
+  // The normal law did not change while open (d <= 0); the slip followed z_T.
+  if (auto* tl = interface_.pair(PairId(j)).tangentialLaw()) {
+    const int nt = interface_.pair(PairId(j)).numTangents();
+    slip_scratch_ = committed_detail_.z.segment(columns_[uj] + 1, nt);
+    tl->SetTrialSlip(slip_scratch_);
+    tl->Commit();
+  }
+}
+
+void ContactCoupling::MakeCandidate(int j) {
+  CatchUp(j);
+  cand_[static_cast<std::size_t>(j)] = 1;
 }
 
 void ContactCoupling::FinishTrial() {
@@ -403,22 +505,28 @@ const StepContactResult& ContactCoupling::Solve(const Vector& z_hat, const Spars
 
 void ContactCoupling::Commit() {
   if (trial_direct_) {
-    // The laws' trial states were set here (all open / components): accept them.
-    for (int j = 0; j < interface_.numPairs(); ++j) {
+    // The laws' trial states were set here (all open / components) for the
+    // touched pairs: accept them (lagging pairs have nothing to accept).
+    for (int j : touched_) {
       auto& pair = interface_.pair(PairId(j));
       pair.normalLaw().Commit();
       if (auto* tl = pair.tangentialLaw()) tl->Commit();
+      eligible_[static_cast<std::size_t>(j)] = eligible(j) ? 1 : 0;
     }
   } else {
     problem_.Commit();
+    for (int j = 0; j < interface_.numPairs(); ++j) eligible_[static_cast<std::size_t>(j)] = eligible(j) ? 1 : 0;
   }
   if (by_components_) {
     // Components solved by the committed trial stay in step with the real laws;
     // the others are stale now.
-    for (Component* comp : trial_components_) comp->problem->Commit();
+    for (Component* comp : trial_components_) {
+      comp->problem->Commit();
+      comp->keep = true;
+    }
     for (auto it = components_.begin(); it != components_.end();) {
-      const bool used = std::find(trial_components_.begin(), trial_components_.end(), it->second.get()) !=
-                        trial_components_.end();
+      const bool used = it->second->keep;
+      it->second->keep = false;
       it = used ? std::next(it) : components_.erase(it);
     }
   }

@@ -36,6 +36,16 @@
 //    components are solved again). The result equals the full ContactProblem's
 //    (same forces, status, trial states); cost O(pairs + sum over components of
 //    their LCP cost).
+//    Open pairs that stay open are not visited beyond the candidate scan (a few
+//    contiguous arrays): their laws keep the state of the commit at which they
+//    were last touched ("lagging"). That is exact because an open pair's state
+//    follows from its kinematics alone: a normal law does not change at d <= 0
+//    (materials/normal_law.hpp), and the slip of an open pair is z_T. When a
+//    lagging pair becomes a candidate, its slip is set to the committed z_T
+//    first. Their entries of trialDetail().pairs are then not refreshed (status,
+//    r and z are). Without this, the per-pair visits of every law and result
+//    object (scattered on the heap) made the time per step grow faster than the
+//    number of pairs once they left the cache (docs/benchmarks.md, scaling).
 #include <map>
 #include <memory>
 #include <vector>
@@ -53,6 +63,10 @@ class ContactCoupling final : public StepContact {
     // Interfaces with more columns are solved by components (see above); <= 0:
     // always by components.
     int component_columns = 64;
+    // Component mode: also give open pairs that stay open a trial state at every
+    // step (no lagging, see above). The same numbers, slower; kept as the
+    // reference the lagging is tested against.
+    bool visit_open_pairs = false;
   };
 
   // interface and solver must outlive the coupling.
@@ -70,6 +84,11 @@ class ContactCoupling final : public StepContact {
   // nothing has slipped yet).
   Vector InitialForces(const Vector& z0) override;
   void SetEventFunctionsWanted(bool wanted) override { event_functions_wanted_ = wanted; }
+  // Component mode: pairs are grouped through the structures they touch (O(candidates)
+  // per step) instead of W's sparsity (which reads W's columns), and the components'
+  // W blocks are kept while the compliance id stays the same.
+  void SetDofStructures(const std::vector<int>& structure_of_dof) override;
+  void SetComplianceId(long id) override { compliance_id_ = id; }
   void SetRate(double a1, const Vector& zdot_offset) override {
     rate_.a1 = a1;
     rate_.zdot_offset = zdot_offset;
@@ -103,6 +122,10 @@ class ContactCoupling final : public StepContact {
   void SetOpenPair(int j, const Vector& z, const SparseMatrix& W);
   void FinishTrial();
   bool eligible(int j) const;
+  // A lagging pair gets the slip of the last commit (z_T then) before it joins an LCP.
+  void CatchUp(int j);
+  // Marks pair j a candidate of this step (catching its laws up first).
+  void MakeCandidate(int j);
 
   contact::Interface& interface_;
   const contact::LcpSolver& solver_;
@@ -111,8 +134,19 @@ class ContactCoupling final : public StepContact {
   bool needs_rate_ = false;
   contact::ContactProblem::RateMap rate_;
   std::vector<int> kinks_per_pair_, faces_per_pair_, columns_;
+  // Per pair, contiguous (the candidate scan reads only these, z_hat and the status).
+  std::vector<double> gap_;
+  std::vector<char> eligible_;  // unbroken with kinks (committed state; refreshed at commit)
+  std::vector<char> lagging_;   // laws hold an earlier commit's state (component mode)
+  std::vector<int> touched_;    // pairs whose laws got a trial state in the last Solve()
+  // The structures each pair touches (pair j: pair_structures_[offsets[j] .. offsets[j+1])),
+  // empty until SetDofStructures().
+  std::vector<int> pair_structure_offsets_, pair_structures_;
+  int num_structures_ = 0;
+  long compliance_id_ = -1;  // -1: unknown (W blocks are refilled at every step)
   int num_functions_ = 0;
   bool by_components_ = false;
+  bool lazy_open_pairs_ = false;  // component mode without visit_open_pairs
   StepContactResult trial_, committed_;
   contact::ContactProblem::Result trial_detail_, committed_detail_;
   contact::InterfaceStatus committed_status_;
@@ -129,7 +163,12 @@ class ContactCoupling final : public StepContact {
   std::vector<Component*> trial_components_;  // solved by the last Solve()
   int largest_component_ = 0;
   long solve_stamp_ = 0;  // counts SolveByComponents() calls
-  std::vector<Vector> scratch_slip_;  // per frictional pair, size n_t
+  // Scratch of SolveByComponents (kept to avoid per-step allocations).
+  std::vector<char> cand_;
+  std::vector<int> parent_, local_;
+  std::vector<std::vector<int>> groups_;  // pairs of a component, by its root
+  std::vector<int> roots_;
+  Vector slip_scratch_;
 };
 
 }  // namespace abut

@@ -1,5 +1,7 @@
 #include "lib/effective_stiffness.hpp"
 
+#include <atomic>
+
 #include <algorithm>
 
 #include "lib/core/errors.hpp"
@@ -80,8 +82,10 @@ const EffectiveStiffness::Factor& EffectiveStiffness::factor(const integrators::
 
 std::unique_ptr<EffectiveStiffness::Factor> EffectiveStiffness::Build(
     const integrators::EffectiveCoefficients& c) const {
+  static std::atomic<long> next_id{1};
   auto f = std::make_unique<Factor>();
   f->coefficients = c;
+  f->id = next_id++;
   SparseMatrix Khat = c.a0 * M_ + K_;
   if (C_.nonZeros() > 0) Khat += c.a1 * C_;
   for (const auto& b : blocks_) {

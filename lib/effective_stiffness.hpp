@@ -45,6 +45,9 @@ class EffectiveStiffness final {
   // The factor of one K_hat, with Phi and W for the interface columns B.
   struct Factor {
     integrators::EffectiveCoefficients coefficients;
+    // Unique in the process (a counter): W changes exactly when the factor does,
+    // so the id lets a contact model keep what it derives from W (StepContact).
+    long id = 0;
     std::vector<Eigen::LLT<Matrix>> dense;                          // per block (dense ones)
     std::vector<std::unique_ptr<Eigen::SimplicialLDLT<SparseMatrix>>> sparse;  // per block (sparse ones)
     SparseMatrix Phi;  // n x nc
@@ -67,6 +70,7 @@ class EffectiveStiffness final {
   void Solve(const Factor& f, const Vector& b, Vector& x) const;
 
   int factorizations() const { return factorizations_; }
+  const std::vector<DofBlock>& blocks() const { return blocks_; }
   int size() const { return static_cast<int>(M_.rows()); }
   int interfaceColumns() const { return static_cast<int>(B_.cols()); }
 

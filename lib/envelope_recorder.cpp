@@ -6,17 +6,20 @@
 
 namespace abut {
 
-EnvelopeRecorder::EnvelopeRecorder(std::vector<ResponseQuantity> quantities) : quantities_(std::move(quantities)) {
-  for (const auto& q : quantities_) {
+EnvelopeRecorder::EnvelopeRecorder(std::vector<ResponseQuantity> quantities) {
+  values_.reserve(quantities.size());
+  for (auto& q : quantities) {
     index_.emplace(q.name, envelopes_.size());  // keeps the first of a repeated name
     envelopes_.push_back({q.name, q.unit});
+    values_.push_back(std::move(q.value));
   }
+  extremes_.resize(values_.size());
 }
 
 void EnvelopeRecorder::Record(const StepSample& sample) {
-  for (std::size_t i = 0; i < quantities_.size(); ++i) {
-    const double q = quantities_[i].value(sample);
-    auto& e = envelopes_[i];
+  for (std::size_t i = 0; i < values_.size(); ++i) {
+    const double q = values_[i](sample);
+    auto& e = extremes_[i];
     if (std::abs(q) > e.peak) {
       e.peak = std::abs(q);
       e.time = sample.t;
@@ -26,9 +29,22 @@ void EnvelopeRecorder::Record(const StepSample& sample) {
   }
 }
 
-const Envelope& EnvelopeRecorder::operator[](const std::string& name) const {
-  if (const auto it = index_.find(name); it != index_.end()) return envelopes_[it->second];
-  throw InputError("<api>", "envelope", name, "the name of a recorded quantity");
+const std::vector<Envelope>& EnvelopeRecorder::envelopes() const {
+  for (std::size_t i = 0; i < extremes_.size(); ++i) {
+    const auto& x = extremes_[i];
+    auto& e = envelopes_[i];
+    e.peak = x.peak, e.time = x.time, e.max = x.max, e.min = x.min;
+  }
+  return envelopes_;
+}
+
+Envelope EnvelopeRecorder::operator[](const std::string& name) const {
+  const auto it = index_.find(name);
+  if (it == index_.end()) throw InputError("<api>", "envelope", name, "the name of a recorded quantity");
+  Envelope e = envelopes_[it->second];
+  const auto& x = extremes_[it->second];
+  e.peak = x.peak, e.time = x.time, e.max = x.max, e.min = x.min;
+  return e;
 }
 
 }  // namespace abut

@@ -1,6 +1,10 @@
 #pragma once
 // EnvelopeRecorder: peak absolute value of each quantity over the run and the
 // time it occurs (every committed step and sub-step counts, on the grid or not).
+//
+// A city block records ~3 quantities per interface pair, thousands per step: the
+// per-step data (the value functions and 4 doubles per quantity) is kept apart
+// from the names, so that a step streams through two compact arrays.
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -21,13 +25,18 @@ class EnvelopeRecorder final : public Recorder {
  public:
   explicit EnvelopeRecorder(std::vector<ResponseQuantity> quantities);
   void Record(const StepSample& sample) override;
-  const std::vector<Envelope>& envelopes() const { return envelopes_; }
-  // The first quantity of that name (O(1)); throws InputError if there is none.
-  const Envelope& operator[](const std::string& name) const;
+  // The envelopes so far (a snapshot, refreshed by each call).
+  const std::vector<Envelope>& envelopes() const;
+  // The first quantity of that name (O(1)), a snapshot; throws InputError if there is none.
+  Envelope operator[](const std::string& name) const;
 
  private:
-  std::vector<ResponseQuantity> quantities_;
-  std::vector<Envelope> envelopes_;
+  struct Extremes {
+    double peak = 0.0, time = 0.0, max = 0.0, min = 0.0;
+  };
+  std::vector<std::function<double(const StepSample&)>> values_;
+  std::vector<Extremes> extremes_;
+  mutable std::vector<Envelope> envelopes_;  // names and units; the numbers copied on read
   std::unordered_map<std::string, std::size_t> index_;  // name -> first envelope of that name
 };
 

@@ -56,6 +56,14 @@ class StepContact {
   // control says so, and a model may then leave them unevaluated (stale).
   virtual void SetEventFunctionsWanted(bool /*wanted*/) {}
   virtual void SetRate(double /*a1*/, const Vector& /*zdot_offset*/) {}
+  // Optional knowledge a model may use to save work (defaults: ignored).
+  // * The structure (independent block of K_hat) of each DOF, once: columns whose
+  //   rows touch no common structure have W_ij = 0.
+  // * Before every Solve(), an id of W that changes whenever W does (the
+  //   analysis numbers its factorizations), so that what is derived from W can
+  //   be kept across steps. Without it, W may differ at every call.
+  virtual void SetDofStructures(const std::vector<int>& /*structure_of_dof*/) {}
+  virtual void SetComplianceId(long /*id*/) {}
 };
 
 }  // namespace abut

@@ -44,7 +44,14 @@ TransientAnalysis::TransientAnalysis(const integrators::SecondOrderSystem& syste
   if (contact_ && contact_->columns() != B_.cols())
     throw InputError("<api>", "contact columns", std::to_string(contact_->columns()),
                      fmt::format("the {} columns of B", B_.cols()));
-  if (contact_) contact_->SetEventFunctionsWanted(options_.step_control == StepControl::kLocate);
+  if (contact_) {
+    contact_->SetEventFunctionsWanted(options_.step_control == StepControl::kLocate);
+    std::vector<int> structure_of_dof(static_cast<std::size_t>(n), -1);
+    const auto& blocks = stiffness_.blocks();
+    for (std::size_t s = 0; s < blocks.size(); ++s)
+      for (int k = 0; k < blocks[s].size; ++k) structure_of_dof[static_cast<std::size_t>(blocks[s].offset + k)] = int(s);
+    contact_->SetDofStructures(structure_of_dof);
+  }
 }
 
 void TransientAnalysis::Load(double t, Vector& f, Vector& ag) const {
@@ -68,6 +75,7 @@ void TransientAnalysis::TrialStep(double h, Trial& trial) {
       contact_->SetRate(factor.coefficients.a1, trial.zdot_offset);
     }
     trial.z.noalias() = Bt_ * trial.u_hat;
+    contact_->SetComplianceId(factor.id);
     trial.contact = &contact_->Solve(trial.z, factor.W, t_ + h);
     ++stats_.lcp_solves;
     stats_.lcp_iterations += trial.contact->lcp_iterations;

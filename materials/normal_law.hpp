@@ -22,7 +22,10 @@
 // accepts it and Revert() drops it (event location re-solves a step several times).
 // piecewise(), force() and broken() always describe the COMMITTED state: within a
 // step the law is holonomic (force from the current d only); memory such as
-// fracture acts from the next step on.
+// fracture acts from the next step on. An open pair (d <= 0) must not change the
+// state: the coupling of large interfaces does not visit open pairs
+// (lib/contact_coupling.hpp), so a law whose memory evolved at d <= 0 would be
+// stepped wrongly there.
 //
 // Viscous contact damping (optional, c_n >= 0): the contact problem adds
 // c_n * zdot_N to the force of a pair while the elastic force p(d) > 0 (see

@@ -634,11 +634,12 @@ json sectionScaling(const Config& cfg, std::ostream& os) {
   os << fmt::format("  {:>4} {:>4} {:>6} {:>6} {:>7} {:>7} {:>10} {:>9} {:>10} {:>7} {:>7} {:>5} {:>8} {:>8} {:>9} {:>7}\n",
                     "N", "S", "DOF", "pairs", "nnz(B)", "prep s", "loop us/st", "us/st/bld", "run us/st", "run s",
                     "piv/st", "comp", "peak kN", "rows MB", "factor MB", "RSS MB");
-  const auto measure = [&](int N, int S) {
+  const auto measure = [&](int N, int S, int row_length) {
     const bool reset = resetPeakRss();
     CityBlockSpec spec;
     spec.buildings = N;
     spec.storeys = S;
+    spec.row_length = row_length;
     spec.duration = duration;
     Scene scene = BuildCityBlock(spec);
     const double t_prep = cpuNow();
@@ -664,18 +665,18 @@ json sectionScaling(const Config& cfg, std::ostream& os) {
                       N, S, st.dof, st.pairs, prepared.B().nonZeros(), prep_s, b.us_per_step, b.us_per_step / N,
                       run_us, run_s, b.lcp_per_step, b.largest_component, b.peak_force, double(rows.rowBytes()) / 1e6,
                       double(st.factor_bytes) / 1e6, rss, reset ? "" : " (monotone)");
-    return json{{"N", N}, {"S", S}, {"dof", st.dof}, {"pairs", st.pairs}, {"nnz_B", prepared.B().nonZeros()},
+    return json{{"N", N}, {"S", S}, {"row_length", row_length}, {"dof", st.dof}, {"pairs", st.pairs}, {"nnz_B", prepared.B().nonZeros()},
                 {"steps", b.steps}, {"prepare_s", prep_s}, {"loop_us_per_step", b.us_per_step},
                 {"run_us_per_step", run_us}, {"run_s", run_s}, {"lcp_pivots_per_step", b.lcp_per_step},
                 {"largest_component_pairs", b.largest_component}, {"peak_pair_force_kN", b.peak_force},
                 {"interface_row_bytes", rows.rowBytes()}, {"factor_phi_w_bytes", st.factor_bytes},
                 {"peak_rss_MB", rss}, {"peak_rss_per_size", reset}};
   };
-  const auto fit = [&](const char* key, const std::vector<int>& sizes, int fixed, bool vary_n) {
+  const auto fit = [&](const char* key, const std::vector<int>& sizes, int fixed, bool vary_n, int row_length = 0) {
     std::vector<double> xs, t, tr, mem, prep, rss;
     json rows = json::array();
     for (int v : sizes) {
-      const json j = vary_n ? measure(v, fixed) : measure(fixed, v);
+      const json j = vary_n ? measure(v, fixed, row_length) : measure(fixed, v, 0);
       rows.push_back(j);
       xs.push_back(v), t.push_back(j["loop_us_per_step"]), tr.push_back(j["run_us_per_step"]);
       mem.push_back(j["factor_phi_w_bytes"]), prep.push_back(j["prepare_s"]), rss.push_back(j["peak_rss_MB"]);
@@ -701,6 +702,10 @@ json sectionScaling(const Config& cfg, std::ostream& os) {
   };
   fit("N", cfg.quick ? std::vector<int>{2, 5, 10, 20} : std::vector<int>{2, 5, 10, 20, 50, 100}, 10, true);
   fit("S", cfg.quick ? std::vector<int>{2, 5, 10} : std::vector<int>{2, 5, 10, 20}, 10, false);
+  // The same N, as independent rows of 10 (CityBlockSpec::row_length): the physics
+  // per building no longer changes with N, so what is left is the implementation.
+  os << "  independent rows of 10 buildings (the physics of one row, repeated N/10 times):\n";
+  fit("Nrows", cfg.quick ? std::vector<int>{10, 20} : std::vector<int>{10, 20, 50, 100}, 10, true, 10);
   return out;
 }
 

@@ -53,6 +53,47 @@ TEST(CityBlock, RejectsSizesOutOfRange) {
   spec = {};
   spec.pairs_per_storey = 4;
   EXPECT_THROW(BuildCityBlock(spec), InputError);
+  spec = {};
+  spec.buildings = 10;
+  spec.row_length = 3;  // does not divide 10
+  EXPECT_THROW(BuildCityBlock(spec), InputError);
+  spec.row_length = -1;
+  EXPECT_THROW(BuildCityBlock(spec), InputError);
+}
+
+// Independent rows (row_length) are copies of one row: the same peaks building by
+// building and pair by pair, to round-off (the rows share one analysis, so the
+// LCP components, not the numbers, are what differ).
+TEST(CityBlock, IndependentRowsRepeatOneRowExactly) {
+  CityBlockSpec one;
+  one.buildings = 4;
+  one.storeys = 2;
+  one.gap = 0.002;
+  one.duration = 1.0;
+  CityBlockSpec three = one;
+  three.buildings = 12;
+  three.row_length = 4;
+  const Scene s1 = BuildCityBlock(one), s3 = BuildCityBlock(three);
+  ASSERT_EQ(s3.interfaces.size(), 3u * s1.interfaces.size());
+  const SceneResult r1 = PreparedScene(s1).Run(), r3 = PreparedScene(s3).Run();
+  ASSERT_EQ(r3.structures.size(), 3u * r1.structures.size());
+  ASSERT_EQ(r3.pairs.size(), 3u * r1.pairs.size());
+  double max_force = 0.0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    for (std::size_t b = 0; b < r1.structures.size(); ++b) {
+      const auto& x = r1.structures[b];
+      const auto& y = r3.structures[k * r1.structures.size() + b];
+      EXPECT_NEAR(y.Hx.peak, x.Hx.peak, 1e-9 * x.Hx.peak) << k << " " << b;
+      EXPECT_NEAR(y.Ux.peak, x.Ux.peak, 1e-9 * x.Ux.peak) << k << " " << b;
+    }
+    for (std::size_t j = 0; j < r1.pairs.size(); ++j) {
+      const auto& x = r1.pairs[j];
+      const auto& y = r3.pairs[k * r1.pairs.size() + j];
+      EXPECT_NEAR(y.N.peak, x.N.peak, 1e-9 * std::max(1.0, x.N.peak)) << k << " " << j;
+      max_force = std::max(max_force, x.N.peak);
+    }
+  }
+  EXPECT_GT(max_force, 1.0);  // the rows pound [kN]
 }
 
 TEST(CityBlock, PerStepMemoryGrowsLinearlyWithTheRow) {
@@ -281,6 +322,143 @@ TEST(CityBlock, ComponentWiseContactEqualsTheWholeInterfaceLcp) {
   // run in another order), amplified at most by the few hundred contact events.
   for (std::size_t i = 0; i < whole.peaks.size(); ++i)
     EXPECT_NEAR(parts.peaks[i], whole.peaks[i], 1e-8 * std::max(1.0, std::abs(whole.peaks[i]))) << i;
+}
+
+// Every committed step's time, forces and statuses.
+struct History final : Recorder {
+  std::vector<double> t;
+  std::vector<Vector> r;
+  std::vector<std::vector<int>> status;
+  void Record(const StepSample& s) override {
+    t.push_back(s.t);
+    r.push_back(*s.r);
+    status.push_back(*s.contact_status);
+  }
+};
+
+// Forwards to a coupling but hides the analysis' hints (structures of the DOFs,
+// compliance ids): the coupling must then group by W's sparsity and refill its
+// W blocks at every step.
+class WithoutHints final : public StepContact {
+ public:
+  explicit WithoutHints(StepContact& inner) : inner_(inner) {}
+  const StepContactResult& Solve(const Vector& z_hat, const SparseMatrix& W, double t) override {
+    return inner_.Solve(z_hat, W, t);
+  }
+  void Commit() override { inner_.Commit(); }
+  void Revert() override { inner_.Revert(); }
+  const std::vector<int>& committedStatus() const override { return inner_.committedStatus(); }
+  const Vector& committedEventFunctions() const override { return inner_.committedEventFunctions(); }
+  int columns() const override { return inner_.columns(); }
+  bool needsRate() const override { return inner_.needsRate(); }
+  Vector InitialForces(const Vector& z0) override { return inner_.InitialForces(z0); }
+  void SetEventFunctionsWanted(bool wanted) override { inner_.SetEventFunctionsWanted(wanted); }
+  void SetRate(double a1, const Vector& zdot_offset) override { inner_.SetRate(a1, zdot_offset); }
+
+ private:
+  StepContact& inner_;
+};
+
+History runHistory(const PreparedScene& prepared, const ContactCoupling::Options& options, StepControl control,
+                   bool hints = true) {
+  const auto& m = prepared.model();
+  contact::Interface iface("block", m.size());
+  for (const auto& row : prepared.pairRows())
+    iface.addPair(row.name, row.bN, row.bT, row.spec->gap, row.spec->normal_law->clone(),
+                  row.spec->tangential_law->clone());
+  const auto solver = contact::makeLcpSolver("lemke");
+  ContactCoupling coupling(iface, *solver, {}, options);
+  WithoutHints hidden(coupling);
+  StepContact* contact = hints ? static_cast<StepContact*>(&coupling) : &hidden;
+  std::vector<DofBlock> blocks;
+  for (const auto& st : m.structures) blocks.push_back({st.range.offset, st.range.count, st.name});
+  const SparseMatrix K = m.effectiveStiffness();
+  const auto& g = prepared.scene().ground.front();
+  // Along X as the scene says, and a slower copy along Y so that the pairs slide.
+  std::vector<GroundInput> ground{{[mo = g.motion](double t) { return mo->acceleration(t); },
+                                   m.influenceVector(Dof::kUx)},
+                                  {[mo = g.motion](double t) { return 0.8 * mo->acceleration(0.7 * t); },
+                                   m.influenceVector(Dof::kUy)}};
+  auto integ = integrators::makeIntegrator("houbolt");
+  const integrators::SecondOrderSystem sys{&m.M, &m.C, &K};
+  const SparseMatrix B = prepared.B();
+  TransientAnalysis analysis(sys, blocks, ground, B, contact, *integ,
+                             {.dt = 2e-3, .duration = 1.5, .step_control = control});
+  History h;
+  (void)analysis.Run(h);
+  return h;
+}
+
+// Open pairs are not visited in component mode (their laws lag and catch up when
+// they come back, lib/contact_coupling.hpp). With friction the catch-up matters:
+// a pair that returns with a wrong slip has a wrong stick force.
+// * Fixed steps: against the whole-interface LCP, which visits every pair at
+//   every step (equal to round-off: the sums in z = z_hat - W r run in another order).
+// * Event location (event functions of lagging pairs from z; rejected trials leave
+//   lagging flags behind): against component mode visiting every pair, the same
+//   arithmetic, so bit for bit. (The whole-interface LCP is not the reference
+//   here: its round-off differs, and grazing contacts, penetrations within the
+//   event dead band, make the located event sequences part at about t = 0.35 s.)
+TEST(CityBlock, OpenPairsThatAreNotVisitedRejoinWithTheRightSlip) {
+  CityBlockSpec spec;
+  spec.buildings = 4;
+  spec.storeys = 2;
+  spec.gap = 0.002;  // contact comes and goes at every interface
+  spec.friction = 0.5;
+  const Scene scene = BuildCityBlock(spec);
+  const PreparedScene prepared(scene);
+  for (const StepControl control : {StepControl::kAccept, StepControl::kLocate}) {
+    const bool located = control == StepControl::kLocate;
+    const History whole =
+        runHistory(prepared, {.component_columns = located ? 0 : 1000, .visit_open_pairs = true}, control);
+    const History parts = runHistory(prepared, {.component_columns = 0}, control);
+    ASSERT_EQ(whole.t.size(), parts.t.size());
+    int contact_steps = 0, returns = 0;
+    double max_t = 0.0, max_n = 0.0, max_diff = 0.0;
+    for (std::size_t k = 0; k < whole.t.size(); ++k) {
+      ASSERT_EQ(whole.t[k], parts.t[k]) << k;
+      max_n = std::max(max_n, whole.r[k].cwiseAbs().maxCoeff());
+      EXPECT_EQ(whole.status[k], parts.status[k]) << "step " << k;
+      contact_steps += whole.r[k].cwiseAbs().maxCoeff() > 0.0;
+      for (Eigen::Index c = 1; c < whole.r[k].size(); c += 2) max_t = std::max(max_t, std::abs(whole.r[k][c]));
+      max_diff = std::max(max_diff, (whole.r[k] - parts.r[k]).lpNorm<Eigen::Infinity>());
+      if (k > 0)
+        for (std::size_t j = 0; j < whole.status[k].size(); ++j)
+          returns += whole.status[k][j] != whole.status[k - 1][j] && whole.r[k][2 * static_cast<Eigen::Index>(j)] > 0;
+    }
+    EXPECT_GT(contact_steps, 50);
+    EXPECT_GT(returns, 10);     // pairs re-enter contact after open phases
+    EXPECT_GT(max_t, 1.0);      // friction forces act [kN]
+    EXPECT_LE(max_diff, located ? 0.0 : 1e-9 * max_n) << (located ? "located" : "fixed");
+  }
+}
+
+// The analysis tells the coupling which structure each DOF belongs to (pairs are
+// then grouped through the structures, O(candidates)) and numbers its W's (the
+// components keep their W blocks while the number stays). Hiding both must give
+// the same steps bit for bit: the components come out the same, in the same
+// order, with the same W blocks. Event location runs sub-steps with other
+// factors, so W changes back and forth there.
+TEST(CityBlock, GroupingThroughStructuresEqualsGroupingThroughW) {
+  CityBlockSpec spec;
+  spec.buildings = 5;
+  spec.storeys = 2;
+  spec.gap = 0.002;
+  const Scene scene = BuildCityBlock(spec);
+  const PreparedScene prepared(scene);
+  for (const StepControl control : {StepControl::kAccept, StepControl::kLocate}) {
+    const History with = runHistory(prepared, {.component_columns = 0}, control, true);
+    const History without = runHistory(prepared, {.component_columns = 0}, control, false);
+    ASSERT_EQ(with.t.size(), without.t.size());
+    int contact_steps = 0;
+    for (std::size_t k = 0; k < with.t.size(); ++k) {
+      ASSERT_EQ(with.t[k], without.t[k]) << k;
+      ASSERT_EQ(with.status[k], without.status[k]) << k;
+      ASSERT_EQ(with.r[k], without.r[k]) << k;
+      contact_steps += with.r[k].cwiseAbs().maxCoeff() > 0.0;
+    }
+    EXPECT_GT(contact_steps, 50);
+  }
 }
 
 }  // namespace

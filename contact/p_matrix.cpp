@@ -96,7 +96,33 @@ PMatrixReport isPMatrix(const Matrix& M, const PMatrixOptions& options) {
       if (!(d > threshold * std::max(M(i, i), M(j, j)))) return fail({i, j}, d, "principal minors of order 2");
     }
 
+  // The sufficient tests (O(n^3)) prove "yes" for the common case, a stable
+  // structure with monotone laws. Above kExactFirstMax they go first: the exact
+  // test costs O(2^n n), and the interface problems of a city block ask it of
+  // every new component (up to 16 pairs: 2^16 nodes).
+  constexpr int kExactFirstMax = 8;
+  const auto sufficient = [&]() -> bool {
+    const Matrix sym = 0.5 * (M + M.transpose());
+    const Eigen::LLT<Matrix> llt(sym);
+    if (llt.info() == Eigen::Success && llt.matrixL().toDenseMatrix().diagonal().minCoeff() > std::sqrt(threshold)) {
+      report.method = "positive definite symmetric part";
+      return true;
+    }
+    Matrix Z = -M.cwiseAbs();
+    Z.diagonal() = M.diagonal().cwiseAbs();
+    const Vector x = Z.partialPivLu().solve(Vector::Ones(n));
+    if (x.allFinite() && x.minCoeff() > 0.0 && (Z * x).minCoeff() > 0.0) {
+      report.method = "H-matrix with positive diagonal";
+      return true;
+    }
+    return false;
+  };
+
   if (n <= options.exact_max_size) {
+    if (n > kExactFirstMax && sufficient()) {
+      report.verdict = PMatrixVerdict::kYes;
+      return report;
+    }
     ExactTest test(n, threshold);
     std::vector<int> labels(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) labels[static_cast<size_t>(i)] = i;
@@ -112,25 +138,9 @@ PMatrixReport isPMatrix(const Matrix& M, const PMatrixOptions& options) {
   std::vector<int> all(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) all[static_cast<size_t>(i)] = i;
   if (!(det > 0.0)) return fail(all, det, "determinant of M");
-
-  const Matrix sym = 0.5 * (M + M.transpose());
-  const Eigen::LLT<Matrix> llt(sym);
-  if (llt.info() == Eigen::Success && llt.matrixL().toDenseMatrix().diagonal().minCoeff() > std::sqrt(threshold)) {
+  if (sufficient()) {
     report.verdict = PMatrixVerdict::kYes;
-    report.method = "positive definite symmetric part";
     return report;
-  }
-
-  Matrix Z = -M.cwiseAbs();
-  Z.diagonal() = M.diagonal().cwiseAbs();
-  const Vector x = Z.partialPivLu().solve(Vector::Ones(n));
-  if (x.allFinite() && x.minCoeff() > 0.0) {
-    const Vector Zx = Z * x;
-    if (Zx.minCoeff() > 0.0) {
-      report.verdict = PMatrixVerdict::kYes;
-      report.method = "H-matrix with positive diagonal";
-      return report;
-    }
   }
   report.verdict = PMatrixVerdict::kUnknown;
   report.method = fmt::format("n = {} > {}: minors of order <= 2 and det M > 0, but neither a positive definite "

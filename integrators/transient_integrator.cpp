@@ -32,6 +32,7 @@ void TransientIntegrator::Start(const SecondOrderSystem& system, double t0, cons
   if (!std::isfinite(t0)) throw InputError(src, where(*this, "Start") + ".t0", fmt::format("{}", t0), "a finite time");
   system_ = system;
   has_damping_ = !c_empty && system.C->nonZeros() > 0;
+  if (has_damping_) c_rows_ = *system.C;
   CheckVector("Start", "u0", u0);
   CheckVector("Start", "v0", v0);
   CheckVector("Start", "f0", f0);
@@ -107,7 +108,7 @@ void TransientIntegrator::SetHistory(const Matrix& h, double dt_past) {
 
 Vector TransientIntegrator::DampingTimes(const Vector& x) const {
   if (!has_damping_) return Vector::Zero(x.size());
-  return (*system_.C) * x;
+  return c_rows_ * x;
 }
 
 void TransientIntegrator::RequireStarted(const char* fn) const {

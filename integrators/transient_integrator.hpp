@@ -120,6 +120,10 @@ class TransientIntegrator {
   SecondOrderSystem system_;
   bool started_ = false;
   bool has_damping_ = false;
+  // C once per step: row-major, a dot product per row (modal damping makes the
+  // condensed blocks dense; the scattered updates of a column-major product cost
+  // ~3x more there). The same sums in the same order as C * x. Read at Start().
+  SparseRowMatrix c_rows_;
 };
 
 }  // namespace abut::integrators

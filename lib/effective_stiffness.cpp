@@ -1,6 +1,7 @@
 #include "lib/effective_stiffness.hpp"
 
 #include <atomic>
+#include <ctime>
 
 #include <algorithm>
 
@@ -74,7 +75,13 @@ const EffectiveStiffness::Factor& EffectiveStiffness::factor(const integrators::
       if (it != cache_.begin()) cache_.splice(cache_.begin(), cache_, it);
       return *cache_.front();
     }
+  // Thread CPU time: the set-up share of a run (a transient analysis with a fixed
+  // dt factorizes a few times, at the start), reported apart from the stepping.
+  timespec t0{}, t1{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
   cache_.push_front(Build(c));
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
+  factorization_seconds_ += double(t1.tv_sec - t0.tv_sec) + 1e-9 * double(t1.tv_nsec - t0.tv_nsec);
   ++factorizations_;
   while (static_cast<int>(cache_.size()) > options_.cache_capacity) cache_.pop_back();
   return *cache_.front();

@@ -70,6 +70,8 @@ class EffectiveStiffness final {
   void Solve(const Factor& f, const Vector& b, Vector& x) const;
 
   int factorizations() const { return factorizations_; }
+  // Thread CPU time spent in factorizations (with Phi and W) so far [s].
+  double factorizationSeconds() const { return factorization_seconds_; }
   const std::vector<DofBlock>& blocks() const { return blocks_; }
   int size() const { return static_cast<int>(M_.rows()); }
   int interfaceColumns() const { return static_cast<int>(B_.cols()); }
@@ -85,6 +87,7 @@ class EffectiveStiffness final {
   Options options_;
   std::list<std::unique_ptr<Factor>> cache_;  // most recently used first
   int factorizations_ = 0;
+  double factorization_seconds_ = 0.0;
 };
 
 }  // namespace abut

@@ -258,6 +258,7 @@ TransientStatistics TransientAnalysis::Run(Recorder& recorder) {
   }
   recorder.Finish();
   stats_.factorizations = stiffness_.factorizations();
+  stats_.factorization_seconds = stiffness_.factorizationSeconds();
   return stats_;
 }
 

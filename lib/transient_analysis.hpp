@@ -74,6 +74,7 @@ struct TransientStatistics {
   long lcp_solves = 0;
   long lcp_iterations = 0;
   int factorizations = 0;
+  double factorization_seconds = 0.0;  // thread CPU time of the factorizations (with Phi, W) [s]
 };
 
 class TransientAnalysis final {

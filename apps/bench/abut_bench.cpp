@@ -581,7 +581,7 @@ bool resetPeakRss() {
 // The city block's stepping loop alone (TransientAnalysis with a recorder of the
 // peak pair force only), as PreparedScene::Run() builds it.
 struct BlockRun {
-  double us_per_step = 0, lcp_per_step = 0, peak_force = 0;
+  double us_per_step = 0, step_us_per_step = 0, factor_s = 0, lcp_per_step = 0, peak_force = 0;
   int largest_component = 0;
   long steps = 0;
 };
@@ -615,6 +615,8 @@ BlockRun runBlockAnalysis(const PreparedScene& prepared) {
   BlockRun out;
   out.steps = st.steps;
   out.us_per_step = 1e6 * cpu / double(st.steps);
+  out.factor_s = st.factorization_seconds;
+  out.step_us_per_step = 1e6 * (cpu - st.factorization_seconds) / double(st.steps);
   out.lcp_per_step = double(st.lcp_iterations) / double(st.steps);
   out.peak_force = rec.peak;
   out.largest_component = coupling.largestComponent();
@@ -628,11 +630,14 @@ json sectionScaling(const Config& cfg, std::ostream& os) {
                     duration);
   os << "  times are thread CPU times (the machine is shared), loop: the minimum of up to 3 runs\n";
   os << "  prep = PreparedScene (assembly, damping, rows, B); loop = the stepping loop alone;\n"
+        "  fact s = the factorizations within the loop (K_hat, Phi, W: 3 for Houbolt at a fixed dt, at the start);\n"
+        "  step us/st = loop without them, the cost of a step of a long run;\n"
         "  run us/st = SceneResult::cpu_seconds of PreparedScene::Run (wall clock of its loop with the\n"
         "  envelope recorders); run s = the whole Run call (CPU, its own set-up included);\n"
         "  rows = the interface rows (Interface::rowBytes); RSS = peak resident set of this size alone\n";
-  os << fmt::format("  {:>4} {:>4} {:>6} {:>6} {:>7} {:>7} {:>10} {:>9} {:>10} {:>7} {:>7} {:>5} {:>8} {:>8} {:>9} {:>7}\n",
-                    "N", "S", "DOF", "pairs", "nnz(B)", "prep s", "loop us/st", "us/st/bld", "run us/st", "run s",
+  os << fmt::format("  {:>4} {:>4} {:>6} {:>6} {:>7} {:>7} {:>10} {:>6} {:>10} {:>9} {:>10} {:>7} {:>7} {:>5} {:>8} {:>8} {:>9} {:>7}\n",
+                    "N", "S", "DOF", "pairs", "nnz(B)", "prep s", "loop us/st", "fact s", "step us/st", "us/st/bld",
+                    "run us/st", "run s",
                     "piv/st", "comp", "peak kN", "rows MB", "factor MB", "RSS MB");
   const auto measure = [&](int N, int S, int row_length) {
     const bool reset = resetPeakRss();
@@ -649,7 +654,7 @@ json sectionScaling(const Config& cfg, std::ostream& os) {
     BlockRun b = runBlockAnalysis(prepared);
     for (int rep = 1; rep < 3 && b.us_per_step * double(b.steps) < 1e6; ++rep) {
       const BlockRun again = runBlockAnalysis(prepared);
-      if (again.us_per_step < b.us_per_step) b = again;
+      if (again.step_us_per_step < b.step_us_per_step) b = again;
     }
     const double t_run = cpuNow();
     const SceneResult r = prepared.Run(true);
@@ -660,35 +665,40 @@ json sectionScaling(const Config& cfg, std::ostream& os) {
     for (const auto& pr : prepared.pairRows())
       rows.addPair(pr.name, pr.bN, pr.bT, pr.spec->gap, pr.spec->normal_law->clone(), pr.spec->tangential_law->clone());
     const double rss = double(peakRssKb()) / 1024.0;
-    os << fmt::format("  {:>4} {:>4} {:>6} {:>6} {:>7} {:>7.3f} {:>10.1f} {:>9.2f} {:>10.1f} {:>7.2f} {:>7.1f} {:>5} "
-                      "{:>8.1f} {:>8.3f} {:>9.2f} {:>7.1f}{}\n",
-                      N, S, st.dof, st.pairs, prepared.B().nonZeros(), prep_s, b.us_per_step, b.us_per_step / N,
+    os << fmt::format("  {:>4} {:>4} {:>6} {:>6} {:>7} {:>7.3f} {:>10.1f} {:>6.3f} {:>10.1f} {:>9.2f} {:>10.1f} {:>7.2f} "
+                      "{:>7.1f} {:>5} {:>8.1f} {:>8.3f} {:>9.2f} {:>7.1f}{}\n",
+                      N, S, st.dof, st.pairs, prepared.B().nonZeros(), prep_s, b.us_per_step, b.factor_s,
+                      b.step_us_per_step, b.step_us_per_step / N,
                       run_us, run_s, b.lcp_per_step, b.largest_component, b.peak_force, double(rows.rowBytes()) / 1e6,
                       double(st.factor_bytes) / 1e6, rss, reset ? "" : " (monotone)");
     return json{{"N", N}, {"S", S}, {"row_length", row_length}, {"dof", st.dof}, {"pairs", st.pairs}, {"nnz_B", prepared.B().nonZeros()},
                 {"steps", b.steps}, {"prepare_s", prep_s}, {"loop_us_per_step", b.us_per_step},
+                {"factorization_s", b.factor_s}, {"step_us_per_step", b.step_us_per_step},
                 {"run_us_per_step", run_us}, {"run_s", run_s}, {"lcp_pivots_per_step", b.lcp_per_step},
                 {"largest_component_pairs", b.largest_component}, {"peak_pair_force_kN", b.peak_force},
                 {"interface_row_bytes", rows.rowBytes()}, {"factor_phi_w_bytes", st.factor_bytes},
                 {"peak_rss_MB", rss}, {"peak_rss_per_size", reset}};
   };
   const auto fit = [&](const char* key, const std::vector<int>& sizes, int fixed, bool vary_n, int row_length = 0) {
-    std::vector<double> xs, t, tr, mem, prep, rss;
+    std::vector<double> xs, t, ts, tr, mem, prep, rss;
     json rows = json::array();
     for (int v : sizes) {
       const json j = vary_n ? measure(v, fixed, row_length) : measure(fixed, v, 0);
       rows.push_back(j);
       xs.push_back(v), t.push_back(j["loop_us_per_step"]), tr.push_back(j["run_us_per_step"]);
+      ts.push_back(j["step_us_per_step"]);
       mem.push_back(j["factor_phi_w_bytes"]), prep.push_back(j["prepare_s"]), rss.push_back(j["peak_rss_MB"]);
     }
     const auto report = [&](std::size_t from, const std::string& suffix) {
       const auto tail = [&](const std::vector<double>& v) { return std::vector<double>(v.begin() + from, v.end()); };
       const std::vector<double> x = tail(xs);
-      const double et = fitExponent(x, tail(t)), er = fitExponent(x, tail(tr)), em = fitExponent(x, tail(mem)),
+      const double et = fitExponent(x, tail(t)), ets = fitExponent(x, tail(ts)), er = fitExponent(x, tail(tr)),
+                   em = fitExponent(x, tail(mem)),
                    ep = fitExponent(x, tail(prep)), es = fitExponent(x, tail(rss));
-      os << fmt::format("  fit over {} = {}..{}: loop ~ {}^{:.2f}, run ~ {}^{:.2f}, prep ~ {}^{:.2f}, "
+      os << fmt::format("  fit over {} = {}..{}: step ~ {}^{:.2f}, loop ~ {}^{:.2f}, run ~ {}^{:.2f}, prep ~ {}^{:.2f}, "
                         "factor+Phi+W ~ {}^{:.2f}, RSS ~ {}^{:.2f}\n",
-                        key, sizes[from], sizes.back(), key, et, key, er, key, ep, key, em, key, es);
+                        key, sizes[from], sizes.back(), key, ets, key, et, key, er, key, ep, key, em, key, es);
+      out[std::string("exponent_step_time_vs_") + key + suffix] = ets;
       out[std::string("exponent_loop_time_vs_") + key + suffix] = et;
       out[std::string("exponent_run_time_vs_") + key + suffix] = er;
       out[std::string("exponent_prepare_time_vs_") + key + suffix] = ep;

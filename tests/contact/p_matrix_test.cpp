@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <cmath>
 #include <random>
 
 #include "lib/core/errors.hpp"
@@ -107,6 +108,48 @@ TEST(PMatrix, ExactAgreesWithBruteForceDeterminants) {
   }
   EXPECT_GT(yes, 30);  // both outcomes exercised
   EXPECT_GT(no, 30);
+}
+
+// 8 < n <= 16: the sufficient tests run before the exact one. The verdict must
+// still be the exact one: "yes" only for P-matrices (including P-matrices that
+// neither sufficient test certifies: then the exact test decides), "no" with an
+// exact failing minor.
+TEST(PMatrix, SufficientTestsFirstKeepTheExactVerdictFromNineOn) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int yes = 0, no = 0, by_sufficient = 0, by_exact_yes = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    const int n = 9 + trial % 3;
+    Matrix M(n, n);
+    // Diagonal shifts from 0.9 to 4: few P (small shift) to most P (large).
+    const double shift = 0.9 + 3.1 * (trial % 10) / 9.0;
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) M(i, j) = u(rng) * (i < j ? 1.6 : 0.5) + (i == j ? shift : 0.0);
+    bool brute = true;
+    for (unsigned mask = 1; mask < (1u << n) && brute; ++mask) {
+      std::vector<int> idx;
+      for (int i = 0; i < n; ++i)
+        if (mask & (1u << i)) idx.push_back(i);
+      Matrix S(idx.size(), idx.size());
+      for (size_t a = 0; a < idx.size(); ++a)
+        for (size_t b = 0; b < idx.size(); ++b) S(a, b) = M(idx[a], idx[b]);
+      if (S.determinant() <= 1e-12) brute = false;
+    }
+    const PMatrixReport r = isPMatrix(M);
+    ASSERT_EQ(r.isP(), brute) << M;
+    (r.isP() ? yes : no)++;
+    if (r.isP()) (r.method == "all principal minors" ? by_exact_yes : by_sufficient)++;
+    if (!r.isP()) {
+      EXPECT_NE(r.method.find("principal minors"), std::string::npos) << r.method;
+      Matrix S(r.failing_set.size(), r.failing_set.size());
+      for (size_t a = 0; a < r.failing_set.size(); ++a)
+        for (size_t b = 0; b < r.failing_set.size(); ++b) S(a, b) = M(r.failing_set[a], r.failing_set[b]);
+      EXPECT_NEAR(r.failing_minor, S.determinant(), 1e-10 * std::pow(M.cwiseAbs().maxCoeff(), S.rows()));
+    }
+  }
+  EXPECT_GT(no, 10);  // every path exercised
+  EXPECT_GT(by_sufficient, 10);
+  EXPECT_GT(by_exact_yes, 2);
 }
 
 TEST(PMatrix, LargeMatricesBySufficientTests) {

@@ -339,6 +339,7 @@ struct Config {
   bool json = false, quick = false;
   std::set<std::string> only;
   std::string plot_dir = "docs";
+  std::string city;  // --city=N,S[,row_length]: one city-block loop (for callgrind, apps/bench/scaling_instructions.sh)
   bool want(const std::string& s) const { return only.empty() || only.count(s) > 0; }
 };
 
@@ -719,6 +720,44 @@ json sectionScaling(const Config& cfg, std::ostream& os) {
   return out;
 }
 
+// One city-block stepping loop (0.5 s of motion), for an instruction count under
+// callgrind: the deterministic measure of the per-step work that the shared
+// machine's timings scatter (apps/bench/scaling_instructions.sh).
+int runOneCityBlock(const std::string& arg) {
+  std::vector<int> v;
+  std::stringstream ss(arg);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      v.push_back(std::stoi(item));
+    } catch (const std::exception&) {
+      v.clear();
+      break;
+    }
+  }
+  if (v.size() < 2 || v.size() > 3) {
+    std::cerr << "abut_bench: --city=" << arg << ": expected N,S[,row_length] (integers)\n";
+    return 2;
+  }
+  CityBlockSpec spec;
+  spec.buildings = v[0];
+  spec.storeys = v[1];
+  spec.row_length = v.size() == 3 ? v[2] : 0;
+  spec.duration = 0.5;
+  try {
+    const Scene scene = BuildCityBlock(spec);
+    const PreparedScene prepared(scene);
+    const BlockRun b = runBlockAnalysis(prepared);
+    fmt::print("city N={} S={} row_length={} steps={} loop_us_per_step={:.1f} factorization_s={:.4f} "
+               "lcp_pivots_per_step={:.2f}\n",
+               spec.buildings, spec.storeys, spec.row_length, b.steps, b.us_per_step, b.factor_s, b.lcp_per_step);
+  } catch (const std::exception& e) {
+    std::cerr << "abut_bench: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
 std::string machine() {
   std::ifstream f("/proc/cpuinfo");
   std::string line, model;
@@ -746,12 +785,16 @@ int main(int argc, char** argv) {
       while (std::getline(ss, item, ',')) cfg.only.insert(item);
     } else if (a.rfind("--plot-dir=", 0) == 0) {
       cfg.plot_dir = a.substr(11);
+    } else if (a.rfind("--city=", 0) == 0) {
+      cfg.city = a.substr(7);
     } else {
-      std::cerr << "usage: abut_bench [--json] [--quick] [--only=osc,paper,knobs,scaling] [--plot-dir=DIR]\n";
+      std::cerr << "usage: abut_bench [--json] [--quick] [--only=osc,paper,knobs,scaling] [--plot-dir=DIR]\n"
+                   "       abut_bench --city=N,S[,row_length]   (one city-block loop of 0.5 s)\n";
       return 2;
     }
   }
   abut::log().set_level(spdlog::level::warn);
+  if (!cfg.city.empty()) return runOneCityBlock(cfg.city);
   std::cout << std::unitbuf;  // tables appear as they are measured
   std::ostringstream text;
   std::ostream& os = cfg.json ? static_cast<std::ostream&>(text) : std::cout;

@@ -1,6 +1,7 @@
 #include "integrators/transient_integrator.hpp"
 
 #include <Eigen/SparseLU>
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -32,7 +33,23 @@ void TransientIntegrator::Start(const SecondOrderSystem& system, double t0, cons
   if (!std::isfinite(t0)) throw InputError(src, where(*this, "Start") + ".t0", fmt::format("{}", t0), "a finite time");
   system_ = system;
   has_damping_ = !c_empty && system.C->nonZeros() > 0;
-  if (has_damping_) c_rows_ = *system.C;
+  c_rows_ = SparseRowMatrix();
+  c_symmetric_ = false;
+  if (has_damping_) {
+    // Damping matrices are symmetric (lib/damping.cpp symmetrizes the modal one):
+    // then C x = C^T x, a dot product per column of the stored matrix. Bit for bit,
+    // so that a round-off asymmetry (a user's C) takes the row-major copy instead.
+    SparseMatrix Ct = system.C->transpose();
+    SparseMatrix C = *system.C;
+    C.makeCompressed();
+    Ct.makeCompressed();
+    const auto nnz = static_cast<std::size_t>(C.nonZeros());
+    c_symmetric_ = Ct.nonZeros() == C.nonZeros() &&
+                   std::equal(C.outerIndexPtr(), C.outerIndexPtr() + C.outerSize() + 1, Ct.outerIndexPtr()) &&
+                   std::equal(C.innerIndexPtr(), C.innerIndexPtr() + nnz, Ct.innerIndexPtr()) &&
+                   std::equal(C.valuePtr(), C.valuePtr() + nnz, Ct.valuePtr());
+    if (!c_symmetric_) c_rows_ = *system.C;
+  }
   CheckVector("Start", "u0", u0);
   CheckVector("Start", "v0", v0);
   CheckVector("Start", "f0", f0);
@@ -108,6 +125,7 @@ void TransientIntegrator::SetHistory(const Matrix& h, double dt_past) {
 
 Vector TransientIntegrator::DampingTimes(const Vector& x) const {
   if (!has_damping_) return Vector::Zero(x.size());
+  if (c_symmetric_) return system_.C->transpose() * x;
   return c_rows_ * x;
 }
 

@@ -120,9 +120,11 @@ class TransientIntegrator {
   SecondOrderSystem system_;
   bool started_ = false;
   bool has_damping_ = false;
-  // C once per step: row-major, a dot product per row (modal damping makes the
-  // condensed blocks dense; the scattered updates of a column-major product cost
-  // ~3x more there). The same sums in the same order as C * x. Read at Start().
+  // C once per step as a dot product per row (modal damping makes the condensed
+  // blocks dense; the scattered updates of a column-major product cost more
+  // there): through C^T when C is symmetric bit for bit, else a row-major copy
+  // (the same sums in the same order as C * x). Read at Start().
+  bool c_symmetric_ = false;
   SparseRowMatrix c_rows_;
 };
 

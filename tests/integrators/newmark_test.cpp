@@ -46,6 +46,44 @@ TEST(Newmark, OneStepByHand) {
   EXPECT_NEAR(nm.state().a[0], a1, 1e3 * kEps / (dt * dt));
 }
 
+// One step by hand on 2 DOF, with a symmetric C (the integrator applies it as a dot
+// product per column of C^T) and with a non-symmetric one (gyroscopic coupling
+// +-g: it must be applied as C, not C^T, whose step differs by O(g dt)).
+TEST(Newmark, OneStepByHandWithSymmetricAndNonSymmetricDamping) {
+  Matrix m(2, 2), k(2, 2);
+  m << 2.0, 0.0, 0.0, 1.0;
+  k << 60.0, -20.0, -20.0, 40.0;
+  const double dt = 0.05, b = 0.25, g = 0.5;
+  Vector u0(2), v0(2), f0(2), f1(2);
+  u0 << 0.1, -0.05;
+  v0 << -0.2, 0.3;
+  f0 << 1.0, 0.0;
+  f1 << 1.5, -0.5;
+  for (const double gyro : {0.0, 4.0}) {
+    Matrix c(2, 2);
+    c << 0.3, gyro, -gyro, 0.2;
+    const OwnedSystem sys(m, c, k);
+    const Vector a0 = m.ldlt().solve(f0 - c * v0 - k * u0);
+    const Vector u_pred = u0 + dt * v0 + dt * dt * (0.5 - b) * a0, v_pred = v0 + dt * (1 - g) * a0;
+    const Vector a1 = (m + g * dt * c + b * dt * dt * k).lu().solve(f1 - c * v_pred - k * u_pred);
+    Newmark nm;
+    nm.Start(sys.view(), 0.0, u0, v0, f0);
+    const auto co = nm.Coefficients(dt);
+    const Matrix khat = co.a0 * m + co.a1 * c + k;
+    nm.Commit(dt, khat.lu().solve(nm.EffectiveLoad(dt, f1)), f1);
+    const Vector u1 = u_pred + b * dt * dt * a1;
+    EXPECT_LE((nm.state().u - u1).lpNorm<Eigen::Infinity>(), 1e3 * kEps) << "gyro " << gyro;
+    EXPECT_LE((nm.state().a - a1).lpNorm<Eigen::Infinity>(), 1e3 * kEps / (dt * dt)) << "gyro " << gyro;
+    if (gyro > 0.0) {  // the transposed C gives another step: the check above can fail
+      const Matrix ct = c.transpose();
+      const Vector a0t = m.ldlt().solve(f0 - ct * v0 - k * u0);
+      const Vector ut = u0 + dt * v0 + dt * dt * (0.5 - b) * a0t;
+      const Vector at = (m + g * dt * ct + b * dt * dt * k).lu().solve(f1 - ct * (v0 + dt * (1 - g) * a0t) - k * ut);
+      EXPECT_GT((ut + b * dt * dt * at - u1).lpNorm<Eigen::Infinity>(), 1e-5);
+    }
+  }
+}
+
 // Average acceleration conserves E = v'Mv/2 + u'Ku/2 of an undamped linear system
 // exactly; here 3 DOF, dt/T_min = 5, 1e5 steps: the drift is round-off only,
 // <= n_steps * eps times a small constant.

@@ -93,6 +93,7 @@ ContactCoupling::ContactCoupling(contact::Interface& interface, const contact::L
   eligible_.resize(static_cast<std::size_t>(np));
   for (int j = 0; j < np; ++j) eligible_[static_cast<std::size_t>(j)] = eligible(j) ? 1 : 0;
   lagging_.assign(static_cast<std::size_t>(np), 0);
+  stale_.assign(static_cast<std::size_t>(np), 0);
   cand_.assign(static_cast<std::size_t>(np), 0);
   parent_.resize(static_cast<std::size_t>(np));
   groups_.resize(static_cast<std::size_t>(np));
@@ -170,7 +171,7 @@ void ContactCoupling::EventFunctions(const contact::ContactProblem::Result& res,
   for (int j = 0; j < interface_.numPairs(); ++j) {
     const auto& pair = interface_.pair(PairId(j));
     const auto& form = pair.normalLaw().piecewise();
-    if (lagging_[static_cast<std::size_t>(j)] && res.status[static_cast<std::size_t>(j)] == contact::PairStatus{}) {
+    if (&res == &trial_detail_ && stale_[static_cast<std::size_t>(j)]) {
       // Open and not visited (its PairResult is stale): phi from z; friction 0 (open).
       const double pen = res.z[columns_[static_cast<std::size_t>(j)]] - gap_[static_cast<std::size_t>(j)];
       for (int i = 0; i < kinks_per_pair_[static_cast<std::size_t>(j)]; ++i, ++row)
@@ -249,11 +250,12 @@ void ContactCoupling::SolveAllOpen(const Vector& z_hat, const SparseMatrix& W) {
   touched_.clear();
   for (int j = 0; j < interface_.numPairs(); ++j) {
     if (lazy_open_pairs_ && eligible_[static_cast<std::size_t>(j)]) {
-      lagging_[static_cast<std::size_t>(j)] = 1;  // open and staying open: nothing to set
+      stale_[static_cast<std::size_t>(j)] = 1;  // open and staying open: nothing to set
       d.status[static_cast<std::size_t>(j)] = contact::PairStatus{};
     } else {
       SetOpenPair(j, d.z, W);
       touched_.push_back(j);
+      stale_[static_cast<std::size_t>(j)] = 0;
     }
   }
   d.lcp_size = 0;
@@ -412,6 +414,7 @@ void ContactCoupling::SolveByComponents(const Vector& z_hat, const SparseMatrix&
       if (auto* tl = pair.tangentialLaw()) tl->SetTrialSlip(pr.slip);
       d.status[static_cast<std::size_t>(j)] = pr.status;
       touched_.push_back(j);
+      stale_[static_cast<std::size_t>(j)] = 0;
     }
   }
   // The others are open: eligible ones lag (nothing to set), the rest (broken, or
@@ -420,11 +423,12 @@ void ContactCoupling::SolveByComponents(const Vector& z_hat, const SparseMatrix&
     const auto uj = static_cast<std::size_t>(j);
     if (cand_[uj]) continue;
     if (lazy_open_pairs_ && eligible_[uj]) {
-      lagging_[uj] = 1;
+      stale_[uj] = 1;
       d.status[uj] = contact::PairStatus{};
     } else {
       SetOpenPair(j, d.z, W);
       touched_.push_back(j);
+      stale_[uj] = 0;
     }
   }
 }
@@ -457,7 +461,7 @@ void ContactCoupling::SetDofStructures(const std::vector<int>& structure_of_dof)
 
 void ContactCoupling::CatchUp(int j) {
   const auto uj = static_cast<std::size_t>(j);
-  if (!lagging_[uj]) return;
+  if (!lagging_[uj]) return;  // its laws hold the last commit's state already
   lagging_[uj] = 0;
   // The normal law did not change while open (d <= 0); the slip followed z_T.
   if (auto* tl = interface_.pair(PairId(j)).tangentialLaw()) {
@@ -500,6 +504,7 @@ const StepContactResult& ContactCoupling::Solve(const Vector& z_hat, const Spars
     trial_direct_ = false;
   }
   FinishTrial();
+  compliance_id_ = -1;  // a later Solve() without an id must not reuse W blocks
   return trial_;
 }
 
@@ -530,6 +535,10 @@ void ContactCoupling::Commit() {
       it = used ? std::next(it) : components_.erase(it);
     }
   }
+  // Pairs the committed trial did not visit now lag; the visited ones are current.
+  // (Set here, not in Solve(): an uncommitted trial that skipped a pair must not
+  // make a later trial of the same step overwrite its committed state.)
+  if (lazy_open_pairs_) lagging_ = stale_;
   committed_status_ = trial_detail_.status;
   committed_ = trial_;
   // The next Solve() rewrites every field of the trial detail: a swap saves a copy.

@@ -42,8 +42,10 @@
 //    follows from its kinematics alone: a normal law does not change at d <= 0
 //    (materials/normal_law.hpp), and the slip of an open pair is z_T. When a
 //    lagging pair becomes a candidate, its slip is set to the committed z_T
-//    first. Their entries of trialDetail().pairs are then not refreshed (status,
-//    r and z are). Without this, the per-pair visits of every law and result
+//    first. Their entries of trialDetail().pairs and committedDetail().pairs are
+//    then not refreshed and may be several commits old (status, r and z are
+//    current). The pairs' rows (b_N, b_T) must be the columns of the B that W is
+//    formed with: the grouping through structures reads them. Without this, the per-pair visits of every law and result
 //    object (scattered on the heap) made the time per step grow faster than the
 //    number of pairs once they left the cache (docs/benchmarks.md, scaling).
 #include <map>
@@ -88,6 +90,7 @@ class ContactCoupling final : public StepContact {
   // per step) instead of W's sparsity (which reads W's columns), and the components'
   // W blocks are kept while the compliance id stays the same.
   void SetDofStructures(const std::vector<int>& structure_of_dof) override;
+  // The id holds for the next Solve() only.
   void SetComplianceId(long id) override { compliance_id_ = id; }
   void SetRate(double a1, const Vector& zdot_offset) override {
     rate_.a1 = a1;
@@ -137,7 +140,8 @@ class ContactCoupling final : public StepContact {
   // Per pair, contiguous (the candidate scan reads only these, z_hat and the status).
   std::vector<double> gap_;
   std::vector<char> eligible_;  // unbroken with kinks (committed state; refreshed at commit)
-  std::vector<char> lagging_;   // laws hold an earlier commit's state (component mode)
+  std::vector<char> lagging_;   // laws hold a commit older than the last (component mode)
+  std::vector<char> stale_;     // not visited by the last Solve() (its PairResult is stale)
   std::vector<int> touched_;    // pairs whose laws got a trial state in the last Solve()
   // The structures each pair touches (pair j: pair_structures_[offsets[j] .. offsets[j+1])),
   // empty until SetDofStructures().

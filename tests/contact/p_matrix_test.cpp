@@ -152,6 +152,21 @@ TEST(PMatrix, SufficientTestsFirstKeepTheExactVerdictFromNineOn) {
   EXPECT_GT(by_exact_yes, 2);
 }
 
+// A P-matrix only within rounding: a 3-cycle -(1 - delta) in the identity has every
+// minor of order <= 2 equal to 1, but det of {0, 1, 2} = 1 - (1 - delta)^3 ~ 3 delta,
+// below the exact test's threshold. The sufficient tests (tried first from n = 9 on)
+// must not certify it: the verdict may not depend on the size the block is padded to.
+TEST(PMatrix, NearlySingularMinorIsNoAtEverySize) {
+  const double delta = 2e-14;
+  for (const int n : {3, 8, 9, 12, 16}) {
+    Matrix M = Matrix::Identity(n, n);
+    M(0, 1) = M(1, 2) = M(2, 0) = -(1.0 - delta);
+    const PMatrixReport r = isPMatrix(M);
+    ASSERT_EQ(r.verdict, PMatrixVerdict::kNo) << "n = " << n << ": " << r.method;
+    EXPECT_EQ(r.failing_set, (std::vector<int>{0, 1, 2})) << "n = " << n;
+  }
+}
+
 TEST(PMatrix, LargeMatricesBySufficientTests) {
   const int n = 40;
   std::mt19937 rng(8);

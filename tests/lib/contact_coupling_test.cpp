@@ -135,3 +135,41 @@ TEST(ContactCoupling, PeaksOfBothBuildingsMatchExact) {
 
 }  // namespace
 }  // namespace abut
+
+namespace abut {
+namespace {
+
+// Component mode keeps each component's W block while the compliance id stays the
+// same. The id holds for one Solve() only: a later Solve() with another W and no
+// id must use that W (not the cached block), as a coupling that never saw an id.
+TEST(ContactCoupling, ComplianceIdHoldsForOneSolveOnly) {
+  const auto build = [](contact::Interface& iface) {
+    for (int j = 0; j < 2; ++j) {
+      Vector bN = Vector::Zero(3);
+      bN[j] = 1.0, bN[j + 1] = -1.0;
+      iface.addPair(fmt::format("p{}", j), bN, 0.0, std::make_unique<materials::LinearElasticLaw>(1e3));
+    }
+  };
+  Matrix W1(2, 2), W2(2, 2);
+  W1 << 2e-3, -1e-3, -1e-3, 2e-3;
+  W2 << 5e-3, -2e-3, -2e-3, 4e-3;
+  const SparseMatrix S1 = W1.sparseView(), S2 = W2.sparseView();
+  Vector z(2);
+  z << 0.01, 0.02;  // both pairs penetrate freely
+  const auto solver = contact::makeLcpSolver("lemke");
+  contact::Interface a("a", 3), b("b", 3);
+  build(a), build(b);
+  ContactCoupling with_ids(a, *solver, {}, {.component_columns = 0});
+  ContactCoupling without(b, *solver, {}, {.component_columns = 0});
+  ASSERT_TRUE(with_ids.byComponents());
+  with_ids.SetComplianceId(7);
+  const Vector r1 = with_ids.Solve(z, S1, 0.001).r;
+  EXPECT_EQ(r1, without.Solve(z, S1, 0.001).r);
+  with_ids.Revert(), without.Revert();
+  const Vector r2 = with_ids.Solve(z, S2, 0.001).r;  // no id: W2 must be used
+  EXPECT_EQ(r2, without.Solve(z, S2, 0.001).r);
+  EXPECT_GT((r2 - r1).norm(), 1e-3 * r1.norm());  // W2 does give other forces
+}
+
+}  // namespace
+}  // namespace abut

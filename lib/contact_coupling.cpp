@@ -546,7 +546,17 @@ void ContactCoupling::Commit() {
 }
 
 void ContactCoupling::Revert() {
-  problem_.Revert();  // reverts every law of the interface
+  if (trial_direct_ && lazy_open_pairs_) {
+    // Only the pairs the trial visited hold a trial state (the others' trial
+    // states equal their committed ones since their last commit or catch-up).
+    for (int j : touched_) {
+      auto& pair = interface_.pair(PairId(j));
+      pair.normalLaw().Revert();
+      if (auto* tl = pair.tangentialLaw()) tl->Revert();
+    }
+  } else {
+    problem_.Revert();  // reverts every law of the interface
+  }
   for (Component* comp : trial_components_) comp->problem->Revert();
   trial_components_.clear();
 }

@@ -13,6 +13,7 @@
 #include "lib/exact_pounding.hpp"
 #include "lib/transient_analysis.hpp"
 #include "materials/normal_law_linear.hpp"
+#include "materials/tangential_law_coulomb.hpp"
 
 namespace abut {
 namespace {
@@ -169,6 +170,59 @@ TEST(ContactCoupling, ComplianceIdHoldsForOneSolveOnly) {
   const Vector r2 = with_ids.Solve(z, S2, 0.001).r;  // no id: W2 must be used
   EXPECT_EQ(r2, without.Solve(z, S2, 0.001).r);
   EXPECT_GT((r2 - r1).norm(), 1e-3 * r1.norm());  // W2 does give other forces
+}
+
+}  // namespace
+}  // namespace abut
+
+namespace abut {
+namespace {
+
+// Component mode reverts only the pairs its trial visited. Solve, Revert, Solve
+// and Commit must leave the laws as Solve and Commit alone does: the next steps
+// agree (friction: the committed slips are what they carry over). To round-off
+// only: the dropped trial leaves its active set for reuse, so the LCPs may be
+// solved along another pivot path.
+TEST(ContactCoupling, RevertInComponentModeLeavesTheCommittedState) {
+  const auto build = [](contact::Interface& iface) {
+    for (int j = 0; j < 3; ++j) {
+      SparseVector bN(4);
+      bN.insert(j) = 1.0, bN.insert(j + 1) = -1.0;
+      SparseMatrix bT(4, 1);
+      bT.insert(j, 0) = 0.5;
+      materials::CoulombFriction::Options fo;
+      fo.f = 0.3;
+      fo.k_t = 1e3;
+      iface.addPair(fmt::format("p{}", j), bN, bT, 0.0, std::make_unique<materials::LinearElasticLaw>(1e3),
+                    std::make_unique<materials::CoulombFriction>(fo));
+    }
+  };
+  Matrix W = Matrix::Identity(6, 6) * 2e-3;
+  W(0, 2) = W(2, 0) = -5e-4;  // pairs 0 and 1 coupled, pair 2 alone
+  const SparseMatrix S = W.sparseView();
+  const auto solver = contact::makeLcpSolver("lemke");
+  contact::Interface a("a", 4), b("b", 4);
+  build(a), build(b);
+  ContactCoupling reverted(a, *solver, {}, {.component_columns = 0});
+  ContactCoupling direct(b, *solver, {}, {.component_columns = 0});
+  std::vector<Vector> zs;
+  for (int k = 0; k < 12; ++k) {  // contact comes and goes, with sliding
+    Vector z(6);
+    z << 0.01 * std::sin(0.7 * k), 0.004 * k, 0.008 * std::cos(0.9 * k), -0.003 * k, -0.002 + 0.001 * k,
+        0.002 * std::sin(1.3 * k);
+    zs.push_back(z);
+  }
+  int contact_steps = 0;
+  for (std::size_t k = 0; k < zs.size(); ++k) {
+    (void)reverted.Solve(zs[(k + 5) % zs.size()], S, 0.0);  // a trial that is dropped
+    reverted.Revert();
+    const Vector ra = reverted.Solve(zs[k], S, 0.0).r;
+    const Vector rb = direct.Solve(zs[k], S, 0.0).r;
+    EXPECT_LE((ra - rb).lpNorm<Eigen::Infinity>(), 1e-12 * std::max(1.0, rb.lpNorm<Eigen::Infinity>())) << k;
+    contact_steps += rb.cwiseAbs().maxCoeff() > 0.0;
+    reverted.Commit(), direct.Commit();
+  }
+  EXPECT_GT(contact_steps, 4);
 }
 
 }  // namespace

@@ -76,6 +76,26 @@ TEST(PMatrix, FailingMinorOfOrderThreeIsFoundAndExact) {
   EXPECT_EQ(r.method, "all principal minors");
 }
 
+// The principal submatrix M(set, set).
+Matrix principal(const Matrix& M, const std::vector<int>& set) {
+  Matrix S(set.size(), set.size());
+  for (size_t a = 0; a < set.size(); ++a)
+    for (size_t b = 0; b < set.size(); ++b) S(a, b) = M(set[a], set[b]);
+  return S;
+}
+
+// Brute force: every principal minor det M(alpha, alpha) > tol.
+bool allPrincipalMinorsAbove(const Matrix& M, double tol) {
+  const int n = static_cast<int>(M.rows());
+  for (unsigned mask = 1; mask < (1u << n); ++mask) {
+    std::vector<int> idx;
+    for (int i = 0; i < n; ++i)
+      if (mask & (1u << i)) idx.push_back(i);
+    if (principal(M, idx).determinant() <= tol) return false;
+  }
+  return true;
+}
+
 TEST(PMatrix, ExactAgreesWithBruteForceDeterminants) {
   // Random small matrices: the recursive test against det of every principal submatrix.
   std::mt19937 rng(3);
@@ -86,24 +106,12 @@ TEST(PMatrix, ExactAgreesWithBruteForceDeterminants) {
     Matrix M(n, n);
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) M(i, j) = u(rng) + (i == j ? 1.2 : 0.0);
-    bool brute = true;
-    for (unsigned mask = 1; mask < (1u << n); ++mask) {
-      std::vector<int> idx;
-      for (int i = 0; i < n; ++i)
-        if (mask & (1u << i)) idx.push_back(i);
-      Matrix S(idx.size(), idx.size());
-      for (size_t a = 0; a < idx.size(); ++a)
-        for (size_t b = 0; b < idx.size(); ++b) S(a, b) = M(idx[a], idx[b]);
-      if (S.determinant() <= 1e-13) brute = false;
-    }
+    const bool brute = allPrincipalMinorsAbove(M, 1e-13);
     const PMatrixReport r = isPMatrix(M);
     EXPECT_EQ(r.isP(), brute) << M;
     (r.isP() ? yes : no)++;
     if (!r.isP()) {  // the reported minor is the determinant of the reported set
-      Matrix S(r.failing_set.size(), r.failing_set.size());
-      for (size_t a = 0; a < r.failing_set.size(); ++a)
-        for (size_t b = 0; b < r.failing_set.size(); ++b) S(a, b) = M(r.failing_set[a], r.failing_set[b]);
-      EXPECT_NEAR(r.failing_minor, S.determinant(), 1e-12);
+      EXPECT_NEAR(r.failing_minor, principal(M, r.failing_set).determinant(), 1e-12);
     }
   }
   EXPECT_GT(yes, 30);  // both outcomes exercised
@@ -125,25 +133,14 @@ TEST(PMatrix, SufficientTestsFirstKeepTheExactVerdictFromNineOn) {
     const double shift = 0.9 + 3.1 * (trial % 10) / 9.0;
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) M(i, j) = u(rng) * (i < j ? 1.6 : 0.5) + (i == j ? shift : 0.0);
-    bool brute = true;
-    for (unsigned mask = 1; mask < (1u << n) && brute; ++mask) {
-      std::vector<int> idx;
-      for (int i = 0; i < n; ++i)
-        if (mask & (1u << i)) idx.push_back(i);
-      Matrix S(idx.size(), idx.size());
-      for (size_t a = 0; a < idx.size(); ++a)
-        for (size_t b = 0; b < idx.size(); ++b) S(a, b) = M(idx[a], idx[b]);
-      if (S.determinant() <= 1e-12) brute = false;
-    }
+    const bool brute = allPrincipalMinorsAbove(M, 1e-12);
     const PMatrixReport r = isPMatrix(M);
     ASSERT_EQ(r.isP(), brute) << M;
     (r.isP() ? yes : no)++;
     if (r.isP()) (r.method == "all principal minors" ? by_exact_yes : by_sufficient)++;
     if (!r.isP()) {
       EXPECT_NE(r.method.find("principal minors"), std::string::npos) << r.method;
-      Matrix S(r.failing_set.size(), r.failing_set.size());
-      for (size_t a = 0; a < r.failing_set.size(); ++a)
-        for (size_t b = 0; b < r.failing_set.size(); ++b) S(a, b) = M(r.failing_set[a], r.failing_set[b]);
+      const Matrix S = principal(M, r.failing_set);
       EXPECT_NEAR(r.failing_minor, S.determinant(), 1e-10 * std::pow(M.cwiseAbs().maxCoeff(), S.rows()));
     }
   }

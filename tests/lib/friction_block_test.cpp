@@ -3,7 +3,16 @@
 // accelerates with a0 = 2 f g for t < t1, then moves uniformly. Relative to the
 // support the block slips with u'' = -(a0 - f g) = -f g, then after t1 decelerates
 // with u'' = +f g until it sticks at t_s = 2 t1, and stays at u = -f g t1^2:
-// a stick-slip history with a closed-form solution.
+// a stick-slip history with a closed-form solution (rigid-plastic friction).
+//
+// With an elastic stick (stiffness k_T, omega = sqrt(k_T / m)) the block is first
+// held by the spring: z'' = -a0 - omega^2 z until the spring force reaches f p, at
+// omega t = theta, cos theta = 1 - f g / a0. By then it moves faster than the
+// rigid-plastic block: dv = (a0 / omega)(sin theta - theta f g / a0). After the
+// onset both slide with the same accelerations, so dv stays until the stop, which
+// comes dv / (f g) later: u_end = -f g t1^2 - 2 t1 dv - dv^2 / (2 f g), up to
+// O(a0 / omega^2) (the spring's deflections). For k_T = 1e7: 0.27 % beyond the
+// rigid-plastic value (this was the unexplained residual of earlier versions).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -49,7 +58,7 @@ struct Probe final : Recorder {
   }
 };
 
-BlockRun run(double a0, double dt, double f = kF, StepControl control = StepControl::kLocate) {
+BlockRun run(double a0, double dt, double f = kF, StepControl control = StepControl::kLocate, double k_t = kStiff) {
   Matrix Md = Matrix::Zero(2, 2);
   Md.diagonal() << kMass, kMass;
   const SparseMatrix M = Md.sparseView(), C(2, 2), K(2, 2);  // the block is held by the contact only
@@ -60,7 +69,7 @@ BlockRun run(double a0, double dt, double f = kF, StepControl control = StepCont
   bT << 1.0, 0.0;
   materials::CoulombFriction::Options fo;
   fo.f = f;
-  fo.k_t = kStiff;
+  fo.k_t = k_t;
   // Pre-compressed by the weight: at u = 0 the pair carries m g (static equilibrium).
   iface.addPair("base", bN, bT, -kMass * kG / kStiff, std::make_unique<materials::LinearElasticLaw>(kStiff),
                 std::make_unique<materials::CoulombFriction>(fo));
@@ -86,16 +95,31 @@ BlockRun run(double a0, double dt, double f = kF, StepControl control = StepCont
 // a0 dt / 2 * (T - t1), first order in dt.
 double jumpBound(double a0, double dt) { return 0.5 * a0 * dt * (1.5 - kT1); }
 
+// The elastic-stick closed form above (final position).
+double elasticStickEnd(double a0, double k_t) {
+  const double w = std::sqrt(k_t / kMass), fg = kF * kG;
+  const double theta = std::acos(1.0 - fg / a0);
+  const double dv = (a0 / w) * (std::sin(theta) - theta * fg / a0);
+  return -fg * kT1 * kT1 - 2.0 * kT1 * dv - dv * dv / (2.0 * fg);
+}
+
 TEST(FrictionBlock, StickSlipStickMatchesTheClosedForm) {
   const double a0 = 2.0 * kF * kG;
-  const double exact = -kF * kG * kT1 * kT1;  // -0.73575 m
+  const double exact = elasticStickEnd(a0, kStiff);  // -0.73777 m (rigid-plastic -0.73575)
+  double last_error = 0.0;
   for (double dt : {1e-3, 5e-4, 2.5e-4}) {
     const BlockRun r = run(a0, dt);
-    // Measured: the final position converges to 0.22 % beyond the closed form
-    // (-1.6 mm of 736 mm) as dt -> 0, with and without event location; the source
-    // of this residual (the elastic stick's k_T dynamics at the slip onsets is the
-    // suspect) is not identified yet, so the bound is the measured 0.3 %.
-    EXPECT_NEAR(r.u_end, exact, 3e-3 * std::abs(exact)) << "dt " << dt;
+    // The load jump at t1 costs a velocity error a0 dt / 2 (see jumpBound), kept
+    // until the stop t1 later: a0 dt t1 / 2 of position, first order in dt; plus
+    // the neglected O(a0 / omega^2) = 6e-6 m. Measured with event location: 1.15,
+    // 1.08, 1.06 times that (the spring's onset phase, pi / (3 omega) = 1.05 ms,
+    // is not resolved at these steps; fixed steps: 0.97 at each).
+    const double error = std::abs(r.u_end - exact);
+    EXPECT_LE(error, 1.2 * 0.5 * a0 * dt * kT1 + a0 * kMass / kStiff) << "dt " << dt;
+    if (last_error > 0.0) {
+      EXPECT_NEAR(std::log2(last_error / error), 1.0, 0.1) << "dt " << dt;  // order 1
+    }
+    last_error = error;
     // It sticks when the relative velocity returns to zero, at t_s = 2 t1, shifted
     // by the velocity error of the load jump (a0 dt / 2 / (f g) = dt) and seen at
     // most two steps later (the stick spring's first oscillation): 3 dt.
@@ -103,6 +127,20 @@ TEST(FrictionBlock, StickSlipStickMatchesTheClosedForm) {
     // Coulomb: never above the cone (round-off of the LCP), on it while slipping.
     EXPECT_LE(r.max_ratio, 1.0 + 1e-9);
     EXPECT_GT(r.slip_ratio_min, 1.0 - 1e-9);
+  }
+}
+
+// The shift beyond rigid-plastic friction is the stick spring's: it scales with
+// 1 / omega (2.7 % at k_T = 1e5, 0.87 % at 1e6, 0.27 % at 1e7), and the elastic-stick
+// closed form follows it within the same bound at every stiffness.
+TEST(FrictionBlock, TheShiftBeyondRigidPlasticFrictionIsTheStickSpring) {
+  const double a0 = 2.0 * kF * kG, dt = 2.5e-4, rigid = -kF * kG * kT1 * kT1;
+  for (const double k_t : {1e5, 1e6, 1e7}) {
+    const BlockRun r = run(a0, dt, kF, StepControl::kAccept, k_t);
+    const double exact = elasticStickEnd(a0, k_t);
+    EXPECT_LE(std::abs(r.u_end - exact), 1.05 * 0.5 * a0 * dt * kT1 + a0 * kMass / k_t) << "k_t " << k_t;
+    // Without the spring's term the rigid-plastic value would be off by far more.
+    EXPECT_GT(std::abs(r.u_end - rigid), 3.0 * std::abs(r.u_end - exact)) << "k_t " << k_t;
   }
 }
 

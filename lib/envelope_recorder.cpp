@@ -29,22 +29,22 @@ void EnvelopeRecorder::Record(const StepSample& sample) {
   }
 }
 
+const Envelope& EnvelopeRecorder::refreshed(std::size_t i) const {
+  const auto& x = extremes_[i];
+  auto& e = envelopes_[i];
+  e.peak = x.peak, e.time = x.time, e.max = x.max, e.min = x.min;
+  return e;
+}
+
 const std::vector<Envelope>& EnvelopeRecorder::envelopes() const {
-  for (std::size_t i = 0; i < extremes_.size(); ++i) {
-    const auto& x = extremes_[i];
-    auto& e = envelopes_[i];
-    e.peak = x.peak, e.time = x.time, e.max = x.max, e.min = x.min;
-  }
+  for (std::size_t i = 0; i < extremes_.size(); ++i) (void)refreshed(i);
   return envelopes_;
 }
 
 Envelope EnvelopeRecorder::operator[](const std::string& name) const {
   const auto it = index_.find(name);
   if (it == index_.end()) throw InputError("<api>", "envelope", name, "the name of a recorded quantity");
-  Envelope e = envelopes_[it->second];
-  const auto& x = extremes_[it->second];
-  e.peak = x.peak, e.time = x.time, e.max = x.max, e.min = x.min;
-  return e;
+  return refreshed(it->second);
 }
 
 }  // namespace abut

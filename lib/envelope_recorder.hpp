@@ -37,6 +37,7 @@ class EnvelopeRecorder final : public Recorder {
   std::vector<std::function<double(const StepSample&)>> values_;
   std::vector<Extremes> extremes_;
   mutable std::vector<Envelope> envelopes_;  // names and units; the numbers copied on read
+  const Envelope& refreshed(std::size_t i) const;  // envelopes_[i] with the current numbers
   std::unordered_map<std::string, std::size_t> index_;  // name -> first envelope of that name
 };
 

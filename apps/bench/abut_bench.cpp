@@ -40,6 +40,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/cli/arguments.hpp"
 #include "apps/models/liolios_two_buildings.hpp"
 #include "contact/lcp_solvers.hpp"
 #include "integrators/integrator_factory.hpp"
@@ -727,13 +728,11 @@ int runOneCityBlock(const std::string& arg) {
   std::vector<int> v;
   std::stringstream ss(arg);
   std::string item;
-  while (std::getline(ss, item, ',')) {
-    try {
-      v.push_back(std::stoi(item));
-    } catch (const std::exception&) {
-      v.clear();
-      break;
-    }
+  try {
+    while (std::getline(ss, item, ',')) v.push_back(abut::cli::ParseInteger("--city", item, 0));
+  } catch (const std::exception& e) {
+    std::cerr << "abut_bench: " << e.what() << "\n";
+    return 2;
   }
   if (v.size() < 2 || v.size() > 3) {
     std::cerr << "abut_bench: --city=" << arg << ": expected N,S[,row_length] (integers)\n";

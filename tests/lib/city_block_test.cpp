@@ -267,37 +267,60 @@ struct BlockRun {
   int largest_component = 0;
   bool by_components = false;
 };
-BlockRun runBlock(const PreparedScene& prepared, int component_columns) {
-  const auto& m = prepared.model();
-  const int n = m.size();
-  contact::Interface iface("block", n);
-  for (const auto& r : prepared.pairRows())
-    iface.addPair(r.name, r.bN, r.bT, r.spec->gap, r.spec->normal_law->clone(), r.spec->tangential_law->clone());
-  const auto solver = contact::makeLcpSolver("lemke");
-  ContactCoupling coupling(iface, *solver, {}, {.component_columns = component_columns});
+// What a transient analysis of a prepared city block needs around a
+// ContactCoupling of its pair rows (the coupling's options are the variable).
+// The ground acts along X as the scene says; `slide` adds a slower copy along Y,
+// so that the pairs slide.
+struct BlockRig {
+  const ReducedModel& m;
+  contact::Interface iface;
+  std::unique_ptr<contact::LcpSolver> solver = contact::makeLcpSolver("lemke");
+  ContactCoupling coupling;
   std::vector<DofBlock> blocks;
-  for (const auto& s : m.structures) blocks.push_back({s.range.offset, s.range.count, s.name});
-  const SparseMatrix K = m.effectiveStiffness();
-  const auto& g = prepared.scene().ground.front();
-  std::vector<GroundInput> ground{{[mo = g.motion](double t) { return mo->acceleration(t); },
-                                   m.influenceVector(Dof::kUx)}};
+  SparseMatrix K, B;
+  std::vector<GroundInput> ground;
+  integrators::SecondOrderSystem system;
+
+  BlockRig(const PreparedScene& prepared, const ContactCoupling::Options& options, bool slide)
+      : m(prepared.model()),
+        iface(withRows(prepared)),
+        coupling(iface, *solver, {}, options),
+        K(m.effectiveStiffness()),
+        B(prepared.B()),
+        system{&m.M, &m.C, &K} {
+    for (const auto& st : m.structures) blocks.push_back({st.range.offset, st.range.count, st.name});
+    const auto motion = prepared.scene().ground.front().motion;
+    ground.push_back({[motion](double t) { return motion->acceleration(t); }, m.influenceVector(Dof::kUx)});
+    if (slide)
+      ground.push_back({[motion](double t) { return 0.8 * motion->acceleration(0.7 * t); },
+                        m.influenceVector(Dof::kUy)});
+  }
+  static contact::Interface withRows(const PreparedScene& prepared) {
+    contact::Interface iface("block", prepared.model().size());
+    for (const auto& r : prepared.pairRows())
+      iface.addPair(r.name, r.bN, r.bT, r.spec->gap, r.spec->normal_law->clone(), r.spec->tangential_law->clone());
+    return iface;
+  }
+};
+
+BlockRun runBlock(const PreparedScene& prepared, int component_columns) {
+  BlockRig rig(prepared, {.component_columns = component_columns}, false);
+  const int n = rig.m.size();
   auto integ = integrators::makeIntegrator("newmark");
-  const integrators::SecondOrderSystem sys{&m.M, &m.C, &K};
-  const SparseMatrix B = prepared.B();
-  TransientAnalysis analysis(sys, blocks, ground, B, &coupling, *integ,
+  TransientAnalysis analysis(rig.system, rig.blocks, rig.ground, rig.B, &rig.coupling, *integ,
                              {.dt = 1e-3, .duration = 1.5, .step_control = StepControl::kAccept});
   std::vector<ResponseQuantity> q;
-  for (int j = 0; j < iface.numPairs(); ++j) {
-    q.push_back(ResponseQuantity::InterfaceForce(fmt::format("N{}", j), iface.column(PairId(j))));
-    q.push_back(ResponseQuantity::InterfaceForce(fmt::format("T{}", j), iface.column(PairId(j)) + 1));
+  for (int j = 0; j < rig.iface.numPairs(); ++j) {
+    q.push_back(ResponseQuantity::InterfaceForce(fmt::format("N{}", j), rig.iface.column(PairId(j))));
+    q.push_back(ResponseQuantity::InterfaceForce(fmt::format("T{}", j), rig.iface.column(PairId(j)) + 1));
   }
   for (int i = 0; i < n; ++i) q.push_back(ResponseQuantity::Linear(fmt::format("u{}", i), "m", Vector::Unit(n, i)));
   EnvelopeRecorder env(q);
   (void)analysis.Run(env);
   BlockRun out;
   for (const auto& e : env.envelopes()) out.peaks.push_back(e.peak);
-  out.largest_component = coupling.largestComponent();
-  out.by_components = coupling.byComponents();
+  out.largest_component = rig.coupling.largestComponent();
+  out.by_components = rig.coupling.byComponents();
   return out;
 }
 
@@ -361,28 +384,11 @@ class WithoutHints final : public StepContact {
 
 History runHistory(const PreparedScene& prepared, const ContactCoupling::Options& options, StepControl control,
                    bool hints = true) {
-  const auto& m = prepared.model();
-  contact::Interface iface("block", m.size());
-  for (const auto& row : prepared.pairRows())
-    iface.addPair(row.name, row.bN, row.bT, row.spec->gap, row.spec->normal_law->clone(),
-                  row.spec->tangential_law->clone());
-  const auto solver = contact::makeLcpSolver("lemke");
-  ContactCoupling coupling(iface, *solver, {}, options);
-  WithoutHints hidden(coupling);
-  StepContact* contact = hints ? static_cast<StepContact*>(&coupling) : &hidden;
-  std::vector<DofBlock> blocks;
-  for (const auto& st : m.structures) blocks.push_back({st.range.offset, st.range.count, st.name});
-  const SparseMatrix K = m.effectiveStiffness();
-  const auto& g = prepared.scene().ground.front();
-  // Along X as the scene says, and a slower copy along Y so that the pairs slide.
-  std::vector<GroundInput> ground{{[mo = g.motion](double t) { return mo->acceleration(t); },
-                                   m.influenceVector(Dof::kUx)},
-                                  {[mo = g.motion](double t) { return 0.8 * mo->acceleration(0.7 * t); },
-                                   m.influenceVector(Dof::kUy)}};
+  BlockRig rig(prepared, options, true);
+  WithoutHints hidden(rig.coupling);
+  StepContact* contact = hints ? static_cast<StepContact*>(&rig.coupling) : &hidden;
   auto integ = integrators::makeIntegrator("houbolt");
-  const integrators::SecondOrderSystem sys{&m.M, &m.C, &K};
-  const SparseMatrix B = prepared.B();
-  TransientAnalysis analysis(sys, blocks, ground, B, contact, *integ,
+  TransientAnalysis analysis(rig.system, rig.blocks, rig.ground, rig.B, contact, *integ,
                              {.dt = 2e-3, .duration = 1.5, .step_control = control});
   History h;
   (void)analysis.Run(h);

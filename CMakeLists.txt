@@ -42,8 +42,10 @@ endif()
 
 include(cmake/AbutTargets.cmake)
 
-# Dependency layers (a lower one never includes a higher one):
-#   core -> materials -> elements -> integrators -> contact -> lib (domain, analysis) -> apps
+# Dependency layers, lowest first (a lower one never includes a higher one;
+# scripts/check-layers.sh checks every include against this order):
+#   lib/core -> materials -> elements -> integrators -> contact -> lib/model -> lib/ground
+#   -> lib/analysis -> lib/recorders -> lib/scene -> lib/studies -> lib/io -> apps
 add_subdirectory(lib/core)
 add_subdirectory(materials)
 add_subdirectory(elements)
@@ -53,7 +55,8 @@ add_subdirectory(lib)
 
 # abut::abut is everything a user's model script needs.
 add_library(abut INTERFACE)
-target_link_libraries(abut INTERFACE abut_core abut_materials abut_elements abut_integrators abut_contact abut_lib)
+target_link_libraries(abut INTERFACE abut_core abut_materials abut_elements abut_integrators abut_contact
+  abut_model abut_ground abut_analysis abut_recorders abut_scene abut_studies abut_io)
 add_library(abut::abut ALIAS abut)
 
 if(ABUT_BUILD_APPS)

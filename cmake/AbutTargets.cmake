@@ -24,9 +24,9 @@ function(abut_add_folder_library name)
 endfunction()
 
 # abut_add_test_folder(NAME LIBS...): one GoogleTest executable per tests/<folder>,
-# from every *_test.cpp in it.
+# from every *_test.cpp in it and its sub-folders.
 function(abut_add_test_folder name)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
   if(NOT sources)
     return()
   endif()

@@ -12,11 +12,11 @@
 // uz, rx, ry of a 3D slave stay free (no slab bending stiffness). For 2D nodes
 // (ux, uy, rz in the x-y plane) the same relation makes the slave nodes one rigid
 // body. The constraint is enforced by the transformation method: the slaved
-// DOFs are eliminated (lib/dof_map.hpp), never by penalty or multipliers.
+// DOFs are eliminated (lib/model/dof_map.hpp), never by penalty or multipliers.
 //
 // The slab carries an optional mass m [t] on Ux, Uy and a polar moment of inertia
 // J [t m^2] about the master point on Rz, diag(m, m, J).
-// The Domain creates the master node at c (lib/domain.hpp): for 3D slaves a
+// The Domain creates the master node at c (lib/model/domain.hpp): for 3D slaves a
 // 6-DOF node with uz, rx, ry fixed, for 2D slaves a 3-DOF node.
 // Sign conventions: right-handed, Rz > 0 counter-clockwise seen from +Z.
 #include <array>

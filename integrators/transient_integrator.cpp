@@ -36,7 +36,7 @@ void TransientIntegrator::Start(const SecondOrderSystem& system, double t0, cons
   c_rows_ = SparseRowMatrix();
   c_symmetric_ = false;
   if (has_damping_) {
-    // Damping matrices are symmetric (lib/damping.cpp symmetrizes the modal one):
+    // Damping matrices are symmetric (lib/model/damping.cpp symmetrizes the modal one):
     // then C x = C^T x, a dot product per column of the stored matrix. Bit for bit,
     // so that a round-off asymmetry (a user's C) takes the row-major copy instead.
     SparseMatrix Ct = system.C->transpose();

@@ -1,1 +1,1 @@
-abut_add_folder_library(abut_materials abut_core nlohmann_json::nlohmann_json)
+abut_add_folder_library(abut_materials abut_core)

@@ -1,9 +1,11 @@
 #pragma once
-// Law registries: laws are created by name from a JSON parameter object, so that
-// scene files, model scripts and the CLI never name a C++ class.
+// Law registries: laws are created by name from their parameters
+// (materials/law_parameters.hpp), so that scene files, model scripts and the CLI
+// never name a C++ class. The registry knows no file format: lib/io/law_spec.hpp
+// creates laws from JSON,
 //
-//   auto law = NormalLawRegistry::instance().create("linear", {{"kc", 1e6}});
-//   auto f   = TangentialLawRegistry::instance().create("coulomb", {{"f", 0.4}, {"kt", 1.875e6}});
+//   auto law = io::createLaw(NormalLawRegistry::instance(), "linear", {{"kc", 1e6}});
+//   auto f   = io::createLaw(TangentialLawRegistry::instance(), "coulomb", {{"f", 0.4}, {"kt", 1.875e6}});
 //
 // Adding a law = one class deriving NormalLaw (or TangentialLaw) plus ONE call:
 //
@@ -24,52 +26,14 @@
 #include <functional>
 #include <map>
 #include <memory>
-#include <nlohmann/json.hpp>
-#include <set>
 #include <string>
 #include <vector>
 
+#include "materials/law_parameters.hpp"
 #include "materials/normal_law.hpp"
 #include "materials/tangential_law.hpp"
 
 namespace abut::materials {
-
-// The parameters of one law: typed, checked accessors that remember which keys
-// were read; the registry rejects the keys no factory read (typos).
-class LawParameters {
- public:
-  // `params` must be a JSON object (or null = no parameters). `prefix` is prepended
-  // to every field name in errors (e.g. "/interfaces/0/law/").
-  LawParameters(const nlohmann::json& params, std::string source, std::string prefix, std::string law);
-
-  [[nodiscard]] bool has(const std::string& key) const;
-  // A required finite number / an optional one with a default.
-  double number(const std::string& key);
-  double number(const std::string& key, double fallback);
-  // A required / optional integer (an integral JSON number).
-  int integer(const std::string& key);
-  int integer(const std::string& key, int fallback);
-  bool boolean(const std::string& key, bool fallback);
-  // An optional string that must be one of `choices`.
-  std::string choice(const std::string& key, const std::vector<std::string>& choices, const std::string& fallback);
-  // A required value of any JSON type (the factory checks it).
-  const nlohmann::json& value(const std::string& key);
-
-  // Throws InputError naming the first key that was not read.
-  void RejectUnread() const;
-  [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& expected) const;
-
-  [[nodiscard]] const std::string& source() const { return source_; }
-  [[nodiscard]] const std::string& prefix() const { return prefix_; }
-  [[nodiscard]] const std::string& law() const { return law_; }
-  [[nodiscard]] std::string field(const std::string& key) const { return prefix_ + key; }
-
- private:
-  const nlohmann::json& required(const std::string& key);
-  nlohmann::json params_;
-  std::string source_, prefix_, law_;
-  std::set<std::string> read_;
-};
 
 template <class Law>
 class LawRegistry {
@@ -84,13 +48,9 @@ class LawRegistry {
   [[nodiscard]] bool contains(const std::string& name) const { return factories_.count(name) > 0; }
   [[nodiscard]] std::vector<std::string> names() const;
 
-  // Creates the law `name` from its parameter object; unknown name -> InputError on
-  // field prefix + "type"; unread parameters -> InputError on that field.
-  [[nodiscard]] std::unique_ptr<Law> create(const std::string& name, const nlohmann::json& params,
-                                            const std::string& source = "<api>", const std::string& prefix = "") const;
-  // Same from {"type": name, ...parameters}.
-  [[nodiscard]] std::unique_ptr<Law> createFromSpec(const nlohmann::json& spec, const std::string& source = "<api>",
-                                                    const std::string& prefix = "") const;
+  // Creates the law `name` from `params`; an unknown name -> InputError on field
+  // params.prefix() + "type"; parameters the factory did not read -> InputError on that field.
+  [[nodiscard]] std::unique_ptr<Law> create(const std::string& name, LawParameters& params) const;
 
  private:
   LawRegistry();

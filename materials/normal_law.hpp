@@ -24,7 +24,7 @@
 // step the law is holonomic (force from the current d only); memory such as
 // fracture acts from the next step on. An open pair (d <= 0) must not change the
 // state: the coupling of large interfaces does not visit open pairs
-// (lib/contact_coupling.hpp), so a law whose memory evolved at d <= 0 would be
+// (lib/analysis/contact_coupling.hpp), so a law whose memory evolved at d <= 0 would be
 // stepped wrongly there.
 //
 // Viscous contact damping (optional, c_n >= 0): the contact problem adds

@@ -11,3 +11,6 @@ add_subdirectory(lib)
 if(TARGET abut_cli)
   add_subdirectory(apps)  # the command line and model scripts (not in the sanitizer build)
 endif()
+
+# The layering check: no include points up the declared order of folders, no cycle.
+add_test(NAME layering COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh ${PROJECT_SOURCE_DIR})

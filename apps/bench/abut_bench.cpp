@@ -6,7 +6,7 @@
 // Sections (each prints a table; --json prints one JSON document instead):
 //  (a) two oscillators, variant D (../shared/scenes/two-oscillators.md): error of
 //      the peak contact force and of peak |uA|, |uB| against the event-driven exact
-//      solution (lib/exact_pounding.hpp), CPU time per run and per step, for
+//      solution (lib/studies/exact_pounding.hpp), CPU time per run and per step, for
 //      integrator x dt x step control;
 //  (b) the paper scene C-H-0 (apps/models/liolios_two_buildings): errors of the six
 //      Table-1 peaks and of the peak pair force against a converged reference
@@ -17,7 +17,7 @@
 //  (e) per-step time of the oscillators vs OpenSees 3.8 (5.3 us/step) and the time
 //      to 0.1 % peak-force accuracy (OpenSees: 0.27 s);
 //  (f) per-step time of the paper scene (target < 1 us/step);
-//  scaling: city blocks of N buildings x S storeys (lib/city_block.hpp), time per
+//  scaling: city blocks of N buildings x S storeys (apps/models/city_block.hpp), time per
 //      step and memory against N and S with the fitted exponents.
 // Timing: steady clock around TransientAnalysis::Run() (the stepping loop alone,
 // as the OpenSees figure is the analysis alone); short runs are repeated and the
@@ -44,13 +44,13 @@
 #include "apps/models/liolios_two_buildings.hpp"
 #include "contact/lcp_solvers.hpp"
 #include "integrators/integrator_factory.hpp"
-#include "lib/city_block.hpp"
-#include "lib/contact_coupling.hpp"
+#include "apps/models/city_block.hpp"
+#include "lib/analysis/contact_coupling.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/core/logging.hpp"
-#include "lib/exact_pounding.hpp"
-#include "lib/scene_runner.hpp"
-#include "lib/transient_analysis.hpp"
+#include "lib/studies/exact_pounding.hpp"
+#include "lib/scene/scene_runner.hpp"
+#include "lib/analysis/transient_analysis.hpp"
 #include "materials/normal_law_hertz.hpp"
 #include "materials/normal_law_linear.hpp"
 #include "materials/tangential_law_coulomb.hpp"
@@ -58,6 +58,10 @@
 namespace {
 
 using namespace abut;
+using models::BuildCityBlock;
+using models::CityBlockSpec;
+using models::CityBlockStatistics;
+using models::CityBlockStatisticsOf;
 using json = nlohmann::json;
 
 constexpr double kPi = 3.14159265358979323846;

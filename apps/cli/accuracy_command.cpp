@@ -15,9 +15,9 @@
 #include "apps/cli/command.hpp"
 #include "integrators/accuracy.hpp"
 #include "lib/core/errors.hpp"
-#include "lib/modal_analysis.hpp"
-#include "lib/scene_file.hpp"
-#include "lib/scene_runner.hpp"
+#include "lib/model/modal_analysis.hpp"
+#include "lib/io/scene_file.hpp"
+#include "lib/scene/scene_runner.hpp"
 
 namespace abut::cli {
 

@@ -28,11 +28,11 @@
 #include "apps/cli/gap_sweep_report.hpp"
 #include "apps/cli/table1.hpp"
 #include "apps/models/liolios_two_buildings.hpp"
-#include "lib/atomic_output.hpp"
+#include "lib/io/atomic_output.hpp"
 #include "lib/core/errors.hpp"
-#include "lib/gap_sweep.hpp"
-#include "lib/gnuplot.hpp"
-#include "lib/scene_runner.hpp"
+#include "lib/studies/gap_sweep.hpp"
+#include "lib/io/gnuplot.hpp"
+#include "lib/scene/scene_runner.hpp"
 #include "materials/tangential_law_coulomb.hpp"
 
 namespace abut::cli {
@@ -362,7 +362,7 @@ int runExample(const Args& args, std::ostream& out, std::ostream& err) {
   if (sweep) text += "\nGap study (coupled holonomic case C-H-g for each gap g):\n" + FormatGapSweep(*sweep, reference);
   out << text;
 
-  // --- 5. files: kept in memory, written all at once (lib/atomic_output.hpp) -------
+  // --- 5. files: kept in memory, written all at once (lib/io/atomic_output.hpp) -------
   nlohmann::json summary;
   summary["integrator"] = settings.integrator;
   summary["dt"] = settings.dt;

@@ -1,13 +1,13 @@
 #pragma once
-// Reporting a gap study (lib/gap_sweep.hpp), shared by `abut sweep` and
+// Reporting a gap study (lib/studies/gap_sweep.hpp), shared by `abut sweep` and
 // `abut example liolios --sweep-gap`: the printed tables, gap-sweep.csv, the
 // "gap_sweep" object of summary.json and the gap-sweep.png figure.
 #include <iosfwd>
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "lib/gap_sweep.hpp"
-#include "lib/gnuplot.hpp"
+#include "lib/studies/gap_sweep.hpp"
+#include "lib/io/gnuplot.hpp"
 
 namespace abut::cli {
 

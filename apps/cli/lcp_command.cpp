@@ -14,7 +14,7 @@
 
 #include "apps/cli/arguments.hpp"
 #include "apps/cli/command.hpp"
-#include "contact/lcp_file.hpp"
+#include "lib/io/lcp_file.hpp"
 #include "contact/lcp_solvers.hpp"
 #include "contact/p_matrix.hpp"
 #include "lib/core/errors.hpp"
@@ -53,7 +53,7 @@ std::string vectorText(const Vector& x) {
 
 int runLcp(const Args& args, std::ostream& out, std::ostream&) {
   std::string file, solver_name = "lemke";
-  std::optional<contact::LcpFileFormat> format;
+  std::optional<io::LcpFileFormat> format;
   bool json = false;
   for (Arguments cursor(args); cursor.Next();) {
     const std::string& a = cursor.current();
@@ -63,7 +63,7 @@ int runLcp(const Args& args, std::ostream& out, std::ostream&) {
     } else if (a == "--solver") {
       solver_name = cursor.Value();
     } else if (a == "--format") {
-      format = contact::parseLcpFormat(cursor.Value(), kCommandLine, "--format");
+      format = io::parseLcpFormat(cursor.Value(), kCommandLine, "--format");
     } else if (a == "--json") {
       json = true;
     } else if (!a.empty() && a[0] == '-') {
@@ -76,8 +76,8 @@ int runLcp(const Args& args, std::ostream& out, std::ostream&) {
   }
   if (file.empty()) throw InputError(kCommandLine, "FILE", "", "the problem file to solve");
   const auto solver = contact::makeLcpSolver(solver_name, kCommandLine, "--solver");
-  const contact::LcpFileFormat fmt_used = format ? *format : contact::lcpFormatFromExtension(file);
-  const contact::LcpProblem problem = contact::readLcpFile(file, fmt_used);
+  const io::LcpFileFormat fmt_used = format ? *format : io::lcpFormatFromExtension(file);
+  const io::LcpProblem problem = io::readLcpFile(file, fmt_used);
   const contact::LcpResult r = solver->Solve(problem.M, problem.q);
 
   if (json) {
@@ -96,7 +96,7 @@ int runLcp(const Args& args, std::ostream& out, std::ostream&) {
     if (p.verdict == contact::PMatrixVerdict::kNo)
       pm += fmt::format(": minor of {{{}}} = {:.6g}", fmt::join(p.failing_set, ","), p.failing_minor);
     out << fmt::format("problem:    {} ({}, n = {}){}\n", file,
-                       fmt_used == contact::LcpFileFormat::kSiconos ? "siconos" : "plain", problem.q.size(),
+                       fmt_used == io::LcpFileFormat::kSiconos ? "siconos" : "plain", problem.q.size(),
                        problem.remark.empty() ? "" : " -- " + problem.remark.substr(0, problem.remark.find('\n')));
     out << fmt::format("P-matrix:   {}\n", pm);
     out << fmt::format("solver:     {}\n", solver->name());

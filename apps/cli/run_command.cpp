@@ -7,11 +7,11 @@
 //   abut run scenes/liolios-two-buildings.json --out out/U0 --uncoupled --no-pdelta
 //   abut run scenes/two-oscillators.json --out out/osc-1e-3 --tolerance 1e-3 --initial-dt 0.002
 //
-// DIR/summary.json (lib/summary_json.hpp) and DIR/history.csv are written only
-// when the run succeeds, and then all at once (lib/atomic_output.hpp): a bad
+// DIR/summary.json (lib/io/summary_json.hpp) and DIR/history.csv are written only
+// when the run succeeds, and then all at once (lib/io/atomic_output.hpp): a bad
 // scene or a numerical failure leaves DIR untouched (not even created).
 //
-// With --tolerance the step is chosen by step doubling (lib/step_doubling.hpp):
+// With --tolerance the step is chosen by step doubling (lib/studies/step_doubling.hpp):
 // runs at dt0, dt0/2, dt0/4, ... until the estimated relative error of every peak
 // (Hx, Hy, Mz per structure, N per pair) is within the tolerance; the outputs are
 // those of that finest run (its own SceneResult, history included), and the
@@ -32,14 +32,14 @@
 #include "apps/cli/arguments.hpp"
 #include "apps/cli/command.hpp"
 #include "integrators/integrator_factory.hpp"
-#include "lib/atomic_output.hpp"
+#include "lib/io/atomic_output.hpp"
 #include "lib/core/errors.hpp"
-#include "lib/progress_recorder.hpp"
-#include "lib/scene_file.hpp"
-#include "lib/scene_file_reader.hpp"
-#include "lib/scene_runner.hpp"
-#include "lib/step_doubling.hpp"
-#include "lib/summary_json.hpp"
+#include "lib/recorders/progress_recorder.hpp"
+#include "lib/io/scene_file.hpp"
+#include "lib/io/scene_file_reader.hpp"
+#include "lib/scene/scene_runner.hpp"
+#include "lib/studies/step_doubling.hpp"
+#include "lib/io/summary_json.hpp"
 
 namespace abut::cli {
 

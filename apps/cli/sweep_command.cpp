@@ -1,4 +1,4 @@
-// `abut sweep`: the gap study of any scene file (lib/gap_sweep.hpp): the coupled
+// `abut sweep`: the gap study of any scene file (lib/studies/gap_sweep.hpp): the coupled
 // run for every gap of a range, the peaks and influence coefficients per gap, the
 // smallest gap without contact, and the separations the code rules (ABS, SRSS,
 // DDC) would require from the uncoupled peak displacements at the pair points.
@@ -9,7 +9,7 @@
 //
 // With --out DIR: DIR/summary.json ({"scene", "dt", "integrator", "gap_sweep"}),
 // DIR/gap-sweep.csv, DIR/gap-sweep.png, written only when everything succeeded
-// (lib/atomic_output.hpp).
+// (lib/io/atomic_output.hpp).
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -21,11 +21,11 @@
 #include "apps/cli/arguments.hpp"
 #include "apps/cli/command.hpp"
 #include "apps/cli/gap_sweep_report.hpp"
-#include "lib/atomic_output.hpp"
+#include "lib/io/atomic_output.hpp"
 #include "lib/core/errors.hpp"
-#include "lib/gap_sweep.hpp"
-#include "lib/gnuplot.hpp"
-#include "lib/scene_file.hpp"
+#include "lib/studies/gap_sweep.hpp"
+#include "lib/io/gnuplot.hpp"
+#include "lib/io/scene_file.hpp"
 
 namespace abut::cli {
 

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "lib/gap_sweep.hpp"
+#include "lib/studies/gap_sweep.hpp"
 
 namespace abut::cli {
 

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "apps/models/liolios_two_buildings.hpp"
-#include "lib/scene_runner.hpp"
+#include "lib/scene/scene_runner.hpp"
 
 namespace abut::cli {
 
@@ -31,7 +31,7 @@ std::array<double, 6> Values(const Table1Row& row);
 Table1Row Table1RowOf(const SceneResult& result);
 
 // The six influence coefficients; nullopt where the uncoupled value is zero
-// (exactly, or to round-off: lib/gap_sweep.hpp InfluenceCoefficient).
+// (exactly, or to round-off: lib/studies/gap_sweep.hpp InfluenceCoefficient).
 std::array<std::optional<double>, 6> Influence(const Table1Row& coupled, const Table1Row& uncoupled);
 
 // "-0.130", or "n/a" for nullopt.

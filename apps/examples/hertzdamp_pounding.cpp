@@ -25,10 +25,10 @@
 #include "contact/interface.hpp"
 #include "contact/lcp_solvers.hpp"
 #include "integrators/integrator_factory.hpp"
-#include "lib/contact_coupling.hpp"
-#include "lib/ground_motion_analytic.hpp"
-#include "lib/transient_analysis.hpp"
-#include "materials/law_registry.hpp"
+#include "lib/analysis/contact_coupling.hpp"
+#include "lib/ground/ground_motion_analytic.hpp"
+#include "lib/analysis/transient_analysis.hpp"
+#include "lib/io/law_spec.hpp"
 #include "materials/normal_law.hpp"
 
 namespace {
@@ -108,8 +108,7 @@ int main() {
   contact::Interface iface("A-B", 2);
   Vector bN(2);
   bN << 1.0, -1.0;  // approach = uA - uB
-  auto law = materials::NormalLawRegistry::instance().create(
-      "hertzdamp", {{"kh", 3.16e7}, {"d_max", 0.005}, {"segments", 40}, {"e", e}, {"m_eff", m_eff}, {"d_design", 1e-3}},
+  auto law = io::createLaw(materials::NormalLawRegistry::instance(), "hertzdamp", {{"kh", 3.16e7}, {"d_max", 0.005}, {"segments", 40}, {"e", e}, {"m_eff", m_eff}, {"d_design", 1e-3}},
       "hertzdamp_pounding", "/law/");
   const double c_n = dynamic_cast<const HertzdampLaw&>(*law).damping();
   iface.addPair("p", bN, 0.005, std::move(law));

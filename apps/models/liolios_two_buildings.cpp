@@ -11,7 +11,7 @@
 
 #include "elements/frame_element.hpp"
 #include "lib/core/errors.hpp"
-#include "lib/ground_motion_analytic.hpp"
+#include "lib/ground/ground_motion_analytic.hpp"
 #include "materials/normal_law_piecewise_linear.hpp"
 #include "materials/section.hpp"
 #include "materials/tangential_law_coulomb.hpp"

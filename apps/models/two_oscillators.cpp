@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "elements/zero_length_spring.hpp"
-#include "lib/ground_motion_analytic.hpp"
+#include "lib/ground/ground_motion_analytic.hpp"
 #include "materials/normal_law_linear.hpp"
 
 namespace abut::models {

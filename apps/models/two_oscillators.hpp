@@ -17,7 +17,7 @@
 // on the roof's ux. Units kN, m, s, t.
 #include <string>
 
-#include "lib/scene.hpp"
+#include "lib/scene/scene.hpp"
 
 namespace abut::models {
 

@@ -2,9 +2,9 @@
 // own (a storey shear spring between two 3D nodes) and uses it in a model built
 // with the installed abut, then checks the model's period against the closed form
 // T = 2 pi sqrt(m / k) and its torsional period against sqrt(J / k_theta).
-#include <abut/lib/assembly.hpp>
-#include <abut/lib/domain.hpp>
-#include <abut/lib/modal_analysis.hpp>
+#include <abut/lib/model/assembly.hpp>
+#include <abut/lib/model/domain.hpp>
+#include <abut/lib/model/modal_analysis.hpp>
 #include <cmath>
 #include <cstdio>
 #include <memory>

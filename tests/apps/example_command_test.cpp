@@ -1,5 +1,5 @@
 // `abut example liolios` and `abut sweep` end to end (in-process), and the gap
-// study core (lib/gap_sweep.hpp) on the paper's scene: output files and their
+// study core (lib/studies/gap_sweep.hpp) on the paper's scene: output files and their
 // contents, all-or-nothing output, bad input, and the gap study against its
 // ground truth (no contact iff gap >= max approach of the uncoupled run).
 // Coarse steps (5 ms) keep it fast: these tests check the plumbing and exact
@@ -15,8 +15,8 @@
 
 #include "apps/cli/command.hpp"
 #include "apps/models/liolios_two_buildings.hpp"
-#include "lib/gap_sweep.hpp"
-#include "lib/gnuplot.hpp"
+#include "lib/studies/gap_sweep.hpp"
+#include "lib/io/gnuplot.hpp"
 
 namespace abut::cli {
 namespace {
@@ -172,7 +172,7 @@ TEST(SweepCommand, BadInput) {
   EXPECT_NE(err.str().find("--gap"), std::string::npos) << err.str();
 }
 
-// --- lib/gap_sweep.hpp on the paper's scene ------------------------------------------
+// --- lib/studies/gap_sweep.hpp on the paper's scene ------------------------------------------
 
 TEST(GapSweep, NoContactExactlyFromTheUncoupledMaxApproach) {
   models::LioliosSettings s;

@@ -9,7 +9,7 @@
 
 #include "apps/cli/table1.hpp"
 #include "apps/models/liolios_two_buildings.hpp"
-#include "lib/scene_runner.hpp"
+#include "lib/scene/scene_runner.hpp"
 
 namespace abut::cli {
 namespace {

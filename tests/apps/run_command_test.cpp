@@ -14,9 +14,9 @@
 #include <sstream>
 
 #include "apps/cli/command.hpp"
-#include "lib/scene_file.hpp"
-#include "lib/scene_file_reader.hpp"
-#include "lib/scene_runner.hpp"
+#include "lib/io/scene_file.hpp"
+#include "lib/io/scene_file_reader.hpp"
+#include "lib/scene/scene_runner.hpp"
 
 namespace abut::cli {
 namespace {
@@ -181,7 +181,7 @@ TEST_F(RunCommand, ToleranceChoosesTheStepAndReportsTheEstimatedError) {
   EXPECT_LE(d["max_estimated_error"].get<double>(), kTolerance);
 
   // dt is initial_dt / 2^k, with dts = initial_dt / 2^i, i = 0..k (exact: powers of two),
-  // and k >= 2 (at least three runs, lib/step_doubling.hpp); the summary's own dt and
+  // and k >= 2 (at least three runs, lib/studies/step_doubling.hpp); the summary's own dt and
   // step count are those of that run.
   const double dt = d["dt"].get<double>();
   const std::vector<double> dts = d["dts"].get<std::vector<double>>();

@@ -6,7 +6,7 @@
 #include <ostream>
 #include <string>
 
-#include "contact/lcp_file.hpp"
+#include "lib/io/lcp_file.hpp"
 #include "contact/lcp_solvers.hpp"
 #include "contact/p_matrix.hpp"
 

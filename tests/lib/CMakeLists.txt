@@ -1,1 +1,1 @@
-abut_add_test_folder(test_lib abut_lib)
+abut_add_test_folder(test_lib abut::abut)

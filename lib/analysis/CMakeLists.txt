@@ -1,0 +1,1 @@
+abut_add_folder_library(abut_analysis abut_contact abut_integrators abut_core Boost::boost)

@@ -1,0 +1,265 @@
+#include "lib/analysis/transient_analysis.hpp"
+
+#include <boost/math/tools/toms748_solve.hpp>
+#include <cmath>
+
+#include "lib/core/errors.hpp"
+#include "lib/core/logging.hpp"
+
+namespace abut::inline analysis {
+
+namespace {
+const SparseMatrix& emptyDamping(const integrators::SecondOrderSystem& s) {
+  static const SparseMatrix empty;
+  return s.C ? *s.C : empty;
+}
+}  // namespace
+
+TransientAnalysis::TransientAnalysis(const integrators::SecondOrderSystem& system, std::vector<DofBlock> blocks,
+                                     std::vector<GroundInput> ground, const SparseMatrix& B, StepContact* contact,
+                                     integrators::TransientIntegrator& integrator, TransientOptions options)
+    : system_(system),
+      ground_(std::move(ground)),
+      B_(B),
+      Bt_(B.transpose()),
+      contact_(contact),
+      integrator_(integrator),
+      options_(options),
+      stiffness_(*system.M, emptyDamping(system), *system.K, std::move(blocks), B) {
+  const int n = system_.size();
+  if (!(options_.dt > 0.0) || !std::isfinite(options_.dt))
+    throw InputError("<api>", "dt", std::to_string(options_.dt), "a time step > 0 [s]");
+  if (!(options_.duration > 0.0) || !std::isfinite(options_.duration))
+    throw InputError("<api>", "duration", std::to_string(options_.duration), "a duration > 0 [s]");
+  if (!(options_.event_tolerance > 0.0))
+    throw InputError("<api>", "event_tolerance", std::to_string(options_.event_tolerance), "> 0 [s]");
+  if (!(options_.event_dead_band >= 0.0) || !std::isfinite(options_.event_dead_band))
+    throw InputError("<api>", "event_dead_band", std::to_string(options_.event_dead_band), "a length >= 0 [m]");
+  for (std::size_t k = 0; k < ground_.size(); ++k) {
+    if (ground_[k].influence.size() != n)
+      throw InputError("<api>", fmt::format("ground[{}].influence", k), std::to_string(ground_[k].influence.size()),
+                       fmt::format("a vector of the system size {}", n));
+    m_iota_.push_back(*system_.M * ground_[k].influence);
+  }
+  if (contact_ && contact_->columns() != B_.cols())
+    throw InputError("<api>", "contact columns", std::to_string(contact_->columns()),
+                     fmt::format("the {} columns of B", B_.cols()));
+  if (contact_) {
+    contact_->SetEventFunctionsWanted(options_.step_control == StepControl::kLocate);
+    std::vector<int> structure_of_dof(static_cast<std::size_t>(n), -1);
+    const auto& blocks = stiffness_.blocks();
+    for (std::size_t s = 0; s < blocks.size(); ++s)
+      for (int k = 0; k < blocks[s].size; ++k) structure_of_dof[static_cast<std::size_t>(blocks[s].offset + k)] = int(s);
+    contact_->SetDofStructures(structure_of_dof);
+  }
+}
+
+void TransientAnalysis::Load(double t, Vector& f, Vector& ag) const {
+  f.setZero(system_.size());
+  ag.resize(static_cast<int>(ground_.size()));
+  for (std::size_t k = 0; k < ground_.size(); ++k) {
+    ag(k) = ground_[k].acceleration(t);
+    f.noalias() -= ag(k) * m_iota_[k];
+  }
+}
+
+void TransientAnalysis::TrialStep(double h, Trial& trial) {
+  ++stats_.trial_steps;
+  const auto& factor = stiffness_.factor(integrator_.Coefficients(h));
+  Load(t_ + h, trial.f, trial.ag);
+  stiffness_.Solve(factor, integrator_.EffectiveLoad(h, trial.f), trial.u_hat);
+  if (contact_) {
+    if (contact_->needsRate()) {
+      // zdot_{n+1} = a1 z_{n+1} + B^T u'_{n+1}(u = 0): the integrator's affine velocity map.
+      trial.zdot_offset.noalias() = Bt_ * integrator_.VelocityAt(h, Vector::Zero(system_.size()));
+      contact_->SetRate(factor.coefficients.a1, trial.zdot_offset);
+    }
+    trial.z.noalias() = Bt_ * trial.u_hat;
+    contact_->SetComplianceId(factor.id);
+    trial.contact = &contact_->Solve(trial.z, factor.W, t_ + h);
+    ++stats_.lcp_solves;
+    stats_.lcp_iterations += trial.contact->lcp_iterations;
+    // u = u_hat - Phi r and f -= B r over the nonzero forces only (most pairs are
+    // open: r is sparse, and Phi, B are column-major).
+    trial.u = trial.u_hat;
+    const Vector& r = trial.contact->r;
+    bool any = false;
+    for (int c = 0; c < r.size(); ++c) {
+      const double rc = r[c];
+      if (rc == 0.0) continue;
+      any = true;
+      for (SparseMatrix::InnerIterator it(factor.Phi, c); it; ++it) trial.u[it.row()] -= it.value() * rc;
+      for (SparseMatrix::InnerIterator it(B_, c); it; ++it) trial.f[it.row()] -= it.value() * rc;
+    }
+    if (any) trial.z.noalias() = Bt_ * trial.u;
+  } else {
+    trial.u = trial.u_hat;
+    trial.contact = nullptr;
+  }
+  if (!trial.u.allFinite() || trial.u.cwiseAbs().maxCoeff() > options_.divergence_limit)
+    throw DivergenceError(t_ + h, fmt::format("|u| reached {:.3g} (limit {:.3g}) with step {:.3g} s",
+                                              trial.u.cwiseAbs().maxCoeff(), options_.divergence_limit, h));
+}
+
+void TransientAnalysis::CommitStep(double h, Trial& trial, Recorder& recorder, bool on_grid) {
+  integrator_.Commit(h, trial.u, trial.f);
+  t_ += h;
+  if (contact_) {
+    contact_->Commit();
+    r_committed_ = trial.contact->r;
+    status_committed_ = trial.contact->status;
+    z_committed_ = trial.z;
+  }
+  const auto& s = integrator_.state();
+  StepSample sample;
+  sample.t = t_;
+  sample.u = &s.u;
+  sample.v = &s.v;
+  sample.a = &s.a;
+  sample.r = &r_committed_;
+  sample.z = &z_committed_;
+  sample.contact_status = &status_committed_;
+  sample.ground_acceleration = &trial.ag;
+  sample.on_grid = on_grid;
+  recorder.Record(sample);
+}
+
+bool TransientAnalysis::Crosses(double phi_a, double phi_b) const {
+  const double band = options_.event_dead_band;
+  return (phi_a > 0.0) != (phi_b > 0.0) && std::abs(phi_a) > band && std::abs(phi_b) > band;
+}
+
+// The first time in (0, h] at which an event function crosses (Crosses()), given
+// its values phi0 at 0 (committed) and phi1 at h. Returns the right end of the
+// final bracket, so that a step of that size has the new status. Trial steps
+// are never shorter than `shortest` (> 0): an event before it returns `shortest`
+// (the integrators' variable-step formulas need distinct times, and the caller
+// does not split off shorter sub-steps anyway).
+double TransientAnalysis::LocateEvent(double h, double shortest, const Vector& phi0, const Vector& phi1) {
+  auto changed = [&](double a, double b) { return Crosses(a, b); };
+  auto flipped = [](double a, double b) { return (a > 0.0) != (b > 0.0); };
+  double hi = h;
+  Vector phi_hi = phi1;
+  Trial trial;
+  const double a = std::min(shortest, h);
+  TrialStep(a, trial);
+  const Vector phi_a = trial.contact->event_functions;
+  for (int guard = 0; guard < 64; ++guard) {
+    // The row whose linear estimate of the crossing is earliest.
+    int row = -1;
+    double best = hi;
+    for (int i = 0; i < phi0.size(); ++i) {
+      if (!changed(phi0(i), phi_hi(i))) continue;
+      const double est = hi * phi0(i) / (phi0(i) - phi_hi(i));
+      if (row < 0 || est < best) row = i, best = est;
+    }
+    if (row < 0) return hi;
+    // Already past it at the shortest step: the event is inside [0, a].
+    if (hi <= a || flipped(phi0(row), phi_a(row))) return a;
+    auto f = [&](double tau) {
+      TrialStep(tau, trial);
+      return trial.contact->event_functions(row);
+    };
+    boost::uintmax_t iters = 100;
+    const double tol = options_.event_tolerance;
+    const auto bracket = boost::math::tools::toms748_solve(
+        f, a, hi, phi_a(row), phi_hi(row), [tol](double x, double y) { return y - x <= tol; }, iters);
+    // No other row may change before the bracket: check its left end.
+    const double lo = bracket.first;
+    if (lo > a) {
+      TrialStep(lo, trial);
+      const Vector phi_lo = trial.contact->event_functions;
+      bool earlier = false;
+      for (int i = 0; i < phi0.size(); ++i) earlier = earlier || changed(phi0(i), phi_lo(i));
+      if (earlier) {
+        hi = lo;
+        phi_hi = phi_lo;
+        continue;
+      }
+    }
+    return bracket.second;
+  }
+  return hi;
+}
+
+TransientStatistics TransientAnalysis::Run(Recorder& recorder) {
+  const int n = system_.size();
+  stats_ = {};
+  t_ = 0.0;
+  Vector f0, ag0;
+  Load(0.0, f0, ag0);
+  if (contact_) {
+    // Pre-compressed pairs push from the start: their forces are part of the
+    // initial load, so the consistent initial acceleration sees them.
+    z_committed_ = Vector::Zero(B_.cols());
+    r_committed_ = contact_->InitialForces(z_committed_);
+    f0.noalias() -= B_ * r_committed_;
+    status_committed_ = contact_->committedStatus();
+  }
+  integrator_.Start(system_, 0.0, Vector::Zero(n), Vector::Zero(n), f0);
+  {
+    const auto& s = integrator_.state();
+    StepSample sample{0.0, &s.u, &s.v, &s.a, &r_committed_, &z_committed_, &status_committed_, &ag0, true};
+    recorder.Record(sample);
+  }
+  // A remainder shorter than min_substep_fraction * dt is not a step of its own
+  // (Houbolt's cubic would see nearly coincident times): it joins the last step.
+  const double ratio = options_.duration / options_.dt;
+  long steps = std::lround(std::ceil(ratio - 1e-9));
+  if (steps > 1 && ratio - std::floor(ratio) < options_.min_substep_fraction) steps = std::lround(std::floor(ratio));
+  const double min_sub = options_.min_substep_fraction * options_.dt;
+  Trial trial;
+  for (long k = 1; k <= steps; ++k) {
+    const double t_grid = k == steps ? options_.duration : std::min(k * options_.dt, options_.duration);
+    // The nominal step is exactly dt (so that its K_hat factor is reused); only
+    // the last step and the remainders after events differ.
+    const double last = t_grid - (k - 1) * options_.dt;
+    const double nominal = (k < steps || std::abs(last - options_.dt) < 1e-9 * options_.dt) ? options_.dt : last;
+    bool at_grid_start = true;
+    int events = 0;
+    while (true) {
+      const double h = at_grid_start ? nominal : t_grid - t_;
+      TrialStep(h, trial);
+      bool locate = options_.step_control == StepControl::kLocate && contact_ &&
+                    trial.contact->status != status_committed_ && h > 2.0 * min_sub;
+      if (locate) {
+        // Only a transversal crossing is an event (see the header): status changes
+        // within the dead band are taken with the step.
+        const Vector& phi0 = contact_->committedEventFunctions();
+        const Vector& phi1 = trial.contact->event_functions;
+        locate = false;
+        for (int i = 0; i < phi0.size() && !locate; ++i) locate = Crosses(phi0(i), phi1(i));
+      }
+      if (!locate) {
+        CommitStep(h, trial, recorder, true);
+        t_ = t_grid;
+        break;
+      }
+      const Vector phi0 = contact_->committedEventFunctions();
+      const Vector phi1 = trial.contact->event_functions;
+      double tau = LocateEvent(h, min_sub, phi0, phi1);
+      if (tau < min_sub) tau = std::min(min_sub, h);
+      if (h - tau < min_sub) {
+        TrialStep(h, trial);
+        CommitStep(h, trial, recorder, true);
+        t_ = t_grid;
+        break;
+      }
+      TrialStep(tau, trial);
+      CommitStep(tau, trial, recorder, false);
+      at_grid_start = false;
+      ++stats_.substeps;
+      if (++events > options_.max_events_per_step)
+        throw DivergenceError(t_, fmt::format("more than {} contact events inside one step of {:.3g} s (chattering); "
+                                              "reduce dt or use fixed steps",
+                                              options_.max_events_per_step, options_.dt));
+    }
+    ++stats_.steps;
+  }
+  recorder.Finish();
+  stats_.factorizations = stiffness_.factorizations();
+  stats_.factorization_seconds = stiffness_.factorizationSeconds();
+  return stats_;
+}
+
+}  // namespace abut::analysis

@@ -1,0 +1,123 @@
+#pragma once
+// TransientAnalysis: drives a TransientIntegrator over a ground motion, with
+// the interface forces of a StepContact model solved at every step.
+//
+//     M u'' + C u' + K u = -M sum_k iota_k a_gk(t) - B r,     u(0) = u'(0) = 0
+//
+// One step t_n -> t_n + h (DESIGN.md section 3):
+//   1. the integrator gives K_hat = a0 M + a1 C + K and F_hat from its history;
+//   2. the cached factor of K_hat (EffectiveStiffness) gives u_hat = K_hat^-1 F_hat;
+//   3. the contact model solves its LCP from z_hat = B^T u_hat and W = B^T Phi;
+//   4. u_{n+1} = u_hat - Phi r; the integrator commits u_{n+1} with the total load;
+//   5. the contact model commits; recorders sample.
+//
+// Step control. kAccept keeps the fixed step whatever happens at the interface.
+// kLocate compares the contact status at t_n + h with the committed one; if it
+// changed, the first event time is found by TOMS 748 root finding on the
+// contact model's event functions phi(tau) (continuous, their sign is the
+// status) evaluated by trial steps of size tau, and the step is split there so
+// that every sub-step keeps one status; the remainder of the step follows (it
+// may hold further events). Houbolt continues with its variable-step cubic.
+// Events closer than Options::min_substep_fraction * dt to either end of a step
+// are not split off (the sub-step would be degenerate).
+//
+// Only transversal crossings are events: a row whose event function is within
+// Options::event_dead_band of zero at either end of the step (a pair touching
+// at rest with gap 0, a grazing contact, stick-slip under a vanishing normal
+// force) changes status without a split. Such a change moves the response by
+// less than the dead band (the event functions are lengths: penetration past a
+// kink, slip increment, or stick margin times the stick compliance), while a
+// split at it is wasted work: the status of a row sitting on its boundary flips
+// with round-off. Trial steps of the root finding are never shorter than
+// min_substep_fraction * dt (an event before that ends the first sub-step
+// there), so no step sees nearly coincident times. A true chatter (Zeno) still
+// stops with DivergenceError after max_events_per_step events in one step.
+//
+// Numerical trouble is reported, never hidden: a non-finite or exploding
+// displacement throws DivergenceError with the time; a loss of P-property is
+// the contact model's NotPMatrixError; an indefinite K_hat is the effective
+// stiffness's LossOfDefinitenessError.
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "integrators/transient_integrator.hpp"
+#include "lib/analysis/effective_stiffness.hpp"
+#include "lib/analysis/recorder.hpp"
+#include "lib/analysis/step_contact.hpp"
+
+namespace abut::inline analysis {
+
+// One component of the ground motion: a_g(t) [m/s^2] along the influence vector.
+struct GroundInput {
+  std::function<double(double)> acceleration;
+  Vector influence;  // reduced displacements of a unit rigid ground displacement
+};
+
+enum class StepControl { kAccept, kLocate };
+
+struct TransientOptions {
+  double dt = 0.005;        // nominal step [s], > 0
+  double duration = 5.0;    // [s], > 0
+  StepControl step_control = StepControl::kAccept;
+  double event_tolerance = 1e-9;  // [s] width of the bracket the event time is located to
+  double event_dead_band = 1e-9;  // [m] |phi| at most this at a step end is not a crossing (>= 0)
+  double min_substep_fraction = 1e-3;  // events closer than this * dt to a step end are not split off
+  int max_events_per_step = 32;  // more events in one step than this: DivergenceError (chattering)
+  double divergence_limit = 1e3;  // [m, rad] |u| beyond it is a divergence
+};
+
+struct TransientStatistics {
+  long steps = 0;              // committed nominal steps
+  long substeps = 0;           // extra sub-steps inserted at events
+  long trial_steps = 0;        // steps evaluated during event location
+  long lcp_solves = 0;
+  long lcp_iterations = 0;
+  int factorizations = 0;
+  double factorization_seconds = 0.0;  // thread CPU time of the factorizations (with Phi, W) [s]
+};
+
+class TransientAnalysis final {
+ public:
+  // system: the reduced M, C, K (K including G); blocks: the structures' DOF
+  // ranges; B: interface columns (n x nc, may be empty with contact == nullptr).
+  // All referenced objects must outlive the analysis.
+  TransientAnalysis(const integrators::SecondOrderSystem& system, std::vector<DofBlock> blocks,
+                    std::vector<GroundInput> ground, const SparseMatrix& B, StepContact* contact,
+                    integrators::TransientIntegrator& integrator, TransientOptions options);
+
+  // Runs from rest at t = 0 to the duration; Record() at t = 0 and after every step.
+  TransientStatistics Run(Recorder& recorder);
+
+  const TransientOptions& options() const { return options_; }
+
+ private:
+  struct Trial {
+    Vector u_hat, u, f, z, ag, zdot_offset;
+    const StepContactResult* contact = nullptr;
+  };
+  // Evaluates a step of size h from the committed state (nothing committed).
+  void TrialStep(double h, Trial& trial);
+  void CommitStep(double h, Trial& trial, Recorder& recorder, bool on_grid);
+  void Load(double t, Vector& f, Vector& ag) const;
+  double LocateEvent(double h, double shortest, const Vector& phi0, const Vector& phi1);
+  // Row i crosses transversally between phi_a and phi_b (opposite signs, both
+  // beyond the dead band).
+  bool Crosses(double phi_a, double phi_b) const;
+
+  integrators::SecondOrderSystem system_;
+  std::vector<GroundInput> ground_;
+  std::vector<Vector> m_iota_;
+  const SparseMatrix& B_;
+  SparseMatrix Bt_;
+  StepContact* contact_;
+  integrators::TransientIntegrator& integrator_;
+  TransientOptions options_;
+  EffectiveStiffness stiffness_;
+  TransientStatistics stats_;
+  double t_ = 0.0;
+  Vector r_committed_, z_committed_;
+  std::vector<int> status_committed_;
+};
+
+}  // namespace abut::analysis

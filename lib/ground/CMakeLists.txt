@@ -1,0 +1,1 @@
+abut_add_folder_library(abut_ground abut_core)

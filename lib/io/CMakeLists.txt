@@ -1,0 +1,1 @@
+abut_add_folder_library(abut_io abut_studies abut_scene abut_ground abut_contact abut_materials abut_core nlohmann_json::nlohmann_json)

@@ -1,0 +1,155 @@
+#include "lib/io/ground_motion_io.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fmt/format.h>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <vector>
+
+#include "lib/core/errors.hpp"
+
+namespace abut::inline io {
+
+namespace {
+
+std::vector<std::string> readLines(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "file", "cannot be opened", "a readable ground-motion file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  std::erase(text, '\r');
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) {
+      if (start < text.size()) lines.push_back(text.substr(start));
+      break;
+    }
+    lines.push_back(text.substr(start, end - start));
+    start = end + 1;
+  }
+  return lines;
+}
+
+// Parses a whole token as a double (C locale strtod: accepts "-.64E-02", "0.0063").
+bool parseDouble(const std::string& token, double& x) {
+  const char* begin = token.c_str();
+  char* end = nullptr;
+  errno = 0;
+  x = std::strtod(begin, &end);
+  return end == begin + token.size() && !token.empty() && errno != ERANGE && std::isfinite(x);
+}
+
+std::vector<std::string> tokens(const std::string& line) {
+  std::istringstream is(line);
+  std::vector<std::string> out;
+  for (std::string t; is >> t;) out.push_back(t);
+  return out;
+}
+
+bool isComment(const std::string& line) {
+  const auto pos = line.find_first_not_of(" \t");
+  return pos == std::string::npos || line[pos] == '#' || line[pos] == '%' || line[pos] == '!';
+}
+
+std::string fileName(const std::string& path) {
+  const auto pos = path.find_last_of('/');
+  return pos == std::string::npos ? path : path.substr(pos + 1);
+}
+
+TabulatedAcceleration::Options motionOptions(const std::string& path, const AccelerationFileOptions& o) {
+  if (!(o.g > 0.0) || !std::isfinite(o.g)) throw InputError(path, "g", fmt::format("{}", o.g), "a finite g > 0 [m/s^2]");
+  if (!std::isfinite(o.scale)) throw InputError(path, "scale", fmt::format("{}", o.scale), "a finite factor");
+  TabulatedAcceleration::Options t;
+  t.scale = (o.in_g ? o.g : 1.0) * o.scale;
+  t.leading_zero = o.leading_zero;
+  t.name = o.name.empty() ? fileName(path) : o.name;
+  return t;
+}
+
+}  // namespace
+
+std::shared_ptr<TabulatedAcceleration> readAt2(const std::string& path, const AccelerationFileOptions& options) {
+  const auto motion_options = motionOptions(path, options);
+  const std::vector<std::string> lines = readLines(path);
+  static const std::regex header(R"(NPTS\s*=\s*(\d+)\s*,\s*DT\s*=\s*([0-9.Ee+-]+))", std::regex::icase);
+  std::size_t header_line = lines.size();
+  long npts = 0;
+  double dt = 0.0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    std::smatch m;
+    if (std::regex_search(lines[i], m, header)) {
+      header_line = i;
+      npts = std::strtol(m[1].str().c_str(), nullptr, 10);
+      if (!parseDouble(m[2].str(), dt) || !(dt > 0.0))
+        throw InputError::AtLine(path, static_cast<int>(i + 1), fmt::format("DT = '{}' is not a time step > 0", m[2].str()));
+      if (npts <= 0)
+        throw InputError::AtLine(path, static_cast<int>(i + 1), fmt::format("NPTS = {} is not a count > 0", m[1].str()));
+      break;
+    }
+  }
+  if (header_line == lines.size())
+    throw InputError(path, "NPTS/DT header", "not found", "a header line like 'NPTS=  4000, DT=   .0100 SEC'");
+
+  std::vector<double> values;
+  values.reserve(static_cast<std::size_t>(npts));
+  std::size_t last_data_line = header_line;
+  for (std::size_t i = header_line + 1; i < lines.size(); ++i) {
+    const auto toks = tokens(lines[i]);
+    if (toks.empty()) continue;
+    last_data_line = i;
+    for (const auto& tok : toks) {
+      double x;
+      if (!parseDouble(tok, x))
+        throw InputError::AtLine(path, static_cast<int>(i + 1), fmt::format("non-numeric value '{}'", tok));
+      if (static_cast<long>(values.size()) == npts)
+        throw InputError::AtLine(path, static_cast<int>(i + 1),
+                                 fmt::format("more values than NPTS = {} (header line {})", npts, header_line + 1));
+      values.push_back(x);
+    }
+  }
+  if (static_cast<long>(values.size()) < npts)
+    throw InputError::AtLine(path, static_cast<int>(last_data_line + 1),
+                             fmt::format("truncated: {} values read, NPTS = {} (header line {})", values.size(), npts,
+                                         header_line + 1));
+  return std::make_shared<TabulatedAcceleration>(dt, std::move(values), motion_options);
+}
+
+std::shared_ptr<TabulatedAcceleration> readPlainMotion(const std::string& path, const PlainFileOptions& options) {
+  const auto motion_options = motionOptions(path, options);
+  if (options.dt && (!(*options.dt > 0.0) || !std::isfinite(*options.dt)))
+    throw InputError(path, "dt", fmt::format("{}", *options.dt), "a finite sampling step > 0 [s]");
+  const std::vector<std::string> lines = readLines(path);
+  std::vector<double> times, values;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (isComment(lines[i])) continue;
+    const int line = static_cast<int>(i + 1);
+    const auto toks = tokens(lines[i]);
+    if (!options.dt && toks.size() != 2)
+      throw InputError::AtLine(path, line, fmt::format("{} columns where two (t a) were expected", toks.size()));
+    std::vector<double> row;
+    for (const auto& tok : toks) {
+      double x;
+      if (!parseDouble(tok, x)) throw InputError::AtLine(path, line, fmt::format("non-numeric value '{}'", tok));
+      row.push_back(x);
+    }
+    if (options.dt) {
+      values.insert(values.end(), row.begin(), row.end());
+    } else {
+      if ((!times.empty() && !(row[0] > times.back())) || row[0] < 0.0)
+        throw InputError::AtLine(path, line, fmt::format("time {} is not after the previous one and >= 0", row[0]));
+      times.push_back(row[0]);
+      values.push_back(row[1]);
+    }
+  }
+  if (values.empty()) throw InputError(path, "values", "none", "at least one sample");
+  if (options.dt) return std::make_shared<TabulatedAcceleration>(*options.dt, std::move(values), motion_options);
+  return std::make_shared<TabulatedAcceleration>(std::move(times), std::move(values), motion_options);
+}
+
+}  // namespace abut::io

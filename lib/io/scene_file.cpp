@@ -1,0 +1,383 @@
+// Scene files: the top level, interfaces, ground motions, analysis and output
+// (docs/scene-format.md). The model part (structures) is lib/io/scene_file_model.cpp.
+#include "lib/io/scene_file.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "contact/lcp_solvers.hpp"
+#include "lib/core/errors.hpp"
+#include "lib/ground/ground_motion_analytic.hpp"
+#include "lib/io/ground_motion_io.hpp"
+#include "lib/ground/ground_motion_tabulated.hpp"
+#include "lib/io/scene_file_model.hpp"
+#include "lib/io/law_spec.hpp"
+
+namespace abut::inline io {
+
+using nlohmann::json;
+using scene_file::ModelNames;
+
+namespace {
+
+const json kEmptyArray = json::array();
+
+// ------------------------------------------------------------------ units
+
+void ReadUnits(ObjectReader& root) {
+  ObjectReader u = root.object("units");
+  const std::pair<const char*, const char*> fixed[] = {{"force", "kN"}, {"length", "m"}, {"time", "s"}, {"mass", "t"}};
+  for (const auto& [key, unit] : fixed) {
+    const std::string expected =
+        fmt::format("\"{}\" (abut works in kN, m, s and t = kN s^2/m only; convert the data)", unit);
+    const json& j = u.required(key, expected);
+    u.check(j.is_string() && j.get<std::string>() == unit, key, expected);
+  }
+  u.Finish();
+}
+
+// ------------------------------------------------------------------ interfaces
+
+AttachPoint ReadAttachPoint(ObjectReader& r, const ModelNames& names) {
+  if (r.has("node") == r.has("slab"))
+    FailAt(r.source(), r.pointer(), r.value(), "{\"node\": id} or {\"slab\": id, \"point\": [x, y, z]}");
+  AttachPoint p;
+  if (r.has("node")) {
+    p = AttachPoint::AtNode(scene_file::NodeAt(r.required("node", "a node id"), names, r.source(), r.pointer("node")));
+  } else {
+    const json& s = r.required("slab", "a slab id");
+    const std::string id = StringAt(s, r.source(), r.pointer("slab"));
+    const auto it = names.slabs.find(id);
+    if (it == names.slabs.end()) r.fail("slab", "the id of a slab defined in \"structures\"");
+    p = AttachPoint::OnSlab(it->second, r.vec3("point"));
+  }
+  r.Finish();
+  return p;
+}
+
+bool IsUnit(const Vec3& v) { return std::abs(v.norm() - 1.0) <= 1e-9; }
+
+PairSpec ReadPair(ObjectReader& r, const ModelNames& names) {
+  PairSpec p;
+  p.name = r.string("name", "");
+  {
+    ObjectReader a = r.object("a");
+    p.a = ReadAttachPoint(a, names);
+    ObjectReader b = r.object("b");
+    p.b = ReadAttachPoint(b, names);
+  }
+  p.normal = r.vec3("normal");
+  r.check(IsUnit(p.normal), "normal", "a unit vector (|n| = 1 within 1e-9), from a towards b");
+  const json& tangents = r.array("tangents", kEmptyArray);
+  if (tangents.size() > 2) r.fail("tangents", "at most 2 tangent vectors");
+  for (std::size_t k = 0; k < tangents.size(); ++k) {
+    const std::string ptr = Pointer(r.pointer("tangents"), k);
+    const Vec3 t = Vec3At(tangents[k], r.source(), ptr);
+    if (!IsUnit(t) || std::abs(t.dot(p.normal)) > 1e-9)
+      FailAt(r.source(), ptr, tangents[k], "a unit vector orthogonal to the normal (within 1e-9)");
+    if (k == 1 && std::abs(t.dot(p.tangents[0])) > 1e-9)
+      FailAt(r.source(), ptr, tangents[k], "a unit vector orthogonal to the first tangent");
+    p.tangents.push_back(t);
+  }
+  p.gap = r.number("gap");
+  const json& normal_law = r.required("normal_law", "a normal law {\"type\": name, parameters...}");
+  p.normal_law = createLawFromSpec(materials::NormalLawRegistry::instance(), normal_law, r.source(),
+                                                                         r.pointer("normal_law") + "/");
+  if (!p.tangents.empty()) {
+    const json& law = r.required("tangential_law", "a tangential law {\"type\": name, ...} (the pair has tangents)");
+    p.tangential_law = createLawFromSpec(materials::TangentialLawRegistry::instance(), law, r.source(),
+                                                                                   r.pointer("tangential_law") + "/");
+    if (p.tangential_law->numTangents() != static_cast<int>(p.tangents.size()))
+      r.fail("tangential_law", fmt::format("a law for {} tangent(s), as many as \"tangents\" (coulomb: \"tangents\": {})",
+                                           p.tangents.size(), p.tangents.size()));
+  } else if (r.has("tangential_law")) {
+    r.fail("tangential_law", "no tangential law: the pair has no \"tangents\" (frictionless)");
+  }
+  r.Finish();
+  return p;
+}
+
+void ReadInterfaces(ObjectReader& root, const ModelNames& names, Scene& scene) {
+  const json& interfaces = root.array("interfaces", kEmptyArray);
+  std::set<std::string> pair_names;
+  for (std::size_t i = 0; i < interfaces.size(); ++i) {
+    ObjectReader r(interfaces[i], root.source(), Pointer(root.pointer("interfaces"), i));
+    InterfaceSpec spec;
+    spec.name = r.string("name", fmt::format("interface{}", i + 1));
+    const json& pairs = r.array("pairs");
+    if (pairs.empty()) r.fail("pairs", "at least one pair");
+    for (std::size_t j = 0; j < pairs.size(); ++j) {
+      ObjectReader pr(pairs[j], root.source(), Pointer(r.pointer("pairs"), j));
+      PairSpec p = ReadPair(pr, names);
+      // The runner's default name for an unnamed pair.
+      const std::string name = p.name.empty() ? fmt::format("{}/{}", spec.name, j + 1) : p.name;
+      if (!pair_names.insert(name).second)
+        FailAt(root.source(), Pointer(pr.pointer(), "name"), name, "a pair name not used by another pair");
+      spec.pairs.push_back(std::move(p));
+    }
+    r.Finish();
+    scene.interfaces.push_back(std::move(spec));
+  }
+}
+
+// ------------------------------------------------------------------ ground motions
+
+Vec3 ReadDirection(ObjectReader& r) {
+  const json& d = r.required("direction", "\"x\", \"y\", \"xy\" or a vector [dx, dy, dz]");
+  if (d.is_string()) {
+    const std::string s = d.get<std::string>();
+    if (s == "x") return Vec3::UnitX();
+    if (s == "y") return Vec3::UnitY();
+    if (s == "xy") return Vec3(1.0, 1.0, 0.0);
+  } else if (d.is_array()) {
+    const Vec3 v = r.vec3("direction");
+    if (v.norm() > 0.0) return v;
+  }
+  r.fail("direction", "\"x\", \"y\", \"xy\" or a non-zero vector [dx, dy, dz] (not normalised)");
+}
+
+std::filesystem::path ResolveFile(ObjectReader& r, const std::filesystem::path& folder) {
+  const std::string name = r.string("file");
+  std::filesystem::path p(name);
+  if (p.is_relative()) p = folder / p;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(p, ec))
+    r.fail("file", fmt::format("an existing record file (relative names resolve against the scene's folder; "
+                               "looked for {})",
+                               p.lexically_normal().string()));
+  return p;
+}
+
+void ReadFileOptions(ObjectReader& r, AccelerationFileOptions& o, const std::string& default_name) {
+  o.g = r.number("g", o.g);
+  r.check(o.g > 0.0, "g", "the acceleration of gravity per g > 0 [m/s^2]");
+  o.scale = r.number("scale", o.scale);
+  o.leading_zero = r.boolean("leading_zero", o.leading_zero);
+  o.name = r.string("name", default_name);
+}
+
+GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& folder) {
+  const std::string type = r.choice("type", {"decaying_sine", "at2", "plain", "table"});
+  std::shared_ptr<const GroundMotion> motion;
+  if (type == "decaying_sine") {
+    AnalyticDecayingSine::Options o;
+    o.u0 = r.number("u0", o.u0);
+    o.decay = r.number("decay", o.decay);
+    r.check(o.decay >= 0.0, "decay", "a decay rate >= 0 [1/s]");
+    o.omega = r.number("omega", o.omega);
+    r.check(o.omega > 0.0, "omega", "a circular frequency > 0 [rad/s]");
+    o.duration = r.number("duration", o.duration);
+    r.check(o.duration > 0.0, "duration", "a nominal duration > 0 [s]");
+    o.name = r.string("name", o.name);
+    motion = std::make_shared<AnalyticDecayingSine>(o);
+  } else if (type == "at2" || type == "plain") {
+    const std::filesystem::path path = ResolveFile(r, folder);
+    const std::string file_field = r.pointer("file");
+    const json& file_value = r.value().at("file");
+    if (type == "at2") {
+      AccelerationFileOptions o;
+      ReadFileOptions(r, o, path.filename().string());
+      motion = GuardInput(r.source(), file_field, file_value, [&] { return readAt2(path.string(), o); });
+    } else {
+      PlainFileOptions o;
+      o.in_g = r.boolean("in_g", false);
+      if (r.has("dt")) {
+        o.dt = r.number("dt");
+        r.check(*o.dt > 0.0, "dt", "the sampling step > 0 [s] of a one-column file");
+      }
+      ReadFileOptions(r, o, path.filename().string());
+      motion = GuardInput(r.source(), file_field, file_value, [&] { return readPlainMotion(path.string(), o); });
+    }
+  } else {  // table
+    TabulatedAcceleration::Options o;
+    o.scale = r.number("scale", 1.0);
+    o.leading_zero = r.boolean("leading_zero", false);
+    o.name = r.string("name", "table");
+    const std::vector<double> values = r.numbers("values");
+    r.check(!values.empty(), "values", "at least one acceleration sample [m/s^2 before scaling]");
+    if (r.has("dt") == r.has("times")) r.fail("dt", "either \"dt\" (equally spaced samples) or \"times\"");
+    if (r.has("dt")) {
+      const double dt = r.number("dt");
+      r.check(dt > 0.0, "dt", "a sampling step > 0 [s]");
+      motion = GuardInput(r.source(), r.pointer("values"), r.value().at("values"),
+                          [&] { return std::make_shared<TabulatedAcceleration>(dt, values, o); });
+    } else {
+      const std::vector<double> times = r.numbers("times", static_cast<int>(values.size()));
+      motion = GuardInput(r.source(), r.pointer("times"), r.value().at("times"),
+                          [&] { return std::make_shared<TabulatedAcceleration>(times, values, o); });
+    }
+  }
+  const Vec3 direction = ReadDirection(r);
+  r.Finish();
+  return makeExcitation(motion, direction);
+}
+
+// ------------------------------------------------------------------ analysis, output
+
+void ReadIntegratorOptions(ObjectReader& r, const std::string& integrator, integrators::IntegratorOptions& o) {
+  if (integrator == "newmark") {
+    o.newmark.beta = r.number("beta", o.newmark.beta);
+    r.check(o.newmark.beta > 0.0 && o.newmark.beta <= 0.5, "beta", "a Newmark beta in (0, 0.5]");
+    o.newmark.gamma = r.number("gamma", o.newmark.gamma);
+    r.check(o.newmark.gamma >= 0.5 && o.newmark.gamma <= 1.0, "gamma", "a Newmark gamma in [0.5, 1]");
+  } else if (integrator == "generalized-alpha") {
+    o.generalized_alpha.rho_inf = r.number("rho_inf", o.generalized_alpha.rho_inf);
+    r.check(o.generalized_alpha.rho_inf >= 0.0 && o.generalized_alpha.rho_inf <= 1.0, "rho_inf",
+            "a spectral radius at infinity in [0, 1]");
+  }
+  // Every other key (and any key for houbolt / newmark-linear) is unknown.
+  r.Finish();
+}
+
+void ReadContactOptions(ObjectReader& r, contact::ContactProblem::Options& o) {
+  o.screen_pairs = r.boolean("screen_pairs", o.screen_pairs);
+  o.check_p_matrix = r.boolean("check_p_matrix", o.check_p_matrix);
+  o.continue_on_non_p = r.boolean("continue_on_non_p", o.continue_on_non_p);
+  o.p_exact_max = r.integer("p_exact_max", o.p_exact_max);
+  r.check(o.p_exact_max >= 0 && o.p_exact_max <= 20, "p_exact_max", "an integer in [0, 20]");
+  o.status_tolerance = r.number("status_tolerance", o.status_tolerance);
+  r.check(o.status_tolerance >= 0.0, "status_tolerance", "a slip tolerance >= 0 [m]");
+  o.warm_start = r.boolean("warm_start", o.warm_start);
+  r.Finish();
+}
+
+void ReadAnalysis(ObjectReader& a, AnalysisSpec& spec) {
+  spec.integrator = a.choice("integrator", integrators::integratorNames(), spec.integrator);
+  if (a.has("integrator_options")) {
+    ObjectReader o = a.object("integrator_options");
+    ReadIntegratorOptions(o, spec.integrator, spec.integrator_options);
+  }
+  TransientOptions& t = spec.transient;
+  t.dt = a.number("dt");
+  a.check(t.dt > 0.0, "dt", "a time step > 0 [s]");
+  t.duration = a.number("duration");
+  a.check(t.duration > 0.0, "duration", "a duration > 0 [s]");
+  a.check(t.dt <= t.duration, "dt", "a time step no longer than the duration");
+  t.step_control = a.choice("step_control", {"accept", "locate"}, "accept") == "accept" ? StepControl::kAccept
+                                                                                         : StepControl::kLocate;
+  t.event_tolerance = a.number("event_tolerance", t.event_tolerance);
+  a.check(t.event_tolerance > 0.0, "event_tolerance", "an event-time tolerance > 0 [s]");
+  t.event_dead_band = a.number("event_dead_band", t.event_dead_band);
+  a.check(t.event_dead_band >= 0.0, "event_dead_band", "a length >= 0 [m]");
+  t.min_substep_fraction = a.number("min_substep_fraction", t.min_substep_fraction);
+  a.check(t.min_substep_fraction >= 0.0 && t.min_substep_fraction < 0.5, "min_substep_fraction",
+          "a fraction of dt in [0, 0.5)");
+  t.max_events_per_step = a.integer("max_events_per_step", t.max_events_per_step);
+  a.check(t.max_events_per_step >= 1, "max_events_per_step", "an integer >= 1");
+  t.divergence_limit = a.number("divergence_limit", t.divergence_limit);
+  a.check(t.divergence_limit > 0.0, "divergence_limit", "a displacement limit > 0 [m, rad]");
+  spec.lcp_solver = a.choice("lcp_solver", contact::lcpSolverNames(), spec.lcp_solver);
+  if (a.has("contact")) {
+    ObjectReader c = a.object("contact");
+    ReadContactOptions(c, spec.contact);
+  }
+  a.Finish();
+}
+
+void ReadOutput(ObjectReader& o, OutputSpec& spec) {
+  spec.record_history = o.boolean("history", spec.record_history);
+  spec.history_interval = o.number("history_interval", spec.history_interval);
+  o.check(spec.history_interval >= 0.0, "history_interval", "a sampling interval >= 0 [s] (0 = every step)");
+  o.Finish();
+}
+
+void ReadAssembly(ObjectReader& r, const ModelNames& names, AssemblyOptions& o) {
+  o.condense_massless = r.boolean("condense_massless", o.condense_massless);
+  o.check_definiteness = r.boolean("check_definiteness", o.check_definiteness);
+  o.compute_critical_load_factor = r.boolean("compute_critical_load_factor", o.compute_critical_load_factor);
+  const json& retain = r.array("retain", kEmptyArray);
+  for (std::size_t k = 0; k < retain.size(); ++k) {
+    ObjectReader d(retain[k], r.source(), Pointer(r.pointer("retain"), k));
+    const NodeId node = scene_file::NodeAt(d.required("node", "a node id"), names, d.source(), d.pointer("node"));
+    const std::string dof = d.choice("dof", {"ux", "uy", "uz", "rx", "ry", "rz"});
+    Dof which = Dof::kUx;
+    for (int i = 0; i < 6; ++i)
+      if (DofName(DofAt(6, i)) == dof) which = DofAt(6, i);
+    o.retain.emplace_back(node, which);
+    d.Finish();
+  }
+  r.Finish();
+}
+
+}  // namespace
+
+// ------------------------------------------------------------------ entry points
+
+void ApplySceneOverrides(json& document, const SceneOverrides& overrides, const std::string& source) {
+  for (const auto& o : overrides) {
+    json::json_pointer ptr;
+    try {
+      ptr = json::json_pointer(o.pointer);
+    } catch (const json::exception&) {
+      throw InputError(source, o.pointer, ShortDump(o.value), "an override at a valid JSON pointer (\"/a/0/b\")");
+    }
+    if (ptr.empty()) throw InputError(source, o.pointer, ShortDump(o.value), "an override below the document root");
+    const json::json_pointer parent = ptr.parent_pointer();
+    if (!document.contains(parent))
+      throw InputError(source, o.pointer, ShortDump(o.value), "an override whose parent exists in the document");
+    const json& p = document.at(parent);
+    if (p.is_array()) {
+      const std::string last = ptr.back();
+      const bool index = !last.empty() && last.find_first_not_of("0123456789") == std::string::npos;
+      if (!index || std::stoul(last) >= p.size())
+        throw InputError(source, o.pointer, ShortDump(o.value), "an override of an existing array item");
+    } else if (!p.is_object()) {
+      throw InputError(source, o.pointer, ShortDump(o.value), "an override inside an object or array");
+    }
+    document[ptr] = o.value;
+  }
+}
+
+Scene ParseScene(const json& document, const std::string& source, const std::filesystem::path& folder) {
+  ObjectReader root(document, source, "");
+  {
+    const std::string expected = fmt::format("\"{}\" (the scene-file format identifier)", kSceneFormat);
+    const json& f = root.required("format", expected);
+    root.check(f.is_string() && f.get<std::string>() == kSceneFormat, "format", expected);
+  }
+  ReadUnits(root);
+  Scene scene;
+  scene.name = root.string("name", std::filesystem::path(source).stem().string());
+  if (const json* d = root.optional("description"))
+    if (!d->is_string()) root.fail("description", "a string (free text)");
+
+  const ModelNames names = scene_file::ReadModel(root, scene);
+  // The structures' own "damping" (read with the model) overrides the global one.
+  if (root.has("damping")) {
+    ObjectReader d = root.object("damping");
+    scene.damping = scene_file::ReadDamping(d);
+  }
+  scene.pdelta = root.boolean("pdelta", true);
+  if (root.has("assembly")) {
+    ObjectReader a = root.object("assembly");
+    ReadAssembly(a, names, scene.assembly);
+  }
+  ReadInterfaces(root, names, scene);
+  scene.coupled = root.boolean("coupled", true);
+
+  const json& ground = root.array("ground_motions");
+  if (ground.empty()) root.fail("ground_motions", "at least one ground motion");
+  for (std::size_t k = 0; k < ground.size(); ++k) {
+    ObjectReader g(ground[k], source, Pointer(root.pointer("ground_motions"), k));
+    scene.ground.push_back(ReadGroundMotion(g, folder));
+  }
+  {
+    ObjectReader a = root.object("analysis");
+    ReadAnalysis(a, scene.analysis);
+  }
+  if (root.has("output")) {
+    ObjectReader o = root.object("output");
+    ReadOutput(o, scene.output);
+  }
+  root.Finish();
+  return scene;
+}
+
+Scene ReadSceneFile(const std::string& path, const SceneOverrides& overrides) {
+  json document = LoadJsonFile(path);
+  ApplySceneOverrides(document, overrides, path);
+  const std::filesystem::path folder = std::filesystem::absolute(std::filesystem::path(path)).parent_path();
+  return ParseScene(document, path, folder);
+}
+
+}  // namespace abut::io

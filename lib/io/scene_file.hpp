@@ -1,0 +1,56 @@
+#pragma once
+// Scene files: a JSON document that describes a whole Scene (lib/scene/scene.hpp):
+// structures with their nodes, frame elements, sections, springs, masses, rigid
+// slabs and gravity axial forces; P-Delta; damping; interfaces with their pairs
+// and laws (any registered law by name); ground motions (analytic, AT2, plain
+// files, inline tables); the analysis and the output. The format, field by field
+// with units, is docs/scene-format.md; scenes/*.json are examples.
+//
+//   Scene s = ReadSceneFile("scenes/liolios-two-buildings.json");
+//   Scene u0 = ReadSceneFile("scenes/liolios-two-buildings.json",
+//                            {{"/coupled", false}, {"/pdelta", false}});
+//   SceneResult r = RunScene(s);
+//
+// Units are fixed: kN, m, s, t (the file's "units" block must say so).
+// Relative file names (ground-motion records) resolve against the folder of the
+// scene file.
+//
+// Errors: InputError(file, JSON pointer, value, expected) for anything wrong in
+// the document: a missing or mistyped field, an unknown field (never ignored),
+// an out-of-range value, an unknown law, element, integrator or solver name, a
+// reference to an undefined node/slab/section, a law parameter the law rejects,
+// a ground-motion file that is missing or malformed.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "lib/scene/scene.hpp"
+
+namespace abut::inline io {
+
+// One change applied to the document before it is read: `pointer` (RFC 6901,
+// e.g. "/interfaces/0/pairs/1/gap") is set to `value`. The parent of the
+// pointer must exist (a new key may be added to an existing object, an array
+// item must exist).
+struct SceneOverride {
+  std::string pointer;
+  nlohmann::json value;
+};
+using SceneOverrides = std::vector<SceneOverride>;
+
+// The format identifier every scene file carries in its "format" field.
+inline constexpr const char* kSceneFormat = "abut-scene-1";
+
+// Applies the overrides in order; InputError(source, pointer, ...) when a parent
+// is missing.
+void ApplySceneOverrides(nlohmann::json& document, const SceneOverrides& overrides, const std::string& source);
+
+// Builds the Scene of a parsed document; `source` names it in messages and
+// `folder` is where relative file names resolve.
+Scene ParseScene(const nlohmann::json& document, const std::string& source, const std::filesystem::path& folder);
+
+// Reads, overrides and parses a scene file.
+Scene ReadSceneFile(const std::string& path, const SceneOverrides& overrides = {});
+
+}  // namespace abut::io

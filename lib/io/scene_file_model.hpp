@@ -1,0 +1,33 @@
+#pragma once
+// The model part of a scene file (lib/io/scene_file.hpp, docs/scene-format.md):
+// "sections" and "structures" (nodes, frames, springs, masses, slabs, per-
+// structure damping) into Scene::domain, and the damping models. Used by
+// lib/io/scene_file.cpp; not a public entry point.
+#include <map>
+#include <string>
+
+#include "lib/model/damping.hpp"
+#include "lib/scene/scene.hpp"
+#include "lib/io/scene_file_reader.hpp"
+
+namespace abut::inline io::scene_file {
+
+// Names of the model's parts, for the references of interfaces and outputs.
+struct ModelNames {
+  std::map<std::string, NodeId> nodes;
+  std::map<std::string, SlabId> slabs;
+  std::map<std::string, StructureId> structures;
+};
+
+// Reads root["sections"] and root["structures"] into scene.domain (and
+// scene.structure_damping).
+ModelNames ReadModel(ObjectReader& root, Scene& scene);
+
+// {"type": "modal", "ratios": ...} | {"type": "rayleigh", ...} | {"type": "none"}.
+DampingModel ReadDamping(ObjectReader& damping);
+
+// A node name of `names` at `pointer` (the value there must be a string).
+NodeId NodeAt(const nlohmann::json& value, const ModelNames& names, const std::string& source,
+              const std::string& pointer);
+
+}  // namespace abut::io::scene_file

@@ -1,0 +1,253 @@
+#include "lib/io/scene_file_reader.hpp"
+
+#include "lib/io/json_excerpt.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <fstream>
+#include <sstream>
+
+#include "lib/core/errors.hpp"
+
+namespace abut::inline io {
+
+using nlohmann::json;
+
+std::string Pointer(const std::string& pointer, const std::string& key) {
+  std::string escaped;
+  for (char c : key) {
+    if (c == '~')
+      escaped += "~0";
+    else if (c == '/')
+      escaped += "~1";
+    else
+      escaped += c;
+  }
+  return pointer + "/" + escaped;
+}
+
+std::string Pointer(const std::string& pointer, std::size_t index) { return fmt::format("{}/{}", pointer, index); }
+
+std::string ShortDump(const json& value, std::size_t max_chars) { return jsonExcerpt(value, max_chars); }
+
+void FailAt(const std::string& source, const std::string& pointer, const json& value, const std::string& expected) {
+  throw InputError(source, pointer.empty() ? "/" : pointer, ShortDump(value), expected);
+}
+
+// ------------------------------------------------------------------ parsing
+
+namespace {
+
+// Tracks the JSON pointer of the parser's position to report repeated keys.
+struct Frame {
+  bool is_array = false;
+  long index = -1;  // array: index of the current item
+  std::string key;  // object: the current key
+  std::set<std::string> keys;
+};
+
+std::string PointerOf(const std::vector<Frame>& stack, std::size_t depth) {
+  std::string p;
+  for (std::size_t i = 0; i < depth; ++i)
+    p = stack[i].is_array ? Pointer(p, static_cast<std::size_t>(stack[i].index)) : Pointer(p, stack[i].key);
+  return p;
+}
+
+}  // namespace
+
+json ParseJsonText(const std::string& text, const std::string& source) {
+  std::vector<Frame> stack;
+  auto item = [&stack]() {
+    if (!stack.empty() && stack.back().is_array) ++stack.back().index;
+  };
+  json::parser_callback_t callback = [&](int, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+        item();
+        stack.push_back(Frame{});
+        break;
+      case json::parse_event_t::array_start:
+        item();
+        stack.push_back(Frame{true, -1, {}, {}});
+        break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        if (!stack.empty()) stack.pop_back();
+        break;
+      case json::parse_event_t::key: {
+        Frame& f = stack.back();
+        f.key = parsed.get<std::string>();
+        if (!f.keys.insert(f.key).second)
+          throw InputError(source, Pointer(PointerOf(stack, stack.size() - 1), f.key), f.key,
+                           "each key at most once in an object (this one is repeated)");
+        break;
+      }
+      case json::parse_event_t::value:
+        item();
+        break;
+    }
+    return true;
+  };
+  try {
+    return json::parse(text, callback, /*allow_exceptions=*/true, /*ignore_comments=*/false);
+  } catch (const json::parse_error& e) {
+    // e.what() reads "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
+    std::string what = e.what();
+    const auto pos = what.find("] ");
+    if (pos != std::string::npos) what = what.substr(pos + 2);
+    throw InputError(source, "(document)", fmt::format("byte {}", e.byte), "valid JSON: " + what);
+  }
+}
+
+json LoadJsonFile(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path, "(file)", path, "an existing, readable JSON file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "(file)", path, "a readable JSON file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ParseJsonText(ss.str(), path);
+}
+
+// ------------------------------------------------------------------ ObjectReader
+
+ObjectReader::ObjectReader(const json& value, std::string source, std::string pointer)
+    : value_(value), source_(std::move(source)), pointer_(std::move(pointer)) {
+  if (!value_.is_object()) FailAt(source_, pointer_, value_, "a JSON object {...}");
+}
+
+void ObjectReader::fail(const std::string& key, const std::string& expected) const {
+  if (!has(key)) throw InputError(source_, pointer(key), "(missing)", expected);
+  FailAt(source_, pointer(key), value_.at(key), expected);
+}
+
+const json& ObjectReader::required(const std::string& key, const std::string& expected) {
+  if (!has(key)) fail(key, expected + " (the field is required)");
+  used_.insert(key);
+  return value_.at(key);
+}
+
+const json* ObjectReader::optional(const std::string& key) {
+  if (!has(key)) return nullptr;
+  used_.insert(key);
+  return &value_.at(key);
+}
+
+double ObjectReader::number(const std::string& key) {
+  const json& j = required(key, "a number");
+  if (!j.is_number()) fail(key, "a number");
+  const double x = j.get<double>();
+  if (!std::isfinite(x)) fail(key, "a finite number");
+  return x;
+}
+
+double ObjectReader::number(const std::string& key, double fallback) { return has(key) ? number(key) : fallback; }
+
+int ObjectReader::integer(const std::string& key) {
+  const json& j = required(key, "an integer");
+  if (!j.is_number()) fail(key, "an integer");
+  const double x = j.get<double>();
+  if (!(std::abs(x) <= 1e9) || x != std::floor(x)) fail(key, "an integer");
+  return static_cast<int>(x);
+}
+
+int ObjectReader::integer(const std::string& key, int fallback) { return has(key) ? integer(key) : fallback; }
+
+bool ObjectReader::boolean(const std::string& key) {
+  const json& j = required(key, "true or false");
+  if (!j.is_boolean()) fail(key, "true or false");
+  return j.get<bool>();
+}
+
+bool ObjectReader::boolean(const std::string& key, bool fallback) { return has(key) ? boolean(key) : fallback; }
+
+std::string ObjectReader::string(const std::string& key) {
+  const json& j = required(key, "a non-empty string");
+  if (!j.is_string() || j.get<std::string>().empty()) fail(key, "a non-empty string");
+  return j.get<std::string>();
+}
+
+std::string ObjectReader::string(const std::string& key, const std::string& fallback) {
+  return has(key) ? string(key) : fallback;
+}
+
+namespace {
+std::string ChoiceList(const std::vector<std::string>& choices) {
+  std::string list;
+  for (std::size_t i = 0; i < choices.size(); ++i)
+    list += (i == 0 ? "" : (i + 1 == choices.size() ? " or " : ", ")) + ("\"" + choices[i] + "\"");
+  return list;
+}
+}  // namespace
+
+std::string ObjectReader::choice(const std::string& key, const std::vector<std::string>& choices) {
+  const std::string expected = "one of " + ChoiceList(choices);
+  const json& j = required(key, expected);
+  if (j.is_string())
+    for (const auto& c : choices)
+      if (j.get<std::string>() == c) return c;
+  fail(key, expected);
+}
+
+std::string ObjectReader::choice(const std::string& key, const std::vector<std::string>& choices,
+                                 const std::string& fallback) {
+  return has(key) ? choice(key, choices) : fallback;
+}
+
+Vec3 ObjectReader::vec3(const std::string& key) {
+  const json& j = required(key, "a vector [x, y, z] of 3 finite numbers");
+  return Vec3At(j, source_, pointer(key));
+}
+
+std::vector<double> ObjectReader::numbers(const std::string& key, int size) {
+  const std::string expected =
+      size >= 0 ? fmt::format("an array of {} finite numbers", size) : std::string("an array of finite numbers");
+  const json& j = required(key, expected);
+  if (!j.is_array() || (size >= 0 && static_cast<int>(j.size()) != size)) fail(key, expected);
+  std::vector<double> out;
+  for (std::size_t i = 0; i < j.size(); ++i) out.push_back(NumberAt(j[i], source_, Pointer(pointer(key), i)));
+  return out;
+}
+
+const json& ObjectReader::array(const std::string& key) {
+  const json& j = required(key, "an array [...]");
+  if (!j.is_array()) fail(key, "an array [...]");
+  return j;
+}
+
+const json& ObjectReader::array(const std::string& key, const json& empty_fallback) {
+  return has(key) ? array(key) : empty_fallback;
+}
+
+ObjectReader ObjectReader::object(const std::string& key) {
+  return ObjectReader(required(key, "a JSON object {...}"), source_, pointer(key));
+}
+
+void ObjectReader::Finish() const {
+  for (const auto& [key, val] : value_.items()) {
+    if (used_.count(key) == 0)
+      FailAt(source_, pointer(key), val, "no such field here (unknown fields are rejected; see docs/scene-format.md)");
+  }
+}
+
+// ------------------------------------------------------------------ array items
+
+double NumberAt(const json& value, const std::string& source, const std::string& pointer) {
+  if (!value.is_number() || !std::isfinite(value.get<double>())) FailAt(source, pointer, value, "a finite number");
+  return value.get<double>();
+}
+
+std::string StringAt(const json& value, const std::string& source, const std::string& pointer) {
+  if (!value.is_string() || value.get<std::string>().empty()) FailAt(source, pointer, value, "a non-empty string");
+  return value.get<std::string>();
+}
+
+Vec3 Vec3At(const json& value, const std::string& source, const std::string& pointer) {
+  if (!value.is_array() || value.size() != 3) FailAt(source, pointer, value, "a vector [x, y, z] of 3 finite numbers");
+  Vec3 v;
+  for (int i = 0; i < 3; ++i) v(i) = NumberAt(value[static_cast<std::size_t>(i)], source, Pointer(pointer, i));
+  return v;
+}
+
+}  // namespace abut::io

@@ -1,0 +1,57 @@
+#include "lib/io/summary_json.hpp"
+
+#include <cmath>
+
+namespace abut::inline io {
+
+using nlohmann::json;
+
+namespace {
+json Number(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+}  // namespace
+
+json EnvelopeJson(const Envelope& e) {
+  return {{"peak", Number(e.peak)}, {"time", Number(e.time)}, {"max", Number(e.max)}, {"min", Number(e.min)}};
+}
+
+json SummaryJson(const SceneResult& r) {
+  json structures = json::object();
+  for (const auto& s : r.structures) {
+    json periods = json::array();
+    for (int i = 0; i < s.periods.size(); ++i) periods.push_back(Number(s.periods(i)));
+    structures[s.name] = {{"Hx", EnvelopeJson(s.Hx)},
+                          {"Hy", EnvelopeJson(s.Hy)},
+                          {"Mz", EnvelopeJson(s.Mz)},
+                          {"Ux", EnvelopeJson(s.Ux)},
+                          {"Uy", EnvelopeJson(s.Uy)},
+                          {"Rz", EnvelopeJson(s.Rz)},
+                          {"periods", periods},
+                          {"centre", {Number(s.centre.x()), Number(s.centre.y()), Number(s.centre.z())}},
+                          {"mass", Number(s.mass)}};
+  }
+  json pairs = json::object();
+  for (const auto& p : r.pairs)
+    pairs[p.name] = {{"N", EnvelopeJson(p.N)},
+                     {"T", EnvelopeJson(p.T)},
+                     {"penetration", EnvelopeJson(p.penetration)},
+                     {"impacts", p.impacts},
+                     {"contact_time", Number(p.contact_time)}};
+  const TransientStatistics& st = r.stats;
+  return {{"scene", r.scene},
+          {"integrator", r.integrator},
+          {"dt", Number(r.dt)},
+          {"coupled", r.coupled},
+          {"units", {{"force", "kN"}, {"length", "m"}, {"time", "s"}, {"moment", "kNm"}, {"rotation", "rad"}}},
+          {"structures", structures},
+          {"pairs", pairs},
+          {"statistics",
+           {{"steps", st.steps},
+            {"substeps", st.substeps},
+            {"trial_steps", st.trial_steps},
+            {"lcp_solves", st.lcp_solves},
+            {"lcp_iterations", st.lcp_iterations},
+            {"factorizations", st.factorizations}}},
+          {"cpu_seconds", Number(r.cpu_seconds)}};
+}
+
+}  // namespace abut::io

@@ -1,0 +1,28 @@
+#pragma once
+// The summary of one scene run as JSON (what `abut run` writes to summary.json):
+//
+//   {"scene": name, "integrator": name, "dt": s, "coupled": bool,
+//    "units": {"force": "kN", "length": "m", "time": "s", "moment": "kNm", "rotation": "rad"},
+//    "structures": {name: {"Hx": E, "Hy": E, "Mz": E, "Ux": E, "Uy": E, "Rz": E,
+//                          "periods": [s...], "centre": [x, y, z], "mass": t}},
+//    "pairs": {name: {"N": E, "T": E, "penetration": E, "impacts": n, "contact_time": s}},
+//    "statistics": {"steps", "substeps", "trial_steps", "lcp_solves", "lcp_iterations",
+//                   "factorizations"},
+//    "cpu_seconds": s}
+//
+// with E = {"peak": max |q|, "time": when, "max": max q, "min": min q}. Hx, Hy
+// [kN] and Mz [kNm, about the structure's reference point] are the base forces
+// (K u, including K_G with P-Delta), Ux, Uy [m], Rz [rad] the roof displacements
+// relative to the ground; N, T [kN] the pair forces (T along the first tangent,
+// on b), penetration [m] = approach - gap. "pairs" is empty for an uncoupled run.
+// Non-finite numbers are written as null.
+#include <nlohmann/json.hpp>
+
+#include "lib/scene/scene_runner.hpp"
+
+namespace abut::inline io {
+
+nlohmann::json EnvelopeJson(const Envelope& envelope);
+nlohmann::json SummaryJson(const SceneResult& result);
+
+}  // namespace abut::io

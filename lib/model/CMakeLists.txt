@@ -1,0 +1,1 @@
+abut_add_folder_library(abut_model abut_elements abut_materials abut_core)

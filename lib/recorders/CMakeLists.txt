@@ -1,0 +1,1 @@
+abut_add_folder_library(abut_recorders abut_analysis abut_core)

@@ -1,0 +1,44 @@
+#pragma once
+// EnvelopeRecorder: peak absolute value of each quantity over the run and the
+// time it occurs (every committed step and sub-step counts, on the grid or not).
+//
+// A city block records ~3 quantities per interface pair, thousands per step: the
+// per-step data (the value functions and 4 doubles per quantity) is kept apart
+// from the names, so that a step streams through two compact arrays.
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "lib/analysis/recorder.hpp"
+#include "lib/recorders/response_quantity.hpp"
+
+namespace abut::inline recorders {
+
+struct Envelope {
+  std::string name, unit;
+  double peak = 0.0;       // max |q|
+  double time = 0.0;       // when it occurs [s]
+  double max = 0.0, min = 0.0;
+};
+
+class EnvelopeRecorder final : public Recorder {
+ public:
+  explicit EnvelopeRecorder(std::vector<ResponseQuantity> quantities);
+  void Record(const StepSample& sample) override;
+  // The envelopes so far (a snapshot, refreshed by each call).
+  const std::vector<Envelope>& envelopes() const;
+  // The first quantity of that name (O(1)), a snapshot; throws InputError if there is none.
+  Envelope operator[](const std::string& name) const;
+
+ private:
+  struct Extremes {
+    double peak = 0.0, time = 0.0, max = 0.0, min = 0.0;
+  };
+  std::vector<std::function<double(const StepSample&)>> values_;
+  std::vector<Extremes> extremes_;
+  mutable std::vector<Envelope> envelopes_;  // names and units; the numbers copied on read
+  const Envelope& refreshed(std::size_t i) const;  // envelopes_[i] with the current numbers
+  std::unordered_map<std::string, std::size_t> index_;  // name -> first envelope of that name
+};
+
+}  // namespace abut::recorders

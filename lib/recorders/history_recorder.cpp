@@ -1,0 +1,51 @@
+#include "lib/recorders/history_recorder.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <ostream>
+
+#include "lib/core/errors.hpp"
+
+namespace abut::inline recorders {
+
+HistoryRecorder::HistoryRecorder(std::vector<ResponseQuantity> quantities, double interval)
+    : quantities_(std::move(quantities)), interval_(interval) {
+  if (!(interval_ >= 0.0)) throw InputError("<api>", "history interval", std::to_string(interval), ">= 0 [s]");
+}
+
+void HistoryRecorder::Record(const StepSample& sample) {
+  if (!sample.on_grid) return;
+  // Half a nanosecond of slack: grid times k dt are not exact multiples of interval.
+  if (sample.t + 5e-10 < next_) return;
+  next_ = (interval_ > 0.0) ? (std::floor((sample.t + 5e-10) / interval_) + 1.0) * interval_ : sample.t;
+  times_.push_back(sample.t);
+  std::vector<double> row;
+  row.reserve(quantities_.size());
+  for (const auto& q : quantities_) row.push_back(q.value(sample));
+  rows_.push_back(std::move(row));
+}
+
+std::vector<double> HistoryRecorder::column(const std::string& name) const {
+  for (std::size_t i = 0; i < quantities_.size(); ++i)
+    if (quantities_[i].name == name) {
+      std::vector<double> c;
+      c.reserve(rows_.size());
+      for (const auto& r : rows_) c.push_back(r[i]);
+      return c;
+    }
+  throw InputError("<api>", "history column", name, "the name of a recorded quantity");
+}
+
+void HistoryRecorder::WriteCsv(std::ostream& out) const {
+  out << "t [s]";
+  for (const auto& q : quantities_) out << "," << q.name << " [" << q.unit << "]";
+  out << "\n";
+  for (std::size_t k = 0; k < rows_.size(); ++k) {
+    out << fmt::format("{:.6f}", times_[k]);
+    for (double v : rows_[k]) out << fmt::format(",{:.9g}", v);
+    out << "\n";
+  }
+}
+
+}  // namespace abut::recorders

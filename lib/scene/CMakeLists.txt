@@ -1,0 +1,1 @@
+abut_add_folder_library(abut_scene abut_recorders abut_analysis abut_ground abut_model abut_contact abut_integrators abut_core)

@@ -1,0 +1,302 @@
+#include "lib/scene/scene_runner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <utility>
+
+#include "contact/lcp_solvers.hpp"
+#include "lib/model/base_reactions.hpp"
+#include "lib/analysis/contact_coupling.hpp"
+#include "lib/core/errors.hpp"
+
+namespace abut::inline scene {
+
+namespace {
+
+// Translation rows (3 x n: ux, uy, uz) of an attachment point, sparse.
+SparseRowMatrix translationRows(const ReducedModel& model, const Domain& domain, const AttachPoint& p,
+                                const Vec3& normal, const std::vector<Vec3>& tangents, const std::string& field) {
+  const int n = model.size();
+  std::vector<Triplet> t;
+  const auto copy = [&t](int to, const SparseRowMatrix& from, int row) {
+    for (SparseRowMatrix::InnerIterator it(from, row); it; ++it) t.emplace_back(to, static_cast<int>(it.col()), it.value());
+  };
+  SparseRowMatrix rows(3, n);
+  if (p.node) {
+    const SparseRowMatrix nr = model.nodeRowsSparse(*p.node);
+    const int ndof = domain.node(*p.node).ndof;
+    for (Dof d : {Dof::kUx, Dof::kUy, Dof::kUz}) {
+      const int i = DofIndex(ndof, d);
+      if (i >= 0) copy(static_cast<int>(d), nr, i);
+    }
+    rows.setFromTriplets(t.begin(), t.end());
+    return rows;
+  }
+  if (!p.slab) throw InputError("<api>", field, "(none)", "a node or a slab point");
+  auto horizontal = [](const Vec3& v) { return std::abs(v.z()) <= 1e-12 * v.norm(); };
+  bool ok = horizontal(normal);
+  for (const auto& tg : tangents) ok = ok && horizontal(tg);
+  if (!ok)
+    throw InputError("<api>", field, "slab point",
+                     "horizontal normal and tangents at a rigid-slab point (the slab carries ux, uy, rz only)");
+  const SparseRowMatrix sr = model.slabPointRowsSparse(*p.slab, p.point);
+  copy(0, sr, 0);
+  copy(1, sr, 1);
+  rows.setFromTriplets(t.begin(), t.end());
+  return rows;
+}
+
+// The row w^T D (n) of a 3 x n difference of translation rows, sparse (exact
+// zeros dropped), summed over the components in the order x, y, z.
+SparseVector directionRow(const SparseRowMatrix& D, const Vec3& w) {
+  std::vector<std::pair<int, double>> e;
+  for (int k = 0; k < 3; ++k)
+    if (w[k] != 0.0)
+      for (SparseRowMatrix::InnerIterator it(D, k); it; ++it) e.emplace_back(static_cast<int>(it.col()), w[k] * it.value());
+  std::stable_sort(e.begin(), e.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  SparseVector row(D.cols());
+  row.reserve(static_cast<Eigen::Index>(e.size()));
+  for (std::size_t i = 0; i < e.size();) {
+    double v = 0.0;
+    const int c = e[i].first;
+    for (; i < e.size() && e[i].first == c; ++i) v += e[i].second;
+    if (v != 0.0) row.insertBack(c) = v;
+  }
+  return row;
+}
+
+// Counts contact episodes and contact time of each pair from the committed steps.
+class PairTracker final : public Recorder {
+ public:
+  PairTracker(std::vector<int> columns) : columns_(std::move(columns)), in_(columns_.size(), false),
+                                           impacts_(columns_.size(), 0), time_(columns_.size(), 0.0) {}
+  void Record(const StepSample& s) override {
+    for (std::size_t j = 0; j < columns_.size(); ++j) {
+      const bool c = s.r && s.r->size() > columns_[j] && (*s.r)(columns_[j]) > 0.0;
+      if (in_[j]) time_[j] += s.t - last_t_;
+      if (c && !in_[j]) ++impacts_[j];
+      in_[j] = c;
+    }
+    last_t_ = s.t;
+  }
+  int impacts(std::size_t j) const { return impacts_[j]; }
+  double contactTime(std::size_t j) const { return time_[j]; }
+
+ private:
+  std::vector<int> columns_;
+  std::vector<bool> in_;
+  std::vector<int> impacts_;
+  std::vector<double> time_;
+  double last_t_ = 0.0;
+};
+
+}  // namespace
+
+const StructureResult& SceneResult::structure(const std::string& name) const {
+  for (const auto& s : structures)
+    if (s.name == name) return s;
+  throw InputError("<api>", "structure", name, "the name of a structure of the scene");
+}
+
+PreparedScene::PreparedScene(const Scene& scene) : scene_(scene) {
+  AssemblyOptions assembly = scene.assembly;
+  assembly.include_geometric = scene.pdelta;
+  model_ = Assemble(scene.domain, assembly);
+  SetDamping(model_, scene.damping);
+  for (const auto& [name, damping] : scene.structure_damping)
+    SetDamping(model_, scene.domain.FindStructure(name), damping);
+  K_eff_ = model_.effectiveStiffness();
+  const int n = model_.size();
+  for (std::size_t i = 0; i < scene.interfaces.size(); ++i) {
+    const auto& iface = scene.interfaces[i];
+    for (std::size_t j = 0; j < iface.pairs.size(); ++j) {
+      const auto& p = iface.pairs[j];
+      const std::string field = fmt::format("interfaces[{}].pairs[{}]", i, j);
+      if (std::abs(p.normal.norm() - 1.0) > 1e-9)
+        throw InputError("<api>", field + ".normal", fmt::format("{}", p.normal.norm()), "a unit vector");
+      const SparseRowMatrix ra = translationRows(model_, scene.domain, p.a, p.normal, p.tangents, field + ".a");
+      const SparseRowMatrix rb = translationRows(model_, scene.domain, p.b, p.normal, p.tangents, field + ".b");
+      const SparseRowMatrix D = ra - rb;
+      PairRows rows{p.name.empty() ? fmt::format("{}/{}", iface.name, j + 1) : p.name, directionRow(D, p.normal),
+                    SparseMatrix(n, static_cast<int>(p.tangents.size())), &p};
+      std::vector<Triplet> bt;
+      for (std::size_t k = 0; k < p.tangents.size(); ++k) {
+        if (std::abs(p.tangents[k].dot(p.normal)) > 1e-9 || std::abs(p.tangents[k].norm() - 1.0) > 1e-9)
+          throw InputError("<api>", fmt::format("{}.tangents[{}]", field, k), "not unit / not normal to n",
+                           "unit tangents orthogonal to the normal");
+        const SparseVector t = directionRow(D, p.tangents[k]);
+        for (SparseVector::InnerIterator it(t); it; ++it)
+          bt.emplace_back(static_cast<int>(it.index()), static_cast<int>(k), it.value());
+      }
+      rows.bT.setFromTriplets(bt.begin(), bt.end());
+      rows_.push_back(std::move(rows));
+    }
+  }
+  // B in the Interface's column order: [bN_1, bT_1, bN_2, bT_2, ...], from the
+  // rows' nonzeros directly.
+  int nc = 0;
+  std::vector<Triplet> tb;
+  for (const auto& r : rows_) {
+    for (SparseVector::InnerIterator it(r.bN); it; ++it) tb.emplace_back(static_cast<int>(it.index()), nc, it.value());
+    for (int k = 0; k < r.bT.cols(); ++k)
+      for (SparseMatrix::InnerIterator it(r.bT, k); it; ++it) tb.emplace_back(it.row(), nc + 1 + k, it.value());
+    nc += 1 + static_cast<int>(r.bT.cols());
+  }
+  B_.resize(n, nc);
+  B_.setFromTriplets(tb.begin(), tb.end());
+  base_rows_ = BaseReactionRows(scene.domain, model_);
+  // Roof: the master of the structure's highest slab, else its highest node (the
+  // last one at that height); one pass over the slabs and one over the nodes.
+  const std::size_t ns = model_.structures.size();
+  std::vector<std::optional<NodeId>> top(ns);
+  std::vector<double> top_z(ns, -1e300);
+  std::vector<bool> on_slab(ns, false);
+  for (int k = 0; k < scene.domain.numSlabs(); ++k) {
+    const auto s = static_cast<std::size_t>(scene.domain.slabStructure(SlabId(k)).value);
+    const auto& slab = scene.domain.slab(SlabId(k));
+    if (slab.masterPoint().z() > top_z[s]) top_z[s] = slab.masterPoint().z(), top[s] = slab.masterNode(), on_slab[s] = true;
+  }
+  for (int k = 0; k < scene.domain.numNodes(); ++k) {
+    const auto& node = scene.domain.node(NodeId(k));
+    const auto s = static_cast<std::size_t>(node.structure.value);
+    if (!on_slab[s] && node.coordinates.z() >= top_z[s]) top_z[s] = node.coordinates.z(), top[s] = NodeId(k);
+  }
+  for (std::size_t s = 0; s < ns; ++s) {
+    std::vector<Triplet> t;
+    if (top[s]) {
+      const SparseRowMatrix nr = model_.nodeRowsSparse(*top[s]);
+      const int ndof = scene.domain.node(*top[s]).ndof;
+      int r = 0;
+      for (Dof d : {Dof::kUx, Dof::kUy, Dof::kRz}) {
+        const int i = DofIndex(ndof, d);
+        if (i >= 0)
+          for (SparseRowMatrix::InnerIterator it(nr, i); it; ++it) t.emplace_back(r, static_cast<int>(it.col()), it.value());
+        ++r;
+      }
+    }
+    SparseRowMatrix roof(3, n);
+    roof.setFromTriplets(t.begin(), t.end());
+    roof_rows_.push_back(std::move(roof));
+  }
+}
+
+SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
+  const int n = model_.size();
+  const auto& spec = scene_.analysis;
+  SceneResult result;
+  result.scene = scene_.name;
+  result.integrator = spec.integrator;
+  result.dt = spec.transient.dt;
+  result.coupled = coupled && !rows_.empty();
+
+  // Interface: fresh law instances for every run (their states evolve).
+  contact::Interface iface("interfaces", n);
+  for (const auto& r : rows_) {
+    auto normal = r.spec->normal_law->clone();
+    if (r.bT.cols() > 0) {
+      if (!r.spec->tangential_law)
+        throw InputError("<api>", r.name + ".tangential_law", "(none)", "a tangential law for a pair with tangents");
+      iface.addPair(r.name, r.bN, r.bT, r.spec->gap, std::move(normal), r.spec->tangential_law->clone());
+    } else {
+      iface.addPair(r.name, r.bN, r.spec->gap, std::move(normal));
+    }
+  }
+  const auto solver = contact::makeLcpSolver(spec.lcp_solver, "<api>", "analysis.lcp_solver");
+  std::unique_ptr<ContactCoupling> coupling;
+  static const SparseMatrix no_columns;
+  SparseMatrix B0(n, 0);
+  if (result.coupled) coupling = std::make_unique<ContactCoupling>(iface, *solver, spec.contact);
+
+  std::vector<DofBlock> blocks;
+  for (const auto& s : model_.structures) blocks.push_back({s.range.offset, s.range.count, s.name});
+  std::vector<GroundInput> ground;
+  for (const auto& g : scene_.ground) {
+    Vector influence = Vector::Zero(n);
+    if (g.direction.x() != 0.0) influence += g.direction.x() * model_.influenceVector(Dof::kUx);
+    if (g.direction.y() != 0.0) influence += g.direction.y() * model_.influenceVector(Dof::kUy);
+    if (g.direction.z() != 0.0) influence += g.direction.z() * model_.influenceVector(Dof::kUz);
+    ground.push_back({[m = g.motion](double t) { return m->acceleration(t); }, influence});
+  }
+
+  // Quantities: roof displacements, base forces, pair forces and penetrations.
+  std::vector<ResponseQuantity> q;
+  for (std::size_t k = 0; k < ground.size(); ++k)
+    q.push_back(ResponseQuantity::GroundAcceleration(ground.size() == 1 ? "ag" : fmt::format("ag{}", k + 1),
+                                                     static_cast<int>(k)));
+  const char* roof_names[] = {"Ux", "Uy", "Rz"};
+  const char* roof_units[] = {"m", "m", "rad"};
+  const char* base_names[] = {"Hx", "Hy", "Mz"};
+  const char* base_units[] = {"kN", "kN", "kNm"};
+  for (std::size_t s = 0; s < model_.structures.size(); ++s)
+    for (int i = 0; i < 3; ++i)
+      q.push_back(ResponseQuantity::Linear(roof_names[i] + model_.structures[s].name, roof_units[i],
+                                           SparseVector(roof_rows_[s].row(i).transpose())));
+  for (std::size_t s = 0; s < model_.structures.size(); ++s)
+    for (int i = 0; i < 3; ++i)
+      q.push_back(ResponseQuantity::Linear(base_names[i] + model_.structures[s].name, base_units[i],
+                                           SparseVector(base_rows_[s].row(i).transpose())));
+  std::vector<int> normal_columns;
+  for (int j = 0; j < iface.numPairs(); ++j) normal_columns.push_back(iface.column(PairId(j)));
+  if (result.coupled) {
+    for (int j = 0; j < iface.numPairs(); ++j)
+      q.push_back(ResponseQuantity::InterfaceForce(fmt::format("N{}", j + 1), normal_columns[j]));
+    for (int j = 0; j < iface.numPairs(); ++j) {
+      if (iface.pair(PairId(j)).numTangents() > 0)
+        q.push_back(ResponseQuantity::InterfaceForce(fmt::format("T{}", j + 1), normal_columns[j] + 1));
+      else
+        q.push_back({fmt::format("T{}", j + 1), "kN", [](const StepSample&) { return 0.0; }});
+    }
+    for (int j = 0; j < iface.numPairs(); ++j)
+      q.push_back(ResponseQuantity::InterfaceKinematics(fmt::format("pen{}", j + 1), normal_columns[j],
+                                                        iface.pair(PairId(j)).gap()));
+  }
+  EnvelopeRecorder envelopes(q);
+  PairTracker tracker(normal_columns);
+  RecorderList recorders;
+  recorders.Add(&envelopes);
+  if (result.coupled) recorders.Add(&tracker);
+  if (scene_.output.record_history) {
+    result.history = std::make_unique<HistoryRecorder>(q, scene_.output.history_interval);
+    recorders.Add(result.history.get());
+  }
+  if (extra != nullptr) recorders.Add(extra);
+
+  auto integrator = integrators::makeIntegrator(spec.integrator, spec.integrator_options);
+  const integrators::SecondOrderSystem system{&model_.M, &model_.C, &K_eff_};
+  TransientAnalysis analysis(system, blocks, std::move(ground), result.coupled ? B_ : B0, coupling.get(),
+                             *integrator, spec.transient);
+  const auto start = std::chrono::steady_clock::now();
+  result.stats = analysis.Run(recorders);
+  result.cpu_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  for (std::size_t s = 0; s < model_.structures.size(); ++s) {
+    const auto& rs = model_.structures[s];
+    StructureResult sr;
+    sr.name = rs.name;
+    sr.Hx = envelopes["Hx" + rs.name];
+    sr.Hy = envelopes["Hy" + rs.name];
+    sr.Mz = envelopes["Mz" + rs.name];
+    sr.Ux = envelopes["Ux" + rs.name];
+    sr.Uy = envelopes["Uy" + rs.name];
+    sr.Rz = envelopes["Rz" + rs.name];
+    sr.centre = rs.centre;
+    sr.mass = rs.total_mass;
+    sr.periods = ModalAnalysis(model_, rs.id).periods;
+    result.structures.push_back(std::move(sr));
+  }
+  if (result.coupled)
+    for (int j = 0; j < iface.numPairs(); ++j) {
+      PairResult pr;
+      pr.name = iface.pair(PairId(j)).name();
+      pr.N = envelopes[fmt::format("N{}", j + 1)];
+      pr.T = envelopes[fmt::format("T{}", j + 1)];
+      pr.penetration = envelopes[fmt::format("pen{}", j + 1)];
+      pr.impacts = tracker.impacts(j);
+      pr.contact_time = tracker.contactTime(j);
+      result.pairs.push_back(std::move(pr));
+    }
+  return result;
+}
+
+}  // namespace abut::scene

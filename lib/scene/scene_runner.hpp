@@ -1,0 +1,92 @@
+#pragma once
+// RunScene: assembles a Scene, sets its damping, builds the interface from the
+// attachment points, runs the transient analysis and returns the envelopes and
+// time histories an engineer reads: per structure the base shears Hx, Hy and the
+// torque Mz about its reference point (mass centre) and the roof displacements
+// Ux, Uy, Rz; per pair the normal force, tangential force and penetration, the
+// number of impacts and the total contact time.
+//
+// PreparedScene keeps the assembled model, B and the interface so that several
+// runs (coupled / uncoupled, gap sweeps, benchmarks) reuse the assembly.
+// Every map it keeps (pair rows, B, roof and base rows) is sparse and built
+// without any n-sized dense intermediate, so preparing a row of N buildings and
+// each recorded step cost O(N), not O(N^2) (issue 6, city blocks).
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "contact/interface.hpp"
+#include "lib/recorders/envelope_recorder.hpp"
+#include "lib/recorders/history_recorder.hpp"
+#include "lib/model/modal_analysis.hpp"
+#include "lib/model/reduced_model.hpp"
+#include "lib/scene/scene.hpp"
+
+namespace abut::inline scene {
+
+struct StructureResult {
+  std::string name;
+  Envelope Hx, Hy, Mz;  // [kN, kN, kNm] base forces about the reference point
+  Envelope Ux, Uy, Rz;  // [m, m, rad] roof (top slab master, else top node)
+  Vector periods;       // [s] of the structure alone (K + G when P-Delta is on)
+  Vec3 centre;          // reference point
+  double mass = 0.0;    // [t]
+};
+
+struct PairResult {
+  std::string name;
+  Envelope N, T, penetration;  // [kN, kN, m]; T along the first tangent, force on b
+  int impacts = 0;             // separate contact episodes
+  double contact_time = 0.0;   // [s]
+};
+
+struct SceneResult {
+  std::string scene, integrator;
+  double dt = 0.0;
+  bool coupled = false;
+  std::vector<StructureResult> structures;
+  std::vector<PairResult> pairs;
+  TransientStatistics stats;
+  double cpu_seconds = 0.0;                  // the time-stepping loop alone
+  std::unique_ptr<HistoryRecorder> history;  // null when OutputSpec::record_history is off
+
+  const StructureResult& structure(const std::string& name) const;
+};
+
+// An assembled scene, ready to run many times.
+class PreparedScene {
+ public:
+  explicit PreparedScene(const Scene& scene);
+
+  // Runs with the scene's settings; `coupled` false ignores the interfaces.
+  // `extra` (optional) also observes every committed step (e.g. a progress bar).
+  SceneResult Run(bool coupled, Recorder* extra = nullptr) const;
+  SceneResult Run() const { return Run(scene_.coupled); }
+
+  const ReducedModel& model() const { return model_; }
+  const Scene& scene() const { return scene_; }
+  const SparseMatrix& B() const { return B_; }
+  // The interface kinematic rows of every pair of every interface spec, in order;
+  // sparse (a pair touches the DOFs of its two bodies only): bN n, bT n x n_t.
+  struct PairRows {
+    std::string name;
+    SparseVector bN;
+    SparseMatrix bT;
+    const PairSpec* spec;
+  };
+  const std::vector<PairRows>& pairRows() const { return rows_; }
+
+ private:
+  const Scene& scene_;
+  ReducedModel model_;
+  SparseMatrix K_eff_;
+  std::vector<PairRows> rows_;
+  SparseMatrix B_;
+  std::vector<SparseRowMatrix> base_rows_;  // per structure 3 x n (Hx, Hy, Mz)
+  std::vector<SparseRowMatrix> roof_rows_;  // per structure 3 x n (Ux, Uy, Rz)
+};
+
+inline SceneResult RunScene(const Scene& scene) { return PreparedScene(scene).Run(); }
+
+}  // namespace abut::scene

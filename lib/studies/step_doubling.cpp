@@ -1,0 +1,96 @@
+#include "lib/studies/step_doubling.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "lib/core/errors.hpp"
+
+namespace abut::inline studies {
+
+StepDoublingResult RunToTolerance(const PeakFunction& peaks, const std::vector<std::string>& names,
+                                  const StepDoublingOptions& o) {
+  const std::string src = "<api> StepDoublingOptions";
+  if (!(o.tolerance > 0.0 && o.tolerance < 1.0))
+    throw InputError(src, "tolerance", fmt::format("{}", o.tolerance), "a relative accuracy in (0, 1)");
+  if (!(o.initial_dt > 0.0) || !std::isfinite(o.initial_dt))
+    throw InputError(src, "initial_dt", fmt::format("{}", o.initial_dt), "a step > 0 [s]");
+  if (o.order < 1) throw InputError(src, "order", fmt::format("{}", o.order), ">= 1");
+  if (o.max_halvings < 1) throw InputError(src, "max_halvings", fmt::format("{}", o.max_halvings), ">= 1");
+  if (o.min_runs < 2) throw InputError(src, "min_runs", fmt::format("{}", o.min_runs), ">= 2");
+  if (!(o.absolute_floor >= 0.0)) throw InputError(src, "absolute_floor", fmt::format("{}", o.absolute_floor), ">= 0");
+
+  const double factor = std::pow(2.0, o.order) - 1.0;
+  StepDoublingResult res;
+  res.names = names;
+  std::vector<double> coarse = peaks(o.initial_dt), previous_estimate;
+  if (coarse.size() != names.size())
+    throw InputError(src, "peaks", fmt::format("{} values", coarse.size()), fmt::format("{} (names)", names.size()));
+  res.dts.push_back(o.initial_dt);
+  double h = o.initial_dt;
+  for (int k = 1; k <= o.max_halvings; ++k) {
+    h *= 0.5;
+    const std::vector<double> fine = peaks(h);
+    if (fine.size() != names.size())
+      throw InputError(src, "peaks", fmt::format("{} values", fine.size()), fmt::format("{} (names)", names.size()));
+    res.dts.push_back(h);
+    std::vector<double> est(fine.size(), 0.0);
+    for (std::size_t i = 0; i < fine.size(); ++i)
+      if (std::abs(fine[i]) > o.absolute_floor) est[i] = std::abs(fine[i] - coarse[i]) / factor / std::abs(fine[i]);
+    const double worst = est.empty() ? 0.0 : *std::max_element(est.begin(), est.end());
+    res.dt = h;
+    res.peaks = fine;
+    res.estimated_error = est;
+    res.max_estimated_error = worst;
+    // In the asymptotic range every estimate drops by ~2^p per halving; with
+    // min_runs >= 3 the previous estimate must confirm it (dropped by >= 1.5x or
+    // itself within the tolerance), so that a lucky small difference of a coarse,
+    // non-asymptotic pair of runs does not stop the search.
+    bool asymptotic = true;
+    if (o.min_runs >= 3 && !previous_estimate.empty())
+      for (std::size_t i = 0; i < est.size(); ++i)
+        asymptotic = asymptotic && (previous_estimate[i] <= o.tolerance || previous_estimate[i] >= 1.5 * est[i]);
+    const bool enough_runs = static_cast<int>(res.dts.size()) >= o.min_runs;
+    if (enough_runs && asymptotic && worst <= o.tolerance) {
+      res.converged = true;
+      return res;
+    }
+    previous_estimate = est;
+    coarse = fine;
+  }
+  return res;
+}
+
+StepDoublingResult RunSceneToTolerance(Scene& scene, const StepDoublingOptions& options, SceneResult* result) {
+  const PreparedScene prepared(scene);
+  std::vector<std::string> names;
+  SceneResult last;
+  std::vector<double> first;  // the naming run, reused as RunToTolerance's first
+  const auto peaks = [&](double dt) {
+    if (!first.empty() && dt == options.initial_dt) return first;
+    scene.analysis.transient.dt = dt;
+    last = prepared.Run();
+    std::vector<double> q;
+    const bool name_them = names.empty();
+    for (const auto& s : last.structures) {
+      for (const Envelope* e : {&s.Hx, &s.Hy, &s.Mz}) {
+        q.push_back(e->peak);
+        if (name_them) names.push_back(e->name.empty() ? s.name : e->name);
+      }
+    }
+    for (const auto& p : last.pairs) {
+      q.push_back(p.N.peak);
+      if (name_them) names.push_back("N " + p.name);
+    }
+    return q;
+  };
+  // One run names the peaks; RunToTolerance repeats it as its first run.
+  first = peaks(options.initial_dt);
+  const std::vector<std::string> fixed_names = names;
+  StepDoublingResult res = RunToTolerance(peaks, fixed_names, options);
+  scene.analysis.transient.dt = res.dt;
+  if (result) *result = std::move(last);  // the last run is the finest, the one reported
+  return res;
+}
+
+}  // namespace abut::studies

@@ -1,0 +1,66 @@
+#pragma once
+// Step doubling: choose dt so that the peaks of a run reach a requested relative
+// accuracy, and report the estimated error with the results.
+//
+// For a scheme of order p (Houbolt, Newmark average acceleration and
+// generalized-alpha are second order: p = 2), a peak Q computed with step h has
+// Q(h) = Q* + c h^p + o(h^p), so (Richardson)
+//
+//     e(h/2) = Q(h/2) - Q*  ~  (Q(h/2) - Q(h)) / (2^p - 1)            (1)
+//
+// RunToTolerance() runs dt0, dt0/2, dt0/4, ... and stops at the first h/2 whose
+// estimated relative error |e(h/2)| / |Q(h/2)| is at most the tolerance for every
+// peak; the results reported are those of the finer run Q(h/2) (not the
+// extrapolated value: a peak of a run with impacts is not smooth enough in h for
+// the extrapolation to be trusted beyond the estimate). The estimate (1) is
+// asymptotic: it can be optimistic while h is coarse (the peaks' convergence in h
+// is not yet monotone), so with `min_runs` >= 3 (default) at least three runs are
+// made and the previous estimate must confirm the asymptotic range (it dropped by
+// at least 1.5x to the current one, or was itself within the tolerance).
+//
+// Peaks whose magnitude is at most `absolute_floor` (e.g. a torque that is zero
+// by symmetry) are reported but not part of the criterion.
+//
+// RunSceneToTolerance() applies it to a Scene: the peaks are each structure's Hx,
+// Hy, Mz and each pair's normal force (lib/scene/scene_runner.hpp), the step control and
+// integrator are the scene's.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "lib/scene/scene.hpp"
+#include "lib/scene/scene_runner.hpp"
+
+namespace abut::inline studies {
+
+struct StepDoublingOptions {
+  double tolerance = 1e-3;      // requested relative accuracy of every peak, in (0, 1)
+  double initial_dt = 2e-3;     // [s] the coarsest step tried, > 0
+  int order = 2;                // p of (1), >= 1
+  int max_halvings = 12;        // give up (converged = false) after this many halvings, >= 1
+  int min_runs = 3;             // >= 2; >= 3: the previous estimate must confirm (see above)
+  double absolute_floor = 1e-9; // peaks with |Q| <= this are not checked (units of the peak)
+};
+
+struct StepDoublingResult {
+  double dt = 0.0;                      // the step of the reported peaks
+  std::vector<std::string> names;       // one per peak
+  std::vector<double> peaks;            // Q(dt)
+  std::vector<double> estimated_error;  // relative, per peak (0 for those below the floor)
+  double max_estimated_error = 0.0;
+  std::vector<double> dts;              // every step run, coarse to fine
+  bool converged = false;               // the tolerance was reached within max_halvings
+};
+
+// peaks(dt) runs the analysis with step dt and returns the peaks (always the same
+// number, in the same order as `names`). Throws InputError for bad options.
+using PeakFunction = std::function<std::vector<double>(double dt)>;
+StepDoublingResult RunToTolerance(const PeakFunction& peaks, const std::vector<std::string>& names,
+                                  const StepDoublingOptions& options);
+
+// The scene's analysis dt is overwritten with the step chosen; `result` (optional)
+// receives the SceneResult of that run.
+StepDoublingResult RunSceneToTolerance(Scene& scene, const StepDoublingOptions& options,
+                                       SceneResult* result = nullptr);
+
+}  // namespace abut::studies

@@ -1,0 +1,64 @@
+#pragma once
+// LawParameters: the named parameters a law factory reads (materials/law_registry.hpp),
+// independent of where they come from. The io layer reads them from JSON
+// (lib/io/json_law_parameters.hpp); a model script may implement its own source.
+//
+// The typed accessors check every value and remember which keys were read, so that
+// the registry can reject keys no factory read (typos). Errors are InputError on
+// field prefix() + key, naming source(), the value as text and what was expected.
+#include <array>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace abut::materials {
+
+class LawParameters {
+ public:
+  LawParameters(std::string source, std::string prefix, std::string law);
+  virtual ~LawParameters() = default;
+
+  [[nodiscard]] virtual bool has(const std::string& key) const = 0;
+
+  // A required finite number / an optional one with a default.
+  double number(const std::string& key);
+  double number(const std::string& key, double fallback);
+  // A required / optional integer (an integral number of magnitude <= 1e9).
+  int integer(const std::string& key);
+  int integer(const std::string& key, int fallback);
+  bool boolean(const std::string& key, bool fallback);
+  // An optional string that must be one of `choices`.
+  std::string choice(const std::string& key, const std::vector<std::string>& choices, const std::string& fallback);
+  // A required list of number pairs [[x, y], ...]; `expected` describes it in errors.
+  std::vector<std::array<double, 2>> pairs(const std::string& key, const std::string& expected);
+
+  // Throws InputError naming the first key that was not read.
+  void RejectUnread() const;
+  [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& expected) const;
+
+  [[nodiscard]] const std::string& source() const { return source_; }
+  [[nodiscard]] const std::string& prefix() const { return prefix_; }
+  [[nodiscard]] const std::string& law() const { return law_; }
+  [[nodiscard]] std::string field(const std::string& key) const { return prefix_ + key; }
+
+ protected:
+  // What a source provides; each is called only for a key that `has`. The value is
+  // converted or the call throws through fail(key, text(key), expected).
+  [[nodiscard]] virtual std::vector<std::string> keys() const = 0;
+  [[nodiscard]] virtual std::string text(const std::string& key) const = 0;  // the value as written, cut short
+  [[nodiscard]] virtual bool isNumber(const std::string& key) const = 0;
+  [[nodiscard]] virtual double toNumber(const std::string& key) const = 0;
+  [[nodiscard]] virtual bool isBoolean(const std::string& key) const = 0;
+  [[nodiscard]] virtual bool toBoolean(const std::string& key) const = 0;
+  [[nodiscard]] virtual bool isString(const std::string& key) const = 0;
+  [[nodiscard]] virtual std::string toString(const std::string& key) const = 0;
+  // Empty optional-like: returns false when the value is not a list of number pairs.
+  [[nodiscard]] virtual bool toPairs(const std::string& key, std::vector<std::array<double, 2>>& out) const = 0;
+
+ private:
+  void markRead(const std::string& key);
+  std::string source_, prefix_, law_;
+  std::set<std::string> read_;
+};
+
+}  // namespace abut::materials

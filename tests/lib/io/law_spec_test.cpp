@@ -1,0 +1,141 @@
+// Law registries: creation by name from JSON, error paths naming the field, and
+// registration of a law defined outside the library (here, in this file).
+#include "materials/law_registry.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lib/core/errors.hpp"
+#include "lib/io/law_spec.hpp"
+#include "materials/normal_law_hertz.hpp"
+#include "materials/normal_law_piecewise_linear.hpp"
+#include "materials/tangential_law_coulomb.hpp"
+
+namespace abut::materials {
+namespace {
+
+using io::createLaw;
+using io::createLawFromSpec;
+
+using nlohmann::json;
+
+// A user's law, defined outside the library: the Hertzdamp impact law of
+// Muthukumar and DesRoches, p = k_h d^1.5 + damping, with its elastic part
+// linearised into N secant segments (the damping c_n is the law's contact damping).
+class HertzDampLaw final : public NormalLaw {
+ public:
+  HertzDampLaw(double kh, double d_max, int n, double c) : kh_(kh), d_max_(d_max), n_(n), c_(c) {
+    std::vector<double> d, p;
+    for (int j = 0; j <= n; ++j) {
+      d.push_back(d_max * j / n);
+      p.push_back(kh * std::pow(d.back(), 1.5));
+    }
+    form_ = PiecewiseLinearForm::fromPoints(d, p, (p[n] - p[n - 1]) / (d[n] - d[n - 1]));
+  }
+  std::string name() const override { return "hertzdamp"; }
+  std::unique_ptr<NormalLaw> clone() const override { return std::make_unique<HertzDampLaw>(*this); }
+
+ private:
+  const PiecewiseLinearForm& DoPiecewise() const override { return form_; }
+  double DoDampingCoefficient() const override { return c_; }
+  double kh_, d_max_;
+  int n_;
+  double c_;
+  PiecewiseLinearForm form_;
+};
+
+TEST(LawRegistry, CreatesTheBuiltInLawsByName) {
+  auto& reg = NormalLawRegistry::instance();
+  EXPECT_TRUE(reg.contains("piecewise_linear"));
+  EXPECT_TRUE(reg.contains("linear"));
+  EXPECT_TRUE(reg.contains("hertz"));
+  auto lin = createLaw(reg, "linear", {{"kc", 1e6}});
+  EXPECT_EQ(lin->name(), "linear");
+  EXPECT_EQ(lin->force(0.001), 1000.0);
+  auto pl = createLaw(reg, "piecewise_linear",
+                       {{"points", {{0, 0}, {0.0006, 1125}, {0.003, 0}}}, {"fracture_memory", true}, {"damping", 10.0}});
+  EXPECT_EQ(pl->name(), "piecewise_linear");
+  EXPECT_NEAR(pl->force(0.0006), 1125.0, 1e-9);
+  EXPECT_EQ(pl->dampingCoefficient(), 10.0);
+  EXPECT_EQ(dynamic_cast<PiecewiseLinearLaw&>(*pl).breakPenetration(), 0.003);
+  auto hz = createLawFromSpec(reg, {{"type", "hertz"}, {"kh", 2e7}, {"d_max", 0.01}, {"segments", 8}});
+  EXPECT_EQ(hz->piecewise().numKinks(), 8);
+  auto& treg = TangentialLawRegistry::instance();
+  auto c = createLaw(treg, "coulomb", {{"f", 0.4}, {"kt", 1.875e6}});
+  EXPECT_EQ(c->coefficient(), 0.4);
+  EXPECT_EQ(c->numTangents(), 1);
+  auto c3 = createLaw(treg, "coulomb", {{"f", 0.2}, {"stick", "rigid"}, {"tangents", 2}, {"directions", 12}});
+  EXPECT_TRUE(c3->rigidStick());
+  EXPECT_EQ(c3->directions().cols(), 12);
+}
+
+// Runs `make` and returns the InputError's (field, message).
+template <class F>
+std::pair<std::string, std::string> inputError(F make) {
+  try {
+    (void)make();
+  } catch (const InputError& e) {
+    return {e.field(), e.what()};
+  }
+  return {"(no error)", ""};
+}
+
+TEST(LawRegistry, ErrorsNameTheFieldAndTheValue) {
+  auto& reg = NormalLawRegistry::instance();
+  auto [f1, m1] = inputError([&] { return createLaw(reg, "hertzz", {{"kh", 1}}, "scene.json", "/law/"); });
+  EXPECT_EQ(f1, "/law/type");
+  EXPECT_NE(m1.find("hertzz"), std::string::npos);
+  EXPECT_NE(m1.find("scene.json"), std::string::npos);
+  auto [f2, m2] = inputError([&] { return createLaw(reg, "linear", {{"kc", 1e6}, {"kk", 2}}); });
+  EXPECT_EQ(f2, "kk");  // unknown parameter
+  auto [f3, m3] = inputError([&] { return createLaw(reg, "linear", json::object()); });
+  EXPECT_EQ(f3, "kc");  // missing
+  EXPECT_NE(m3.find("missing"), std::string::npos);
+  auto [f4, m4] = inputError([&] { return createLaw(reg, "linear", {{"kc", "stiff"}}); });
+  EXPECT_EQ(f4, "kc");  // wrong type
+  EXPECT_NE(m4.find("stiff"), std::string::npos);
+  auto [f5, m5] = inputError([&] { return createLaw(reg, "linear", {{"kc", -5}}); });
+  EXPECT_EQ(f5, "kc");  // invalid value, checked by the law
+  EXPECT_NE(m5.find("-5"), std::string::npos);
+  auto [f6, m6] = inputError([&] { return createLaw(reg, "piecewise_linear", {{"points", {{0, 0}, {0.001, 10}, {0.0005, 20}}}}); });
+  EXPECT_EQ(f6, "points");
+  EXPECT_NE(m6.find("0.0005"), std::string::npos);
+  auto [f7, m7] = inputError([&] { return createLaw(reg, "piecewise_linear", {{"points", 3}}); });
+  EXPECT_EQ(f7, "points");
+  auto [f8, m8] = inputError([&] { return createLaw(reg, "hertz", {{"kh", 1e7}, {"d_max", 0.01}, {"segments", 2.5}}); });
+  EXPECT_EQ(f8, "segments");
+  auto [f9, m9] = inputError([&] { return createLaw(reg, "piecewise_linear", {{"points", {{0, 0}, {1, 1}}}, {"beyond", "forever"}}); });
+  EXPECT_EQ(f9, "beyond");
+  auto [f10, m10] = inputError([&] { return createLaw(reg, "linear", json::array({1, 2})); });
+  EXPECT_EQ(f10, "parameters");
+  auto [f11, m11] = inputError([&] { return createLaw(TangentialLawRegistry::instance(), "coulomb", {{"f", 0.4}}); });
+  EXPECT_EQ(f11, "kt");  // elastic stick needs kt
+  auto [f12, m12] = inputError([&] { return createLaw(TangentialLawRegistry::instance(), "coulomb", {{"f", 0.4}, {"stick", "rigid"}, {"kt", 5}}); });
+  EXPECT_EQ(f12, "kt");  // kt is not read with rigid stick: unknown
+  auto [f13, m13] = inputError([&] { return createLawFromSpec(reg, {{"kc", 1}}); });
+  EXPECT_EQ(f13, "law");
+}
+
+TEST(LawRegistry, RegisteringAUserLawIsOneCall) {
+  auto& reg = NormalLawRegistry::instance();
+  ASSERT_FALSE(reg.contains("hertzdamp"));
+  // The one call:
+  reg.add("hertzdamp", [](LawParameters& p) {
+    return std::make_unique<HertzDampLaw>(p.number("kh"), p.number("d_max"), p.integer("segments", 10),
+                                          p.number("damping", 0.0));
+  });
+  auto law = createLaw(reg, "hertzdamp", {{"kh", 2e7}, {"d_max", 0.01}, {"segments", 4}, {"damping", 50.0}});
+  EXPECT_EQ(law->name(), "hertzdamp");
+  EXPECT_EQ(law->dampingCoefficient(), 50.0);
+  // Nodes of the linearisation are exact.
+  EXPECT_NEAR(law->force(0.005), 2e7 * std::pow(0.005, 1.5), 1e-9 * 2e7 * std::pow(0.01, 1.5));
+  // Unknown parameters are rejected for user laws too.
+  EXPECT_THROW((void)createLaw(reg, "hertzdamp", {{"kh", 2e7}, {"d_max", 0.01}, {"cn", 1}}), InputError);
+  // A name can be registered once.
+  EXPECT_THROW(reg.add("hertzdamp", [](LawParameters&) { return std::unique_ptr<NormalLaw>(); }), InputError);
+  EXPECT_THROW(reg.add("", [](LawParameters&) { return std::unique_ptr<NormalLaw>(); }), InputError);
+}
+
+}  // namespace
+}  // namespace abut::materials

@@ -1,0 +1,427 @@
+// Scene files (lib/io/scene_file.hpp, lib/io/scene_file_reader.hpp): what a file
+// builds equals what the C++ API builds, and every kind of bad input names the
+// file, the JSON pointer of the field and the offending value.
+#include "lib/io/scene_file.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <limits>
+
+#include "elements/frame_element.hpp"
+#include "elements/frame_transformation.hpp"
+#include "lib/model/assembly.hpp"
+#include "lib/io/ground_motion_io.hpp"
+#include "lib/io/scene_file_reader.hpp"
+#include "lib/scene/scene_runner.hpp"
+#include "materials/normal_law_linear.hpp"
+#include "materials/section.hpp"
+
+namespace abut {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+class TempDir {
+ public:
+  TempDir() {
+    static int counter = 0;
+    path_ = fs::temp_directory_path() / fmt::format("abut-scene-file-test-{}-{}", ::getpid(), counter++);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// Two one-DOF oscillators (the shape of scenes/two-oscillators.json) with a
+// frictionless pair: the document every bad-input test breaks in one place.
+json OscillatorsDocument() {
+  auto building = [](const std::string& name, double x, double m, double k, double alpha) {
+    return json{{"name", name},
+                {"nodes",
+                 {{{"id", name + "-base"}, {"xyz", {x, 0, 0}}, {"ndof", 3}, {"fix", "all"}},
+                  {{"id", name + "-roof"}, {"xyz", {x, 0, 0}}, {"ndof", 3}, {"fix", {"uy", "rz"}}, {"mass", {m, 0, 0}}}}},
+                {"springs", {{{"id", name + "-storey"}, {"nodes", {name + "-base", name + "-roof"}}, {"k", {k, 0, 0}}}}},
+                {"damping", {{"type", "rayleigh"}, {"alpha", alpha}}}};
+  };
+  return json{
+      {"format", "abut-scene-1"},
+      {"units", {{"force", "kN"}, {"length", "m"}, {"time", "s"}, {"mass", "t"}}},
+      {"structures", {building("A", 0.0, 100.0, 40000.0, 2.0), building("B", 1.0, 300.0, 60000.0, 1.4142135623730951)}},
+      {"pdelta", false},
+      {"damping", {{"type", "none"}}},
+      {"interfaces",
+       {{{"name", "AB"},
+         {"pairs",
+          {{{"name", "AB"},
+            {"a", {{"node", "A-roof"}}},
+            {"b", {{"node", "B-roof"}}},
+            {"normal", {1, 0, 0}},
+            {"gap", 0.005},
+            {"normal_law", {{"type", "linear"}, {"kc", 1.0e6}}}}}}}}},
+      {"ground_motions", {{{"type", "decaying_sine"}, {"direction", "x"}}}},
+      {"analysis", {{"integrator", "houbolt"}, {"dt", 0.001}, {"duration", 0.5}}}};
+}
+
+fs::path Write(const fs::path& dir, const std::string& name, const std::string& text) {
+  const fs::path p = dir / name;
+  std::ofstream(p, std::ios::binary) << text;
+  return p;
+}
+
+// Reads the document from a file and expects an InputError that names the file,
+// the pointer `field` exactly and a value containing `value`.
+void ExpectBadInput(const json& document, const std::string& field, const std::string& value) {
+  TempDir dir;
+  const fs::path file = Write(dir.path(), "scene-under-test.json", document.dump(2));
+  try {
+    (void)ReadSceneFile(file.string());
+    ADD_FAILURE() << "no InputError for " << field;
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("scene-under-test.json"), std::string::npos) << what;
+    EXPECT_EQ(e.field(), field) << what;
+    EXPECT_NE(what.find(field), std::string::npos) << what;
+    EXPECT_NE(e.value().find(value), std::string::npos) << "value '" << e.value() << "' in: " << what;
+  }
+}
+
+// ---------------------------------------------------------------- good input
+
+TEST(SceneFile, OscillatorsDocumentBuildsTheApiScene) {
+  TempDir dir;
+  const fs::path file = Write(dir.path(), "oscillators.json", OscillatorsDocument().dump());
+  const Scene s = ReadSceneFile(file.string());
+  EXPECT_EQ(s.name, "oscillators");  // default: the file's stem
+  ASSERT_EQ(s.domain.numStructures(), 2);
+  ASSERT_EQ(s.domain.numNodes(), 4);
+  EXPECT_EQ(s.domain.node(NodeId(1)).ndof, 3);
+  EXPECT_TRUE(s.domain.node(NodeId(1)).isFixed(1));
+  EXPECT_FALSE(s.domain.node(NodeId(1)).isFixed(0));
+  EXPECT_EQ(s.domain.element(ElementId(0)).name(), "A-storey");
+  EXPECT_FALSE(s.pdelta);
+  ASSERT_EQ(s.structure_damping.size(), 2u);
+  EXPECT_EQ(std::get<RayleighDamping>(s.structure_damping.at("B")).alpha, 1.4142135623730951);
+  ASSERT_EQ(s.interfaces.size(), 1u);
+  const PairSpec& p = s.interfaces[0].pairs[0];
+  EXPECT_EQ(p.gap, 0.005);
+  EXPECT_EQ(p.normal_law->name(), "linear");
+  EXPECT_EQ(dynamic_cast<const materials::LinearElasticLaw&>(*p.normal_law).stiffness(), 1.0e6);
+  EXPECT_EQ(p.tangential_law, nullptr);
+  EXPECT_EQ(s.analysis.transient.dt, 0.001);
+  EXPECT_EQ(s.analysis.transient.step_control, StepControl::kAccept);  // default
+
+  const PreparedScene prepared(s);
+  const Matrix K(prepared.model().K), M(prepared.model().M), C(prepared.model().C);
+  ASSERT_EQ(K.rows(), 2);  // one DOF per building after the massless/fixed DOFs go
+  EXPECT_EQ(K(0, 0), 40000.0);
+  EXPECT_EQ(M(1, 1), 300.0);
+  EXPECT_EQ(C(0, 0), 200.0);
+  EXPECT_EQ(C(1, 1), 1.4142135623730951 * 300.0);
+}
+
+// A 3D portal (two columns, one beam, a rigid slab) in a file and through the
+// API: the assembled K, G and M are the same numbers.
+TEST(SceneFile, FramesSectionsSlabsAndAxialForcesMatchTheApi) {
+  const double E = 3.0e7, G = 1.25e7;
+  json doc = OscillatorsDocument();
+  doc["sections"] = {{"col", {{"type", "rectangular"}, {"dy", 0.6}, {"dz", 0.4}, {"E", E}, {"G", G}}},
+                     {"beam", {{"type", "elastic"}, {"E", E}, {"G", G}, {"A", 0.24}, {"Iy", 0.0128}, {"Iz", 0.0018},
+                               {"J", 0.0055}}}};
+  doc["structures"] = {
+      {{"name", "P"},
+       {"nodes",
+        {{{"id", "1b"}, {"xyz", {0, 0, 0}}, {"fix", "all"}},
+         {{"id", "1t"}, {"xyz", {0, 0, 4}}},
+         {{"id", "2b"}, {"xyz", {6, 0, 0}}, {"fix", {"ux", "uy", "uz", "rx", "ry", "rz"}}},
+         {{"id", "2t"}, {"xyz", {6, 0, 4}}, {"mass", {0, 0, 0, 0, 0, 0}}}}},
+       {"frames",
+        {{{"id", "c1"}, {"nodes", {"1b", "1t"}}, {"section", "col"}, {"vy", {1, 0, 0}}, {"axial_force", -300.0}},
+         {{"id", "c2"}, {"nodes", {"2b", "2t"}}, {"section", "col"}, {"vy", {0, 1, 0}}, {"axial_force", -500.0},
+          {"geometric", "string"}},
+         {{"id", "b"}, {"nodes", {"1t", "2t"}}, {"section", "beam"}, {"mass_per_length", 0.0}}}},
+       {"slabs", {{{"id", "roof"}, {"master", "centroid"}, {"slaves", {"1t", "2t"}}, {"mass", 50.0},
+                   {"polar_inertia", 400.0}}}}}};
+  doc.erase("interfaces");
+  doc["pdelta"] = true;
+  doc["damping"] = {{"type", "modal"}, {"ratios", 0.05}};
+  TempDir dir;
+  const Scene s = ReadSceneFile(Write(dir.path(), "portal.json", doc.dump()).string());
+
+  Domain d;
+  const StructureId p = d.AddStructure("P");
+  const NodeId b1 = d.AddNode(p, {0, 0, 0}), t1 = d.AddNode(p, {0, 0, 4});
+  const NodeId b2 = d.AddNode(p, {6, 0, 0}), t2 = d.AddNode(p, {6, 0, 4});
+  d.FixAll(b1);
+  d.FixAll(b2);
+  const auto col = materials::RectangularSection(0.6, 0.4, E, G);
+  const materials::ElasticSection beam{E, G, 0.24, 0.0128, 0.0018, 0.0055};
+  const ElementId c1 = d.Emplace<elements::FrameElement>(b1, t1, col, Vec3::UnitX());
+  const ElementId c2 = d.Emplace<elements::FrameElement>(b2, t2, col, Vec3::UnitY());
+  d.Emplace<elements::FrameElement>(t1, t2, beam,
+                                    elements::FrameTransformation::DefaultVy(Vec3(0, 0, 4), Vec3(6, 0, 4)));
+  d.AddRigidSlab(p, {3, 0, 4}, {t1, t2}, 50.0, 400.0);
+  d.SetAxialForce(c1, -300.0);
+  d.SetAxialForce(c2, -500.0);
+  const ReducedModel api = Assemble(d, {});
+  const PreparedScene file(s);
+  ASSERT_EQ(file.model().size(), api.size());
+  // Same doubles, same order of operations: identical to round-off (4 ulps of the norm).
+  const double eps = 4.0 * std::numeric_limits<double>::epsilon();
+  EXPECT_LE((Matrix(file.model().K) - Matrix(api.K)).norm(), eps * Matrix(api.K).norm());
+  EXPECT_LE((Matrix(file.model().G) - Matrix(api.G)).norm(), eps * Matrix(api.G).norm());
+  EXPECT_LE((Matrix(file.model().M) - Matrix(api.M)).norm(), eps * Matrix(api.M).norm());
+  EXPECT_GT(Matrix(api.G).norm(), 0.0);
+  EXPECT_EQ(s.domain.slab(SlabId(0)).masterPoint(), Vec3(3, 0, 4));
+}
+
+TEST(SceneFile, GroundMotionFilesResolveAgainstTheScenesFolder) {
+  TempDir dir;
+  fs::create_directories(dir.path() / "records");
+  fs::copy_file(fs::path(ABUT_SHARED_DIR) / "ground-motions" / "elCentro.AT2", dir.path() / "records" / "elCentro.AT2");
+  Write(dir.path() / "records", "steps.txt", "# t a\n0 0\n0.1 1.0\n0.2 -2.0\n");
+  json doc = OscillatorsDocument();
+  doc["ground_motions"] = {
+      {{"type", "at2"}, {"file", "records/elCentro.AT2"}, {"scale", 0.5}, {"direction", "x"}},
+      {{"type", "plain"}, {"file", "records/steps.txt"}, {"direction", {0, 1, 0}}},
+      {{"type", "table"}, {"dt", 0.5}, {"values", {0, 2, 4}}, {"scale", 2.0}, {"direction", "xy"}},
+      {{"type", "decaying_sine"}, {"u0", 0.02}, {"decay", 1.0}, {"omega", 10.0}, {"direction", {1, 0, 0}}}};
+  const fs::path file = Write(dir.path(), "scene.json", doc.dump());
+  // Read from another working directory: relative names follow the scene file.
+  const fs::path cwd = fs::current_path();
+  fs::current_path(fs::temp_directory_path());
+  const Scene s = ReadSceneFile(file.string());
+  fs::current_path(cwd);
+  ASSERT_EQ(s.ground.size(), 4u);
+  AccelerationFileOptions o;
+  o.scale = 0.5;
+  const auto direct = readAt2((dir.path() / "records" / "elCentro.AT2").string(), o);
+  for (double t : {0.0, 0.37, 2.02, 10.0}) EXPECT_EQ(s.ground[0].motion->acceleration(t), direct->acceleration(t));
+  EXPECT_EQ(s.ground[0].direction, Vec3::UnitX());
+  // Plain two-column file in m/s^2, linear between samples (to the round-off
+  // of the interpolation weights: a few ulps of the sample magnitude 2).
+  EXPECT_NEAR(s.ground[1].motion->acceleration(0.15), -0.5, 4.0 * std::numeric_limits<double>::epsilon() * 2.0);
+  EXPECT_EQ(s.ground[1].direction, Vec3::UnitY());
+  EXPECT_DOUBLE_EQ(s.ground[2].motion->acceleration(0.75), 2.0 * 3.0);
+  EXPECT_EQ(s.ground[2].direction, Vec3(1, 1, 0));
+  // u0 exp(-b t) ((b^2 - w^2) sin wt - 2 b w cos wt) at t = 0: -2 b w u0.
+  EXPECT_DOUBLE_EQ(s.ground[3].motion->acceleration(0.0), -2.0 * 1.0 * 10.0 * 0.02);
+}
+
+TEST(SceneFile, AnalysisOutputAndDampingOptions) {
+  json doc = OscillatorsDocument();
+  doc["analysis"] = {{"integrator", "newmark"},
+                     {"integrator_options", {{"beta", 1.0 / 6.0}, {"gamma", 0.6}}},
+                     {"dt", 0.002},
+                     {"duration", 1.0},
+                     {"step_control", "locate"},
+                     {"event_tolerance", 1e-10},
+                     {"lcp_solver", "murty"},
+                     {"contact", {{"continue_on_non_p", true}, {"p_exact_max", 4}}}};
+  doc["output"] = {{"history", false}, {"history_interval", 0.01}};
+  doc["structures"][0]["damping"] = {
+      {"type", "rayleigh"}, {"targets", {{{"omega", 10.0}, {"zeta", 0.05}}, {{"omega", 30.0}, {"zeta", 0.05}}}}};
+  doc["damping"] = {{"type", "modal"}, {"ratios", {0.02}}};
+  TempDir dir;
+  const Scene s = ReadSceneFile(Write(dir.path(), "s.json", doc.dump()).string());
+  EXPECT_EQ(s.analysis.integrator, "newmark");
+  EXPECT_EQ(s.analysis.integrator_options.newmark.beta, 1.0 / 6.0);
+  EXPECT_EQ(s.analysis.integrator_options.newmark.gamma, 0.6);
+  EXPECT_EQ(s.analysis.transient.step_control, StepControl::kLocate);
+  EXPECT_EQ(s.analysis.transient.event_tolerance, 1e-10);
+  EXPECT_EQ(s.analysis.lcp_solver, "murty");
+  EXPECT_TRUE(s.analysis.contact.continue_on_non_p);
+  EXPECT_EQ(s.analysis.contact.p_exact_max, 4);
+  EXPECT_FALSE(s.output.record_history);
+  EXPECT_EQ(s.output.history_interval, 0.01);
+  const RayleighDamping r = std::get<RayleighDamping>(s.structure_damping.at("A"));
+  const RayleighDamping expected = RayleighDamping::FromRatios(10.0, 0.05, 30.0, 0.05);
+  EXPECT_EQ(r.alpha, expected.alpha);
+  EXPECT_EQ(r.beta, expected.beta);
+  EXPECT_EQ(std::get<ModalDamping>(s.damping).ratios, std::vector<double>{0.02});
+}
+
+TEST(SceneFile, OverridesChangeTheDocumentBeforeItIsRead) {
+  TempDir dir;
+  const fs::path file = Write(dir.path(), "s.json", OscillatorsDocument().dump());
+  const Scene s = ReadSceneFile(file.string(), {{"/coupled", false},
+                                                {"/interfaces/0/pairs/0/gap", 0.02},
+                                                {"/analysis/step_control", "locate"}});
+  EXPECT_FALSE(s.coupled);
+  EXPECT_EQ(s.interfaces[0].pairs[0].gap, 0.02);
+  EXPECT_EQ(s.analysis.transient.step_control, StepControl::kLocate);
+  // A pointer whose parent is missing / an array item that does not exist.
+  for (const std::string ptr : {"/nothing/here", "/interfaces/3/gap"}) {
+    try {
+      (void)ReadSceneFile(file.string(), {{ptr, 1.0}});
+      ADD_FAILURE() << ptr;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), ptr);
+      EXPECT_NE(std::string(e.what()).find("s.json"), std::string::npos);
+    }
+  }
+}
+
+// ---------------------------------------------------------------- bad input
+
+TEST(SceneFileBadInput, MissingField) {
+  json doc = OscillatorsDocument();
+  doc["analysis"].erase("dt");
+  ExpectBadInput(doc, "/analysis/dt", "(missing)");
+}
+
+TEST(SceneFileBadInput, WrongType) {
+  json doc = OscillatorsDocument();
+  doc["structures"][0]["nodes"][1]["mass"] = "heavy";
+  ExpectBadInput(doc, "/structures/0/nodes/1/mass", "\"heavy\"");
+  doc = OscillatorsDocument();
+  doc["interfaces"][0]["pairs"][0]["gap"] = "5 mm";
+  ExpectBadInput(doc, "/interfaces/0/pairs/0/gap", "\"5 mm\"");
+}
+
+TEST(SceneFileBadInput, UnknownFieldIsRejected) {
+  json doc = OscillatorsDocument();
+  doc["structures"][1]["springs"][0]["stiffness"] = 5;
+  ExpectBadInput(doc, "/structures/1/springs/0/stiffness", "5");
+  doc = OscillatorsDocument();
+  doc["analysis"]["time_step"] = 0.01;  // a typo of "dt"
+  ExpectBadInput(doc, "/analysis/time_step", "0.01");
+  doc = OscillatorsDocument();
+  doc["analysis"]["integrator_options"] = {{"beta", 0.25}};  // houbolt has no options
+  ExpectBadInput(doc, "/analysis/integrator_options/beta", "0.25");
+}
+
+TEST(SceneFileBadInput, BadLawParameter) {
+  json doc = OscillatorsDocument();
+  doc["interfaces"][0]["pairs"][0]["normal_law"] = {{"type", "piecewise_linear"},
+                                                    {"points", {{0.001, 0}, {0.002, 500}}}};
+  ExpectBadInput(doc, "/interfaces/0/pairs/0/normal_law/points", "0.001");
+  doc["interfaces"][0]["pairs"][0]["normal_law"] = {{"type", "linear"}, {"kc", 1e6}, {"k_c", 2e6}};
+  ExpectBadInput(doc, "/interfaces/0/pairs/0/normal_law/k_c", "2000000");
+}
+
+TEST(SceneFileBadInput, UnknownLawName) {
+  json doc = OscillatorsDocument();
+  doc["interfaces"][0]["pairs"][0]["normal_law"]["type"] = "elasto-plastic";
+  ExpectBadInput(doc, "/interfaces/0/pairs/0/normal_law/type", "elasto-plastic");
+}
+
+TEST(SceneFileBadInput, MissingGroundMotionFile) {
+  json doc = OscillatorsDocument();
+  doc["ground_motions"][0] = {{"type", "at2"}, {"file", "records/missing.AT2"}, {"direction", "x"}};
+  ExpectBadInput(doc, "/ground_motions/0/file", "records/missing.AT2");
+}
+
+TEST(SceneFileBadInput, MalformedGroundMotionFileNamesTheSceneField) {
+  TempDir dir;
+  Write(dir.path(), "broken.AT2", "header\nno npts line here\n0.1 0.2\n");
+  json doc = OscillatorsDocument();
+  doc["ground_motions"][0] = {{"type", "at2"}, {"file", "broken.AT2"}, {"direction", "x"}};
+  const fs::path file = Write(dir.path(), "scene.json", doc.dump());
+  try {
+    (void)ReadSceneFile(file.string());
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "/ground_motions/0/file");
+    EXPECT_NE(std::string(e.what()).find("NPTS"), std::string::npos) << e.what();  // the reader's reason
+  }
+}
+
+TEST(SceneFileBadInput, ReferencesAndGeometry) {
+  json doc = OscillatorsDocument();
+  doc["interfaces"][0]["pairs"][0]["b"] = {{"node", "C-roof"}};
+  ExpectBadInput(doc, "/interfaces/0/pairs/0/b/node", "C-roof");
+  doc = OscillatorsDocument();
+  doc["structures"][1]["springs"][0]["nodes"][0] = "A-base";  // a node of another structure
+  ExpectBadInput(doc, "/structures/1/springs/0/nodes/0", "A-base");
+  doc = OscillatorsDocument();
+  doc["interfaces"][0]["pairs"][0]["normal"] = {1, 1, 0};
+  ExpectBadInput(doc, "/interfaces/0/pairs/0/normal", "[1,1,0]");
+  doc = OscillatorsDocument();
+  doc["interfaces"][0]["pairs"][0]["tangential_law"] = {{"type", "coulomb"}, {"f", 0.4}, {"kt", 1e6}};
+  ExpectBadInput(doc, "/interfaces/0/pairs/0/tangential_law", "coulomb");
+  doc = OscillatorsDocument();
+  doc["structures"][0]["nodes"][1]["fix"] = {"uz"};  // a 3-DOF node has no uz
+  ExpectBadInput(doc, "/structures/0/nodes/1/fix/0", "uz");
+  doc = OscillatorsDocument();
+  doc["structures"][1]["nodes"][0]["id"] = "A-base";  // ids are unique in the scene
+  ExpectBadInput(doc, "/structures/1/nodes/0/id", "A-base");
+}
+
+TEST(SceneFileBadInput, UnitsFormatAndNames) {
+  json doc = OscillatorsDocument();
+  doc["units"]["force"] = "kip";
+  ExpectBadInput(doc, "/units/force", "kip");
+  doc = OscillatorsDocument();
+  doc["format"] = "abut-scene-0";
+  ExpectBadInput(doc, "/format", "abut-scene-0");
+  doc = OscillatorsDocument();
+  doc["analysis"]["integrator"] = "runge-kutta";
+  ExpectBadInput(doc, "/analysis/integrator", "runge-kutta");
+  doc = OscillatorsDocument();
+  doc["analysis"]["lcp_solver"] = "gurobi";
+  ExpectBadInput(doc, "/analysis/lcp_solver", "gurobi");
+  doc = OscillatorsDocument();
+  doc["analysis"]["dt"] = -0.001;
+  ExpectBadInput(doc, "/analysis/dt", "-0.001");
+}
+
+TEST(SceneFileBadInput, SyntaxErrorsAndRepeatedKeys) {
+  TempDir dir;
+  const fs::path bad = Write(dir.path(), "broken.json", "{\n  \"format\": \"abut-scene-1\",\n  \"units\": {,}\n}\n");
+  try {
+    (void)ReadSceneFile(bad.string());
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("broken.json"), std::string::npos);
+    EXPECT_NE(what.find("line 3"), std::string::npos) << what;
+  }
+  const fs::path twice =
+      Write(dir.path(), "twice.json", R"({"format": "abut-scene-1", "structures": [{"name": "A", "name": "B"}]})");
+  try {
+    (void)ReadSceneFile(twice.string());
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "/structures/0/name") << e.what();
+    EXPECT_NE(std::string(e.what()).find("twice.json"), std::string::npos);
+  }
+  try {
+    (void)ReadSceneFile((dir.path() / "absent.json").string());
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("absent.json"), std::string::npos);
+  }
+}
+
+// ---------------------------------------------------------------- ObjectReader
+
+TEST(ObjectReader, PointersEscapeAndUnknownKeysAreReported) {
+  EXPECT_EQ(Pointer("/a", "b/c~d"), "/a/b~1c~0d");
+  EXPECT_EQ(Pointer("/a", 3), "/a/3");
+  const json j = {{"x", 1.5}, {"typo", true}};
+  ObjectReader r(j, "f.json", "/obj");
+  EXPECT_EQ(r.number("x"), 1.5);
+  EXPECT_EQ(r.number("y", 2.0), 2.0);
+  try {
+    r.Finish();
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "/obj/typo");
+    EXPECT_EQ(e.value(), "true");
+  }
+}
+
+}  // namespace
+}  // namespace abut

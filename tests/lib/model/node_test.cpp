@@ -1,0 +1,41 @@
+// Node DOF conventions (lib/model/node.hpp): names, local indices of 3D and 2D nodes,
+// and the fixity queries.
+#include "lib/model/node.hpp"
+
+#include <gtest/gtest.h>
+
+namespace abut {
+namespace {
+
+TEST(Node, DofNamesAndIndicesFollowTheConvention) {
+  EXPECT_EQ(DofName(Dof::kUx), "ux");
+  EXPECT_EQ(DofName(Dof::kRz), "rz");
+  // 3D: ux uy uz rx ry rz.
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(DofIndex(6, DofAt(6, i)), i);
+    EXPECT_EQ(static_cast<int>(DofAt(6, i)), i);
+  }
+  // 2D frame in x-y: ux uy rz; no uz, rx, ry.
+  EXPECT_EQ(DofAt(3, 0), Dof::kUx);
+  EXPECT_EQ(DofAt(3, 1), Dof::kUy);
+  EXPECT_EQ(DofAt(3, 2), Dof::kRz);
+  EXPECT_EQ(DofIndex(3, Dof::kRz), 2);
+  EXPECT_EQ(DofIndex(3, Dof::kUz), -1);
+  EXPECT_EQ(DofIndex(3, Dof::kRx), -1);
+  EXPECT_EQ(DofIndex(3, Dof::kRy), -1);
+}
+
+TEST(Node, FixityQueries) {
+  Node n;
+  n.ndof = 3;
+  EXPECT_FALSE(n.hasFixedDof());
+  n.fixed[5] = true;  // beyond ndof: not a DOF of this node
+  EXPECT_FALSE(n.hasFixedDof());
+  n.fixed[2] = true;
+  EXPECT_TRUE(n.hasFixedDof());
+  EXPECT_TRUE(n.isFixed(2));
+  EXPECT_FALSE(n.isFixed(0));
+}
+
+}  // namespace
+}  // namespace abut

@@ -34,6 +34,20 @@ struct BppScratch {
 
 BlockPrincipalPivotingSolver::BlockPrincipalPivotingSolver() : BlockPrincipalPivotingSolver(Options()) {}
 
+std::unique_ptr<LcpSolver> BlockPrincipalPivotingSolver::FromParameters(Parameters& p) {
+  Options o;
+  o.tolerance = p.number("tolerance", o.tolerance);
+  p.check(o.tolerance > 0.0, "tolerance", "a residual tolerance > 0");
+  o.max_iterations = p.integer("max_iterations", o.max_iterations);
+  p.check(o.max_iterations >= 1, "max_iterations", "an iteration limit >= 1");
+  o.max_block_tries = p.integer("max_block_tries", o.max_block_tries);
+  p.check(o.max_block_tries >= 0, "max_block_tries", "an integer >= 0");
+  o.murty_fallback = p.boolean("murty_fallback", o.murty_fallback);
+  o.pivot_tolerance = p.number("pivot_tolerance", o.pivot_tolerance);
+  p.check(o.pivot_tolerance >= 0.0 && o.pivot_tolerance <= 1e-3, "pivot_tolerance", "a relative pivot threshold in [0, 1e-3]");
+  return std::make_unique<BlockPrincipalPivotingSolver>(o);
+}
+
 BlockPrincipalPivotingSolver::BlockPrincipalPivotingSolver(const Options& options) : options_(options) {
   const auto bad = [](const char* field, double value, const char* expected) {
     return InputError("<api> BlockPrincipalPivotingSolver", field, fmt::format("{}", value), expected);

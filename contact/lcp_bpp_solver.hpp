@@ -18,6 +18,8 @@
 // after a block step it is retried as a single-index step from the previous alpha,
 // after a single-index step it is reported (kSingularPivot / kNotPMatrix).
 // iterations = number of LU solves (+ Murty pivots after a fallback).
+#include <memory>
+
 #include "contact/lcp_solver.hpp"
 
 namespace abut::contact {
@@ -37,6 +39,8 @@ class BlockPrincipalPivotingSolver final : public LcpSolver {
 
   BlockPrincipalPivotingSolver();
   explicit BlockPrincipalPivotingSolver(const Options& options);
+  // From the named options "tolerance", "max_iterations", "max_block_tries", "murty_fallback", "pivot_tolerance" (defaults and ranges as Options).
+  static std::unique_ptr<LcpSolver> FromParameters(Parameters& p);
 
   std::string name() const override { return "bpp"; }
   double tolerance() const override { return options_.tolerance; }

@@ -77,6 +77,17 @@ int forEachBasicSolution(const Matrix& M, const Vector& q, const EnumerationSolv
 
 EnumerationSolver::EnumerationSolver() : EnumerationSolver(Options()) {}
 
+std::unique_ptr<LcpSolver> EnumerationSolver::FromParameters(Parameters& p) {
+  Options o;
+  o.tolerance = p.number("tolerance", o.tolerance);
+  p.check(o.tolerance > 0.0, "tolerance", "a residual tolerance > 0");
+  o.max_size = p.integer("max_size", o.max_size);
+  p.check(o.max_size >= 1 && o.max_size <= 24, "max_size", "an order limit in [1, 24]");
+  o.pivot_tolerance = p.number("pivot_tolerance", o.pivot_tolerance);
+  p.check(o.pivot_tolerance >= 0.0 && o.pivot_tolerance <= 1e-3, "pivot_tolerance", "a relative pivot threshold in [0, 1e-3]");
+  return std::make_unique<EnumerationSolver>(o);
+}
+
 EnumerationSolver::EnumerationSolver(const Options& options) : options_(options) { checkOptions(options_); }
 
 void EnumerationSolver::DoSolve(const Matrix& M, const Vector& q, const std::vector<bool>&, LcpResult& result) const {

@@ -16,6 +16,8 @@
 // Used as the reference of the solver contract tests.
 #include <vector>
 
+#include <memory>
+
 #include "contact/lcp_solver.hpp"
 
 namespace abut::contact {
@@ -30,6 +32,8 @@ class EnumerationSolver final : public LcpSolver {
 
   EnumerationSolver();
   explicit EnumerationSolver(const Options& options);
+  // From the named options "tolerance", "max_size", "pivot_tolerance" (defaults and ranges as Options).
+  static std::unique_ptr<LcpSolver> FromParameters(Parameters& p);
 
   std::string name() const override { return "enum"; }
   double tolerance() const override { return options_.tolerance; }

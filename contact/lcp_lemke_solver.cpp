@@ -169,6 +169,19 @@ class Tableau {
 
 LemkeSolver::LemkeSolver() : LemkeSolver(Options()) {}
 
+std::unique_ptr<LcpSolver> LemkeSolver::FromParameters(Parameters& p) {
+  Options o;
+  o.tolerance = p.number("tolerance", o.tolerance);
+  p.check(o.tolerance > 0.0, "tolerance", "a residual tolerance > 0");
+  o.max_pivots = p.integer("max_pivots", o.max_pivots);
+  p.check(o.max_pivots >= 1, "max_pivots", "a pivot limit >= 1");
+  o.pivot_tolerance = p.number("pivot_tolerance", o.pivot_tolerance);
+  p.check(o.pivot_tolerance >= 0.0 && o.pivot_tolerance <= 1e-3, "pivot_tolerance", "a relative pivot threshold in [0, 1e-3]");
+  o.tie_tolerance = p.number("tie_tolerance", o.tie_tolerance);
+  p.check(o.tie_tolerance >= 0.0 && o.tie_tolerance <= 1e-3, "tie_tolerance", "a relative tie tolerance in [0, 1e-3]");
+  return std::make_unique<LemkeSolver>(o);
+}
+
 LemkeSolver::LemkeSolver(const Options& options) : options_(options) {
   const auto bad = [](const char* field, double value, const char* expected) {
     return InputError("<api> LemkeSolver", field, fmt::format("{}", value), expected);

@@ -21,6 +21,8 @@
 // exponential (Murty's examples, lcp_exp_murty2.dat). The final v is re-solved on
 // its support by a fresh LU when the tableau answer misses the tolerance
 // (ill-conditioned M). Warm starts are ignored.
+#include <memory>
+
 #include "contact/lcp_solver.hpp"
 
 namespace abut::contact {
@@ -39,6 +41,8 @@ class LemkeSolver final : public LcpSolver {
 
   LemkeSolver();
   explicit LemkeSolver(const Options& options);
+  // From the named options "tolerance", "max_pivots", "pivot_tolerance", "tie_tolerance" (defaults and ranges as Options).
+  static std::unique_ptr<LcpSolver> FromParameters(Parameters& p);
 
   std::string name() const override { return "lemke"; }
   double tolerance() const override { return options_.tolerance; }

@@ -42,6 +42,17 @@ PivotOutcome principalPivot(MurtyScratch& s, int n, int i, double zero) {
 
 MurtyPivotingSolver::MurtyPivotingSolver() : MurtyPivotingSolver(Options()) {}
 
+std::unique_ptr<LcpSolver> MurtyPivotingSolver::FromParameters(Parameters& p) {
+  Options o;
+  o.tolerance = p.number("tolerance", o.tolerance);
+  p.check(o.tolerance > 0.0, "tolerance", "a residual tolerance > 0");
+  o.max_pivots = p.integer("max_pivots", o.max_pivots);
+  p.check(o.max_pivots >= 1, "max_pivots", "a pivot limit >= 1");
+  o.pivot_tolerance = p.number("pivot_tolerance", o.pivot_tolerance);
+  p.check(o.pivot_tolerance >= 0.0 && o.pivot_tolerance <= 1e-3, "pivot_tolerance", "a relative pivot threshold in [0, 1e-3]");
+  return std::make_unique<MurtyPivotingSolver>(o);
+}
+
 MurtyPivotingSolver::MurtyPivotingSolver(const Options& options) : options_(options) {
   const auto bad = [](const char* field, double value, const char* expected) {
     return InputError("<api> MurtyPivotingSolver", field, fmt::format("{}", value), expected);

@@ -15,6 +15,8 @@
 // Warm start: the given set is pivoted in first (|set| pivots); if a pivot fails,
 // the solve restarts cold. The final v is re-solved on its support by a fresh LU
 // when the tableau answer misses the tolerance.
+#include <memory>
+
 #include "contact/lcp_solver.hpp"
 
 namespace abut::contact {
@@ -29,6 +31,8 @@ class MurtyPivotingSolver final : public LcpSolver {
 
   MurtyPivotingSolver();
   explicit MurtyPivotingSolver(const Options& options);
+  // From the named options "tolerance", "max_pivots", "pivot_tolerance" (defaults and ranges as Options).
+  static std::unique_ptr<LcpSolver> FromParameters(Parameters& p);
 
   std::string name() const override { return "murty"; }
   double tolerance() const override { return options_.tolerance; }

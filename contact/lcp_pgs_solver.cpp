@@ -27,6 +27,17 @@ constexpr int kRefreshSweeps = 64;
 
 ProjectedGaussSeidelSolver::ProjectedGaussSeidelSolver() : ProjectedGaussSeidelSolver(Options()) {}
 
+std::unique_ptr<LcpSolver> ProjectedGaussSeidelSolver::FromParameters(Parameters& p) {
+  Options o;
+  o.relaxation = p.number("relaxation", o.relaxation);
+  p.check(o.relaxation > 0.0 && o.relaxation < 2.0, "relaxation", "a relaxation factor in (0, 2)");
+  o.tolerance = p.number("tolerance", o.tolerance);
+  p.check(o.tolerance > 0.0, "tolerance", "a residual tolerance > 0");
+  o.max_sweeps = p.integer("max_sweeps", o.max_sweeps);
+  p.check(o.max_sweeps >= 1, "max_sweeps", "a sweep limit >= 1");
+  return std::make_unique<ProjectedGaussSeidelSolver>(o);
+}
+
 ProjectedGaussSeidelSolver::ProjectedGaussSeidelSolver(const Options& options) : options_(options) {
   const auto bad = [](const char* field, double value, const char* expected) {
     return InputError("<api> ProjectedGaussSeidelSolver", field, fmt::format("{}", value), expected);

@@ -12,6 +12,8 @@
 // M_ii <= 0 means M is not P (and the sweep is undefined): kNotPMatrix.
 // Warm start: v_0 = max(0, -M(alpha,alpha)^-1 q_alpha) on the given set alpha (one LU),
 // v_0 = 0 without one; iterations = sweeps.
+#include <memory>
+
 #include "contact/lcp_solver.hpp"
 
 namespace abut::contact {
@@ -26,6 +28,8 @@ class ProjectedGaussSeidelSolver final : public LcpSolver {
 
   ProjectedGaussSeidelSolver();
   explicit ProjectedGaussSeidelSolver(const Options& options);
+  // From the named options "relaxation", "tolerance", "max_sweeps" (defaults and ranges as Options).
+  static std::unique_ptr<LcpSolver> FromParameters(Parameters& p);
 
   std::string name() const override { return "pgs"; }
   double tolerance() const override { return options_.tolerance; }

@@ -78,7 +78,7 @@ AccuracyResult analyzeAccuracy(const IntegratorMaker& make, double dt_over_T) {
   return r;
 }
 
-AccuracyResult analyzeAccuracy(const std::string& integrator, double dt_over_T, const IntegratorOptions& options) {
+AccuracyResult analyzeAccuracy(const std::string& integrator, double dt_over_T, const ParameterSet& options) {
   (void)makeIntegrator(integrator, options);  // validates the name before any work
   return analyzeAccuracy([&] { return makeIntegrator(integrator, options); }, dt_over_T);
 }

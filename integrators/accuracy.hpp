@@ -25,7 +25,7 @@
 #include <memory>
 #include <string>
 
-#include "integrators/integrator_factory.hpp"
+#include "integrators/integrator_registry.hpp"
 #include "integrators/transient_integrator.hpp"
 
 namespace abut::integrators {
@@ -51,8 +51,8 @@ Matrix amplificationMatrix(const IntegratorMaker& make, double dt_over_T, double
 // Eigen-analysis of the undamped amplification matrix (see the file comment).
 AccuracyResult analyzeAccuracy(const IntegratorMaker& make, double dt_over_T);
 
-// The same by factory name (see integrator_factory.hpp).
+// The same by registered name (integrators/integrator_registry.hpp).
 AccuracyResult analyzeAccuracy(const std::string& integrator, double dt_over_T,
-                               const IntegratorOptions& options = {});
+                               const ParameterSet& options = ParameterSet());
 
 }  // namespace abut::integrators

@@ -6,6 +6,13 @@
 
 namespace abut::integrators {
 
+std::unique_ptr<TransientIntegrator> GeneralizedAlpha::FromParameters(Parameters& p) {
+  Options o;
+  o.rho_inf = p.number("rho_inf", o.rho_inf);
+  p.check(o.rho_inf >= 0.0 && o.rho_inf <= 1.0, "rho_inf", "a spectral radius at infinity in [0, 1]");
+  return std::make_unique<GeneralizedAlpha>(o);
+}
+
 GeneralizedAlpha::GeneralizedAlpha(const Options& options) : options_(options) {
   const double r = options.rho_inf;
   if (!(r >= 0.0 && r <= 1.0))

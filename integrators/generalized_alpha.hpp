@@ -45,6 +45,8 @@ class GeneralizedAlpha final : public TransientIntegrator {
 
   GeneralizedAlpha() : GeneralizedAlpha(Options{}) {}
   explicit GeneralizedAlpha(const Options& options);
+  // From the named option "rho_inf" (default as Options), checked as there.
+  static std::unique_ptr<TransientIntegrator> FromParameters(Parameters& p);
 
   const Options& options() const { return options_; }
   double alphaM() const { return am_; }

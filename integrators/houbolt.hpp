@@ -57,6 +57,8 @@ class Houbolt final : public TransientIntegrator {
 
   Houbolt() = default;
   explicit Houbolt(const Options&) {}
+  // Houbolt takes no options (any parameter is rejected by the registry).
+  static std::unique_ptr<TransientIntegrator> FromParameters(Parameters&) { return std::make_unique<Houbolt>(); }
 
   std::string name() const override { return "houbolt"; }
   // Number of steps taken since Start() (2 or more: the regular formula is used).

@@ -7,6 +7,15 @@
 
 namespace abut::integrators {
 
+std::unique_ptr<TransientIntegrator> Newmark::FromParameters(Parameters& p) {
+  Options o;
+  o.beta = p.number("beta", o.beta);
+  p.check(o.beta > 0.0 && o.beta <= 0.5, "beta", "a Newmark beta in (0, 0.5]");
+  o.gamma = p.number("gamma", o.gamma);
+  p.check(o.gamma >= 0.5 && o.gamma <= 1.0, "gamma", "a Newmark gamma in [0.5, 1]");
+  return std::make_unique<Newmark>(o);
+}
+
 Newmark::Newmark(const Options& options) : options_(options) {
   if (!(options.beta > 0.0 && options.beta <= 0.5))
     throw InputError("<api>", "Newmark::Options.beta", fmt::format("{}", options.beta), "a value in (0, 0.5]");

@@ -37,6 +37,8 @@ class Newmark final : public TransientIntegrator {
 
   Newmark() : Newmark(Options{}) {}
   explicit Newmark(const Options& options);
+  // From named options "beta", "gamma" (defaults as Options), checked as there.
+  static std::unique_ptr<TransientIntegrator> FromParameters(Parameters& p);
 
   const Options& options() const { return options_; }
   std::string name() const override;

@@ -34,6 +34,7 @@
 #include <memory>
 #include <string>
 
+#include "lib/core/parameters.hpp"
 #include "lib/core/types.hpp"
 
 namespace abut::integrators {

@@ -54,19 +54,21 @@ std::unique_ptr<TangentialLaw> makeCoulomb(LawParameters& p) {
   return std::make_unique<CoulombFriction>(o, p.source(), p.prefix());
 }
 
-void registerBuiltins(LawRegistry<NormalLaw>& r) {
-  r.add("piecewise_linear", makePiecewiseLinear);
-  r.add("linear", makeLinear);
-  r.add("hertz", makeHertz);
+void registerBuiltins(Registry<NormalLaw>& r) {
+  r.add("piecewise_linear", "points [[d, p], ...] from [0, 0], beyond the last: hold or extend", makePiecewiseLinear);
+  r.add("linear", "linear elastic spring kc [kN/m]", makeLinear);
+  r.add("hertz", "Hertz kh d^1.5 in secant segments up to d_max", makeHertz);
 }
-void registerBuiltins(LawRegistry<TangentialLaw>& r) { r.add("coulomb", makeCoulomb); }
+void registerBuiltins(Registry<TangentialLaw>& r) {
+  r.add("coulomb", "Coulomb friction f with elastic (kt) or rigid stick", makeCoulomb);
+}
 
 }  // namespace
 
 // ---------------------------------------------------------------- registry
 
 template <class Law>
-LawRegistry<Law>::LawRegistry() {
+LawRegistry<Law>::LawRegistry() : Registry<Law>("law") {
   registerBuiltins(*this);
 }
 
@@ -74,35 +76,6 @@ template <class Law>
 LawRegistry<Law>& LawRegistry<Law>::instance() {
   static LawRegistry registry;
   return registry;
-}
-
-template <class Law>
-void LawRegistry<Law>::add(const std::string& name, Factory factory) {
-  if (name.empty()) throw InputError("<api>", "law name", "\"\"", "a non-empty name");
-  if (!factory) throw InputError("<api>", "law factory", name, "a callable factory");
-  if (contains(name)) throw InputError("<api>", "law name", name, "a name not registered yet");
-  factories_.emplace(name, std::move(factory));
-}
-
-template <class Law>
-std::vector<std::string> LawRegistry<Law>::names() const {
-  std::vector<std::string> n;
-  for (const auto& [name, f] : factories_) n.push_back(name);
-  return n;
-}
-
-template <class Law>
-std::unique_ptr<Law> LawRegistry<Law>::create(const std::string& name, LawParameters& params) const {
-  const auto it = factories_.find(name);
-  if (it == factories_.end()) {
-    std::string list;
-    for (const auto& n : names()) list += (list.empty() ? "" : ", ") + n;
-    throw InputError(params.source(), params.prefix() + "type", name, "a registered law: " + list);
-  }
-  std::unique_ptr<Law> law = it->second(params);
-  ABUT_ASSERT(law != nullptr, "the factory of law '{}' returned null", name);
-  params.RejectUnread();
-  return law;
 }
 
 template class LawRegistry<NormalLaw>;

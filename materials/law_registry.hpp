@@ -1,6 +1,6 @@
 #pragma once
 // Law registries: laws are created by name from their parameters
-// (materials/law_parameters.hpp), so that scene files, model scripts and the CLI
+// (lib/core/parameters.hpp), so that scene files, model scripts and the CLI
 // never name a C++ class. The registry knows no file format: lib/io/law_spec.hpp
 // creates laws from JSON,
 //
@@ -22,39 +22,30 @@
 //   "coulomb":          f (required), stick "elastic" | "rigid" ("elastic"), kt (required for
 //                       elastic stick), tangents 1 | 2 (1), directions n_d (8, used when tangents = 2)
 // Errors: an unknown law name, a missing, unknown (unread) or invalid parameter gives
-// InputError(source, prefix + field, value, expected).
-#include <functional>
-#include <map>
+// InputError(source, prefix + field, value, expected); create(name, params) is
+// Registry::create.
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "materials/law_parameters.hpp"
+#include "lib/core/registry.hpp"
 #include "materials/normal_law.hpp"
 #include "materials/tangential_law.hpp"
 
 namespace abut::materials {
 
-template <class Law>
-class LawRegistry {
- public:
-  using Factory = std::function<std::unique_ptr<Law>(LawParameters&)>;
+// Law parameters are the generic named parameters of lib/core/parameters.hpp.
+using LawParameters = Parameters;
 
+// A registry of laws (lib/core/registry.hpp) that starts with the built-in ones.
+template <class Law>
+class LawRegistry : public Registry<Law> {
+ public:
   // The process-wide registry, with the built-in laws registered.
   static LawRegistry& instance();
 
-  // Registers `factory` under `name` (non-empty, not yet registered; else InputError).
-  void add(const std::string& name, Factory factory);
-  [[nodiscard]] bool contains(const std::string& name) const { return factories_.count(name) > 0; }
-  [[nodiscard]] std::vector<std::string> names() const;
-
-  // Creates the law `name` from `params`; an unknown name -> InputError on field
-  // params.prefix() + "type"; parameters the factory did not read -> InputError on that field.
-  [[nodiscard]] std::unique_ptr<Law> create(const std::string& name, LawParameters& params) const;
-
  private:
   LawRegistry();
-  std::map<std::string, Factory> factories_;
 };
 
 using NormalLawRegistry = LawRegistry<NormalLaw>;

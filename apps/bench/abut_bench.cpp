@@ -42,8 +42,8 @@
 
 #include "apps/cli/arguments.hpp"
 #include "apps/models/liolios_two_buildings.hpp"
-#include "contact/lcp_solvers.hpp"
-#include "integrators/integrator_factory.hpp"
+#include "contact/lcp_solver_registry.hpp"
+#include "integrators/integrator_registry.hpp"
 #include "apps/models/city_block.hpp"
 #include "lib/analysis/contact_coupling.hpp"
 #include "lib/core/errors.hpp"
@@ -352,7 +352,14 @@ std::vector<double> gridDts(bool quick) {
   if (quick) return {2e-3, 1e-3, 5e-4, 2e-4, 1e-4, 5e-5};
   return {2e-3, 1e-3, 5e-4, 2e-4, 1e-4, 5e-5, 2e-5};
 }
-const std::vector<std::string> kIntegrators = {"houbolt", "newmark", "generalized-alpha"};
+// Every registered integrator but the conditionally stable linear-acceleration
+// Newmark (unstable at the coarse end of the dt ladders below).
+const std::vector<std::string> kIntegrators = [] {
+  std::vector<std::string> names;
+  for (const auto& n : integrators::integratorNames())
+    if (n != "newmark-linear") names.push_back(n);
+  return names;
+}();
 
 json sectionOscillators(const Config& cfg, std::ostream& os) {
   json out;

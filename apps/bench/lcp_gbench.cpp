@@ -29,7 +29,7 @@
 #include <string>
 #include <vector>
 
-#include "contact/lcp_solvers.hpp"
+#include "contact/lcp_solver_registry.hpp"
 
 namespace {
 
@@ -161,7 +161,7 @@ void solveBenchmark(benchmark::State& state, const std::string& kind, const std:
 void registerAll() {
   const std::vector<int> sizes = {2, 4, 8, 16, 32, 64, 128, 256};
   for (const std::string kind : {"spd", "nonsym_p", "friction"})
-    for (const std::string solver : {"lemke", "murty", "bpp", "pgs", "enum"})
+    for (const std::string& solver : contact::lcpSolverNames())
       for (bool warm : {false, true}) {
         if (warm && (solver == "lemke" || solver == "enum")) continue;  // they ignore warm starts
         auto* b = benchmark::RegisterBenchmark(

@@ -14,6 +14,8 @@
 #include "apps/cli/arguments.hpp"
 #include "apps/cli/command.hpp"
 #include "integrators/accuracy.hpp"
+#include "integrators/generalized_alpha.hpp"
+#include "integrators/integrator_registry.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/model/modal_analysis.hpp"
 #include "lib/io/scene_file.hpp"
@@ -30,7 +32,7 @@ void printHelp(std::ostream& out) {
          "amplitude lost in one numerical period) and spectral radius of the integrator's\n"
          "amplification matrix for the undamped oscillator, at each ratio dt/T\n"
          "(default 0.01,0.05,0.1,0.2,0.5).\n\n"
-         "  --integrator NAME   houbolt, newmark, newmark-linear, generalized-alpha\n"
+      << "  --integrator NAME   " << integrators::integratorRegistry().list() << "\n" <<
          "  --dt-over-T X       step over natural period, > 0 (repeatable, comma lists)\n"
          "  --rho-inf R         generalized-alpha high-frequency spectral radius in [0, 1] (default 0.9)\n"
          "  --scene FILE        every mode of every structure of a scene (K + G when P-Delta is on)\n"
@@ -54,7 +56,7 @@ int runAccuracy(const Args& args, std::ostream& out, std::ostream&) {
   bool json = false, have_rho = false;
   std::string scene_path;
   double scene_dt = 0.0;
-  integrators::IntegratorOptions options;
+  double rho_inf = 0.0;
   for (Arguments cursor(args); cursor.Next();) {
     const std::string& a = cursor.current();
     if (a == "--help" || a == "-h") {
@@ -65,7 +67,7 @@ int runAccuracy(const Args& args, std::ostream& out, std::ostream&) {
     } else if (a == "--dt-over-T") {
       for (double x : ParseNumberList(a, cursor.Value(), kPositive)) ratios.push_back(x);
     } else if (a == "--rho-inf") {
-      options.generalized_alpha.rho_inf = ParseNumber(a, cursor.Value(), {.min = 0.0, .max = 1.0});
+      rho_inf = ParseNumber(a, cursor.Value(), {.min = 0.0, .max = 1.0});
       have_rho = true;
     } else if (a == "--scene") {
       scene_path = cursor.Value();
@@ -78,11 +80,14 @@ int runAccuracy(const Args& args, std::ostream& out, std::ostream&) {
     }
   }
   if (name.empty())
-    throw InputError(kCommandLine, "--integrator", "", "an integrator name (houbolt, newmark, newmark-linear, generalized-alpha)");
-  (void)integrators::makeIntegrator(name, options);  // validates the name
+    throw InputError(kCommandLine, "--integrator", "", "an integrator name (" + integrators::integratorRegistry().list() + ")");
+  if (!integrators::integratorRegistry().contains(name))
+    throw InputError(kCommandLine, "--integrator", name, "one of " + integrators::integratorRegistry().list());
   if (have_rho && name != "generalized-alpha")
-    throw InputError(kCommandLine, "--rho-inf", fmt::format("{}", options.generalized_alpha.rho_inf),
-                     "only with --integrator generalized-alpha");
+    throw InputError(kCommandLine, "--rho-inf", fmt::format("{}", rho_inf), "only with --integrator generalized-alpha");
+  ParameterSet options(kCommandLine, "--integrator options: ");
+  if (have_rho) options.set("rho_inf", rho_inf);
+  const auto integrator = integrators::makeIntegrator(name, options);
   // Per mode of a scene: dt / T_i for every structure's modes.
   struct ModeLabel {
     std::string structure;
@@ -132,7 +137,8 @@ int runAccuracy(const Args& args, std::ostream& out, std::ostream&) {
     return 0;
   }
   out << "integrator: " << name;
-  if (name == "generalized-alpha") out << fmt::format(" (rho_inf = {:g})", options.generalized_alpha.rho_inf);
+  if (const auto* g = dynamic_cast<const integrators::GeneralizedAlpha*>(integrator.get()))
+    out << fmt::format(" (rho_inf = {:g})", g->options().rho_inf);
   out << "\nundamped oscillator, amplification-matrix eigenvalues\n";
   if (!modes.empty()) out << fmt::format("{:>10}  {:>5}  {:>10}  ", "structure", "mode", "T [s]");
   out << fmt::format("{:>10}  {:>18}  {:>16}  {:>16}\n", "dt/T", "period elongation", "amplitude decay", "spectral radius");

@@ -28,6 +28,7 @@
 #include "apps/cli/gap_sweep_report.hpp"
 #include "apps/cli/table1.hpp"
 #include "apps/models/liolios_two_buildings.hpp"
+#include "integrators/integrator_registry.hpp"
 #include "lib/io/atomic_output.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/studies/gap_sweep.hpp"
@@ -42,7 +43,7 @@ namespace {
 namespace fs = std::filesystem;
 
 void printHelp(std::ostream& out) {
-  out << "usage: abut example liolios --out DIR [--integrator houbolt|newmark|generalized-alpha] [--dt S]\n"
+  out << "usage: abut example liolios --out DIR [--integrator NAME] [--dt S]\n"
          "                            [--step-control accept|locate] [--sweep-gap FROM:TO:STEP]\n\n"
          "The seed paper's example: two adjacent one-storey RC buildings A (symmetric) and B\n"
          "(asymmetric) pounding with friction, crushing and P-Delta under the ground motion\n"
@@ -56,7 +57,7 @@ void printHelp(std::ostream& out) {
          "  *.png               plots (through gnuplot; skipped with a notice if gnuplot is missing)\n"
          "  gap-sweep.csv/.png  with --sweep-gap\n\n"
          "  --out DIR            output folder (replaced as a whole)\n"
-         "  --integrator NAME    houbolt (default), newmark, generalized-alpha\n"
+      << "  --integrator NAME    houbolt (default), or one of " << integrators::integratorRegistry().list() << "\n" <<
          "  --dt S               time step [s], 0 < S <= 0.01 (default 0.001)\n"
          "  --step-control M     accept (default): contact changes take effect at the step end;\n"
          "                       locate: steps are split at contact events\n"
@@ -253,7 +254,7 @@ ExampleOptions parseArgs(const Args& args, std::ostream& out, bool* help) {
       o.out = cursor.Value();
       if (o.out.empty()) throw InputError(kCommandLine, a, "", "an output folder");
     } else if (a == "--integrator") {
-      o.settings.integrator = ParseChoice(a, cursor.Value(), {"houbolt", "newmark", "generalized-alpha"});
+      o.settings.integrator = ParseChoice(a, cursor.Value(), integrators::integratorNames());
     } else if (a == "--dt") {
       o.settings.dt = ParseNumber(a, cursor.Value(), {.min = 0.0, .max = 0.01, .min_open = true}, "s");
     } else if (a == "--step-control") {

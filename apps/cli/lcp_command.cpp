@@ -15,7 +15,7 @@
 #include "apps/cli/arguments.hpp"
 #include "apps/cli/command.hpp"
 #include "lib/io/lcp_file.hpp"
-#include "contact/lcp_solvers.hpp"
+#include "contact/lcp_solver_registry.hpp"
 #include "contact/p_matrix.hpp"
 #include "lib/core/errors.hpp"
 
@@ -24,11 +24,18 @@ namespace abut::cli {
 namespace {
 
 void printHelp(std::ostream& out) {
-  out << "usage: abut lcp FILE [--solver lemke|murty|bpp|pgs|enum] [--format siconos|plain] [--json]\n\n"
+  const auto& solvers = contact::lcpSolverRegistry();
+  std::string names, list;
+  for (const auto& e : solvers.entries()) {
+    names += (names.empty() ? "" : "|") + e.name;
+    list += fmt::format("                   {:<6} {}\n", e.name, e.description);
+  }
+  out << "usage: abut lcp FILE [--solver " << names << "] [--format siconos|plain] [--json]\n\n"
          "Solves LCP(M, q): find v >= 0 with w = M v + q >= 0 and v'w = 0, and prints the\n"
          "status, the complementarity residual max_i |min(v_i, w_i)|, the iterations\n"
          "(pivots, LU solves or sweeps) and v, w. Exit 0 solved, 1 not solved, 2 bad input.\n\n"
-         "  --solver NAME    lemke (default), murty, bpp, pgs, enum (n <= 16)\n"
+         "  --solver NAME    one of (default lemke):\n"
+      << list <<
          "  --format F       siconos (Siconos .dat, dense or sparse block) or plain\n"
          "                   (line 1: n; n lines: the rows of M; one line: q);\n"
          "                   default from the extension: .dat is siconos, else plain\n"

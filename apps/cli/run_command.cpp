@@ -31,7 +31,7 @@
 
 #include "apps/cli/arguments.hpp"
 #include "apps/cli/command.hpp"
-#include "integrators/integrator_factory.hpp"
+#include "integrators/integrator_registry.hpp"
 #include "lib/io/atomic_output.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/recorders/progress_recorder.hpp"
@@ -62,7 +62,7 @@ void PrintHelp(std::ostream& out) {
          "  --initial-dt S       with --tolerance: the first (coarsest) step dt0 [s] (default: the scene's dt)\n"
          "  --max-halvings N     with --tolerance: give up (exit 1, nothing written) after N halvings (default 12)\n"
          "  --duration S         analysis duration [s], > 0\n"
-         "  --integrator NAME    houbolt, newmark, newmark-linear, generalized-alpha\n"
+      << "  --integrator NAME    " << integrators::integratorRegistry().list() << "\n" <<
          "  --step-control C     accept (fixed steps) or locate (split steps at contact events)\n"
          "  --uncoupled          ignore the interfaces (\"coupled\": false)\n"
          "  --no-pdelta          no geometric stiffness (\"pdelta\": false)\n"

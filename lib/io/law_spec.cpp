@@ -2,7 +2,7 @@
 
 #include "lib/core/errors.hpp"
 #include "lib/io/json_excerpt.hpp"
-#include "lib/io/json_law_parameters.hpp"
+#include "lib/io/json_parameters.hpp"
 
 namespace abut::inline io {
 
@@ -11,7 +11,7 @@ using nlohmann::json;
 template <class Law>
 std::unique_ptr<Law> createLaw(const materials::LawRegistry<Law>& registry, const std::string& name,
                                const json& params, const std::string& source, const std::string& prefix) {
-  JsonLawParameters p(params, source, prefix, name);
+  JsonParameters p(params, source, prefix, "law '" + name + "'");
   return registry.create(name, p);
 }
 

@@ -5,12 +5,13 @@
 #include <cmath>
 #include <fmt/format.h>
 
-#include "contact/lcp_solvers.hpp"
+#include "contact/lcp_solver_registry.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/ground/ground_motion_analytic.hpp"
 #include "lib/io/ground_motion_io.hpp"
 #include "lib/ground/ground_motion_tabulated.hpp"
 #include "lib/io/scene_file_model.hpp"
+#include "lib/io/json_parameters.hpp"
 #include "lib/io/law_spec.hpp"
 
 namespace abut::inline io {
@@ -214,19 +215,14 @@ GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& 
 
 // ------------------------------------------------------------------ analysis, output
 
-void ReadIntegratorOptions(ObjectReader& r, const std::string& integrator, integrators::IntegratorOptions& o) {
-  if (integrator == "newmark") {
-    o.newmark.beta = r.number("beta", o.newmark.beta);
-    r.check(o.newmark.beta > 0.0 && o.newmark.beta <= 0.5, "beta", "a Newmark beta in (0, 0.5]");
-    o.newmark.gamma = r.number("gamma", o.newmark.gamma);
-    r.check(o.newmark.gamma >= 0.5 && o.newmark.gamma <= 1.0, "gamma", "a Newmark gamma in [0.5, 1]");
-  } else if (integrator == "generalized-alpha") {
-    o.generalized_alpha.rho_inf = r.number("rho_inf", o.generalized_alpha.rho_inf);
-    r.check(o.generalized_alpha.rho_inf >= 0.0 && o.generalized_alpha.rho_inf <= 1.0, "rho_inf",
-            "a spectral radius at infinity in [0, 1]");
-  }
-  // Every other key (and any key for houbolt / newmark-linear) is unknown.
-  r.Finish();
+// A factory's options: kept as a ParameterSet and checked now by creating the
+// product once, so that a bad option is reported when the file is read.
+template <class Make>
+ParameterSet ReadFactoryOptions(ObjectReader& a, const std::string& key, Make make) {
+  const json& options = a.required(key, "an object of options");
+  ParameterSet set = toParameterSet(options, a.source(), a.pointer(key) + "/");
+  (void)make(set);
+  return set;
 }
 
 void ReadContactOptions(ObjectReader& r, contact::ContactProblem::Options& o) {
@@ -243,10 +239,9 @@ void ReadContactOptions(ObjectReader& r, contact::ContactProblem::Options& o) {
 
 void ReadAnalysis(ObjectReader& a, AnalysisSpec& spec) {
   spec.integrator = a.choice("integrator", integrators::integratorNames(), spec.integrator);
-  if (a.has("integrator_options")) {
-    ObjectReader o = a.object("integrator_options");
-    ReadIntegratorOptions(o, spec.integrator, spec.integrator_options);
-  }
+  if (a.has("integrator_options"))
+    spec.integrator_options = ReadFactoryOptions(
+        a, "integrator_options", [&](const ParameterSet& o) { return integrators::makeIntegrator(spec.integrator, o); });
   TransientOptions& t = spec.transient;
   t.dt = a.number("dt");
   a.check(t.dt > 0.0, "dt", "a time step > 0 [s]");
@@ -267,6 +262,9 @@ void ReadAnalysis(ObjectReader& a, AnalysisSpec& spec) {
   t.divergence_limit = a.number("divergence_limit", t.divergence_limit);
   a.check(t.divergence_limit > 0.0, "divergence_limit", "a displacement limit > 0 [m, rad]");
   spec.lcp_solver = a.choice("lcp_solver", contact::lcpSolverNames(), spec.lcp_solver);
+  if (a.has("lcp_solver_options"))
+    spec.lcp_solver_options = ReadFactoryOptions(
+        a, "lcp_solver_options", [&](const ParameterSet& o) { return contact::makeLcpSolver(spec.lcp_solver, o); });
   if (a.has("contact")) {
     ObjectReader c = a.object("contact");
     ReadContactOptions(c, spec.contact);

@@ -24,7 +24,8 @@
 #include <vector>
 
 #include "contact/contact_problem.hpp"
-#include "integrators/integrator_factory.hpp"
+#include "integrators/integrator_registry.hpp"
+#include "lib/core/parameter_set.hpp"
 #include "lib/model/assembly.hpp"
 #include "lib/model/damping.hpp"
 #include "lib/model/domain.hpp"
@@ -60,10 +61,11 @@ struct InterfaceSpec {
 };
 
 struct AnalysisSpec {
-  std::string integrator = "houbolt";
-  integrators::IntegratorOptions integrator_options;
-  TransientOptions transient;  // dt, duration, step control, event tolerance
-  std::string lcp_solver = "lemke";
+  std::string integrator = "houbolt";  // a name of integrators/integrator_registry.hpp
+  ParameterSet integrator_options;     // its options, e.g. {"beta": 0.25}
+  TransientOptions transient;          // dt, duration, step control, event tolerance
+  std::string lcp_solver = "lemke";    // a name of contact/lcp_solver_registry.hpp
+  ParameterSet lcp_solver_options;     // its options, e.g. {"tolerance": 1e-12}
   contact::ContactProblem::Options contact;
 };
 

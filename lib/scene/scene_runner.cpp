@@ -5,7 +5,7 @@
 #include <optional>
 #include <utility>
 
-#include "contact/lcp_solvers.hpp"
+#include "contact/lcp_solver_registry.hpp"
 #include "lib/model/base_reactions.hpp"
 #include "lib/analysis/contact_coupling.hpp"
 #include "lib/core/errors.hpp"
@@ -202,7 +202,7 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
       iface.addPair(r.name, r.bN, r.spec->gap, std::move(normal));
     }
   }
-  const auto solver = contact::makeLcpSolver(spec.lcp_solver, "<api>", "analysis.lcp_solver");
+  const auto solver = contact::makeLcpSolver(spec.lcp_solver, spec.lcp_solver_options, "analysis.lcp_solver");
   std::unique_ptr<ContactCoupling> coupling;
   static const SparseMatrix no_columns;
   SparseMatrix B0(n, 0);

@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "contact/lcp_solvers.hpp"
+#include "contact/lcp_solver_registry.hpp"
 #include "lib/analysis/contact_coupling.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/recorders/envelope_recorder.hpp"

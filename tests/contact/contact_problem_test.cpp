@@ -18,7 +18,7 @@
 #include <numbers>
 #include <random>
 
-#include "contact/lcp_solvers.hpp"
+#include "contact/lcp_solver_registry.hpp"
 #include "lib/core/errors.hpp"
 #include "materials/normal_law_hertz.hpp"
 #include "materials/normal_law_linear.hpp"

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <random>
 
-#include "contact/lcp_solvers.hpp"
+#include "contact/lcp_solver_registry.hpp"
 #include "contact/p_matrix.hpp"
 
 namespace abut::contact {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "lib/io/lcp_file.hpp"
-#include "contact/lcp_solvers.hpp"
+#include "contact/lcp_solver_registry.hpp"
 #include "contact/p_matrix.hpp"
 
 namespace abut::contact {

@@ -11,7 +11,7 @@
 #include <limits>
 #include <numbers>
 
-#include "integrators/integrator_factory.hpp"
+#include "integrators/integrator_registry.hpp"
 #include "lib/core/errors.hpp"
 #include "tests/integrators/integrator_test_support.hpp"
 

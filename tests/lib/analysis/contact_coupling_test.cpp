@@ -7,8 +7,8 @@
 
 #include <cmath>
 
-#include "contact/lcp_solvers.hpp"
-#include "integrators/integrator_factory.hpp"
+#include "contact/lcp_solver_registry.hpp"
+#include "integrators/integrator_registry.hpp"
 #include "lib/recorders/envelope_recorder.hpp"
 #include "lib/studies/exact_pounding.hpp"
 #include "lib/analysis/transient_analysis.hpp"

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "integrators/integrator_factory.hpp"
+#include "integrators/integrator_registry.hpp"
 #include "lib/analysis/recorder.hpp"
 #include "lib/analysis/transient_analysis.hpp"
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "integrators/integrator_factory.hpp"
+#include "integrators/integrator_registry.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/recorders/envelope_recorder.hpp"
 #include "lib/studies/exact_pounding.hpp"

@@ -12,7 +12,7 @@
 #include <limits>
 #include <numbers>
 
-#include "integrators/integrator_factory.hpp"
+#include "integrators/integrator_registry.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/ground/ground_motion_analytic.hpp"
 #include "lib/io/ground_motion_io.hpp"

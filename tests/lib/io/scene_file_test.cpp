@@ -12,7 +12,10 @@
 #include <fstream>
 #include <limits>
 
+#include "contact/lcp_solver_registry.hpp"
 #include "elements/frame_element.hpp"
+#include "integrators/integrator_registry.hpp"
+#include "integrators/newmark.hpp"
 #include "elements/frame_transformation.hpp"
 #include "lib/model/assembly.hpp"
 #include "lib/io/ground_motion_io.hpp"
@@ -228,6 +231,7 @@ TEST(SceneFile, AnalysisOutputAndDampingOptions) {
                      {"step_control", "locate"},
                      {"event_tolerance", 1e-10},
                      {"lcp_solver", "murty"},
+                     {"lcp_solver_options", {{"tolerance", 1e-12}, {"max_pivots", 50}}},
                      {"contact", {{"continue_on_non_p", true}, {"p_exact_max", 4}}}};
   doc["output"] = {{"history", false}, {"history_interval", 0.01}};
   doc["structures"][0]["damping"] = {
@@ -236,11 +240,16 @@ TEST(SceneFile, AnalysisOutputAndDampingOptions) {
   TempDir dir;
   const Scene s = ReadSceneFile(Write(dir.path(), "s.json", doc.dump()).string());
   EXPECT_EQ(s.analysis.integrator, "newmark");
-  EXPECT_EQ(s.analysis.integrator_options.newmark.beta, 1.0 / 6.0);
-  EXPECT_EQ(s.analysis.integrator_options.newmark.gamma, 0.6);
+  const auto integrator = integrators::makeIntegrator(s.analysis.integrator, s.analysis.integrator_options);
+  const auto& newmark = dynamic_cast<const integrators::Newmark&>(*integrator);
+  EXPECT_EQ(newmark.options().beta, 1.0 / 6.0);
+  EXPECT_EQ(newmark.options().gamma, 0.6);
   EXPECT_EQ(s.analysis.transient.step_control, StepControl::kLocate);
   EXPECT_EQ(s.analysis.transient.event_tolerance, 1e-10);
   EXPECT_EQ(s.analysis.lcp_solver, "murty");
+  const auto solver = contact::makeLcpSolver(s.analysis.lcp_solver, s.analysis.lcp_solver_options);
+  EXPECT_EQ(dynamic_cast<const contact::MurtyPivotingSolver&>(*solver).options().max_pivots, 50);
+  EXPECT_EQ(solver->tolerance(), 1e-12);
   EXPECT_TRUE(s.analysis.contact.continue_on_non_p);
   EXPECT_EQ(s.analysis.contact.p_exact_max, 4);
   EXPECT_FALSE(s.output.record_history);
@@ -300,6 +309,14 @@ TEST(SceneFileBadInput, UnknownFieldIsRejected) {
   doc = OscillatorsDocument();
   doc["analysis"]["integrator_options"] = {{"beta", 0.25}};  // houbolt has no options
   ExpectBadInput(doc, "/analysis/integrator_options/beta", "0.25");
+  doc["analysis"]["integrator"] = "newmark";
+  doc["analysis"]["integrator_options"] = {{"beta", 0.7}};  // out of (0, 0.5]
+  ExpectBadInput(doc, "/analysis/integrator_options/beta", "0.7");
+  doc = OscillatorsDocument();
+  doc["analysis"]["lcp_solver_options"] = {{"max_pivots", 2.5}};  // lemke's limit is an integer
+  ExpectBadInput(doc, "/analysis/lcp_solver_options/max_pivots", "2.5");
+  doc["analysis"]["lcp_solver_options"] = {{"max_sweeps", 10}};  // a pgs option, not lemke's
+  ExpectBadInput(doc, "/analysis/lcp_solver_options/max_sweeps", "10");
 }
 
 TEST(SceneFileBadInput, BadLawParameter) {

@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "contact/lcp_solvers.hpp"
-#include "integrators/integrator_factory.hpp"
+#include "contact/lcp_solver_registry.hpp"
+#include "integrators/integrator_registry.hpp"
 #include "lib/analysis/contact_coupling.hpp"
 #include "lib/ground/ground_motion_analytic.hpp"
 #include "lib/analysis/transient_analysis.hpp"

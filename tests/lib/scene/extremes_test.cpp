@@ -9,9 +9,9 @@
 #include <fstream>
 #include <string>
 
-#include "contact/lcp_solvers.hpp"
+#include "contact/lcp_solver_registry.hpp"
 #include "elements/frame_element.hpp"
-#include "integrators/integrator_factory.hpp"
+#include "integrators/integrator_registry.hpp"
 #include "lib/model/assembly.hpp"
 #include "lib/analysis/contact_coupling.hpp"
 #include "lib/core/errors.hpp"

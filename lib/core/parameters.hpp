@@ -1,22 +1,24 @@
 #pragma once
-// LawParameters: the named parameters a law factory reads (materials/law_registry.hpp),
-// independent of where they come from. The io layer reads them from JSON
-// (lib/io/json_law_parameters.hpp); a model script may implement its own source.
+// Parameters: the named parameters a factory of a registry (lib/core/registry.hpp)
+// reads, independent of where they come from: a JSON object of a scene file
+// (lib/io/json_parameters.hpp), a ParameterSet built in C++ or from command-line
+// flags (lib/core/parameter_set.hpp), or a user's own source.
 //
 // The typed accessors check every value and remember which keys were read, so that
 // the registry can reject keys no factory read (typos). Errors are InputError on
-// field prefix() + key, naming source(), the value as text and what was expected.
+// field prefix() + key, naming source(), the value as text and what was expected
+// ("... required by <owner>", "no such parameter for <owner>", owner e.g. "law 'hertz'").
 #include <array>
 #include <set>
 #include <string>
 #include <vector>
 
-namespace abut::materials {
+namespace abut {
 
-class LawParameters {
+class Parameters {
  public:
-  LawParameters(std::string source, std::string prefix, std::string law);
-  virtual ~LawParameters() = default;
+  Parameters(std::string source, std::string prefix, std::string owner);
+  virtual ~Parameters() = default;
 
   [[nodiscard]] virtual bool has(const std::string& key) const = 0;
 
@@ -32,18 +34,19 @@ class LawParameters {
   // A required list of number pairs [[x, y], ...]; `expected` describes it in errors.
   std::vector<std::array<double, 2>> pairs(const std::string& key, const std::string& expected);
 
+  // InputError on `key` (with its value) unless `ok`.
+  void check(bool ok, const std::string& key, const std::string& expected) const;
   // Throws InputError naming the first key that was not read.
   void RejectUnread() const;
   [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& expected) const;
 
   [[nodiscard]] const std::string& source() const { return source_; }
   [[nodiscard]] const std::string& prefix() const { return prefix_; }
-  [[nodiscard]] const std::string& law() const { return law_; }
+  [[nodiscard]] const std::string& owner() const { return owner_; }
   [[nodiscard]] std::string field(const std::string& key) const { return prefix_ + key; }
 
  protected:
-  // What a source provides; each is called only for a key that `has`. The value is
-  // converted or the call throws through fail(key, text(key), expected).
+  // What a source provides; each is called only for a key that `has`.
   [[nodiscard]] virtual std::vector<std::string> keys() const = 0;
   [[nodiscard]] virtual std::string text(const std::string& key) const = 0;  // the value as written, cut short
   [[nodiscard]] virtual bool isNumber(const std::string& key) const = 0;
@@ -52,13 +55,13 @@ class LawParameters {
   [[nodiscard]] virtual bool toBoolean(const std::string& key) const = 0;
   [[nodiscard]] virtual bool isString(const std::string& key) const = 0;
   [[nodiscard]] virtual std::string toString(const std::string& key) const = 0;
-  // Empty optional-like: returns false when the value is not a list of number pairs.
+  // False when the value is not a list of number pairs.
   [[nodiscard]] virtual bool toPairs(const std::string& key, std::vector<std::array<double, 2>>& out) const = 0;
 
  private:
   void markRead(const std::string& key);
-  std::string source_, prefix_, law_;
+  std::string source_, prefix_, owner_;
   std::set<std::string> read_;
 };
 
-}  // namespace abut::materials
+}  // namespace abut

@@ -1,16 +1,19 @@
 #pragma once
-// JsonLawParameters: the parameters of one law read from a JSON object (a scene
-// file's "normal_law" / "tangential_law" without its "type").
+// JsonParameters: the parameters of one factory (a law, an integrator, an LCP
+// solver) read from a JSON object of a scene file, e.g. a "normal_law" without its
+// "type" or "integrator_options"; toParameterSet keeps such an object for later.
 #include <nlohmann/json.hpp>
 
-#include "materials/law_parameters.hpp"
+#include "lib/core/parameter_set.hpp"
+#include "lib/core/parameters.hpp"
 
 namespace abut::inline io {
 
-class JsonLawParameters final : public materials::LawParameters {
+class JsonParameters final : public Parameters {
  public:
   // `params` must be a JSON object or null (no parameters); else InputError.
-  JsonLawParameters(const nlohmann::json& params, std::string source, std::string prefix, std::string law);
+  // `owner` names the product in messages, e.g. "law 'hertz'".
+  JsonParameters(const nlohmann::json& params, std::string source, std::string prefix, std::string owner);
 
   [[nodiscard]] bool has(const std::string& key) const override { return params_.contains(key); }
 
@@ -30,5 +33,11 @@ class JsonLawParameters final : public materials::LawParameters {
  private:
   nlohmann::json params_;
 };
+
+// The object's values as a ParameterSet (numbers, booleans, strings, lists of
+// number pairs); `params` must be an object or null, every value one of those kinds,
+// else InputError on its field prefix + key.
+[[nodiscard]] ParameterSet toParameterSet(const nlohmann::json& params, const std::string& source,
+                                          const std::string& prefix);
 
 }  // namespace abut::io

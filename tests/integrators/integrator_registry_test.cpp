@@ -1,7 +1,8 @@
-#include "integrators/integrator_factory.hpp"
+#include "integrators/integrator_registry.hpp"
 
 #include <gtest/gtest.h>
 
+#include "integrators/generalized_alpha.hpp"
 #include "lib/core/errors.hpp"
 
 namespace abut::integrators {
@@ -9,9 +10,7 @@ namespace {
 
 TEST(IntegratorFactory, BuildsEveryListedName) {
   for (const auto& name : integratorNames()) EXPECT_EQ(makeIntegrator(name)->name(), name);
-  IntegratorOptions o;
-  o.generalized_alpha.rho_inf = 0.3;
-  auto g = makeIntegrator("generalized-alpha", o);
+  auto g = makeIntegrator("generalized-alpha", ParameterSet().set("rho_inf", 0.3));
   EXPECT_DOUBLE_EQ(dynamic_cast<GeneralizedAlpha&>(*g).options().rho_inf, 0.3);
 }
 

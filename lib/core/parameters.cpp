@@ -1,0 +1,79 @@
+#include "lib/core/parameters.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "lib/core/errors.hpp"
+
+namespace abut {
+
+Parameters::Parameters(std::string source, std::string prefix, std::string owner)
+    : source_(std::move(source)), prefix_(std::move(prefix)), owner_(std::move(owner)) {}
+
+void Parameters::fail(const std::string& key, const std::string& value, const std::string& expected) const {
+  throw InputError(source_, field(key), value, expected);
+}
+
+void Parameters::markRead(const std::string& key) {
+  if (!has(key)) fail(key, "(missing)", "a value: it is required by " + owner_);
+  read_.insert(key);
+}
+
+double Parameters::number(const std::string& key) {
+  markRead(key);
+  if (!isNumber(key)) fail(key, text(key), "a number");
+  const double x = toNumber(key);
+  if (!std::isfinite(x)) fail(key, text(key), "a finite number");
+  return x;
+}
+
+double Parameters::number(const std::string& key, double fallback) { return has(key) ? number(key) : fallback; }
+
+int Parameters::integer(const std::string& key) {
+  markRead(key);
+  if (!isNumber(key)) fail(key, text(key), "an integer");
+  const double x = toNumber(key);
+  if (!(std::abs(x) <= 1e9) || x != std::floor(x)) fail(key, text(key), "an integer");
+  return static_cast<int>(x);
+}
+
+int Parameters::integer(const std::string& key, int fallback) { return has(key) ? integer(key) : fallback; }
+
+bool Parameters::boolean(const std::string& key, bool fallback) {
+  if (!has(key)) return fallback;
+  markRead(key);
+  if (!isBoolean(key)) fail(key, text(key), "true or false");
+  return toBoolean(key);
+}
+
+std::string Parameters::choice(const std::string& key, const std::vector<std::string>& choices,
+                                  const std::string& fallback) {
+  if (!has(key)) return fallback;
+  markRead(key);
+  std::string list;
+  for (const auto& c : choices) list += (list.empty() ? "" : ", ") + ("\"" + c + "\"");
+  if (isString(key)) {
+    const std::string s = toString(key);
+    for (const auto& c : choices)
+      if (s == c) return s;
+  }
+  fail(key, text(key), "one of " + list);
+}
+
+std::vector<std::array<double, 2>> Parameters::pairs(const std::string& key, const std::string& expected) {
+  markRead(key);
+  std::vector<std::array<double, 2>> out;
+  if (!toPairs(key, out)) fail(key, text(key), expected);
+  return out;
+}
+
+void Parameters::check(bool ok, const std::string& key, const std::string& expected) const {
+  if (!ok) fail(key, has(key) ? text(key) : "(missing)", expected);
+}
+
+void Parameters::RejectUnread() const {
+  for (const auto& key : keys())
+    if (read_.count(key) == 0) fail(key, text(key), "no such parameter for " + owner_);
+}
+
+}  // namespace abut

@@ -8,7 +8,8 @@
 //          effective mass m_eff on the secant stiffness k_s = k_h sqrt(d_design):
 //          c_n = 2 xi sqrt(k_s m_eff),  xi = -ln e / sqrt(pi^2 + ln^2 e)
 //          (Anagnostopoulos 1988).
-// The law class below derives from materials::NormalLaw; the contact problem,
+// The law class (hertzdamp_law.hpp, beside this file) derives from materials::NormalLaw
+// and passes the NormalLaw contract (tests/apps/hertzdamp_law_test.cpp); the contact problem,
 // the analysis and the scene reader do not change. The program registers it as
 // "hertzdamp", creates it by name from JSON parameters (as a scene file would),
 // runs the two pounding oscillators of ../shared/scenes/two-oscillators.md
@@ -22,6 +23,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "apps/examples/hertzdamp_law.hpp"
 #include "contact/interface.hpp"
 #include "contact/lcp_solvers.hpp"
 #include "integrators/integrator_factory.hpp"
@@ -29,47 +31,10 @@
 #include "lib/ground/ground_motion_analytic.hpp"
 #include "lib/analysis/transient_analysis.hpp"
 #include "lib/io/law_spec.hpp"
-#include "materials/normal_law.hpp"
 
 namespace {
 
-using abut::materials::NormalLaw;
-using abut::materials::PiecewiseLinearForm;
-
-class HertzdampLaw final : public NormalLaw {
- public:
-  struct Parameters {
-    double kh;        // Hertz stiffness [kN/m^1.5]
-    double d_max;     // range of the linearisation [m]
-    int segments;     // N
-    double e;         // coefficient of restitution (0, 1]
-    double m_eff;     // effective mass of the impact [t]
-    double d_design;  // penetration at which the secant stiffness is taken [m]
-  };
-  explicit HertzdampLaw(const Parameters& p) : p_(p) {
-    std::vector<double> d, f;
-    for (int j = 0; j <= p.segments; ++j) {
-      d.push_back(p.d_max * j / p.segments);
-      f.push_back(p.kh * std::pow(d.back(), 1.5));
-    }
-    const double last = (f[p.segments] - f[p.segments - 1]) / (d[p.segments] - d[p.segments - 1]);
-    form_ = PiecewiseLinearForm::fromPoints(d, f, last);
-    const double ln_e = std::log(p.e);
-    const double xi = -ln_e / std::sqrt(std::numbers::pi * std::numbers::pi + ln_e * ln_e);
-    c_n_ = 2.0 * xi * std::sqrt(p.kh * std::sqrt(p.d_design) * p.m_eff);
-  }
-  std::string name() const override { return "hertzdamp"; }
-  std::unique_ptr<NormalLaw> clone() const override { return std::make_unique<HertzdampLaw>(*this); }
-  double damping() const { return c_n_; }
-
- private:
-  const PiecewiseLinearForm& DoPiecewise() const override { return form_; }
-  double DoDampingCoefficient() const override { return c_n_; }
-
-  Parameters p_;
-  PiecewiseLinearForm form_;
-  double c_n_ = 0.0;
-};
+using abut::examples::HertzdampLaw;
 
 // Relative velocity just before and just after the first contact episode.
 struct RestitutionProbe final : abut::Recorder {

@@ -12,7 +12,7 @@
 // of a P-LCP and negative exactly while the row is inactive), so that the event
 // time can be found by root finding.
 //
-// contact/interface_coupling.hpp adapts contact::ContactProblem to it.
+// ContactCoupling (lib/analysis/contact_coupling.hpp) adapts contact::ContactProblem to it.
 #include <vector>
 
 #include "lib/core/types.hpp"

@@ -18,7 +18,8 @@
 #include <numbers>
 
 #include "lib/core/errors.hpp"
-#include "tests/integrators/integrator_test_support.hpp"
+#include "tests/contracts/integrator_test_support.hpp"
+#include "tests/integrators/builtin_integrator_cases.hpp"
 
 namespace abut::integrators {
 namespace {
@@ -97,11 +98,11 @@ TEST(Accuracy, HouboltMatchesItsCharacteristicPolynomial) {
 // matrix; fit its coefficients by least squares and compare the principal root.
 TEST(Accuracy, FreeVibrationThroughTheClassAgreesWithTheAmplificationMatrix) {
   const OwnedSystem sys = sdof(2 * kPi, 0.0);
-  for (const auto& name : integratorNames()) {
-    // Newmark with the consistent start keeps a = -omega^2 u: a two-term recurrence.
-    const int p = name.rfind("newmark", 0) == 0 ? 2 : 3;
+  for (const SchemeTraits& scheme : builtInSchemes()) {
+    const std::string& name = scheme.name;
+    const int p = scheme.recurrence;
     for (double x : kRatios) {
-      if (name == "newmark-linear" && x > 0.5) continue;
+      if (x >= scheme.stability_limit) continue;
       auto integ = makeIntegrator(name);
       const int skip = 3, n = 40;
       const Trajectory tr = integrate(*integ, sys, [](double) { return Vector::Zero(1); }, Vector::Ones(1),

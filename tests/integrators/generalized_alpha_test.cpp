@@ -9,7 +9,7 @@
 #include <limits>
 
 #include "lib/core/errors.hpp"
-#include "tests/integrators/integrator_test_support.hpp"
+#include "tests/contracts/integrator_test_support.hpp"
 
 namespace abut::integrators {
 namespace {

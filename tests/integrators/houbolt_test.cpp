@@ -11,7 +11,7 @@
 #include <numbers>
 #include <random>
 
-#include "tests/integrators/integrator_test_support.hpp"
+#include "tests/contracts/integrator_test_support.hpp"
 
 namespace abut::integrators {
 namespace {

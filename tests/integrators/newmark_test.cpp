@@ -10,7 +10,7 @@
 #include <numbers>
 
 #include "lib/core/errors.hpp"
-#include "tests/integrators/integrator_test_support.hpp"
+#include "tests/contracts/integrator_test_support.hpp"
 
 namespace abut::integrators {
 namespace {

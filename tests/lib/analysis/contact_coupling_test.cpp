@@ -14,32 +14,14 @@
 #include "lib/analysis/transient_analysis.hpp"
 #include "materials/normal_law_linear.hpp"
 #include "materials/tangential_law_coulomb.hpp"
+#include "tests/support/two_oscillators.hpp"
 
 namespace abut {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-double paperGroundAcc(double t) {
-  return 0.01 * std::exp(-2 * t) * ((4 - 16 * kPi * kPi) * std::sin(4 * kPi * t) - 16 * kPi * std::cos(4 * kPi * t));
-}
-
-// ../shared/scenes/two-oscillators.md, variant D (5 % mass-proportional damping).
-struct PoundingScene {
-  Matrix Md = Matrix::Zero(2, 2), Cd = Matrix::Zero(2, 2), Kd = Matrix::Zero(2, 2);
-  SparseMatrix M, C, K;
-  Vector bN = Vector::Zero(2);
-  double gap = 0.005, kc = 1e6;
-  explicit PoundingScene(bool damped = true) {
-    Md.diagonal() << 100.0, 300.0;
-    Kd.diagonal() << 40000.0, 60000.0;
-    if (damped) Cd.diagonal() << 2.0 * 100.0, std::sqrt(2.0) * 300.0;
-    M = Md.sparseView(), C = Cd.sparseView(), K = Kd.sparseView();
-    bN << 1.0, -1.0;
-  }
-  ExactPoundingResult exact() const {
-    return ExactPoundingSolver::DecayingSine(Md, Cd, Kd, Vector::Ones(2), {{bN, gap, kc}}).Solve({});
-  }
-};
+using testing::paperGroundAcc;
+// tests/support/two_oscillators.hpp, variant D (5 % mass-proportional damping) by default.
+using PoundingScene = testing::TwoOscillators;
 
 struct RunResult {
   double peak_uA, peak_uB, peak_force, peak_force_time;

@@ -9,28 +9,17 @@
 #include "lib/recorders/envelope_recorder.hpp"
 #include "lib/studies/exact_pounding.hpp"
 #include "lib/recorders/history_recorder.hpp"
+#include "tests/support/two_oscillators.hpp"
 
 namespace abut {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-double paperGroundAcc(double t) {
-  return 0.01 * std::exp(-2 * t) * ((4 - 16 * kPi * kPi) * std::sin(4 * kPi * t) - 16 * kPi * std::cos(4 * kPi * t));
-}
+using testing::paperGroundAcc;
 
-// The two oscillators of ../shared/scenes/two-oscillators.md (variant D damping),
+// The two oscillators (tests/support/two_oscillators.hpp, variant D damping),
 // without contact: each an SDOF with a closed-form response.
-struct Oscillators {
-  SparseMatrix M, C, K, B;
-  Matrix Md, Cd, Kd;
-  Oscillators() {
-    Md = Matrix::Zero(2, 2), Cd = Md, Kd = Md;
-    Md.diagonal() << 100.0, 300.0;
-    Kd.diagonal() << 40000.0, 60000.0;
-    Cd.diagonal() << 2.0 * 100.0, std::sqrt(2.0) * 300.0;
-    M = Md.sparseView(), C = Cd.sparseView(), K = Kd.sparseView();
-    B.resize(2, 0);
-  }
+struct Oscillators : testing::TwoOscillators {
+  SparseMatrix B = SparseMatrix(2, 0);
 };
 
 // Max over the grid of |u_numerical - u_exact|.

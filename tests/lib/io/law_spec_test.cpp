@@ -1,5 +1,6 @@
 // Law registries: creation by name from JSON, error paths naming the field, and
-// registration of a law defined outside the library (here, in this file).
+// registration of a law defined outside the library (here, in this file), which
+// also passes the NormalLaw contract (tests/contracts/normal_law_contract.hpp).
 #include "materials/law_registry.hpp"
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include "materials/normal_law_hertz.hpp"
 #include "materials/normal_law_piecewise_linear.hpp"
 #include "materials/tangential_law_coulomb.hpp"
+#include "tests/contracts/normal_law_contract.hpp"
 
 namespace abut::materials {
 namespace {
@@ -137,5 +139,14 @@ TEST(LawRegistry, RegisteringAUserLawIsOneCall) {
   EXPECT_THROW(reg.add("", [](LawParameters&) { return std::unique_ptr<NormalLaw>(); }), InputError);
 }
 
+// The user's law under the contract every NormalLaw passes.
+struct UserHertzDamp {
+  static std::unique_ptr<NormalLaw> make() { return std::make_unique<HertzDampLaw>(3.16e7, 0.005, 10, 80.0); }
+};
+
 }  // namespace
 }  // namespace abut::materials
+
+namespace abut::contracts {
+INSTANTIATE_TYPED_TEST_SUITE_P(UserLaw, NormalLawContract, ::testing::Types<materials::UserHertzDamp>);
+}  // namespace abut::contracts

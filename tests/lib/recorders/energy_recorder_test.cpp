@@ -9,9 +9,9 @@
 #include "contact/lcp_solvers.hpp"
 #include "integrators/integrator_factory.hpp"
 #include "lib/analysis/contact_coupling.hpp"
-#include "lib/ground/ground_motion_analytic.hpp"
 #include "lib/analysis/transient_analysis.hpp"
 #include "materials/normal_law_linear.hpp"
+#include "tests/support/two_oscillators.hpp"
 
 namespace abut {
 namespace {
@@ -21,22 +21,16 @@ struct Balance {
 };
 
 Balance run(double dt, bool damped, const std::string& integrator) {
-  Matrix Md = Matrix::Zero(2, 2), Cd = Matrix::Zero(2, 2), Kd = Matrix::Zero(2, 2);
-  Md.diagonal() << 100.0, 300.0;
-  Kd.diagonal() << 40000.0, 60000.0;
-  if (damped) Cd.diagonal() << 2.0 * 100.0, std::sqrt(2.0) * 300.0;
-  const SparseMatrix M = Md.sparseView(), C = Cd.sparseView(), K = Kd.sparseView();
+  const testing::TwoOscillators o(damped);
+  const SparseMatrix &M = o.M, &C = o.C, &K = o.K;
   contact::Interface iface("AB", 2);
-  Vector bN(2);
-  bN << 1.0, -1.0;
-  iface.addPair("p", bN, 0.005, std::make_unique<materials::LinearElasticLaw>(1e6));
+  iface.addPair("p", o.bN, o.gap, std::make_unique<materials::LinearElasticLaw>(o.kc));
   const auto solver = contact::makeLcpSolver("lemke");
   ContactCoupling coupling(iface, *solver);
   const SparseMatrix B = iface.B();
   auto integ = integrators::makeIntegrator(integrator);
-  const AnalyticDecayingSine ground;
   TransientAnalysis analysis({&M, &C, &K}, {{0, 1, "A"}, {1, 1, "B"}},
-                             {{[&](double t) { return ground.acceleration(t); }, Vector::Ones(2)}}, B, &coupling,
+                             {{testing::paperGroundAcc, o.iota}}, B, &coupling,
                              *integ, {.dt = dt, .duration = 2.0, .step_control = StepControl::kLocate});
   EnergyRecorder energy(M, C, K, {Vector::Ones(2)}, B);
   (void)analysis.Run(energy);

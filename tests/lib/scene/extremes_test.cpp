@@ -22,6 +22,7 @@
 #include "materials/normal_law_linear.hpp"
 #include "materials/section.hpp"
 #include "materials/tangential_law_coulomb.hpp"
+#include "tests/support/two_oscillators.hpp"
 
 namespace abut {
 namespace {
@@ -32,28 +33,12 @@ constexpr bool kSanitized = true;
 constexpr bool kSanitized = false;
 #endif
 
-constexpr double kPi = 3.14159265358979323846;
-double groundAcc(double t) {
-  return 0.01 * std::exp(-2 * t) * ((4 - 16 * kPi * kPi) * std::sin(4 * kPi * t) - 16 * kPi * std::cos(4 * kPi * t));
-}
+const auto groundAcc = testing::paperGroundAcc;
 
-struct Oscillators {
-  Matrix Md = Matrix::Zero(2, 2), Cd = Matrix::Zero(2, 2), Kd = Matrix::Zero(2, 2);
-  SparseMatrix M, C, K;
-  Vector bN = Vector::Zero(2);
-  double gap = 0.005, kc = 1e6;
-  Oscillators(double mA = 100, double mB = 300, double kA = 40000, double kB = 60000, bool damped = true) {
-    Md.diagonal() << mA, mB;
-    Kd.diagonal() << kA, kB;
-    if (damped) Cd.diagonal() << 2.0 * mA, std::sqrt(2.0) * mB;
-    M = Md.sparseView(), C = Cd.sparseView(), K = Kd.sparseView();
-    bN << 1.0, -1.0;
-  }
-  ExactPoundingResult exact(double duration = 5.0) const {
-    ExactPoundingOptions o;
-    o.duration = duration;
-    return ExactPoundingSolver::DecayingSine(Md, Cd, Kd, Vector::Ones(2), {{bN, gap, kc}}).Solve(o);
-  }
+// tests/support/two_oscillators.hpp: (masses, stiffnesses, damped).
+struct Oscillators : testing::TwoOscillators {
+  Oscillators(double mA = 100, double mB = 300, double kA = 40000, double kB = 60000, bool damped = true)
+      : TwoOscillators(damped, mA, mB, kA, kB) {}
 };
 
 struct Peaks final : Recorder {

@@ -7,29 +7,21 @@
 #include <cmath>
 
 #include "lib/core/errors.hpp"
+#include "tests/support/two_oscillators.hpp"
 
 namespace abut {
 namespace {
 
-// ../shared/scenes/two-oscillators.md, variant U (no damping) or D.
+// tests/support/two_oscillators.hpp as dense matrices, variant U (no damping) by
+// default, or D (C set by the test).
 struct TwoOscillators {
-  Matrix M = Vector2d_(100.0, 300.0).asDiagonal();
-  Matrix K = Vector2d_(40000.0, 60000.0).asDiagonal();
-  Matrix C = Matrix::Zero(2, 2);
-  Vector iota = Vector::Ones(2);
-  static Vector Vector2d_(double a, double b) {
-    Vector v(2);
-    v << a, b;
-    return v;
-  }
-  GapSpring spring(double gap, double kc) const { return {Vector2d_(1.0, -1.0), gap, kc}; }
+  testing::TwoOscillators o{false};
+  Matrix M = o.Md, K = o.Kd, C = o.Cd;
+  Vector iota = o.iota;
+  GapSpring spring(double gap, double kc) const { return {o.bN, gap, kc}; }
 };
 
-constexpr double kPi = 3.14159265358979323846;
-
-double groundAcc(double t) {
-  return 0.01 * std::exp(-2 * t) * ((4 - 16 * kPi * kPi) * std::sin(4 * kPi * t) - 16 * kPi * std::cos(4 * kPi * t));
-}
+const auto groundAcc = testing::paperGroundAcc;
 
 // Classical RK4 on x' = f(t, x) with the same gap springs: an independent solution.
 Vector rk4(const TwoOscillators& s, const std::vector<GapSpring>& springs, double T, double h) {
@@ -75,7 +67,7 @@ TEST(ExactPounding, FirstImpactAtTheQuotedTime) {
 
 TEST(ExactPounding, AgreesWithFineRungeKuttaThroughImpacts) {
   TwoOscillators s;
-  s.C = 2.0 * 0.05 * Vector(TwoOscillators::Vector2d_(20.0 * 100.0, 14.142 * 300.0)).asDiagonal();
+  s.C = 2.0 * 0.05 * Vector((Vector(2) << 20.0 * 100.0, 14.142 * 300.0).finished()).asDiagonal();
   const std::vector<GapSpring> springs{s.spring(0.005, 1e6)};
   const auto solver = ExactPoundingSolver::DecayingSine(s.M, s.C, s.K, s.iota, springs);
   const double T = 1.0;

@@ -13,14 +13,12 @@
 #include "lib/studies/exact_pounding.hpp"
 #include "lib/analysis/transient_analysis.hpp"
 #include "materials/normal_law_linear.hpp"
+#include "tests/support/two_oscillators.hpp"
 
 namespace abut {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-double groundAcc(double t) {
-  return 0.01 * std::exp(-2 * t) * ((4 - 16 * kPi * kPi) * std::sin(4 * kPi * t) - 16 * kPi * std::cos(4 * kPi * t));
-}
+using testing::paperGroundAcc;
 
 TEST(StepDoubling, RichardsonIsExactForAPureSecondOrderError) {
   // Q(h) = Q* (1 + c h^2): the estimate (Q(h/2) - Q(h)) / 3 is the exact error of Q(h/2).
@@ -55,15 +53,11 @@ TEST(StepDoubling, RejectsBadOptions) {
 }
 
 TEST(StepDoubling, MeetsTheToleranceOnTheExactPoundingSolution) {
-  Matrix Md = Matrix::Zero(2, 2), Cd = Matrix::Zero(2, 2), Kd = Matrix::Zero(2, 2);
-  Md.diagonal() << 100.0, 300.0;
-  Kd.diagonal() << 40000.0, 60000.0;
-  Cd.diagonal() << 200.0, std::sqrt(2.0) * 300.0;
-  const SparseMatrix M = Md.sparseView(), C = Cd.sparseView(), K = Kd.sparseView();
-  Vector bN(2);
-  bN << 1.0, -1.0;
-  const double gap = 0.005, kc = 1e6;
-  const auto exact = ExactPoundingSolver::DecayingSine(Md, Cd, Kd, Vector::Ones(2), {{bN, gap, kc}}).Solve({});
+  const testing::TwoOscillators scene;  // variant D
+  const SparseMatrix &M = scene.M, &C = scene.C, &K = scene.K;
+  const Vector& bN = scene.bN;
+  const double gap = scene.gap, kc = scene.kc;
+  const auto exact = scene.exact();
   const std::vector<double> ref = {exact.peak_force[0], exact.peak_abs_u(0), exact.peak_abs_u(1)};
   const auto solver = contact::makeLcpSolver("lemke");
   const auto peaks = [&](double dt) {
@@ -77,7 +71,7 @@ TEST(StepDoubling, MeetsTheToleranceOnTheExactPoundingSolution) {
     // ends whose phase against the peak time changes: docs/benchmarks.md.)
     auto integ = integrators::makeIntegrator("houbolt");
     const integrators::SecondOrderSystem sys{&M, &C, &K};
-    TransientAnalysis analysis(sys, {{0, 1, "A"}, {1, 1, "B"}}, {{groundAcc, Vector::Ones(2)}}, B, &coupling, *integ,
+    TransientAnalysis analysis(sys, {{0, 1, "A"}, {1, 1, "B"}}, {{paperGroundAcc, scene.iota}}, B, &coupling, *integ,
                                {.dt = dt, .duration = 5.0, .step_control = StepControl::kAccept});
     struct Peaks final : Recorder {
       double N = 0, uA = 0, uB = 0;

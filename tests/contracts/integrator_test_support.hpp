@@ -1,5 +1,6 @@
 #pragma once
-// Shared by the tests of integrators/: a small driver that runs a
+// Shared by the tests of integrators/ and the TransientIntegrator contract
+// (transient_integrator_contract.hpp): a small driver that runs a
 // TransientIntegrator over a load history (the role TransientAnalysis plays in
 // lib/), and the closed-form response of a damped oscillator to the paper's
 // exponentially decaying sine ground motion.

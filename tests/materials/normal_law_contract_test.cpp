@@ -1,0 +1,134 @@
+// The NormalLaw contract (tests/contracts/normal_law_contract.hpp) for every
+// built-in law (each registered name, fracture memory on and off), and proof
+// that each check can fail: one deliberately broken law per promise.
+#include "tests/contracts/normal_law_contract.hpp"
+
+#include <gtest/gtest-spi.h>
+
+#include <set>
+
+#include "materials/law_registry.hpp"
+#include "materials/normal_law_hertz.hpp"
+#include "materials/normal_law_linear.hpp"
+#include "materials/normal_law_piecewise_linear.hpp"
+
+namespace abut::contracts {
+namespace {
+
+using materials::HertzLaw;
+using materials::LinearElasticLaw;
+using materials::NormalLaw;
+using materials::PiecewiseLinearForm;
+using materials::PiecewiseLinearLaw;
+
+struct Linear {
+  static std::unique_ptr<NormalLaw> make() { return std::make_unique<LinearElasticLaw>(1e6, LinearElasticLaw::Options{.damping = 50.0}); }
+};
+struct Hertz {
+  static std::unique_ptr<NormalLaw> make() { return std::make_unique<HertzLaw>(3.16e7, 0.005, HertzLaw::Options{.segments = 12}); }
+};
+// The paper's crushing law (1125 kN at 0.6 mm, zero from 3 mm), holonomic.
+struct Crushing {
+  static std::unique_ptr<NormalLaw> make() { return PiecewiseLinearLaw::crushing(1125.0, 0.0006, 0.003).clone(); }
+};
+struct CrushingWithFractureMemory {
+  static std::unique_ptr<NormalLaw> make() {
+    return PiecewiseLinearLaw::crushing(1125.0, 0.0006, 0.003, {.fracture_memory = true}).clone();
+  }
+};
+// Softening, then stiffening again beyond the last point.
+struct PiecewiseExtended {
+  static std::unique_ptr<NormalLaw> make() {
+    return std::make_unique<PiecewiseLinearLaw>(std::vector<PiecewiseLinearLaw::Point>{{0, 0}, {0.001, 500}, {0.002, 300}, {0.004, 900}},
+                                                PiecewiseLinearLaw::Options{.beyond = PiecewiseLinearLaw::Beyond::kExtend});
+  }
+};
+
+using BuiltInLaws = ::testing::Types<Linear, Hertz, Crushing, CrushingWithFractureMemory, PiecewiseExtended>;
+INSTANTIATE_TYPED_TEST_SUITE_P(BuiltIn, NormalLawContract, BuiltInLaws);
+
+// A law registered as a built-in without a case above fails here.
+TEST(NormalLawContractCoverage, EveryBuiltInNameIsInstantiated) {
+  const std::set<std::string> covered = {Linear::make()->name(), Hertz::make()->name(), Crushing::make()->name()};
+  for (const std::string& name : materials::NormalLawRegistry::instance().names())
+    if (name != "hertzdamp") {  // (the example's law registers itself)
+      EXPECT_TRUE(covered.count(name)) << name;
+    }
+}
+
+// --- Broken laws: each fails exactly the promise it breaks. ------------------
+
+// A one-kink law with an arbitrary form and optional misbehaviour.
+class BrokenLaw final : public NormalLaw {
+ public:
+  enum class Fault { kNone, kBreaksWhenOpen, kCommitsOnTrial, kForgetfulClone };
+  BrokenLaw(PiecewiseLinearForm form, Fault fault) : form_(std::move(form)), fault_(fault) {}
+  std::string name() const override { return "broken"; }
+  std::unique_ptr<NormalLaw> clone() const override {
+    if (fault_ == Fault::kForgetfulClone) return std::make_unique<BrokenLaw>(form_, fault_);
+    return std::make_unique<BrokenLaw>(*this);
+  }
+
+ private:
+  const PiecewiseLinearForm& DoPiecewise() const override { return form_; }
+  bool DoBroken(bool trial) const override { return trial ? trial_broken_ : broken_; }
+  void DoSetTrialPenetration(double d) override {
+    const bool past = d > kBreak || (fault_ == Fault::kBreaksWhenOpen && d < -1e-4);  // "separation breaks it"
+    trial_broken_ = broken_ || past;
+    if (fault_ == Fault::kCommitsOnTrial) broken_ = trial_broken_;
+  }
+  void DoCommit() override { broken_ = trial_broken_; }
+  void DoRevert() override { trial_broken_ = broken_; }
+
+  static constexpr double kBreak = 0.002;
+  PiecewiseLinearForm form_;
+  Fault fault_;
+  bool broken_ = false, trial_broken_ = false;
+};
+
+PiecewiseLinearForm linearForm() { return {{0.0}, {1e6}}; }
+
+template <BrokenLaw::Fault F>
+std::unique_ptr<NormalLaw> broken() {
+  return std::make_unique<BrokenLaw>(linearForm(), F);
+}
+
+TEST(NormalLawContractCanFail, TheReferenceBrokenLawWithoutFaultPasses) {
+  const auto make = &broken<BrokenLaw::Fault::kNone>;
+  EXPECT_TRUE(normal_law::noTensionAndNoForceWhenOpen(*make()));
+  EXPECT_TRUE(normal_law::forceIsItsPiecewiseForm(*make()));
+  EXPECT_TRUE(normal_law::cloneKeepsState(make));
+  EXPECT_TRUE(normal_law::trialCommitRevert(make));
+  EXPECT_TRUE(normal_law::openPairKeepsItsState(make));
+}
+
+TEST(NormalLawContractCanFail, ALawThatChangesStateWhileOpen) {
+  const auto make = &broken<BrokenLaw::Fault::kBreaksWhenOpen>;
+  EXPECT_FALSE(normal_law::openPairKeepsItsState(make));
+  EXPECT_NONFATAL_FAILURE(EXPECT_TRUE(normal_law::openPairKeepsItsState(make)), "d <= 0");
+  EXPECT_TRUE(normal_law::trialCommitRevert(make));  // only the open-pair promise is broken
+}
+
+TEST(NormalLawContractCanFail, ALawWhoseTrialIsCommittedAtOnce) {
+  EXPECT_FALSE(normal_law::trialCommitRevert(&broken<BrokenLaw::Fault::kCommitsOnTrial>));
+}
+
+TEST(NormalLawContractCanFail, ACloneThatForgetsTheState) {
+  EXPECT_FALSE(normal_law::cloneKeepsState(&broken<BrokenLaw::Fault::kForgetfulClone>));
+}
+
+TEST(NormalLawContractCanFail, TensionAndAMisplacedFirstKink) {
+  // Softening into tension: p = 1e6 d - 2e6 (d - 1 mm) < 0 beyond 2 mm.
+  const BrokenLaw tension({{0.0, 0.001}, {1e6, -2e6}}, BrokenLaw::Fault::kNone);
+  EXPECT_FALSE(normal_law::noTensionAndNoForceWhenOpen(tension));
+  EXPECT_TRUE(normal_law::forceIsItsPiecewiseForm(tension));
+  // A first kink at d = 0.1 mm, not 0 (the contact problem's chain starts at 0).
+  const BrokenLaw shifted({{1e-4}, {1e6}}, BrokenLaw::Fault::kNone);
+  EXPECT_FALSE(normal_law::forceIsItsPiecewiseForm(shifted));
+  // Kinks out of order.
+  const BrokenLaw unordered({{0.0, 0.002, 0.001}, {1e6, -1e5, -1e5}}, BrokenLaw::Fault::kNone);
+  EXPECT_FALSE(normal_law::forceIsItsPiecewiseForm(unordered));
+}
+
+}  // namespace
+}  // namespace abut::contracts

@@ -57,6 +57,9 @@ add_subdirectory(lib)
 add_library(abut INTERFACE)
 target_link_libraries(abut INTERFACE abut_core abut_materials abut_elements abut_integrators abut_contact
   abut_model abut_ground abut_analysis abut_recorders abut_scene abut_studies abut_io)
+# C++20 is part of the interface (the headers use it): consumers get it without
+# setting CMAKE_CXX_STANDARD.
+target_compile_features(abut INTERFACE cxx_std_20)
 add_library(abut::abut ALIAS abut)
 
 if(ABUT_BUILD_APPS)

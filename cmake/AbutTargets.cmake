@@ -18,6 +18,7 @@ function(abut_add_folder_library name)
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
     $<INSTALL_INTERFACE:include/abut> $<INSTALL_INTERFACE:include>)
   target_link_libraries(${name} ${scope} ${ARGN})
+  target_compile_features(${name} ${scope} cxx_std_20)
   file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
   install(FILES ${headers} DESTINATION include/abut/${rel})
   install(TARGETS ${name} EXPORT abutTargets ARCHIVE DESTINATION lib LIBRARY DESTINATION lib)

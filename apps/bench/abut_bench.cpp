@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <ctime>
 #include <fmt/format.h>
@@ -40,6 +41,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/io/gnuplot.hpp"
 #include "apps/cli/arguments.hpp"
 #include "apps/models/liolios_two_buildings.hpp"
 #include "contact/lcp_solver_registry.hpp"
@@ -307,43 +309,45 @@ void printGrid(const std::vector<GridPoint>& pts, const std::vector<std::string>
   }
 }
 
-// Error against CPU time, log-log, one curve per integrator x control.
+// Error against CPU time, log-log, one curve per integrator x control, through
+// the library's plotter (lib/io/gnuplot.hpp) into `png` (its folder is created).
 void plot(const std::vector<GridPoint>& pts, const std::string& title, const std::string& png) {
   std::map<std::string, std::vector<const GridPoint*>> curves;
   for (const auto& p : pts) curves[p.integrator + " " + p.control].push_back(&p);
-  const std::string dat = png + ".dat";
-  std::ofstream f(dat);
-  std::string cmd;
+  PlotPanel panel;
+  panel.title = title;
+  panel.xlabel = "CPU time per run [s]";
+  panel.ylabel = "max relative error of the peaks";
+  panel.key = "outside right";
+  panel.log_x = panel.log_y = true;
   int index = 0;
   for (auto& [name, list] : curves) {
     std::sort(list.begin(), list.end(), [](auto* a, auto* b) { return a->cpu < b->cpu; });
-    f << "# " << name << "\n";
-    for (const auto* p : list) f << p->cpu << " " << std::max(p->err, 1e-12) << " " << p->dt << "\n";
-    f << "\n\n";
-    cmd += fmt::format("{}'{}' index {} with linespoints lw 2 pt {} title '{}'", index ? ", " : "", dat, index,
-                       index + 4, name);
-    ++index;
+    PlotSeries series;
+    series.title = name;
+    series.style = "linespoints";
+    series.width = 2.0;
+    series.point_type = 4 + index++;
+    for (const auto* p : list) {
+      series.x.push_back(p->cpu);
+      series.y.push_back(std::max(p->err, 1e-12));
+    }
+    panel.series.push_back(std::move(series));
   }
-  f.close();
-  const std::string script = png + ".gp";
-  std::ofstream g(script);
-  g << "set terminal pngcairo size 960,640 enhanced font 'Sans,11'\n"
-    << "set output '" << png << "'\n"
-    << "set logscale xy\nset grid xtics ytics mxtics mytics\n"
-    << "set format y '10^{%L}'\nset format x '10^{%L}'\n"
-    << "set xlabel 'CPU time per run [s]'\nset ylabel 'max relative error of the peaks'\n"
-    << "set title '" << title << "'\nset key outside right\n"
-    << "plot " << cmd << "\n";
-  g.close();
-  if (std::system(("gnuplot '" + script + "' 2>/dev/null").c_str()) != 0)
-    std::cerr << "gnuplot failed for " << png << "\n";
+  Figure figure;
+  figure.width = 960;
+  figure.height = 640;
+  figure.panels.push_back(std::move(panel));
+  std::filesystem::create_directories(std::filesystem::path(png).parent_path());
+  GnuplotPlotter plotter(&std::cerr);
+  if (plotter.Plot(figure, png) == PlotStatus::kWritten) std::cout << "plot: " << png << "\n";
 }
 
 // ---------------------------------------------------------------------------
 struct Config {
   bool json = false, quick = false;
   std::set<std::string> only;
-  std::string plot_dir = "docs";
+  std::string plot_dir = "out/bench";  // --plot-dir=docs refreshes the figures of docs/benchmarks.md
   std::string city;  // --city=N,S[,row_length]: one city-block loop (for callgrind, apps/bench/scaling_instructions.sh)
   bool want(const std::string& s) const { return only.empty() || only.count(s) > 0; }
 };

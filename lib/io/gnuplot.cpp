@@ -101,6 +101,8 @@ std::string GnuplotScript(const Figure& figure, const std::string& terminal, con
     s << (panel.key == "off" ? std::string("unset key\n") : "set key " + panel.key + " box opaque samplen 2\n");
     s << "set xrange " << range(panel.xmin, panel.xmax) << "\nset yrange " << range(panel.ymin, panel.ymax) << "\n";
     s << (panel.zero_line ? "set xzeroaxis lt -1 lw 0.8\n" : "unset xzeroaxis\n");
+    s << (panel.log_x ? "set logscale x\nset format x '10^%L'\n" : "unset logscale x\nset format x '% h'\n");
+    s << (panel.log_y ? "set logscale y\nset format y '10^%L'\n" : "unset logscale y\nset format y '% h'\n");
     for (const auto& m : panel.markers) {
       s << fmt::format("set arrow from {:.17g}, graph 0 to {:.17g}, graph 1 nohead back lc rgb {} dt {} lw 1.5\n", m.x,
                        m.x, quoted(m.color), m.dash);

@@ -55,6 +55,7 @@ struct PlotPanel {
   bool zero_line = false;             // a thin horizontal line at y = 0
   std::string key = "top right";      // gnuplot legend position, "off" for none
   std::optional<double> xmin, xmax, ymin, ymax;
+  bool log_x = false, log_y = false;  // logarithmic axes (tics as powers of ten)
 };
 
 struct Figure {

@@ -106,5 +106,16 @@ TEST(Gnuplot, ScriptQuotesTitlesAndDrawsMarkers) {
   EXPECT_NE(s.find("noenhanced"), std::string::npos) << s;
 }
 
+TEST(Gnuplot, LogarithmicAxesArePerPanel) {
+  Figure f = sineFigure();
+  f.panels[0].log_y = true;  // the second panel stays linear: each panel resets both axes
+  const std::string s = GnuplotScript(f, "pngcairo", "Sans,11", {"s0.dat", "s1.dat"}, "out.png");
+  const auto first = s.find("\nset logscale y"), second = s.find("\nunset logscale y");
+  ASSERT_NE(first, std::string::npos) << s;
+  ASSERT_NE(second, std::string::npos) << s;
+  EXPECT_LT(first, second);
+  EXPECT_EQ(s.find("\nset logscale x"), std::string::npos) << s;
+}
+
 }  // namespace
 }  // namespace abut

@@ -86,8 +86,22 @@
 // the block is not P, the pair blamed is the one of the failing principal minor
 // with the smallest margin 1 + w S_r over its segments (w = W_NN,jj, its diagonal
 // compliance; S_r < 0 the softening slopes, i.e. 1 - w k_s); NotPMatrixError(time,
-// pair, detail) is thrown unless Options::continue_on_non_p (then a warning is
-// logged through abut::log() and the solver's answer used).
+// pair, ...) is thrown unless Options::continue_on_non_p (then a warning is
+// logged through abut::log() and the solver's answer used). The error carries
+// its data as fields (lib/core/errors.hpp NotPMatrixInfo: the pairs of the
+// failing minor by id and name, the criterion 1 - w k_s, w, k_s, the time) and,
+// for an LCP of order <= Options::fallback.enumeration_max_order, the case of
+// this step found by enumeration: no solution, several, or one
+// (contact/uniqueness_check.hpp).
+//
+// Solving (contact/lcp_fallback_chain.hpp): the active set of the last solution
+// first (below), then the configured solver, then -- when it fails and
+// Options::fallback.enabled (default) -- the other pivoting methods and complete
+// enumeration; every answer passes the same validation (validateLcpSolution).
+// Result::rescues counts the LCPs a fallback solved. When nothing solves it,
+// LcpNotSolvedError (a DivergenceError) names the order, the pairs in the LCP by
+// name and every method's status; lib/transient_analysis.hpp may then split
+// the step.
 //
 // State: Solve() always starts from the laws' COMMITTED state and leaves the
 // end-of-step values in their trial state (penetration for fracture memory, slip);
@@ -110,6 +124,12 @@
 //   auto res = problem.Solve(t_{n+1}, B^T u_hat, W, solver [, &rate]);
 //   u_{n+1} = u_hat - Phi res.r;   ... compare res.status with problem.committedStatus() ...
 //   problem.Commit();  (or problem.Revert() and re-solve a shorter step)
+//
+// Pieces (one concept per file): contact/lcp_builder.hpp assembles the LCP from
+// the pairs' and laws' contributions, contact/active_set_cache.hpp tries the
+// last active set, contact/lcp_fallback_chain.hpp solves, contact/
+// uniqueness_check.hpp diagnoses, contact/pair_classifier.hpp gives each pair
+// its trial state and status.
 #include <memory>
 #include <optional>
 #include <string>
@@ -117,24 +137,12 @@
 
 #include "contact/interface.hpp"
 #include "contact/interface_status.hpp"
+#include "contact/lcp_fallback_chain.hpp"
 #include "contact/lcp_solver.hpp"
+#include "contact/uniqueness_check.hpp"
 #include "lib/core/types.hpp"
 
 namespace abut::contact {
-
-// Result of the uniqueness test of one LCP's normal block.
-enum class [[nodiscard]] PMatrixCheck {
-  kNotChecked,  // Options::check_p_matrix off, or no LCP this step
-  kPMatrix,     // proven P: the solution is unique
-  kNotP,        // a principal minor is <= 0: uniqueness (and stability) lost
-  kUnknown,     // too large for the exact test and the sufficient test failed
-};
-const char* toString(PMatrixCheck check);
-
-// The stability margin of a pair with diagonal compliance w [m/kN]: the minimum
-// over the law's softening segments of 1 + w S_r (S_r = k_0 + ... + k_r < 0 the
-// segment slopes); 1 if the law never softens. <= 0: the pair's LCP block is not P.
-double stabilityMargin(const materials::PiecewiseLinearForm& form, double w);
 
 class ContactProblem {
  public:
@@ -149,6 +157,10 @@ class ContactProblem {
     // principal block, accepted only if the result satisfies the LCP (v >= 0,
     // w >= 0, v^T w = 0 within the solver's tolerance); else the solver runs.
     bool reuse_active_set = true;
+    // After the configured solver: the other pivoting methods, then enumeration up
+    // to fallback.enumeration_max_order (also the largest LCP whose non-P case is
+    // named by enumeration in NotPMatrixError).
+    LcpFallbackChain::Options fallback;
   };
 
   // zdot_{n+1} = a1 z_{n+1} + zdot_offset (the integrator's velocity formula applied
@@ -181,6 +193,7 @@ class ContactProblem {
     LcpStatus solver_status = LcpStatus::kSolved;  // of the last LCP
     int iterations = 0;         // solver pivots / sweeps, summed over the LCPs
     int reused_active_sets = 0; // LCPs answered by the last active set (no solver call)
+    LcpRescueCounts rescues;    // LCPs solved by a fallback after the configured solver failed
     double residual = 0.0;      // complementarity residual of the last LCP (scaled, see above)
     PMatrixCheck p_matrix = PMatrixCheck::kNotChecked;  // worst over this step's LCPs
     std::optional<int> critical_pair;  // the pair blamed when p_matrix == kNotP
@@ -198,9 +211,9 @@ class ContactProblem {
 
   // One step (see above). Throws InputError for wrong sizes / non-finite inputs / a
   // non-symmetric W (|W - W^T| > 1e-8 max|W|) / a damped law without `rate`;
-  // NotPMatrixError (unless continue_on_non_p); DivergenceError when the LCP solver
-  // fails (the detail names the solver, its status and the LCP size); NumericalError
-  // for a singular rigid-stick system. The result is kept in the problem and
+  // NotPMatrixError (unless continue_on_non_p); LcpNotSolvedError when no method of
+  // the fallback chain solves the LCP (the detail names every method's status, the
+  // LCP order and its pairs); NumericalError for a singular rigid-stick system. The result is kept in the problem and
   // overwritten by the next Solve() (copy it to keep it).
   [[nodiscard]] const Result& Solve(double time, const Vector& z_hat, const Matrix& W, const LcpSolver& solver,
                                     const RateMap* rate = nullptr);
@@ -217,15 +230,21 @@ class ContactProblem {
   [[nodiscard]] long structureAssemblies() const;
 
  private:
-  struct Workspace;  // the assembled LCP, its cache key and all scratch (contact_problem.cpp)
+  struct Workspace;  // the LCP builder, caches and scratch (contact_problem.cpp)
+  // Step parts of Solve(), in order.
+  void CheckInputs(double time, const Vector& z_hat, const Matrix& W, const RateMap* rate) const;
+  void ResetResult();
+  bool SelectPairs(const Vector& z_hat, const RateMap* rate);  // true: a pair has contact damping
+  void SolveScreened(double time, const Vector& z_hat, const Matrix& W, const LcpSolver& solver, const RateMap* rate);
+  void SolveDamped(double time, const Vector& z_hat, const Matrix& W, const LcpSolver& solver, const RateMap* rate);
+  void FinishPairs(const Matrix& W);
   // Solves the LCP of the pairs flagged in ws.in_lcp (ws.damped: with damping);
   // the global forces go to ws.r.
   void solveSet(double time, const Vector& z_hat, const Matrix& W, const LcpSolver& solver, const RateMap* rate);
-  // Builds the q-independent part of the LCP of the current layout (cache miss).
-  void assembleStructure(double time, const Matrix& W);
-  void reportNotP(double time, const Matrix& W);
-  // The last solution's active set applied to this step's LCP (true: ws.sol holds a solution).
-  bool TryActiveSet(const LcpSolver& solver);
+  void CheckUniqueness(double time, const Matrix& W, bool rebuilt);
+  void SolveLcp(double time, const LcpSolver& solver);
+  void SetWarmStart();
+  void KeepWarmStart();
 
   Interface& interface_;
   Options options_;

@@ -44,6 +44,39 @@ BlockPrincipalPivotingSolver::BlockPrincipalPivotingSolver(const Options& option
   if (!(options_.pivot_tolerance >= 0.0)) throw bad("pivot_tolerance", options_.pivot_tolerance, ">= 0");
 }
 
+namespace {
+
+// v on the basis alpha = {i : s.in[i]} (M_aa v_a = -q_a, v = 0 elsewhere); false
+// for a singular or negative-determinant M_aa (status in `bad`). k = |alpha|.
+template <class V>
+bool solveBasis(const Matrix& M, const Vector& q, BppScratch& s, int n, double pivot_tolerance, V& v, int& k,
+                LcpStatus& bad) {
+  k = 0;
+  for (int i = 0; i < n; ++i)
+    if (s.in[static_cast<size_t>(i)]) s.dense.index[k++] = i;
+  v.setZero();
+  if (k == 0) return true;
+  const detail::LuInfo info = detail::solvePrincipal(M, q, s.dense, k, pivot_tolerance);
+  if (info.singular || info.det_sign < 0) {
+    bad = info.singular ? LcpStatus::kSingularPivot : LcpStatus::kNotPMatrix;
+    return false;
+  }
+  for (int r = 0; r < k; ++r) v[s.dense.index[r]] = s.dense.b[r];
+  return true;
+}
+
+// The indices whose basic value (v on alpha, w off it) is below -feasible (or NaN).
+template <class V>
+void collectInfeasible(BppScratch& s, const V& v, const V& w, int n, double feasible) {
+  s.infeasible.clear();
+  for (int i = 0; i < n; ++i) {
+    const double x = s.in[static_cast<size_t>(i)] ? v[i] : w[i];
+    if (!(x >= -feasible)) s.infeasible.push_back(i);  // NaN counts as infeasible
+  }
+}
+
+}  // namespace
+
 void BlockPrincipalPivotingSolver::DoSolve(const Matrix& M, const Vector& q, const std::vector<bool>& warm_start,
                                            LcpResult& result) const {
   const int n = static_cast<int>(q.size());
@@ -65,20 +98,8 @@ void BlockPrincipalPivotingSolver::DoSolve(const Matrix& M, const Vector& q, con
   while (result.iterations < options_.max_iterations) {
     ++result.iterations;
     int k = 0;
-    for (int i = 0; i < n; ++i)
-      if (s.in[static_cast<size_t>(i)]) s.dense.index[k++] = i;
-    v.setZero();
-    bool bad_basis = false;
     LcpStatus bad_status = LcpStatus::kSingularPivot;
-    if (k > 0) {
-      const detail::LuInfo info = detail::solvePrincipal(M, q, s.dense, k, options_.pivot_tolerance);
-      if (info.singular || info.det_sign < 0) {
-        bad_basis = true;
-        bad_status = info.singular ? LcpStatus::kSingularPivot : LcpStatus::kNotPMatrix;
-      } else {
-        for (int r = 0; r < k; ++r) v[s.dense.index[r]] = s.dense.b[r];
-      }
-    }
+    const bool bad_basis = !solveBasis(M, q, s, n, options_.pivot_tolerance, v, k, bad_status);
     if (bad_basis) {
       if (result.iterations == 1 && k > 0 && !warm_start.empty()) {
         std::fill(s.in.begin(), s.in.begin() + n, 0);  // a useless warm start: start cold
@@ -99,11 +120,7 @@ void BlockPrincipalPivotingSolver::DoSolve(const Matrix& M, const Vector& q, con
     }
     w.noalias() = M * v;
     w += q;
-    s.infeasible.clear();
-    for (int i = 0; i < n; ++i) {
-      const double x = s.in[static_cast<size_t>(i)] ? v[i] : w[i];
-      if (!(x >= -feasible)) s.infeasible.push_back(i);  // NaN counts as infeasible
-    }
+    collectInfeasible(s, v, w, n, feasible);
     const int ninf = static_cast<int>(s.infeasible.size());
     if (ninf == 0) {
       status = LcpStatus::kSolved;

@@ -71,6 +71,27 @@ void checkInputs(const Matrix& M, const Vector& q, const std::vector<bool>& warm
 }
 }  // namespace
 
+void validateLcpSolution(const Matrix& M, const Vector& q, double tolerance, LcpResult& result) {
+  const Eigen::Index n = q.size();
+  ABUT_ASSERT(M.rows() == n && M.cols() == n && result.v.size() == n, "M {}x{}, q {}, v {}", M.rows(), M.cols(), n,
+              result.v.size());
+  result.w.resize(n);
+  result.active.resize(static_cast<size_t>(n));
+  const bool finite = result.v.allFinite();
+  if (finite) {
+    detail::affine(M, q, result.v, result.w);
+  } else {
+    result.w.noalias() = M * result.v;  // propagates the non-finite entries
+    result.w += q;
+  }
+  result.residual = finite ? complementarityResidual(result.v, result.w) : std::numeric_limits<double>::quiet_NaN();
+  for (Eigen::Index i = 0; i < n; ++i) result.active[static_cast<size_t>(i)] = finite && result.v[i] > 0.0;
+  if (result.status == LcpStatus::kSolved) {
+    const double scale = 1.0 + q.lpNorm<Eigen::Infinity>();
+    if (!finite || !(result.residual <= tolerance * scale)) result.status = LcpStatus::kInaccurate;
+  }
+}
+
 LcpResult LcpSolver::Solve(const Matrix& M, const Vector& q, const std::vector<bool>& warm_start) const {
   LcpResult result;
   Solve(M, q, warm_start, result);
@@ -93,21 +114,7 @@ void LcpSolver::Solve(const Matrix& M, const Vector& q, const std::vector<bool>&
   }
   DoSolve(M, q, warm_start, result);
   ABUT_ASSERT(result.v.size() == n, "{} returned v of size {} for n = {}", name(), result.v.size(), n);
-
-  // Independent validation from the original data.
-  const bool finite = result.v.allFinite();
-  if (finite) {
-    detail::affine(M, q, result.v, result.w);
-  } else {
-    result.w.noalias() = M * result.v;  // propagates the non-finite entries
-    result.w += q;
-  }
-  result.residual = finite ? complementarityResidual(result.v, result.w) : std::numeric_limits<double>::quiet_NaN();
-  for (Eigen::Index i = 0; i < n; ++i) result.active[static_cast<size_t>(i)] = finite && result.v[i] > 0.0;
-  if (result.status == LcpStatus::kSolved) {
-    const double scale = 1.0 + q.lpNorm<Eigen::Infinity>();
-    if (!finite || !(result.residual <= tolerance() * scale)) result.status = LcpStatus::kInaccurate;
-  }
+  validateLcpSolution(M, q, tolerance(), result);
 }
 
 }  // namespace abut::contact

@@ -65,6 +65,15 @@ double complementarityResidual(const Matrix& M, const Vector& q, const Vector& v
 // The same from v and w = M v + q already formed.
 double complementarityResidual(const Vector& v, const Vector& w);
 
+// The validation every answer goes through (LcpSolver::Solve() after DoSolve(),
+// the active-set cache of contact/active_set_cache.hpp, the fallback chain of
+// contact/lcp_fallback_chain.hpp): recomputes result.w = M v + q and
+// result.residual from the original data, sets result.active to v_i > 0, and
+// keeps a claimed kSolved only if v is finite and
+//     residual <= tolerance * (1 + ||q||_inf),
+// else it becomes kInaccurate. Sizes must match (internal invariant).
+void validateLcpSolution(const Matrix& M, const Vector& q, double tolerance, LcpResult& result);
+
 class LcpSolver {
  public:
   virtual ~LcpSolver() = default;

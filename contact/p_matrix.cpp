@@ -61,6 +61,31 @@ class ExactTest {
   std::vector<Matrix> buffers_;
 };
 
+// Both sufficient tests with a margin: every pivot the exact test would see must
+// be above its threshold, or the verdict could differ from the exact one.
+//  - Every pivot s = det M(S u r) / det M(S) is x^T M x for x = (-M_SS^-1 m_Sr, 1),
+//    |x| >= 1, so s >= lambda_min((M + M^T)/2): factorize sym - threshold I.
+//  - For an H-matrix with <M> x >= sigma x (x > 0), the pivots of M are at least
+//    those of <M>, which are >= sigma: require sigma = min (<M> x)_i / x_i > threshold.
+bool sufficientlyP(const Matrix& M, double threshold, std::string& method) {
+  const auto n = M.rows();
+  Matrix sym = 0.5 * (M + M.transpose());
+  sym.diagonal().array() -= threshold;
+  const Eigen::LLT<Matrix> llt(sym);
+  if (llt.info() == Eigen::Success && llt.matrixL().toDenseMatrix().diagonal().minCoeff() > 0.0) {
+    method = "positive definite symmetric part";
+    return true;
+  }
+  Matrix Z = -M.cwiseAbs();
+  Z.diagonal() = M.diagonal().cwiseAbs();
+  const Vector x = Z.partialPivLu().solve(Vector::Ones(n));
+  if (x.allFinite() && x.minCoeff() > 0.0 && ((Z * x).array() / x.array()).minCoeff() > threshold) {
+    method = "H-matrix with positive diagonal";
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 PMatrixReport isPMatrix(const Matrix& M, const PMatrixOptions& options) {
@@ -101,29 +126,7 @@ PMatrixReport isPMatrix(const Matrix& M, const PMatrixOptions& options) {
   // test costs O(2^n n), and the interface problems of a city block ask it of
   // every new component (up to 16 pairs: 2^16 nodes).
   constexpr int kExactFirstMax = 8;
-  // Both with a margin: every pivot the exact test would see must be above its
-  // threshold, or the verdict could differ from the exact one.
-  //  - Every pivot s = det M(S u r) / det M(S) is x^T M x for x = (-M_SS^-1 m_Sr, 1),
-  //    |x| >= 1, so s >= lambda_min((M + M^T)/2): factorize sym - threshold I.
-  //  - For an H-matrix with <M> x >= sigma x (x > 0), the pivots of M are at least
-  //    those of <M>, which are >= sigma: require sigma = min (<M> x)_i / x_i > threshold.
-  const auto sufficient = [&]() -> bool {
-    Matrix sym = 0.5 * (M + M.transpose());
-    sym.diagonal().array() -= threshold;
-    const Eigen::LLT<Matrix> llt(sym);
-    if (llt.info() == Eigen::Success && llt.matrixL().toDenseMatrix().diagonal().minCoeff() > 0.0) {
-      report.method = "positive definite symmetric part";
-      return true;
-    }
-    Matrix Z = -M.cwiseAbs();
-    Z.diagonal() = M.diagonal().cwiseAbs();
-    const Vector x = Z.partialPivLu().solve(Vector::Ones(n));
-    if (x.allFinite() && x.minCoeff() > 0.0 && ((Z * x).array() / x.array()).minCoeff() > threshold) {
-      report.method = "H-matrix with positive diagonal";
-      return true;
-    }
-    return false;
-  };
+  const auto sufficient = [&] { return sufficientlyP(M, threshold, report.method); };
 
   if (n <= options.exact_max_size) {
     if (n > kExactFirstMax && sufficient()) {

@@ -5,6 +5,7 @@
 #include <numeric>
 #include <string>
 
+#include "contact/pair_classifier.hpp"
 #include "lib/core/errors.hpp"
 
 namespace abut {
@@ -19,11 +20,6 @@ bool sameMatrix(const SparseMatrix& a, const SparseMatrix& b) {
          std::memcmp(a.innerIndexPtr(), b.innerIndexPtr(), nnz * sizeof(SparseMatrix::StorageIndex)) == 0 &&
          std::memcmp(a.outerIndexPtr(), b.outerIndexPtr(),
                      static_cast<std::size_t>(a.cols() + 1) * sizeof(SparseMatrix::StorageIndex)) == 0;
-}
-
-int rank(contact::PMatrixCheck c) {
-  using contact::PMatrixCheck;
-  return c == PMatrixCheck::kNotP ? 3 : c == PMatrixCheck::kUnknown ? 2 : c == PMatrixCheck::kPMatrix ? 1 : 0;
 }
 
 }  // namespace
@@ -95,13 +91,12 @@ ContactCoupling::ContactCoupling(contact::Interface& interface, const contact::L
   lagging_.assign(static_cast<std::size_t>(np), 0);
   stale_.assign(static_cast<std::size_t>(np), 0);
   cand_.assign(static_cast<std::size_t>(np), 0);
-  parent_.resize(static_cast<std::size_t>(np));
-  groups_.resize(static_cast<std::size_t>(np));
+  for (int j = 0; j < np; ++j) num_tangents_.push_back(interface_.pair(PairId(j)).numTangents());
   local_.assign(static_cast<std::size_t>(interface_.numColumns()), -1);
   committed_status_ = problem_.committedStatus();
   committed_.r = Vector::Zero(interface_.numColumns());
   committed_.event_functions = -Vector::Ones(num_functions_);
-  for (const auto& s : committed_status_) committed_.status.push_back(StatusCode(s));
+  committed_.status = committed_status_;
   // The trial detail keeps its shape from step to step (the all-open answer fills it in place).
   trial_detail_.r = Vector::Zero(interface_.numColumns());
   trial_detail_.z = Vector::Zero(interface_.numColumns());
@@ -139,25 +134,15 @@ Vector ContactCoupling::InitialForces(const Vector& z0) {
     const double p = pair.normalLaw().broken() ? 0.0 : pair.normalLaw().force(pr.penetration);
     pr.p = p;
     r[c] = p;
-    if (p > 0.0) {
-      pr.status.normal = contact::NormalState::kContact;
-      pr.status.segment = pair.normalLaw().piecewise().segment(pr.penetration);
-      if (pair.tangentialLaw() && pair.tangentialLaw()->coefficient() > 0.0)
-        pr.status.tangential = contact::TangentialState::kStick;
-    }
+    // Nothing has slipped yet: s = s_n (stick when frictional and loaded).
+    pr.status = contact::classifyPair(pair, pr.penetration, p, pr.slip, problem_options_.status_tolerance);
     initial.status[static_cast<std::size_t>(j)] = pr.status;
   }
   committed_detail_ = initial;
   committed_.r = r;
-  committed_.status.clear();
-  for (const auto& s : initial.status) committed_.status.push_back(StatusCode(s));
+  committed_.status = initial.status;
   EventFunctions(initial, committed_.event_functions);
   return r;
-}
-
-int ContactCoupling::StatusCode(const contact::PairStatus& s) {
-  return static_cast<int>(s.normal) * 1000000 + (s.segment + 1) * 1000 + static_cast<int>(s.tangential) * 100 +
-         (s.slip_face + 1);
 }
 
 bool ContactCoupling::eligible(int j) const {
@@ -227,16 +212,9 @@ void ContactCoupling::SetOpenPair(int j, const Vector& z, const SparseMatrix& W)
   // column) only then.
   const auto& form = pair.normalLaw().piecewise();
   pr.stability_margin = contact::stabilityMargin(form, 1.0) < 1.0 ? contact::stabilityMargin(form, W.coeff(c, c)) : 1.0;
-  auto& law = pair.normalLaw();
-  if (!law.broken()) law.SetTrialPenetration(pr.penetration);
-  if (auto* tl = pair.tangentialLaw()) tl->SetTrialSlip(pr.slip);
-  contact::PairStatus st;
-  if (law.broken() || law.trialBroken()) {
-    st.normal = contact::NormalState::kBroken;
-  } else if (pr.penetration > 0.0) {  // only a law without kinks (zero force) gets here
-    st.normal = contact::NormalState::kContact;
-    st.segment = law.piecewise().segment(pr.penetration);
-  }
+  contact::setPairTrialState(pair, pr.penetration, pr.slip);
+  // p = 0: no tangential state; contact only for a law without kinks (zero force).
+  const contact::PairStatus st = contact::classifyPair(pair, pr.penetration, 0.0, pr.slip, problem_options_.status_tolerance);
   pr.status = st;
   trial_detail_.status[static_cast<std::size_t>(j)] = st;
 }
@@ -266,152 +244,149 @@ void ContactCoupling::SolveAllOpen(const Vector& z_hat, const SparseMatrix& W) {
   d.residual = 0.0;
   d.p_matrix = contact::PMatrixCheck::kNotChecked;
   d.critical_pair.reset();
+  d.rescues = {};
 }
 
 void ContactCoupling::SolveByComponents(const Vector& z_hat, const SparseMatrix& W, double t) {
-  const int np = interface_.numPairs(), nc = interface_.numColumns();
+  const int nc = interface_.numColumns();
   if (z_hat.size() != nc || W.rows() != nc || W.cols() != nc)
     throw InputError("<api> ContactCoupling", "z_hat / W", fmt::format("{} / {}x{}", z_hat.size(), W.rows(), W.cols()),
                      fmt::format("size {} (numColumns)", nc));
   if (!z_hat.allFinite()) throw InputError("<api> ContactCoupling", "z_hat", "non-finite entries", "finite kinematics [m]");
-  auto& d = trial_detail_;
   ++solve_stamp_;
   touched_.clear();
+  SelectCandidates(z_hat);
+  for (;;) {
+    // Connected components of the candidates: through the structures they touch,
+    // or else through W's sparsity.
+    if (num_structures_ > 0)
+      partition_.ByStructures(cand_, pair_structure_offsets_, pair_structures_, num_structures_);
+    else
+      partition_.ByCoupling(cand_, W, columns_, num_tangents_, column_pair_);
+    SolveComponents(z_hat, W, t);
+    ComponentKinematics(z_hat, W);
+    if (!IncludePenetrating()) break;
+  }
+  FinishComponents(W);
+}
+
+// The same first candidates as ContactProblem's screening.
+void ContactCoupling::SelectCandidates(const Vector& z_hat) {
   std::fill(cand_.begin(), cand_.end(), 0);
-  for (int j = 0; j < np; ++j) {
+  for (int j = 0; j < interface_.numPairs(); ++j) {
     const auto uj = static_cast<std::size_t>(j);
     const bool was_contact = committed_status_[uj].normal == contact::NormalState::kContact;
     if ((!problem_options_.screen_pairs || was_contact || z_hat[columns_[uj]] - gap_[uj] > 0.0) && eligible_[uj])
       MakeCandidate(j);
   }
-  const bool by_structures = num_structures_ > 0;
-  parent_.resize(static_cast<std::size_t>(np + num_structures_));
-  auto& parent = parent_;
-  auto& local = local_;  // column -> column of its component (-1 between uses)
-  const auto find = [&](int a) {
-    while (parent[static_cast<std::size_t>(a)] != a)
-      a = parent[static_cast<std::size_t>(a)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(a)])];
-    return a;
-  };
-  for (;;) {
-    // Connected components of the candidates: through the structures they touch
-    // (nodes np + s; a root is always the smallest pair id of its component), or
-    // else through W's sparsity.
-    std::iota(parent.begin(), parent.end(), 0);
-    for (int j = 0; j < np; ++j) {
-      if (!cand_[static_cast<std::size_t>(j)]) continue;
-      if (by_structures) {
-        for (int e = pair_structure_offsets_[static_cast<std::size_t>(j)];
-             e < pair_structure_offsets_[static_cast<std::size_t>(j) + 1]; ++e) {
-          const int a = find(j), b = find(np + pair_structures_[static_cast<std::size_t>(e)]);
-          if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
-        }
-        continue;
-      }
-      const int c0 = columns_[static_cast<std::size_t>(j)];
-      const int c1 = c0 + interface_.pair(PairId(j)).numTangents();
-      for (int c = c0; c <= c1; ++c)
-        for (SparseMatrix::InnerIterator it(W, c); it; ++it) {
-          const int k = column_pair_[static_cast<std::size_t>(it.row())];
-          if (k == j || !cand_[static_cast<std::size_t>(k)] || it.value() == 0.0) continue;
-          const int a = find(j), b = find(k);
-          if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
-        }
-    }
-    // Grouped by root, the smallest pair id of a component: roots_ comes out ascending.
-    for (int root : roots_) groups_[static_cast<std::size_t>(root)].clear();
-    roots_.clear();
-    for (int j = 0; j < np; ++j) {
-      if (!cand_[static_cast<std::size_t>(j)]) continue;
-      const int root = find(j);
-      if (root == j) roots_.push_back(j);
-      groups_[static_cast<std::size_t>(root)].push_back(j);
-    }
+}
 
-    // Solve each component on its own.
-    d.r.setZero(nc);
-    trial_components_.clear();
-    d.lcp_size = d.lcp_solves = d.pairs_in_lcp = d.iterations = 0;
-    d.residual = 0.0;
-    d.solver_status = contact::LcpStatus::kSolved;
-    d.p_matrix = contact::PMatrixCheck::kNotChecked;
-    d.critical_pair.reset();
-    for (int root : roots_) {
-      const std::vector<int>& ids = groups_[static_cast<std::size_t>(root)];
-      auto& slot = components_[ids];
-      if (!slot) slot = std::make_unique<Component>(interface_, ids, problem_options_);
-      Component& comp = *slot;
-      const int m = static_cast<int>(comp.columns.size());
-      // A component already solved in an earlier inclusion round of this step has
-      // the same z_hat and W block: its answer stands (only the components that
-      // grew are solved again, so the rounds cost O(what changed), not O(all)).
-      if (comp.stamp != solve_stamp_) {
-        for (int a = 0; a < m; ++a) comp.z_hat[a] = z_hat[comp.columns[static_cast<std::size_t>(a)]];
-        if (compliance_id_ < 0 || comp.w_id != compliance_id_) {  // the block of this W
-          for (int a = 0; a < m; ++a) local[static_cast<std::size_t>(comp.columns[static_cast<std::size_t>(a)])] = a;
-          comp.W.setZero();
-          for (int a = 0; a < m; ++a)
-            for (SparseMatrix::InnerIterator it(W, comp.columns[static_cast<std::size_t>(a)]); it; ++it) {
-              const int b = local[static_cast<std::size_t>(it.row())];
-              if (b >= 0) comp.W(b, a) = it.value();
-            }
-          for (int a = 0; a < m; ++a) local[static_cast<std::size_t>(comp.columns[static_cast<std::size_t>(a)])] = -1;
-          comp.w_id = compliance_id_;
-        }
-        try {
-          comp.result = comp.problem->Solve(t, comp.z_hat, comp.W, solver_);
-        } catch (const NotPMatrixError& e) {
-          const int global = comp.pairs[static_cast<std::size_t>(e.pair())];
-          std::string what = e.what();
-          const auto at = what.find("): ");
-          throw NotPMatrixError(e.time(), global, at == std::string::npos ? what : what.substr(at + 3));
-        }
-        comp.stamp = solve_stamp_;
-      }
-      trial_components_.push_back(&comp);
-      largest_component_ = std::max(largest_component_, static_cast<int>(comp.pairs.size()));
-      for (int a = 0; a < m; ++a) d.r[comp.columns[static_cast<std::size_t>(a)]] = comp.result.r[a];
-      const auto& res = comp.result;
-      d.lcp_size += res.lcp_size;
-      d.lcp_solves += res.lcp_solves;
-      d.pairs_in_lcp += res.pairs_in_lcp;
-      d.iterations += res.iterations;
-      d.residual = std::max(d.residual, res.residual);
-      if (rank(res.p_matrix) > rank(d.p_matrix)) {
-        d.p_matrix = res.p_matrix;
-        if (res.critical_pair) d.critical_pair = comp.pairs[static_cast<std::size_t>(*res.critical_pair)];
-      }
-    }
-
-    // z = z_hat - W r from the nonzero forces only (W is symmetric: column c is row c).
-    d.z = z_hat;
-    for (const Component* comp : trial_components_)
-      for (int c : comp->columns) {
-        const double rc = d.r[c];
-        if (rc == 0.0) continue;
-        for (SparseMatrix::InnerIterator it(W, c); it; ++it) d.z[it.row()] -= it.value() * rc;
-      }
-    // Exact inclusion: an excluded pair that would penetrate joins the candidates.
-    bool added = false;
-    for (int j = 0; j < np; ++j) {
-      const auto uj = static_cast<std::size_t>(j);
-      if (cand_[uj] || !eligible_[uj] || d.z[columns_[uj]] - gap_[uj] <= 0.0) continue;
-      MakeCandidate(j);
-      added = true;
-    }
-    if (!added) break;
+void ContactCoupling::SolveComponents(const Vector& z_hat, const SparseMatrix& W, double t) {
+  auto& d = trial_detail_;
+  d.r.setZero(interface_.numColumns());
+  trial_components_.clear();
+  d.lcp_size = d.lcp_solves = d.pairs_in_lcp = d.iterations = 0;
+  d.residual = 0.0;
+  d.solver_status = contact::LcpStatus::kSolved;
+  d.p_matrix = contact::PMatrixCheck::kNotChecked;
+  d.critical_pair.reset();
+  d.rescues = {};
+  for (int root : partition_.roots()) {
+    const std::vector<int>& ids = partition_.members(root);
+    auto& slot = components_[ids];
+    if (!slot) slot = std::make_unique<Component>(interface_, ids, problem_options_);
+    Component& comp = *slot;
+    // A component already solved in an earlier inclusion round of this step has
+    // the same z_hat and W block: its answer stands (only the components that
+    // grew are solved again, so the rounds cost O(what changed), not O(all)).
+    if (comp.stamp != solve_stamp_) SolveComponent(comp, z_hat, W, t);
+    trial_components_.push_back(&comp);
+    AddComponentResult(comp);
   }
+}
 
-  // Per pair: the component's answer (and the same trial state on the real laws), else open.
+void ContactCoupling::SolveComponent(Component& comp, const Vector& z_hat, const SparseMatrix& W, double t) {
+  const int m = static_cast<int>(comp.columns.size());
+  for (int a = 0; a < m; ++a) comp.z_hat[a] = z_hat[comp.columns[static_cast<std::size_t>(a)]];
+  if (compliance_id_ < 0 || comp.w_id != compliance_id_) {  // the block of this W
+    for (int a = 0; a < m; ++a) local_[static_cast<std::size_t>(comp.columns[static_cast<std::size_t>(a)])] = a;
+    comp.W.setZero();
+    for (int a = 0; a < m; ++a)
+      for (SparseMatrix::InnerIterator it(W, comp.columns[static_cast<std::size_t>(a)]); it; ++it) {
+        const int b = local_[static_cast<std::size_t>(it.row())];
+        if (b >= 0) comp.W(b, a) = it.value();
+      }
+    for (int a = 0; a < m; ++a) local_[static_cast<std::size_t>(comp.columns[static_cast<std::size_t>(a)])] = -1;
+    comp.w_id = compliance_id_;
+  }
+  try {
+    comp.result = comp.problem->Solve(t, comp.z_hat, comp.W, solver_);
+  } catch (const NotPMatrixError& e) {
+    // The component's pair ids are local: name the interface's (the names are the same).
+    NotPMatrixInfo info = e.info();
+    info.pair = comp.pairs[static_cast<std::size_t>(info.pair)];
+    for (int& p : info.pairs) p = comp.pairs[static_cast<std::size_t>(p)];
+    throw NotPMatrixError(e.time(), std::move(info));
+  } catch (const LcpNotSolvedError& e) {
+    throw LcpNotSolvedError(e.time(),
+                            fmt::format("{} [a component of {} of the interface's {} pairs]", e.detail(),
+                                        comp.pairs.size(), interface_.numPairs()),
+                            e.order());
+  }
+  comp.stamp = solve_stamp_;
+}
+
+void ContactCoupling::AddComponentResult(const Component& comp) {
+  auto& d = trial_detail_;
+  largest_component_ = std::max(largest_component_, static_cast<int>(comp.pairs.size()));
+  for (std::size_t a = 0; a < comp.columns.size(); ++a) d.r[comp.columns[a]] = comp.result.r[static_cast<Eigen::Index>(a)];
+  const auto& res = comp.result;
+  d.lcp_size += res.lcp_size;
+  d.lcp_solves += res.lcp_solves;
+  d.pairs_in_lcp += res.pairs_in_lcp;
+  d.iterations += res.iterations;
+  d.residual = std::max(d.residual, res.residual);
+  d.rescues += res.rescues;
+  if (contact::severity(res.p_matrix) > contact::severity(d.p_matrix)) {
+    d.p_matrix = res.p_matrix;
+    if (res.critical_pair) d.critical_pair = comp.pairs[static_cast<std::size_t>(*res.critical_pair)];
+  }
+}
+
+// z = z_hat - W r from the nonzero forces only (W is symmetric: column c is row c).
+void ContactCoupling::ComponentKinematics(const Vector& z_hat, const SparseMatrix& W) {
+  auto& d = trial_detail_;
+  d.z = z_hat;
+  for (const Component* comp : trial_components_)
+    for (int c : comp->columns) {
+      const double rc = d.r[c];
+      if (rc == 0.0) continue;
+      for (SparseMatrix::InnerIterator it(W, c); it; ++it) d.z[it.row()] -= it.value() * rc;
+    }
+}
+
+// Exact inclusion: an excluded pair that would penetrate joins the candidates.
+bool ContactCoupling::IncludePenetrating() {
+  const auto& d = trial_detail_;
+  bool added = false;
+  for (int j = 0; j < interface_.numPairs(); ++j) {
+    const auto uj = static_cast<std::size_t>(j);
+    if (cand_[uj] || !eligible_[uj] || d.z[columns_[uj]] - gap_[uj] <= 0.0) continue;
+    MakeCandidate(j);
+    added = true;
+  }
+  return added;
+}
+
+// Per pair: the component's answer (and the same trial state on the real laws), else open.
+void ContactCoupling::FinishComponents(const SparseMatrix& W) {
+  auto& d = trial_detail_;
   for (Component* comp : trial_components_) {
     for (std::size_t a = 0; a < comp->pairs.size(); ++a) {
       const int j = comp->pairs[a];
-      auto& pair = interface_.pair(PairId(j));
       auto& pr = d.pairs[static_cast<std::size_t>(j)];
       pr = comp->result.pairs[a];
-      auto& law = pair.normalLaw();
-      if (!law.broken()) law.SetTrialPenetration(pr.penetration);
-      if (auto* tl = pair.tangentialLaw()) tl->SetTrialSlip(pr.slip);
+      contact::setPairTrialState(interface_.pair(PairId(j)), pr.penetration, pr.slip);
       d.status[static_cast<std::size_t>(j)] = pr.status;
       touched_.push_back(j);
       stale_[static_cast<std::size_t>(j)] = 0;
@@ -419,7 +394,7 @@ void ContactCoupling::SolveByComponents(const Vector& z_hat, const SparseMatrix&
   }
   // The others are open: eligible ones lag (nothing to set), the rest (broken, or
   // laws without kinks) are set as before.
-  for (int j = 0; j < np; ++j) {
+  for (int j = 0; j < interface_.numPairs(); ++j) {
     const auto uj = static_cast<std::size_t>(j);
     if (cand_[uj]) continue;
     if (lazy_open_pairs_ && eligible_[uj]) {
@@ -479,11 +454,11 @@ void ContactCoupling::MakeCandidate(int j) {
 
 void ContactCoupling::FinishTrial() {
   trial_.r = trial_detail_.r;
-  trial_.status.resize(trial_detail_.status.size());
-  for (std::size_t j = 0; j < trial_detail_.status.size(); ++j) trial_.status[j] = StatusCode(trial_detail_.status[j]);
+  trial_.status = trial_detail_.status;
   if (event_functions_wanted_) EventFunctions(trial_detail_, trial_.event_functions);
   trial_.lcp_size = trial_detail_.lcp_size;
   trial_.lcp_iterations = trial_detail_.iterations;
+  trial_.lcp_rescues = trial_detail_.rescues;
 }
 
 const StepContactResult& ContactCoupling::Solve(const Vector& z_hat, const SparseMatrix& W, double t) {

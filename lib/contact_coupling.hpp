@@ -12,7 +12,14 @@
 //     largest slope), so that phi <= 0 while sticking (the force inside the
 //     face), > 0 while slipping on the face (the slip increment), and 0 on an
 //     open pair.
-// Status codes (for the change test) pack the pair's PairStatus.
+// Status: the pairs' contact::PairStatus (typed, compared as a whole by the step
+// control), classified by contact/pair_classifier.hpp on every path (LCP,
+// all-open, by components, initial state).
+//
+// Solving: the LCP solver given, with ContactProblem's fallback chain
+// (contact/lcp_fallback_chain.hpp; the options' `fallback`); the result's
+// lcp_rescues sums the LCPs a fallback solved, over the components too. A
+// NotPMatrixError of a component names the pairs by their global id and name.
 //
 // Cost per step (the hot path of a transient analysis):
 //  * all open: when no pair was in contact at the last commit and no unbroken
@@ -25,7 +32,8 @@
 //    sparse W only when W changes (once per cached factor, not every step).
 //  * large interfaces (city blocks, thousands of pairs): W is never formed dense.
 //    The candidate pairs (in contact at the last commit, or penetrating freely)
-//    are split into the connected components of W's sparsity (two pairs are
+//    are split into the connected components of W's sparsity
+//    (contact/component_partition.hpp; two pairs are
 //    coupled iff they touch a common structure: W_ij = b_i^T K_hat^-1 b_j = 0
 //    otherwise, K_hat being block diagonal). The LCP of the candidates is then
 //    block diagonal and each component is an independent ContactProblem on a
@@ -52,6 +60,7 @@
 #include <memory>
 #include <vector>
 
+#include "contact/component_partition.hpp"
 #include "contact/contact_problem.hpp"
 #include "contact/interface.hpp"
 #include "contact/lcp_solver.hpp"
@@ -98,7 +107,7 @@ class ContactCoupling final : public StepContact {
   }
   void Commit() override;
   void Revert() override;
-  const std::vector<int>& committedStatus() const override { return committed_.status; }
+  const contact::InterfaceStatus& committedStatus() const override { return committed_.status; }
   const Vector& committedEventFunctions() const override { return committed_.event_functions; }
   int columns() const override { return interface_.numColumns(); }
 
@@ -111,8 +120,6 @@ class ContactCoupling final : public StepContact {
   // Largest component LCP (pairs) seen so far in component mode.
   int largestComponent() const { return largest_component_; }
 
-  static int StatusCode(const contact::PairStatus& s);
-
  private:
   struct Component;  // one sub-interface with its ContactProblem (contact_coupling.cpp)
 
@@ -121,6 +128,14 @@ class ContactCoupling final : public StepContact {
   // The all-open answer (r = 0, z = z_hat) into trial_detail_; sets the laws' trial states.
   void SolveAllOpen(const Vector& z_hat, const SparseMatrix& W);
   void SolveByComponents(const Vector& z_hat, const SparseMatrix& W, double t);
+  // Parts of SolveByComponents(), in order.
+  void SelectCandidates(const Vector& z_hat);
+  void SolveComponents(const Vector& z_hat, const SparseMatrix& W, double t);
+  void SolveComponent(Component& comp, const Vector& z_hat, const SparseMatrix& W, double t);
+  void AddComponentResult(const Component& comp);
+  void ComponentKinematics(const Vector& z_hat, const SparseMatrix& W);  // z = z_hat - W r into trial_detail_
+  bool IncludePenetrating();  // true: a pair joined the candidates
+  void FinishComponents(const SparseMatrix& W);
   // Open-pair entries (r = 0 on the pair) of pair j with end-of-step kinematics z.
   void SetOpenPair(int j, const Vector& z, const SparseMatrix& W);
   void FinishTrial();
@@ -169,9 +184,9 @@ class ContactCoupling final : public StepContact {
   long solve_stamp_ = 0;  // counts SolveByComponents() calls
   // Scratch of SolveByComponents (kept to avoid per-step allocations).
   std::vector<char> cand_;
-  std::vector<int> parent_, local_;
-  std::vector<std::vector<int>> groups_;  // pairs of a component, by its root
-  std::vector<int> roots_;
+  std::vector<int> local_;  // column -> column of its component (-1 between uses)
+  std::vector<int> num_tangents_;
+  contact::ComponentPartition partition_;
   Vector slip_scratch_;
 };
 

@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "contact/interface_status.hpp"
 #include "lib/core/types.hpp"
 
 namespace abut {
@@ -18,7 +19,7 @@ struct StepSample {
   const Vector* a = nullptr;
   const Vector* r = nullptr;   // interface forces (stacked as the columns of B); empty without contact
   const Vector* z = nullptr;   // interface kinematics B^T u (approach, tangential slip)
-  const std::vector<int>* contact_status = nullptr;
+  const contact::InterfaceStatus* contact_status = nullptr;  // per pair; null without contact
   const Vector* ground_acceleration = nullptr;  // one value per ground direction [m/s^2]
   bool on_grid = true;
 };

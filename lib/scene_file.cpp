@@ -238,6 +238,11 @@ void ReadContactOptions(ObjectReader& r, contact::ContactProblem::Options& o) {
   o.status_tolerance = r.number("status_tolerance", o.status_tolerance);
   r.check(o.status_tolerance >= 0.0, "status_tolerance", "a slip tolerance >= 0 [m]");
   o.warm_start = r.boolean("warm_start", o.warm_start);
+  o.reuse_active_set = r.boolean("reuse_active_set", o.reuse_active_set);
+  o.fallback.enabled = r.boolean("lcp_fallback", o.fallback.enabled);
+  o.fallback.enumeration_max_order = r.integer("enumeration_max_order", o.fallback.enumeration_max_order);
+  r.check(o.fallback.enumeration_max_order >= 0 && o.fallback.enumeration_max_order <= 20, "enumeration_max_order",
+          "an integer in [0, 20]");
   r.Finish();
 }
 
@@ -266,6 +271,9 @@ void ReadAnalysis(ObjectReader& a, AnalysisSpec& spec) {
   a.check(t.max_events_per_step >= 1, "max_events_per_step", "an integer >= 1");
   t.divergence_limit = a.number("divergence_limit", t.divergence_limit);
   a.check(t.divergence_limit > 0.0, "divergence_limit", "a displacement limit > 0 [m, rad]");
+  t.split_on_lcp_failure = a.boolean("split_on_lcp_failure", t.split_on_lcp_failure);
+  t.max_lcp_step_splits = a.integer("max_lcp_step_splits", t.max_lcp_step_splits);
+  a.check(t.max_lcp_step_splits >= 0, "max_lcp_step_splits", "an integer >= 0");
   spec.lcp_solver = a.choice("lcp_solver", contact::lcpSolverNames(), spec.lcp_solver);
   if (a.has("contact")) {
     ObjectReader c = a.object("contact");

@@ -191,7 +191,11 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
   result.coupled = coupled && !rows_.empty();
 
   // Interface: fresh law instances for every run (their states evolve).
-  contact::Interface iface("interfaces", n);
+  // One contact interface holds the pairs of every interface spec; its name is
+  // theirs (messages name the pairs themselves).
+  std::string iface_name;
+  for (const auto& spec_i : scene_.interfaces) iface_name += (iface_name.empty() ? "" : "+") + spec_i.name;
+  contact::Interface iface(iface_name.empty() ? "interfaces" : iface_name, n);
   for (const auto& r : rows_) {
     auto normal = r.spec->normal_law->clone();
     if (r.bT.cols() > 0) {

@@ -15,16 +15,19 @@
 // contact/interface_coupling.hpp adapts contact::ContactProblem to it.
 #include <vector>
 
+#include "contact/interface_status.hpp"
+#include "contact/lcp_fallback_chain.hpp"
 #include "lib/core/types.hpp"
 
 namespace abut {
 
 struct StepContactResult {
   Vector r;                     // interface forces, one per column of B
-  std::vector<int> status;      // one code per pair (meaning defined by the model)
+  contact::InterfaceStatus status;  // one per pair (an event = any change)
   Vector event_functions;       // continuous, sign = row status
   int lcp_size = 0;
   int lcp_iterations = 0;
+  contact::LcpRescueCounts lcp_rescues;  // LCPs of this solve rescued by a fallback method
 };
 
 class StepContact {
@@ -37,7 +40,7 @@ class StepContact {
   virtual void Revert() = 0;  // drop the last Solve()
   // Committed status and event functions (those of the last committed step;
   // all-open, negative functions before the first).
-  virtual const std::vector<int>& committedStatus() const = 0;
+  virtual const contact::InterfaceStatus& committedStatus() const = 0;
   virtual const Vector& committedEventFunctions() const = 0;
   virtual int columns() const = 0;
 

@@ -37,6 +37,9 @@ json SummaryJson(const SceneResult& r) {
                      {"impacts", p.impacts},
                      {"contact_time", Number(p.contact_time)}};
   const TransientStatistics& st = r.stats;
+  json rescued = json::object();
+  for (int k = 0; k < contact::LcpRescueCounts::kMethods; ++k)
+    rescued[contact::LcpRescueCounts::name(k)] = st.lcp_rescues.by_method[static_cast<std::size_t>(k)];
   return {{"scene", r.scene},
           {"integrator", r.integrator},
           {"dt", Number(r.dt)},
@@ -50,6 +53,8 @@ json SummaryJson(const SceneResult& r) {
             {"trial_steps", st.trial_steps},
             {"lcp_solves", st.lcp_solves},
             {"lcp_iterations", st.lcp_iterations},
+            {"lcp_fallback", {{"rescued_by", rescued}, {"rescued", st.lcp_rescues.total()},
+                              {"step_splits", st.lcp_step_splits}}},
             {"factorizations", st.factorizations}}},
           {"cpu_seconds", Number(r.cpu_seconds)}};
 }

@@ -7,6 +7,8 @@
 //                          "periods": [s...], "centre": [x, y, z], "mass": t}},
 //    "pairs": {name: {"N": E, "T": E, "penetration": E, "impacts": n, "contact_time": s}},
 //    "statistics": {"steps", "substeps", "trial_steps", "lcp_solves", "lcp_iterations",
+//                   "lcp_fallback": {"rescued_by": {"lemke": n, "murty": n, "bpp": n, "enum": n},
+//                                    "rescued": n, "step_splits": n},
 //                   "factorizations"},
 //    "cpu_seconds": s}
 //
@@ -15,6 +17,10 @@
 // (K u, including K_G with P-Delta), Ux, Uy [m], Rz [rad] the roof displacements
 // relative to the ground; N, T [kN] the pair forces (T along the first tangent,
 // on b), penetration [m] = approach - gap. "pairs" is empty for an uncoupled run.
+// "lcp_fallback" says how often the LCP fallback chain was needed
+// (contact/lcp_fallback_chain.hpp, lib/transient_analysis.hpp): LCP solves a
+// fallback method rescued after the configured solver failed (trial steps of
+// event location included), and step halvings after an LCP no method solved.
 // Non-finite numbers are written as null.
 #include <nlohmann/json.hpp>
 

@@ -2,6 +2,7 @@
 
 #include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
+#include <limits>
 
 #include "lib/core/errors.hpp"
 #include "lib/core/logging.hpp"
@@ -35,6 +36,8 @@ TransientAnalysis::TransientAnalysis(const integrators::SecondOrderSystem& syste
     throw InputError("<api>", "event_tolerance", std::to_string(options_.event_tolerance), "> 0 [s]");
   if (!(options_.event_dead_band >= 0.0) || !std::isfinite(options_.event_dead_band))
     throw InputError("<api>", "event_dead_band", std::to_string(options_.event_dead_band), "a length >= 0 [m]");
+  if (options_.max_lcp_step_splits < 0)
+    throw InputError("<api>", "max_lcp_step_splits", std::to_string(options_.max_lcp_step_splits), "an integer >= 0");
   for (std::size_t k = 0; k < ground_.size(); ++k) {
     if (ground_[k].influence.size() != n)
       throw InputError("<api>", fmt::format("ground[{}].influence", k), std::to_string(ground_[k].influence.size()),
@@ -79,6 +82,7 @@ void TransientAnalysis::TrialStep(double h, Trial& trial) {
     trial.contact = &contact_->Solve(trial.z, factor.W, t_ + h);
     ++stats_.lcp_solves;
     stats_.lcp_iterations += trial.contact->lcp_iterations;
+    stats_.lcp_rescues += trial.contact->lcp_rescues;
     // u = u_hat - Phi r and f -= B r over the nonzero forces only (most pairs are
     // open: r is sparse, and Phi, B are column-major).
     trial.u = trial.u_hat;
@@ -182,6 +186,48 @@ double TransientAnalysis::LocateEvent(double h, double shortest, const Vector& p
   return hi;
 }
 
+bool TransientAnalysis::NeedsLocation(double h, const Trial& trial) const {
+  const double min_sub = options_.min_substep_fraction * options_.dt;
+  if (options_.step_control != StepControl::kLocate || !contact_ || trial.contact->status == status_committed_ ||
+      !(h > 2.0 * min_sub))
+    return false;
+  // Only a transversal crossing is an event (see the header): status changes
+  // within the dead band are taken with the step.
+  const Vector& phi0 = contact_->committedEventFunctions();
+  const Vector& phi1 = trial.contact->event_functions;
+  for (int i = 0; i < phi0.size(); ++i)
+    if (Crosses(phi0(i), phi1(i))) return true;
+  return false;
+}
+
+bool TransientAnalysis::Advance(double h, bool to_grid, double t_grid, Trial& trial, Recorder& recorder,
+                                int& events) {
+  const double min_sub = options_.min_substep_fraction * options_.dt;
+  const auto commitWhole = [&] {
+    CommitStep(h, trial, recorder, to_grid);
+    if (to_grid) t_ = t_grid;
+    return to_grid;
+  };
+  TrialStep(h, trial);
+  if (!NeedsLocation(h, trial)) return commitWhole();
+  const Vector phi0 = contact_->committedEventFunctions();
+  const Vector phi1 = trial.contact->event_functions;
+  double tau = LocateEvent(h, min_sub, phi0, phi1);
+  if (tau < min_sub) tau = std::min(min_sub, h);
+  if (h - tau < min_sub) {
+    TrialStep(h, trial);
+    return commitWhole();
+  }
+  TrialStep(tau, trial);
+  CommitStep(tau, trial, recorder, false);
+  ++stats_.substeps;
+  if (++events > options_.max_events_per_step)
+    throw DivergenceError(t_, fmt::format("more than {} contact events inside one step of {:.3g} s (chattering); "
+                                          "reduce dt or use fixed steps",
+                                          options_.max_events_per_step, options_.dt));
+  return false;
+}
+
 TransientStatistics TransientAnalysis::Run(Recorder& recorder) {
   const int n = system_.size();
   stats_ = {};
@@ -216,43 +262,22 @@ TransientStatistics TransientAnalysis::Run(Recorder& recorder) {
     const double last = t_grid - (k - 1) * options_.dt;
     const double nominal = (k < steps || std::abs(last - options_.dt) < 1e-9 * options_.dt) ? options_.dt : last;
     bool at_grid_start = true;
-    int events = 0;
-    while (true) {
-      const double h = at_grid_start ? nominal : t_grid - t_;
-      TrialStep(h, trial);
-      bool locate = options_.step_control == StepControl::kLocate && contact_ &&
-                    trial.contact->status != status_committed_ && h > 2.0 * min_sub;
-      if (locate) {
-        // Only a transversal crossing is an event (see the header): status changes
-        // within the dead band are taken with the step.
-        const Vector& phi0 = contact_->committedEventFunctions();
-        const Vector& phi1 = trial.contact->event_functions;
-        locate = false;
-        for (int i = 0; i < phi0.size() && !locate; ++i) locate = Crosses(phi0(i), phi1(i));
+    int events = 0, splits = 0;
+    double cap = std::numeric_limits<double>::infinity();  // step limit after LCP failures
+    for (;;) {
+      double h = at_grid_start ? nominal : t_grid - t_;
+      const bool to_grid = !(h > cap);
+      if (!to_grid) h = cap;
+      try {
+        if (Advance(h, to_grid, t_grid, trial, recorder, events)) break;
+        at_grid_start = false;  // a sub-step was committed
+      } catch (const LcpNotSolvedError&) {
+        // Last resort of the LCP fallback chain: a shorter step (see the header).
+        if (!options_.split_on_lcp_failure || splits >= options_.max_lcp_step_splits || 0.5 * h < min_sub) throw;
+        cap = 0.5 * h;
+        ++splits;
+        ++stats_.lcp_step_splits;
       }
-      if (!locate) {
-        CommitStep(h, trial, recorder, true);
-        t_ = t_grid;
-        break;
-      }
-      const Vector phi0 = contact_->committedEventFunctions();
-      const Vector phi1 = trial.contact->event_functions;
-      double tau = LocateEvent(h, min_sub, phi0, phi1);
-      if (tau < min_sub) tau = std::min(min_sub, h);
-      if (h - tau < min_sub) {
-        TrialStep(h, trial);
-        CommitStep(h, trial, recorder, true);
-        t_ = t_grid;
-        break;
-      }
-      TrialStep(tau, trial);
-      CommitStep(tau, trial, recorder, false);
-      at_grid_start = false;
-      ++stats_.substeps;
-      if (++events > options_.max_events_per_step)
-        throw DivergenceError(t_, fmt::format("more than {} contact events inside one step of {:.3g} s (chattering); "
-                                              "reduce dt or use fixed steps",
-                                              options_.max_events_per_step, options_.dt));
     }
     ++stats_.steps;
   }

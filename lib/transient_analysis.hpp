@@ -33,6 +33,16 @@
 // there), so no step sees nearly coincident times. A true chatter (Zeno) still
 // stops with DivergenceError after max_events_per_step events in one step.
 //
+// LCP fallback, last resort: when the contact model's LCP is not solved by any
+// method of its fallback chain (contact/lcp_fallback_chain.hpp; LcpNotSolvedError),
+// the step is split: the analysis retries with half the step, then continues
+// with sub-steps of that size to the grid point, halving again on a further
+// failure, at most Options::max_lcp_step_splits times per nominal step and never
+// below min_substep_fraction * dt; beyond that the error propagates. Each split
+// is counted (TransientStatistics::lcp_step_splits), as are the LCPs the
+// fallback solvers rescued (lcp_rescues); summary.json reports both. Off with
+// Options::split_on_lcp_failure = false.
+//
 // Numerical trouble is reported, never hidden: a non-finite or exploding
 // displacement throws DivergenceError with the time; a loss of P-property is
 // the contact model's NotPMatrixError; an indefinite K_hat is the effective
@@ -65,6 +75,8 @@ struct TransientOptions {
   double min_substep_fraction = 1e-3;  // events closer than this * dt to a step end are not split off
   int max_events_per_step = 32;  // more events in one step than this: DivergenceError (chattering)
   double divergence_limit = 1e3;  // [m, rad] |u| beyond it is a divergence
+  bool split_on_lcp_failure = true;  // halve the step when no LCP method solves it (above)
+  int max_lcp_step_splits = 12;      // halvings per nominal step before giving up (>= 0)
 };
 
 struct TransientStatistics {
@@ -73,6 +85,8 @@ struct TransientStatistics {
   long trial_steps = 0;        // steps evaluated during event location
   long lcp_solves = 0;
   long lcp_iterations = 0;
+  contact::LcpRescueCounts lcp_rescues;  // LCP solves rescued, per fallback method (trial steps included)
+  long lcp_step_splits = 0;    // step halvings after an LCP no method solved
   int factorizations = 0;
   double factorization_seconds = 0.0;  // thread CPU time of the factorizations (with Phi, W) [s]
 };
@@ -99,6 +113,11 @@ class TransientAnalysis final {
   // Evaluates a step of size h from the committed state (nothing committed).
   void TrialStep(double h, Trial& trial);
   void CommitStep(double h, Trial& trial, Recorder& recorder, bool on_grid);
+  // One attempt from t_ with step h (to_grid: h reaches the grid point t_grid):
+  // trial, event location, commit. True when t_grid was reached.
+  bool Advance(double h, bool to_grid, double t_grid, Trial& trial, Recorder& recorder, int& events);
+  // Whether the trial's status change is a transversal crossing (an event to locate).
+  bool NeedsLocation(double h, const Trial& trial) const;
   void Load(double t, Vector& f, Vector& ag) const;
   double LocateEvent(double h, double shortest, const Vector& phi0, const Vector& phi1);
   // Row i crosses transversally between phi_a and phi_b (opposite signs, both
@@ -117,7 +136,7 @@ class TransientAnalysis final {
   TransientStatistics stats_;
   double t_ = 0.0;
   Vector r_committed_, z_committed_;
-  std::vector<int> status_committed_;
+  contact::InterfaceStatus status_committed_;
 };
 
 }  // namespace abut

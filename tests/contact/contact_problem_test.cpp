@@ -555,6 +555,40 @@ TEST(ContactProblem, SofteningPastTheStabilityLimitNamesPairAndTime) {
   }
 }
 
+// The error's data are fields, and the case of this step is named by enumeration.
+// Pair 1 (w = 3e-6 m/kN, w k_s = 1.41 > 1) with free penetration d_hat = 3.5 mm
+// has three equilibria d = d_hat - w p(d): on the rising branch d = d_hat / (1 + w k_n)
+// = 0.528 mm < d1, on the softening branch d = 1.769 mm in (d1, d2), and past
+// fracture d = d_hat = 3.5 mm > d2 (p = 0). Pair 0 (w = 1e-7, stable) has one
+// (d = 3.5 mm > d2, p = 0). So the LCP has exactly 3 distinct force vectors.
+TEST(ContactProblem, NotPMatrixErrorCarriesPairNameCriterionAndTheCase) {
+  std::vector<PairSpec> specs;
+  specs.push_back({crushing(), nullptr, 0.0});
+  specs.push_back({crushing(), nullptr, 0.0});
+  Interface itf = identityInterface(std::move(specs));
+  ContactProblem cp(itf);
+  const Matrix W = Vector(Eigen::Vector2d(1e-7, 3e-6)).asDiagonal();
+  try {
+    (void)cp.Solve(0.81, Vector(Eigen::Vector2d(3.5e-3, 3.5e-3)), W, enumeration());
+    FAIL() << "no NotPMatrixError";
+  } catch (const NotPMatrixError& e) {
+    EXPECT_EQ(e.time(), 0.81);
+    EXPECT_EQ(e.pair(), 1);
+    EXPECT_EQ(e.pairName(), "pair1");
+    EXPECT_EQ(e.info().pair_names, std::vector<std::string>{"pair1"});
+    EXPECT_NEAR(e.criterion(), 1.0 - 3e-6 * kKs, 1e-12);  // -0.40625, exact but for rounding of k_s
+    EXPECT_DOUBLE_EQ(e.info().compliance, 3e-6);
+    EXPECT_NEAR(e.info().softening_slope, kKs, 1e-9 * kKs);
+    EXPECT_EQ(e.info().solution_case, LcpSolutionCase::kSeveralSolutions);
+    EXPECT_EQ(e.info().solutions, 3);
+    const std::string msg = e.what();
+    for (const char* part : {"t = 0.81 s", "pair 'pair1'", "several solutions", "3 found by enumeration",
+                             "1 - w k_s = -0.406", "stiffer structure", "smaller dt"})
+      EXPECT_NE(msg.find(part), std::string::npos) << part << " in: " << msg;
+    EXPECT_EQ(msg.find("interfaces"), std::string::npos) << msg;
+  }
+}
+
 // ------------------------------------------------------------------ fracture memory
 
 TEST(ContactProblem, FractureMemoryBreaksOnCommitAndRevertUndoes) {

@@ -351,7 +351,7 @@ TEST(CityBlock, ComponentWiseContactEqualsTheWholeInterfaceLcp) {
 struct History final : Recorder {
   std::vector<double> t;
   std::vector<Vector> r;
-  std::vector<std::vector<int>> status;
+  std::vector<contact::InterfaceStatus> status;
   void Record(const StepSample& s) override {
     t.push_back(s.t);
     r.push_back(*s.r);
@@ -370,7 +370,7 @@ class WithoutHints final : public StepContact {
   }
   void Commit() override { inner_.Commit(); }
   void Revert() override { inner_.Revert(); }
-  const std::vector<int>& committedStatus() const override { return inner_.committedStatus(); }
+  const contact::InterfaceStatus& committedStatus() const override { return inner_.committedStatus(); }
   const Vector& committedEventFunctions() const override { return inner_.committedEventFunctions(); }
   int columns() const override { return inner_.columns(); }
   bool needsRate() const override { return inner_.needsRate(); }

@@ -51,8 +51,8 @@ struct Probe final : Recorder {
     } else {
       out.max_q_open = std::max(out.max_q_open, std::abs(q));
     }
-    // Status code of lib/contact_coupling.hpp: the tangential state is digit 3 (1 = stick).
-    const bool stick = s.contact_status && !s.contact_status->empty() && ((*s.contact_status)[0] / 100) % 10 == 1;
+    const bool stick = s.contact_status && !s.contact_status->empty() &&
+                       (*s.contact_status)[0].tangential == contact::TangentialState::kStick;
     if (out.stick_time < 0 && s.t > kT1 && stick) out.stick_time = s.t;
     out.u_end = (*s.u)(0);
   }

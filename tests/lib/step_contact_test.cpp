@@ -20,13 +20,13 @@ class IdleContact final : public StepContact {
   const StepContactResult& Solve(const Vector& z_hat, const SparseMatrix&, double) override {
     ++solves;
     result_.r = Vector::Zero(z_hat.size());
-    result_.status = {0};
+    result_.status = {contact::PairStatus{}};
     result_.event_functions = -Vector::Ones(1);
     return result_;
   }
   void Commit() override { committed_ = result_; }
   void Revert() override {}
-  const std::vector<int>& committedStatus() const override { return committed_.status; }
+  const contact::InterfaceStatus& committedStatus() const override { return committed_.status; }
   const Vector& committedEventFunctions() const override { return committed_.event_functions; }
   int columns() const override { return 1; }
   void SetEventFunctionsWanted(bool wanted) override { wants_events = wanted ? 1 : 0; }
@@ -35,7 +35,7 @@ class IdleContact final : public StepContact {
   int wants_events = -1;  // not told yet
 
  private:
-  StepContactResult result_, committed_{Vector::Zero(1), {0}, -Vector::Ones(1), 0, 0};
+  StepContactResult result_, committed_{Vector::Zero(1), {contact::PairStatus{}}, -Vector::Ones(1), 0, 0, {}};
 };
 
 struct NoRecorder final : Recorder {

@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build demo test asan install-test bench clean
+.PHONY: deps configure build demo test asan install-test bench robustness clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -32,6 +32,11 @@ asan:
 # Installs into a temporary prefix and builds the out-of-tree model script against it.
 install-test: build
 	bash scripts/install-test.sh $(BUILD)
+
+# The full robustness grid of the LCP fallback chain (scenes x step control x
+# integrator x solver x dt x gap x f x fracture memory x record; long).
+robustness: build
+	ABUT_ROBUSTNESS_FULL=1 ./$(BUILD)/tests/lib/test_lib --gtest_filter='RobustnessMatrix.*'
 
 bench: build
 	@cmake --build $(BUILD) -j $(JOBS) --target abut_bench lcp_gbench

@@ -31,6 +31,8 @@ TEST(SummaryJson, HasTheDocumentedKeysAndValues) {
   r.pairs.push_back(p);
   r.stats.steps = 5000;
   r.stats.lcp_solves = 5001;
+  r.stats.lcp_rescues.by_method = {0, 3, 0, 2};  // murty 3, enum 2
+  r.stats.lcp_step_splits = 1;
   r.cpu_seconds = 0.5;
 
   const nlohmann::json j = SummaryJson(r);
@@ -60,6 +62,12 @@ TEST(SummaryJson, HasTheDocumentedKeysAndValues) {
   EXPECT_TRUE(P.contains("penetration"));
   EXPECT_EQ(j["statistics"]["steps"], 5000);
   EXPECT_EQ(j["statistics"]["lcp_solves"], 5001);
+  const auto& fb = j["statistics"]["lcp_fallback"];
+  EXPECT_EQ(fb["rescued"], 5);
+  EXPECT_EQ(fb["rescued_by"]["murty"], 3);
+  EXPECT_EQ(fb["rescued_by"]["enum"], 2);
+  EXPECT_EQ(fb["rescued_by"]["lemke"], 0);
+  EXPECT_EQ(fb["step_splits"], 1);
   // Round trip through text.
   EXPECT_EQ(nlohmann::json::parse(j.dump()), j);
 }

@@ -49,7 +49,7 @@ namespace step_contact {
 // The result as plain values (Solve() returns a reference to the model's storage).
 struct Outcome {
   Vector r, phi;
-  std::vector<int> status;
+  contact::InterfaceStatus status;
   bool operator==(const Outcome& o) const { return r == o.r && phi == o.phi && status == o.status; }
 };
 inline Outcome solve(StepContact& c, const Vector& z, const SparseMatrix& W, double t = 0.1) {
@@ -83,7 +83,7 @@ inline ::testing::AssertionResult allOpenBeforeTheFirstStep(StepContactRig& rig)
   const Vector& phi = c.committedEventFunctions();
   for (Eigen::Index i = 0; i < phi.size(); ++i)
     if (!(phi[i] < 0.0)) return ::testing::AssertionFailure() << "committed event function " << i << " = " << phi[i] << " before the first step";
-  const std::vector<int> before = c.committedStatus();
+  const contact::InterfaceStatus before = c.committedStatus();
   const Outcome open = solve(c, rig.z_open, rig.W);
   if (open.status != before) return ::testing::AssertionFailure() << "the initial status is not the all-open one";
   if (open.phi.size() != phi.size()) return ::testing::AssertionFailure() << open.phi.size() << " event functions, " << phi.size() << " committed";
@@ -93,7 +93,7 @@ inline ::testing::AssertionResult allOpenBeforeTheFirstStep(StepContactRig& rig)
 
 inline ::testing::AssertionResult noForceWhileOpen(StepContactRig& rig) {
   StepContact& c = *rig.contact;
-  const std::vector<int> open_status = c.committedStatus();
+  const contact::InterfaceStatus open_status = c.committedStatus();
   if (c.InitialForces(rig.z_open) != Vector::Zero(c.columns())) return ::testing::AssertionFailure() << "initial force at open kinematics";
   for (int step = 0; step < 3; ++step) {  // fresh, and after commits of open steps
     const Outcome o = solve(c, rig.z_open, rig.W, 0.1 * step);

@@ -79,7 +79,7 @@ class Faulty final : public StepContact {
   }
   void Commit() override { inner_.contact->Commit(); }
   void Revert() override { inner_.contact->Revert(); }
-  const std::vector<int>& committedStatus() const override { return inner_.contact->committedStatus(); }
+  const contact::InterfaceStatus& committedStatus() const override { return inner_.contact->committedStatus(); }
   const Vector& committedEventFunctions() const override { return inner_.contact->committedEventFunctions(); }
   int columns() const override { return inner_.contact->columns(); }
 

@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build demo test asan install-test bench clean
+.PHONY: deps configure build demo test asan install-test bench fuzz clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -32,6 +32,14 @@ asan:
 # Installs into a temporary prefix and builds the out-of-tree model script against it.
 install-test: build
 	bash scripts/install-test.sh $(BUILD)
+
+# A long fuzz campaign over abut's inputs (tests/fuzz/abut_fuzz.cpp): 10000 seeded
+# mutants of the shipped scenes, records and LCP files; failing inputs are saved
+# in out/fuzz-failures/ (candidates for tests/fuzz/corpus/). FUZZ_SEED, FUZZ_RUNS.
+FUZZ_SEED ?= 1
+FUZZ_RUNS ?= 10000
+fuzz: build
+	./$(BUILD)/bin/abut_fuzz --seed $(FUZZ_SEED) --runs $(FUZZ_RUNS) --save out/fuzz-failures
 
 bench: build
 	@cmake --build $(BUILD) -j $(JOBS) --target abut_bench lcp_gbench

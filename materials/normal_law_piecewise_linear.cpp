@@ -10,8 +10,10 @@ namespace abut::materials {
 namespace {
 std::string pointsText(const std::vector<PiecewiseLinearLaw::Point>& points) {
   std::string s = "[";
-  for (size_t j = 0; j < points.size(); ++j) s += fmt::format("{}[{}, {}]", j ? ", " : "", points[j].d, points[j].p);
-  return s + "]";
+  // Cut short: a message about a curve of 100000 points need not hold them all.
+  size_t j = 0;
+  for (; j < points.size() && s.size() < 200; ++j) s += fmt::format("{}[{}, {}]", j ? ", " : "", points[j].d, points[j].p);
+  return s + (j < points.size() ? ", ...]" : "]");
 }
 }  // namespace
 

@@ -10,6 +10,7 @@ add_subdirectory(contact)
 add_subdirectory(lib)
 if(TARGET abut_cli)
   add_subdirectory(apps)  # the command line and model scripts (not in the sanitizer build)
+  add_subdirectory(fuzz)  # the input fuzzer drives the command line too
 endif()
 
 # The layering check: no include points up the declared order of folders, no cycle.

@@ -8,6 +8,7 @@
 //   abut accuracy --integrator houbolt --scene scenes/liolios-two-buildings.json [--dt 0.001]
 #include <cmath>
 #include <fmt/format.h>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
@@ -93,7 +94,8 @@ int runAccuracy(const Args& args, std::ostream& out, std::ostream&) {
   if (!scene_path.empty()) {
     if (!ratios.empty()) throw InputError(kCommandLine, "--dt-over-T", "given with --scene", "one of --scene or --dt-over-T");
     const Scene scene = ReadSceneFile(scene_path);
-    const PreparedScene prepared(scene);
+    const auto prepared_ptr = GuardSceneFile(scene_path, [&] { return std::make_unique<PreparedScene>(scene); });
+    const PreparedScene& prepared = *prepared_ptr;
     const double dt = scene_dt > 0.0 ? scene_dt : scene.analysis.transient.dt;
     for (const auto& s : prepared.model().structures) {
       const ModalResult m = ModalAnalysis(prepared.model(), s.id);

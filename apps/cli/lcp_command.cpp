@@ -24,7 +24,8 @@ namespace abut::cli {
 namespace {
 
 void printHelp(std::ostream& out) {
-  out << "usage: abut lcp FILE [--solver lemke|murty|bpp|pgs|enum] [--format siconos|plain] [--json]\n\n"
+  out << "usage: abut lcp FILE [--solver lemke|murty|bpp|pgs|enum] [--format siconos|plain] [--json]\n"
+         "                [--max-order N] [--max-file-mb M]\n\n"
          "Solves LCP(M, q): find v >= 0 with w = M v + q >= 0 and v'w = 0, and prints the\n"
          "status, the complementarity residual max_i |min(v_i, w_i)|, the iterations\n"
          "(pivots, LU solves or sweeps) and v, w. Exit 0 solved, 1 not solved, 2 bad input.\n\n"
@@ -32,6 +33,8 @@ void printHelp(std::ostream& out) {
          "  --format F       siconos (Siconos .dat, dense or sparse block) or plain\n"
          "                   (line 1: n; n lines: the rows of M; one line: q);\n"
          "                   default from the extension: .dat is siconos, else plain\n"
+         "  --max-order N    refuse problems larger than n = N (default 2000)\n"
+         "  --max-file-mb M  refuse files larger than M MiB (default 64)\n"
          "  --json           {\"status\", \"solver\", \"n\", \"v\", \"w\", \"residual\", \"iterations\"}\n";
 }
 
@@ -55,6 +58,7 @@ int runLcp(const Args& args, std::ostream& out, std::ostream&) {
   std::string file, solver_name = "lemke";
   std::optional<io::LcpFileFormat> format;
   bool json = false;
+  io::LcpReadLimits limits;
   for (Arguments cursor(args); cursor.Next();) {
     const std::string& a = cursor.current();
     if (a == "--help" || a == "-h") {
@@ -64,10 +68,14 @@ int runLcp(const Args& args, std::ostream& out, std::ostream&) {
       solver_name = cursor.Value();
     } else if (a == "--format") {
       format = io::parseLcpFormat(cursor.Value(), kCommandLine, "--format");
+    } else if (a == "--max-order") {
+      limits.max_order = ParseInteger(a, cursor.Value(), 1);
+    } else if (a == "--max-file-mb") {
+      limits.max_bytes = static_cast<std::uintmax_t>(ParseNumber(a, cursor.Value(), {.min = 0.0, .max = 1e6, .min_open = true}) * (1 << 20));
     } else if (a == "--json") {
       json = true;
     } else if (!a.empty() && a[0] == '-') {
-      throw InputError(kCommandLine, "argument", a, "--solver, --format, --json or --help");
+      throw InputError(kCommandLine, "argument", a, "--solver, --format, --max-order, --max-file-mb, --json or --help");
     } else if (file.empty()) {
       file = a;
     } else {
@@ -77,7 +85,7 @@ int runLcp(const Args& args, std::ostream& out, std::ostream&) {
   if (file.empty()) throw InputError(kCommandLine, "FILE", "", "the problem file to solve");
   const auto solver = contact::makeLcpSolver(solver_name, kCommandLine, "--solver");
   const io::LcpFileFormat fmt_used = format ? *format : io::lcpFormatFromExtension(file);
-  const io::LcpProblem problem = io::readLcpFile(file, fmt_used);
+  const io::LcpProblem problem = io::readLcpFile(file, fmt_used, limits);
   const contact::LcpResult r = solver->Solve(problem.M, problem.q);
 
   if (json) {

@@ -22,6 +22,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
+#include <memory>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
@@ -37,6 +39,8 @@
 #include "lib/recorders/progress_recorder.hpp"
 #include "lib/io/scene_file.hpp"
 #include "lib/io/scene_file_reader.hpp"
+#include "lib/model/modal_analysis.hpp"
+#include "lib/scene/run_size.hpp"
 #include "lib/scene/scene_runner.hpp"
 #include "lib/studies/step_doubling.hpp"
 #include "lib/io/summary_json.hpp"
@@ -62,6 +66,11 @@ void PrintHelp(std::ostream& out) {
          "  --initial-dt S       with --tolerance: the first (coarsest) step dt0 [s] (default: the scene's dt)\n"
          "  --max-halvings N     with --tolerance: give up (exit 1, nothing written) after N halvings (default 12)\n"
          "  --duration S         analysis duration [s], > 0\n"
+         "  --max-steps N        refuse a run of more than N steps (default 10000000; \"max_steps\" in \"analysis\")\n"
+         "  --max-history-values N  refuse a history of more than N rows x columns (default 2e7;\n"
+         "                       \"max_history_values\" in \"output\")\n"
+         "  --max-law-segments N refuse a normal law of more than N segments (default 500; \"max_law_segments\"\n"
+         "                       in \"analysis\")\n"
          "  --integrator NAME    houbolt, newmark, newmark-linear, generalized-alpha\n"
          "  --step-control C     accept (fixed steps) or locate (split steps at contact events)\n"
          "  --uncoupled          ignore the interfaces (\"coupled\": false)\n"
@@ -121,12 +130,56 @@ void PrintSummary(std::ostream& out, const SceneResult& r) {
   }
 }
 
+// The halvings step doubling may make from dt0 (at most options.max_halvings):
+// refused before any run when dt0 is too coarse to estimate anything (more than a
+// tenth of the duration or half the shortest fundamental period: every run would
+// be a step or two, and their equal peaks an estimated error of 0) or when the
+// history of a halving would be unevenly spaced; capped where one more halving
+// would pass the step or history limit (at least the two that three runs need).
+int StepDoublingHalvings(const Scene& scene, const StepDoublingOptions& options, bool dt0_from_cli) {
+  const double dt0 = options.initial_dt;
+  const auto refuse = [&](const std::string& expected) -> void {
+    if (dt0_from_cli) throw InputError(kCommandLine, "--initial-dt", fmt::format("{:g}", dt0), expected);
+    throw InputError(kCommandLine, "--tolerance", fmt::format("{:g}", options.tolerance),
+                     fmt::format("a scene dt (the first step, {:g} s) that is {}; give --initial-dt", dt0, expected));
+  };
+  const double duration = scene.analysis.transient.duration;
+  if (dt0 > duration / 10.0) refuse(fmt::format("a first step of at most a tenth of the duration {:g} s", duration));
+  const PreparedScene prepared(scene);
+  double period = std::numeric_limits<double>::infinity();
+  for (const auto& s : prepared.model().structures) {
+    const Vector periods = ModalAnalysis(prepared.model(), s.id).periods;
+    if (periods.size() > 0) period = std::min(period, periods.maxCoeff());
+  }
+  if (dt0 > period / 2.0)
+    refuse(fmt::format("a first step of at most half the shortest fundamental period, {:g} s / 2", period));
+  TransientOptions t = scene.analysis.transient;
+  int runs = 0;  // the runs dt0, dt0/2, ... within the limits
+  for (double dt = dt0; runs <= options.max_halvings; dt /= 2.0) {
+    t.dt = dt;
+    if (NominalSteps(t) > static_cast<double>(t.max_steps) ||
+        HistoryValues(scene, dt) > scene.output.max_history_values)
+      break;
+    if (scene.output.record_history && !EvenHistoryInterval(scene.output.history_interval, dt))
+      refuse(fmt::format("a step whose halvings divide the history_interval {:g} s evenly ({:g} s does not)",
+                         scene.output.history_interval, dt));
+    ++runs;
+  }
+  const int halvings = runs - 1;
+  if (halvings < 2)
+    refuse(fmt::format("a first step whose quarter {:g} s stays within --max-steps {} and --max-history-values {:g} "
+                       "(three runs are needed)",
+                       dt0 / 4.0, t.max_steps, scene.output.max_history_values));
+  return halvings;
+}
+
 }  // namespace
 
 int runRun(const Args& args, std::ostream& out, std::ostream& err) {
   std::optional<std::string> scene_path, out_dir, integrator, step_control, tolerance_text;
   std::optional<double> dt, duration, tolerance, initial_dt;
-  std::optional<int> max_halvings;
+  std::optional<int> max_halvings, max_steps, max_law_segments;
+  std::optional<double> max_history_values;
   bool uncoupled = false, no_pdelta = false, progress = true;
   for (Arguments cursor(args); cursor.Next();) {
     const std::string& a = cursor.current();
@@ -146,6 +199,12 @@ int runRun(const Args& args, std::ostream& out, std::ostream& err) {
       initial_dt = ParsePositive(a, cursor.Value(), "s");
     } else if (a == "--max-halvings") {
       max_halvings = ParseInteger(a, cursor.Value(), 1);
+    } else if (a == "--max-steps") {
+      max_steps = ParseInteger(a, cursor.Value(), 1);
+    } else if (a == "--max-law-segments") {
+      max_law_segments = ParseInteger(a, cursor.Value(), 1);
+    } else if (a == "--max-history-values") {
+      max_history_values = ParseNumber(a, cursor.Value(), {.min = 1.0});
     } else if (a == "--integrator") {
       integrator = ParseChoice(a, cursor.Value(), integrators::integratorNames());
     } else if (a == "--step-control") {
@@ -158,7 +217,8 @@ int runRun(const Args& args, std::ostream& out, std::ostream& err) {
       progress = false;
     } else if (!a.empty() && a[0] == '-') {
       throw InputError(kCommandLine, "argument", a,
-                       "--out, --dt, --tolerance, --initial-dt, --max-halvings, --duration, --integrator, "
+                       "--out, --dt, --tolerance, --initial-dt, --max-halvings, --duration, --max-steps, "
+                       "--max-history-values, --max-law-segments, --integrator, "
                        "--step-control, --uncoupled, --no-pdelta, --no-progress or --help");
     } else if (scene_path) {
       throw InputError(kCommandLine, "argument", a, "one scene file (a second one was given)");
@@ -189,6 +249,9 @@ int runRun(const Args& args, std::ostream& out, std::ostream& err) {
     overrides.push_back({"/analysis/integrator", *integrator});
   }
   if (step_control) overrides.push_back({"/analysis/step_control", *step_control});
+  if (max_steps) overrides.push_back({"/analysis/max_steps", *max_steps});
+  if (max_history_values) overrides.push_back({"/output/max_history_values", *max_history_values});
+  if (max_law_segments) overrides.push_back({"/analysis/max_law_segments", *max_law_segments});
   if (uncoupled) overrides.push_back({"/coupled", false});
   if (no_pdelta) overrides.push_back({"/pdelta", false});
   ApplySceneOverrides(document, overrides, *scene_path);
@@ -203,24 +266,34 @@ int runRun(const Args& args, std::ostream& out, std::ostream& err) {
     doubling_options.tolerance = *tolerance;
     doubling_options.initial_dt = initial_dt ? *initial_dt : scene.analysis.transient.dt;
     if (max_halvings) doubling_options.max_halvings = *max_halvings;
+    const int requested_halvings = doubling_options.max_halvings;
+    doubling_options.max_halvings = GuardSceneFile(
+        *scene_path, [&] { return StepDoublingHalvings(scene, doubling_options, initial_dt.has_value()); });
     // `result` is the SceneResult of the finest run, the one reported (its own history).
-    doubling = RunSceneToTolerance(scene, doubling_options, &result);
+    doubling = GuardSceneFile(*scene_path, [&] { return RunSceneToTolerance(scene, doubling_options, &result); });
     if (!doubling->converged) {
       const auto& e = doubling->estimated_error;
       const auto worst = static_cast<std::size_t>(std::max_element(e.begin(), e.end()) - e.begin());
       throw NumericalError(fmt::format(
           "step doubling did not reach --tolerance {:g} within {} halvings (dts {:g} s): best estimated error "
-          "{:.3e}{} at dt = {:g} s; try a larger --max-halvings or --tolerance",
+          "{:.3e}{} at dt = {:g} s; try a larger --max-halvings or --tolerance{}",
           doubling_options.tolerance, doubling_options.max_halvings, fmt::join(doubling->dts, ", "),
           doubling->max_estimated_error, worst < doubling->names.size() ? " (peak " + doubling->names[worst] + ")" : "",
-          doubling->dt));
+          doubling->dt,
+          doubling_options.max_halvings < requested_halvings
+              ? fmt::format(" (the halvings stop at {} of the {} asked: one more would pass --max-steps {} or "
+                            "--max-history-values {:g})",
+                            doubling_options.max_halvings, requested_halvings, scene.analysis.transient.max_steps,
+                            scene.output.max_history_values)
+              : std::string()));
     }
   } else {
-    const PreparedScene prepared(scene);
+    // Errors the model finds (a structure without mass) name the file, not "<api>".
+    const auto prepared = GuardSceneFile(*scene_path, [&] { return std::make_unique<const PreparedScene>(scene); });
     std::optional<ProgressRecorder> bar;
     if (progress && ShowProgressOnStderr())
       bar.emplace(err, ProgressRecorder::Options{scene.analysis.transient.duration, 30, scene.name});
-    result = prepared.Run(scene.coupled, bar ? &*bar : nullptr);
+    result = GuardSceneFile(*scene_path, [&] { return prepared->Run(scene.coupled, bar ? &*bar : nullptr); });
   }
 
   nlohmann::json summary = SummaryJson(result);

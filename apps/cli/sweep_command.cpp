@@ -82,7 +82,7 @@ int runSweep(const Args& args, std::ostream& out, std::ostream& err) {
   SceneOverrides overrides;
   if (dt) overrides.push_back({"/analysis/dt", *dt});
   Scene scene = ReadSceneFile(scene_path, overrides);
-  const GapSweepResult r = RunGapSweep(scene, gaps);
+  const GapSweepResult r = GuardSceneFile(scene_path, [&] { return RunGapSweep(scene, gaps); });
   const std::string reference = fmt::format("run of the scene (interfaces ignored, P-Delta {})", scene.pdelta ? "on" : "off");
   std::string text = fmt::format("abut sweep {}: {} gaps from {:g} to {:g} mm; {} dt = {:g} ms\n", scene_path,
                                  gaps.size(), gaps.front() * 1e3, gaps.back() * 1e3, scene.analysis.integrator,

@@ -31,6 +31,11 @@ TransientAnalysis::TransientAnalysis(const integrators::SecondOrderSystem& syste
     throw InputError("<api>", "dt", std::to_string(options_.dt), "a time step > 0 [s]");
   if (!(options_.duration > 0.0) || !std::isfinite(options_.duration))
     throw InputError("<api>", "duration", std::to_string(options_.duration), "a duration > 0 [s]");
+  if (options_.max_steps < 1)
+    throw InputError("<api>", "max_steps", std::to_string(options_.max_steps), "a step limit >= 1");
+  if (!(NominalSteps(options_) <= static_cast<double>(options_.max_steps)))
+    throw InputError("<api>", "duration / dt", fmt::format("{:g} steps", NominalSteps(options_)),
+                     fmt::format("at most max_steps = {} steps (TransientOptions::max_steps)", options_.max_steps));
   if (!(options_.event_tolerance > 0.0))
     throw InputError("<api>", "event_tolerance", std::to_string(options_.event_tolerance), "> 0 [s]");
   if (!(options_.event_dead_band >= 0.0) || !std::isfinite(options_.event_dead_band))

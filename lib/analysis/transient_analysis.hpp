@@ -65,7 +65,14 @@ struct TransientOptions {
   double min_substep_fraction = 1e-3;  // events closer than this * dt to a step end are not split off
   int max_events_per_step = 32;  // more events in one step than this: DivergenceError (chattering)
   double divergence_limit = 1e3;  // [m, rad] |u| beyond it is a divergence
+  // More nominal steps (duration / dt) than this is refused before the run starts
+  // (InputError): a dt of 1e-9 s or a duration of 5e9 s would run for ever.
+  long max_steps = 10'000'000;
 };
+
+// The number of nominal steps duration / dt, as a double (no overflow for any
+// dt, duration > 0); the run makes ceil of it (less the remainder rule).
+inline double NominalSteps(const TransientOptions& o) { return o.duration / o.dt; }
 
 struct TransientStatistics {
   long steps = 0;              // committed nominal steps

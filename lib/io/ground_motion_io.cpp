@@ -1,5 +1,6 @@
 #include "lib/io/ground_motion_io.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -10,17 +11,14 @@
 #include <vector>
 
 #include "lib/core/errors.hpp"
+#include "lib/io/input_file.hpp"
 
 namespace abut::inline io {
 
 namespace {
 
 std::vector<std::string> readLines(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "file", "cannot be opened", "a readable ground-motion file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
+  std::string text = ReadInputFile(path);
   std::erase(text, '\r');
   std::vector<std::string> lines;
   std::size_t start = 0;
@@ -35,6 +33,9 @@ std::vector<std::string> readLines(const std::string& path) {
   }
   return lines;
 }
+
+bool isSampleStep(double dt) { return dt >= kMinSampleStep && dt <= kMaxSampleStep; }
+const std::string kSampleStepExpected = fmt::format("a sampling step in [{:g}, {:g}] s", kMinSampleStep, kMaxSampleStep);
 
 // Parses a whole token as a double (C locale strtod: accepts "-.64E-02", "0.0063").
 bool parseDouble(const std::string& token, double& x) {
@@ -85,9 +86,12 @@ std::shared_ptr<TabulatedAcceleration> readAt2(const std::string& path, const Ac
     std::smatch m;
     if (std::regex_search(lines[i], m, header)) {
       header_line = i;
+      errno = 0;
       npts = std::strtol(m[1].str().c_str(), nullptr, 10);
-      if (!parseDouble(m[2].str(), dt) || !(dt > 0.0))
-        throw InputError::AtLine(path, static_cast<int>(i + 1), fmt::format("DT = '{}' is not a time step > 0", m[2].str()));
+      if (errno == ERANGE) npts = 0;
+      if (!parseDouble(m[2].str(), dt) || !isSampleStep(dt))
+        throw InputError::AtLine(path, static_cast<int>(i + 1),
+                                 fmt::format("DT = '{}' is not {}", m[2].str(), kSampleStepExpected));
       if (npts <= 0)
         throw InputError::AtLine(path, static_cast<int>(i + 1), fmt::format("NPTS = {} is not a count > 0", m[1].str()));
       break;
@@ -97,7 +101,11 @@ std::shared_ptr<TabulatedAcceleration> readAt2(const std::string& path, const Ac
     throw InputError(path, "NPTS/DT header", "not found", "a header line like 'NPTS=  4000, DT=   .0100 SEC'");
 
   std::vector<double> values;
-  values.reserve(static_cast<std::size_t>(npts));
+  // NPTS is not trusted for the allocation (1e14 would throw bad_alloc): the file
+  // cannot hold more values than half its lines' characters.
+  std::size_t chars = 0;
+  for (std::size_t i = header_line + 1; i < lines.size(); ++i) chars += lines[i].size() + 1;
+  values.reserve(std::min(static_cast<std::size_t>(npts), chars / 2 + 1));
   std::size_t last_data_line = header_line;
   for (std::size_t i = header_line + 1; i < lines.size(); ++i) {
     const auto toks = tokens(lines[i]);
@@ -122,10 +130,13 @@ std::shared_ptr<TabulatedAcceleration> readAt2(const std::string& path, const Ac
 
 std::shared_ptr<TabulatedAcceleration> readPlainMotion(const std::string& path, const PlainFileOptions& options) {
   const auto motion_options = motionOptions(path, options);
-  if (options.dt && (!(*options.dt > 0.0) || !std::isfinite(*options.dt)))
-    throw InputError(path, "dt", fmt::format("{}", *options.dt), "a finite sampling step > 0 [s]");
+  if (options.dt && !isSampleStep(*options.dt))
+    throw InputError(path, "dt", fmt::format("{}", *options.dt), kSampleStepExpected);
   const std::vector<std::string> lines = readLines(path);
   std::vector<double> times, values;
+  std::size_t data_rows = 0, two_column_rows = 0;
+  bool increasing_first = true;
+  double previous_first = -1.0;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (isComment(lines[i])) continue;
     const int line = static_cast<int>(i + 1);
@@ -139,15 +150,30 @@ std::shared_ptr<TabulatedAcceleration> readPlainMotion(const std::string& path, 
       row.push_back(x);
     }
     if (options.dt) {
+      ++data_rows;
+      if (row.size() == 2) {
+        ++two_column_rows;
+        increasing_first = increasing_first && row[0] > previous_first && row[0] >= 0.0;
+        previous_first = row[0];
+      }
       values.insert(values.end(), row.begin(), row.end());
     } else {
-      if ((!times.empty() && !(row[0] > times.back())) || row[0] < 0.0)
-        throw InputError::AtLine(path, line, fmt::format("time {} is not after the previous one and >= 0", row[0]));
+      if ((!times.empty() && !(row[0] >= times.back() + kMinSampleStep)) || row[0] < 0.0 || row[0] > kMaxRecordTime)
+        throw InputError::AtLine(path, line,
+                                 fmt::format("time {} is not in [0, {:g}] s and at least {:g} s after the previous one",
+                                             row[0], kMaxRecordTime, kMinSampleStep));
       times.push_back(row[0]);
       values.push_back(row[1]);
     }
   }
   if (values.empty()) throw InputError(path, "values", "none", "at least one sample");
+  // With a dt the file is one column (several values a line allowed); a file of
+  // "t a" rows (first column increasing on every line) would be read as
+  // alternating times and accelerations: nonsense, so refused.
+  if (options.dt && times.empty() && two_column_rows >= 3 && two_column_rows == data_rows && increasing_first)
+    throw InputError(path, "dt", fmt::format("{}", *options.dt),
+                     "no \"dt\" for a two-column \"t a\" file (every line has two values and the first "
+                     "increases: the times would be read as accelerations); remove \"dt\" to read times and values");
   if (options.dt) return std::make_shared<TabulatedAcceleration>(*options.dt, std::move(values), motion_options);
   return std::make_shared<TabulatedAcceleration>(std::move(times), std::move(values), motion_options);
 }

@@ -11,7 +11,9 @@
 //
 // Plain files: one value per line (or several, read in order) with a sampling
 // step given in the options, or two columns "t a" per line (times strictly
-// increasing). Blank lines and lines starting with '#', '%' or '!' are skipped.
+// increasing, at least kMinSampleStep apart, at most kMaxRecordTime). A file
+// with a dt whose every line holds two values, the first increasing, is refused
+// (a two-column file given a dt by mistake). Blank lines and lines starting with '#', '%' or '!' are skipped.
 //
 // Units: values are multiplied by g [m/s^2] when `in_g` and then by `scale`.
 // Errors: InputError naming the file and the line (numbers from 1): a missing or
@@ -24,6 +26,14 @@
 #include "lib/ground/ground_motion_tabulated.hpp"
 
 namespace abut::inline io {
+
+// Admissible sampling steps [s] of a record (AT2 DT, a one-column file's dt, a
+// table's dt) and the admissible times of a two-column file (samples at least
+// kMinSampleStep apart): outside them the record is garbage (1e-300 squeezes it
+// into nothing, 1e300 stretches its first sample over the analysis).
+inline constexpr double kMinSampleStep = 1e-6;
+inline constexpr double kMaxSampleStep = 10.0;
+inline constexpr double kMaxRecordTime = 1e6;
 
 struct AccelerationFileOptions {
   bool in_g = true;          // values are in g (AT2 always is); false: already m/s^2

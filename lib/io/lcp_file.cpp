@@ -54,22 +54,25 @@ bool parseInt(const std::string& s, long& x) {
   return ec == std::errc() && ptr == s.data() + s.size();
 }
 
+// A token for a message: garbage (a binary file) can be one 64 MiB token.
+std::string excerpt(const std::string& token) { return token.size() <= 64 ? token : token.substr(0, 64) + "..."; }
+
 class TokenReader {
  public:
   TokenReader(const std::string& text, std::string source) : text_(text), tokens_(tokenize(text)), source_(std::move(source)) {}
 
-  long integer(const std::string& field, long lo, long hi) {
-    const Token& t = next(field, fmt::format("an integer in [{}, {}]", lo, hi));
+  long integer(const std::string& field, long lo, long hi, const std::string& expected = "") {
+    const std::string what = expected.empty() ? fmt::format("an integer in [{}, {}]", lo, hi) : expected;
+    const Token& t = next(field, what);
     long x = 0;
-    if (!parseInt(t.text, x) || x < lo || x > hi)
-      throw error(t.line, field, t.text, fmt::format("an integer in [{}, {}]", lo, hi));
+    if (!parseInt(t.text, x) || x < lo || x > hi) throw error(t.line, field, excerpt(t.text), what);
     return x;
   }
 
   double real(const std::string& field) {
     const Token& t = next(field, "a finite real number");
     double x = 0;
-    if (!parseDouble(t.text, x)) throw error(t.line, field, t.text, "a finite real number");
+    if (!parseDouble(t.text, x)) throw error(t.line, field, excerpt(t.text), "a finite real number");
     return x;
   }
 
@@ -99,9 +102,10 @@ class TokenReader {
   size_t pos_ = 0;
 };
 
-// Size limits: far beyond any interface LCP, small enough to reject garbage sizes
-// before allocating.
-constexpr long kMaxOrder = 100000;
+// How to raise the order limit, for the messages.
+std::string orderExpected(const LcpReadLimits& limits) {
+  return fmt::format("an integer in [1, {}] (the order limit; raise it with abut lcp --max-order)", limits.max_order);
+}
 
 void readSbm(TokenReader& r, long n, Matrix& M) {
   const long nbblocks = r.integer("nbblocks", 0, n * n);
@@ -145,10 +149,20 @@ void readSbm(TokenReader& r, long n, Matrix& M) {
   }
 }
 
-std::string slurp(std::istream& in) {
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+// The whole stream, refused past limits.max_bytes (read in chunks: an endless
+// stream stops there).
+std::string slurp(std::istream& in, const std::string& source, const LcpReadLimits& limits) {
+  std::string text;
+  char buffer[1 << 16];
+  while (in) {
+    in.read(buffer, sizeof buffer);
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > limits.max_bytes)
+      throw InputError(source, "file", fmt::format("more than {} bytes", limits.max_bytes),
+                       fmt::format("a problem file of at most {:g} MiB (raise the limit with abut lcp --max-file-mb)",
+                                   static_cast<double>(limits.max_bytes) / (1 << 20)));
+  }
+  return text;
 }
 
 }  // namespace
@@ -167,11 +181,11 @@ LcpFileFormat parseLcpFormat(const std::string& text, const std::string& source,
   throw InputError(source, field, text, "siconos or plain");
 }
 
-LcpProblem parseSiconosLcp(std::istream& in, const std::string& source) {
-  const std::string text = slurp(in);
+LcpProblem parseSiconosLcp(std::istream& in, const std::string& source, const LcpReadLimits& limits) {
+  const std::string text = slurp(in, source, limits);
   TokenReader r(text, source);
   LcpProblem p;
-  const long n = r.integer("n (problem size)", 1, kMaxOrder);
+  const long n = r.integer("n (problem size)", 1, limits.max_order, orderExpected(limits));
   const long storage = r.integer("storageType (0 dense, 1 sparse block)", 0, 2);
   if (storage == 2) throw r.error(r.lastLine(), "storageType", "2", "0 (dense) or 1 (sparse block); 2 (sparse) is not supported");
   r.integer("size0 (rows of M)", n, n);
@@ -190,10 +204,11 @@ LcpProblem parseSiconosLcp(std::istream& in, const std::string& source) {
   return p;
 }
 
-LcpProblem parsePlainLcp(std::istream& in, const std::string& source) {
+LcpProblem parsePlainLcp(std::istream& in, const std::string& source, const LcpReadLimits& limits) {
+  std::istringstream text(slurp(in, source, limits));
   std::vector<std::pair<int, std::vector<std::string>>> lines;  // (line number, fields)
   std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
+  for (int number = 1; std::getline(text, line); ++number) {
     std::istringstream ls(line);
     std::vector<std::string> fields;
     for (std::string f; ls >> f;) fields.push_back(f);
@@ -206,15 +221,15 @@ LcpProblem parsePlainLcp(std::istream& in, const std::string& source) {
   if (lines.empty()) throw err(1, "n", "<end of file>", "the problem size n on the first line");
   const auto& [ln0, first] = lines.front();
   long n = 0;
-  if (first.size() != 1 || !parseInt(first[0], n) || n < 1 || n > kMaxOrder)
-    throw err(ln0, "n", first[0] + (first.size() > 1 ? " ..." : ""), fmt::format("one integer in [1, {}]", kMaxOrder));
+  if (first.size() != 1 || !parseInt(first[0], n) || n < 1 || n > limits.max_order)
+    throw err(ln0, "n", excerpt(first[0]) + (first.size() > 1 ? " ..." : ""), "alone on its line " + orderExpected(limits));
   if (static_cast<long>(lines.size()) < n + 2) {
     const int ln = lines.back().first;
     throw err(ln, static_cast<long>(lines.size()) < n + 1 ? fmt::format("row {} of M", lines.size() - 1) : "q",
               "<end of file>", fmt::format("{} rows of M and a line with q", n));
   }
   if (static_cast<long>(lines.size()) > n + 2)
-    throw err(lines[static_cast<size_t>(n + 2)].first, "after q", lines[static_cast<size_t>(n + 2)].second[0], "the end of the file");
+    throw err(lines[static_cast<size_t>(n + 2)].first, "after q", excerpt(lines[static_cast<size_t>(n + 2)].second[0]), "the end of the file");
   LcpProblem p;
   p.M.resize(n, n);
   p.q.resize(n);
@@ -225,7 +240,7 @@ LcpProblem parsePlainLcp(std::istream& in, const std::string& source) {
     for (long j = 0; j < n; ++j) {
       double x = 0;
       if (!parseDouble(fields[static_cast<size_t>(j)], x))
-        throw err(ln, fmt::format("{} entry {}", what, j), fields[static_cast<size_t>(j)], "a finite real number");
+        throw err(ln, fmt::format("{} entry {}", what, j), excerpt(fields[static_cast<size_t>(j)]), "a finite real number");
       store(j, x);
     }
   };
@@ -234,11 +249,11 @@ LcpProblem parsePlainLcp(std::istream& in, const std::string& source) {
   return p;
 }
 
-LcpProblem readLcpFile(const std::string& path, std::optional<LcpFileFormat> format) {
-  std::ifstream in(path);
+LcpProblem readLcpFile(const std::string& path, std::optional<LcpFileFormat> format, const LcpReadLimits& limits) {
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "file", path, "a readable file");
   const LcpFileFormat f = format ? *format : lcpFormatFromExtension(path);
-  return f == LcpFileFormat::kSiconos ? parseSiconosLcp(in, path) : parsePlainLcp(in, path);
+  return f == LcpFileFormat::kSiconos ? parseSiconosLcp(in, path, limits) : parsePlainLcp(in, path, limits);
 }
 
 void writePlainLcp(std::ostream& out, const Matrix& M, const Vector& q) {

@@ -18,6 +18,12 @@
 // '#' are skipped; anything else after q is an error.
 //
 // Errors are InputError naming the file, the line and the field.
+//
+// Limits (LcpReadLimits), checked before anything is allocated: the order n (M
+// is n x n dense: 2000 is 32 MB) and the file size (read at most that many bytes:
+// `abut lcp /dev/urandom` is refused, not read for ever). `abut lcp --max-order N
+// --max-file-mb M` raises them.
+#include <cstdint>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -34,6 +40,11 @@ struct LcpProblem {
   std::string remark;  // Siconos: the text after q (trimmed); plain: empty
 };
 
+struct LcpReadLimits {
+  long max_order = 2000;                                // largest n accepted, >= 1
+  std::uintmax_t max_bytes = std::uintmax_t{64} << 20;  // largest file accepted [bytes]
+};
+
 // ".dat" -> kSiconos, anything else -> kPlain.
 LcpFileFormat lcpFormatFromExtension(const std::string& path);
 
@@ -41,11 +52,12 @@ LcpFileFormat lcpFormatFromExtension(const std::string& path);
 LcpFileFormat parseLcpFormat(const std::string& text, const std::string& source, const std::string& field);
 
 // Reads a file; without `format`, it is taken from the extension.
-LcpProblem readLcpFile(const std::string& path, std::optional<LcpFileFormat> format = std::nullopt);
+LcpProblem readLcpFile(const std::string& path, std::optional<LcpFileFormat> format = std::nullopt,
+                       const LcpReadLimits& limits = {});
 
 // The parsers; `source` names the input in errors.
-LcpProblem parseSiconosLcp(std::istream& in, const std::string& source);
-LcpProblem parsePlainLcp(std::istream& in, const std::string& source);
+LcpProblem parseSiconosLcp(std::istream& in, const std::string& source, const LcpReadLimits& limits = {});
+LcpProblem parsePlainLcp(std::istream& in, const std::string& source, const LcpReadLimits& limits = {});
 
 // Writes the plain format (17 significant digits: reads back exactly).
 void writePlainLcp(std::ostream& out, const Matrix& M, const Vector& q);

@@ -2,7 +2,9 @@
 // (docs/scene-format.md). The model part (structures) is lib/io/scene_file_model.cpp.
 #include "lib/io/scene_file.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <regex>
 #include <fmt/format.h>
 
 #include "contact/lcp_solvers.hpp"
@@ -12,6 +14,7 @@
 #include "lib/ground/ground_motion_tabulated.hpp"
 #include "lib/io/scene_file_model.hpp"
 #include "lib/io/law_spec.hpp"
+#include "lib/scene/run_size.hpp"
 
 namespace abut::inline io {
 
@@ -49,7 +52,7 @@ AttachPoint ReadAttachPoint(ObjectReader& r, const ModelNames& names) {
     const std::string id = StringAt(s, r.source(), r.pointer("slab"));
     const auto it = names.slabs.find(id);
     if (it == names.slabs.end()) r.fail("slab", "the id of a slab defined in \"structures\"");
-    p = AttachPoint::OnSlab(it->second, r.vec3("point"));
+    p = AttachPoint::OnSlab(it->second, r.point("point"));
   }
   r.Finish();
   return p;
@@ -97,9 +100,8 @@ PairSpec ReadPair(ObjectReader& r, const ModelNames& names) {
   return p;
 }
 
-void ReadInterfaces(ObjectReader& root, const ModelNames& names, Scene& scene) {
+void ReadInterfaces(ObjectReader& root, ModelNames& names, Scene& scene) {
   const json& interfaces = root.array("interfaces", kEmptyArray);
-  std::set<std::string> pair_names;
   for (std::size_t i = 0; i < interfaces.size(); ++i) {
     ObjectReader r(interfaces[i], root.source(), Pointer(root.pointer("interfaces"), i));
     InterfaceSpec spec;
@@ -111,8 +113,7 @@ void ReadInterfaces(ObjectReader& root, const ModelNames& names, Scene& scene) {
       PairSpec p = ReadPair(pr, names);
       // The runner's default name for an unnamed pair.
       const std::string name = p.name.empty() ? fmt::format("{}/{}", spec.name, j + 1) : p.name;
-      if (!pair_names.insert(name).second)
-        FailAt(root.source(), Pointer(pr.pointer(), "name"), name, "a pair name not used by another pair");
+      names.Claim(name, root.source(), Pointer(pr.pointer(), "name"));
       spec.pairs.push_back(std::move(p));
     }
     r.Finish();
@@ -183,7 +184,9 @@ GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& 
       o.in_g = r.boolean("in_g", false);
       if (r.has("dt")) {
         o.dt = r.number("dt");
-        r.check(*o.dt > 0.0, "dt", "the sampling step > 0 [s] of a one-column file");
+        r.check(*o.dt >= kMinSampleStep && *o.dt <= kMaxSampleStep, "dt",
+                fmt::format("the sampling step in [{:g}, {:g}] s of a one-column file", kMinSampleStep,
+                            kMaxSampleStep));
       }
       ReadFileOptions(r, o, path.filename().string());
       motion = GuardInput(r.source(), file_field, file_value, [&] { return readPlainMotion(path.string(), o); });
@@ -198,11 +201,17 @@ GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& 
     if (r.has("dt") == r.has("times")) r.fail("dt", "either \"dt\" (equally spaced samples) or \"times\"");
     if (r.has("dt")) {
       const double dt = r.number("dt");
-      r.check(dt > 0.0, "dt", "a sampling step > 0 [s]");
+      r.check(dt >= kMinSampleStep && dt <= kMaxSampleStep, "dt",
+              fmt::format("a sampling step in [{:g}, {:g}] s", kMinSampleStep, kMaxSampleStep));
       motion = GuardInput(r.source(), r.pointer("values"), r.value().at("values"),
                           [&] { return std::make_shared<TabulatedAcceleration>(dt, values, o); });
     } else {
       const std::vector<double> times = r.numbers("times", static_cast<int>(values.size()));
+      for (std::size_t i = 0; i < times.size(); ++i)
+        if (times[i] < 0.0 || times[i] > kMaxRecordTime || (i > 0 && !(times[i] >= times[i - 1] + kMinSampleStep)))
+          FailAt(r.source(), Pointer(r.pointer("times"), i), r.value().at("times")[i],
+                 fmt::format("a time in [0, {:g}] s at least {:g} s after the previous one", kMaxRecordTime,
+                             kMinSampleStep));
       motion = GuardInput(r.source(), r.pointer("times"), r.value().at("times"),
                           [&] { return std::make_shared<TabulatedAcceleration>(times, values, o); });
     }
@@ -264,9 +273,13 @@ void ReadAnalysis(ObjectReader& a, AnalysisSpec& spec) {
           "a fraction of dt in [0, 0.5)");
   t.max_events_per_step = a.integer("max_events_per_step", t.max_events_per_step);
   a.check(t.max_events_per_step >= 1, "max_events_per_step", "an integer >= 1");
+  t.max_steps = a.integer("max_steps", static_cast<int>(t.max_steps));
+  a.check(t.max_steps >= 1, "max_steps", "a step limit >= 1 (at most 1e9)");
   t.divergence_limit = a.number("divergence_limit", t.divergence_limit);
   a.check(t.divergence_limit > 0.0, "divergence_limit", "a displacement limit > 0 [m, rad]");
   spec.lcp_solver = a.choice("lcp_solver", contact::lcpSolverNames(), spec.lcp_solver);
+  spec.max_law_segments = a.integer("max_law_segments", spec.max_law_segments);
+  a.check(spec.max_law_segments >= 1, "max_law_segments", "a limit >= 1 on the segments of a normal law");
   if (a.has("contact")) {
     ObjectReader c = a.object("contact");
     ReadContactOptions(c, spec.contact);
@@ -278,7 +291,49 @@ void ReadOutput(ObjectReader& o, OutputSpec& spec) {
   spec.record_history = o.boolean("history", spec.record_history);
   spec.history_interval = o.number("history_interval", spec.history_interval);
   o.check(spec.history_interval >= 0.0, "history_interval", "a sampling interval >= 0 [s] (0 = every step)");
+  spec.max_history_values = o.number("max_history_values", spec.max_history_values);
+  o.check(spec.max_history_values >= 1.0, "max_history_values", "a limit >= 1 on history rows x columns");
   o.Finish();
+}
+
+// The run's size against its limits, before anything runs (lib/scene/run_size.hpp).
+void CheckRunSize(const json& document, const std::string& source, const Scene& scene) {
+  const TransientOptions& t = scene.analysis.transient;
+  // The value as written (the default when the field is absent).
+  const auto at = [&](const std::string& pointer, double fallback) {
+    const json::json_pointer p(pointer);
+    return document.contains(p) ? document.at(p) : json(fallback);
+  };
+  if (!(NominalSteps(t) <= static_cast<double>(t.max_steps))) {
+    // Name the field that is out of all proportion: a duration beyond an hour, else dt.
+    const std::string field = t.duration > 3600.0 ? "/analysis/duration" : "/analysis/dt";
+    FailAt(source, field, at(field, 0.0),
+           fmt::format("at most {} steps of dt over the duration (dt = {:g} s, duration = {:g} s give {:.3g}); "
+                       "raise the limit with \"max_steps\" in \"analysis\" or abut run --max-steps",
+                       t.max_steps, t.dt, t.duration, NominalSteps(t)));
+  }
+  for (std::size_t i = 0; i < scene.interfaces.size(); ++i)
+    for (std::size_t j = 0; j < scene.interfaces[i].pairs.size(); ++j) {
+      const int segments = scene.interfaces[i].pairs[j].normal_law->piecewise().numKinks();
+      if (segments > scene.analysis.max_law_segments) {
+        const std::string field = fmt::format("/interfaces/{}/pairs/{}/normal_law", i, j);
+        FailAt(source, field, document.at(json::json_pointer(field)),
+               fmt::format("a normal law of at most {} segments (this one has {}: each is an unknown of the "
+                           "per-step LCP); raise the limit with \"max_law_segments\" in \"analysis\" or abut run "
+                           "--max-law-segments",
+                           scene.analysis.max_law_segments, segments));
+      }
+    }
+  const OutputSpec& o = scene.output;
+  if (o.record_history && !EvenHistoryInterval(o.history_interval, t.dt))
+    FailAt(source, "/output/history_interval", at("/output/history_interval", o.history_interval),
+           fmt::format("0, at most dt or a whole multiple of dt = {:g} s (else the rows are unevenly spaced)", t.dt));
+  if (!(HistoryValues(scene, t.dt) <= o.max_history_values))
+    FailAt(source, "/output/history_interval", at("/output/history_interval", o.history_interval),
+           fmt::format("a history of at most {:g} values (this one has {:g} rows x {:g} columns); sample less "
+                       "often, set \"history\": false, or raise \"max_history_values\" in \"output\" or abut run "
+                       "--max-history-values",
+                       o.max_history_values, HistoryRows(scene, t.dt), HistoryColumns(scene)));
 }
 
 void ReadAssembly(ObjectReader& r, const ModelNames& names, AssemblyOptions& o) {
@@ -341,7 +396,7 @@ Scene ParseScene(const json& document, const std::string& source, const std::fil
   if (const json* d = root.optional("description"))
     if (!d->is_string()) root.fail("description", "a string (free text)");
 
-  const ModelNames names = scene_file::ReadModel(root, scene);
+  ModelNames names = scene_file::ReadModel(root, scene);
   // The structures' own "damping" (read with the model) overrides the global one.
   if (root.has("damping")) {
     ObjectReader d = root.object("damping");
@@ -370,6 +425,7 @@ Scene ParseScene(const json& document, const std::string& source, const std::fil
     ReadOutput(o, scene.output);
   }
   root.Finish();
+  CheckRunSize(document, source, scene);
   return scene;
 }
 
@@ -378,6 +434,35 @@ Scene ReadSceneFile(const std::string& path, const SceneOverrides& overrides) {
   ApplySceneOverrides(document, overrides, path);
   const std::filesystem::path folder = std::filesystem::absolute(std::filesystem::path(path)).parent_path();
   return ParseScene(document, path, folder);
+}
+
+}  // namespace abut::io
+
+namespace abut::inline io {
+
+InputError SceneFileError(const InputError& error, const std::string& path) {
+  std::string pointer = "/";
+  const std::string& field = error.field();
+  std::smatch m;
+  static const std::regex structure(R"(^structure '(.*)'$)"), item(R"(\[(\d+)\])");
+  if (std::regex_match(field, m, structure)) {
+    try {  // the document read again: this is the error path only
+      const json document = LoadJsonFile(path);
+      const json& all = document.at("structures");
+      for (std::size_t k = 0; k < all.size(); ++k)
+        if (all[k].is_object() && all[k].value("name", std::string()) == m[1].str()) pointer = Pointer("/structures", k);
+    } catch (const std::exception&) {
+    }
+  } else if (field.rfind("interfaces[", 0) == 0 || field.rfind("analysis.", 0) == 0) {
+    pointer = "/" + std::regex_replace(field, item, "/$1");
+    std::replace(pointer.begin(), pointer.end(), '.', '/');
+  }
+  // The lower layer's expectation: its message after "; expected " (its source,
+  // "<api>", means nothing to the user of a file).
+  const std::string what = error.what();
+  const auto at = what.find("; expected ");
+  const std::string expected = at == std::string::npos ? what : what.substr(at + 11);
+  return InputError(path, pointer, error.value(), fmt::format("{} ({})", expected, field));
 }
 
 }  // namespace abut::io

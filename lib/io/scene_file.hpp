@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/core/errors.hpp"
 #include "lib/scene/scene.hpp"
 
 namespace abut::inline io {
@@ -52,5 +53,23 @@ Scene ParseScene(const nlohmann::json& document, const std::string& source, cons
 
 // Reads, overrides and parses a scene file.
 Scene ReadSceneFile(const std::string& path, const SceneOverrides& overrides = {});
+
+// An InputError the model layers raised (source "<api>") while preparing or
+// running a scene read from the file `path`, as one naming that file and the
+// field of the document: "structure 'B'" -> /structures/<k of B>,
+// "interfaces[0].pairs[1].a" -> /interfaces/0/pairs/1/a, anything else -> "/".
+InputError SceneFileError(const InputError& error, const std::string& path);
+
+// Runs f() (preparing or running the scene of file `path`), translating its
+// "<api>" InputErrors by SceneFileError().
+template <class F>
+auto GuardSceneFile(const std::string& path, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    if (e.source() != "<api>") throw;
+    throw SceneFileError(e, path);
+  }
+}
 
 }  // namespace abut::io

@@ -80,7 +80,7 @@ class StructureReader {
     if (names_.structures.count(name) > 0) s.fail("name", "a structure name not used by another structure");
     structure_ = domain_.AddStructure(name);
     names_.structures.emplace(name, structure_);
-    if (s.has("reference_point")) domain_.SetReferencePoint(structure_, s.vec3("reference_point"));
+    if (s.has("reference_point")) domain_.SetReferencePoint(structure_, s.point("reference_point"));
 
     const json& nodes = s.array("nodes");
     if (nodes.empty()) s.fail("nodes", "at least one node");
@@ -111,8 +111,8 @@ class StructureReader {
 
   void ReadNode(ObjectReader& n) {
     const std::string id = n.string("id");
-    if (node_info_.count(id) > 0) n.fail("id", "a node id not used by another node (ids are unique in the scene)");
-    const Vec3 xyz = n.vec3("xyz");
+    names_.Claim(id, source_, n.pointer("id"));
+    const Vec3 xyz = n.point("xyz");
     const int ndof = n.integer("ndof", 6);
     n.check(ndof == 3 || ndof == 6, "ndof", "3 (2D frame in the x-y plane: ux, uy, rz) or 6 (3D)");
     const NodeId node = domain_.AddNode(structure_, xyz, ndof);
@@ -173,7 +173,7 @@ class StructureReader {
   void NameElement(ObjectReader& r, elements::Element& e) {
     if (!r.has("id")) return;
     const std::string id = r.string("id");
-    if (!element_ids_.insert(id).second) r.fail("id", "an element id not used by another element");
+    names_.Claim(id, source_, r.pointer("id"));
     e.SetName(id);
   }
 
@@ -237,7 +237,7 @@ class StructureReader {
 
   void ReadSlab(ObjectReader& r) {
     const std::string id = r.string("id");
-    if (names_.slabs.count(id) > 0) r.fail("id", "a slab id not used by another slab");
+    names_.Claim(id, source_, r.pointer("id"));
     const json& slaves_json = r.array("slaves");
     if (slaves_json.empty()) r.fail("slaves", "at least one slave node id");
     std::vector<NodeId> slaves;
@@ -253,7 +253,7 @@ class StructureReader {
     if (m.is_string() && m.get<std::string>() == "centroid")
       master = centroid;
     else if (m.is_array())
-      master = r.vec3("master");
+      master = r.point("master");
     else
       r.fail("master", "the master point [x, y, z] or \"centroid\" (of the slave nodes)");
     const double mass = r.number("mass", 0.0);
@@ -273,10 +273,18 @@ class StructureReader {
   std::string source_;
   StructureId structure_;
   std::map<std::string, NodeInfo> node_info_;
-  std::set<std::string> element_ids_;
 };
 
 }  // namespace
+
+void ModelNames::Claim(const std::string& id, const std::string& source, const std::string& pointer) {
+  const auto [it, added] = ids.emplace(id, pointer);
+  if (!added)
+    FailAt(source, pointer, id,
+           fmt::format("an id not used elsewhere (ids of nodes, slabs, elements and pairs are unique in the scene; "
+                       "this one is taken at {})",
+                       it->second));
+}
 
 ModelNames ReadModel(ObjectReader& root, Scene& scene) {
   ModelNames names;

@@ -4,6 +4,7 @@
 // structure damping) into Scene::domain, and the damping models. Used by
 // lib/io/scene_file.cpp; not a public entry point.
 #include <map>
+#include <set>
 #include <string>
 
 #include "lib/model/damping.hpp"
@@ -17,6 +18,12 @@ struct ModelNames {
   std::map<std::string, NodeId> nodes;
   std::map<std::string, SlabId> slabs;
   std::map<std::string, StructureId> structures;
+  // Every node, slab and element id and pair name: ids are unique across kinds
+  // (docs/scene-format.md), so "A1" cannot name both a node and a frame.
+  std::map<std::string, std::string> ids;  // id -> the JSON pointer that defined it
+
+  // Records `id` defined at `pointer`; InputError(source, pointer, id) when it is taken.
+  void Claim(const std::string& id, const std::string& source, const std::string& pointer);
 };
 
 // Reads root["sections"] and root["structures"] into scene.domain (and

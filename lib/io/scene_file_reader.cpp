@@ -1,11 +1,11 @@
 #include "lib/io/scene_file_reader.hpp"
 
+#include "lib/io/input_file.hpp"
 #include "lib/io/json_excerpt.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
-#include <fstream>
-#include <sstream>
 
 #include "lib/core/errors.hpp"
 
@@ -39,6 +39,8 @@ void FailAt(const std::string& source, const std::string& pointer, const json& v
 namespace {
 
 // Tracks the JSON pointer of the parser's position to report repeated keys.
+constexpr std::size_t kMaxJsonDepth = 64;
+
 struct Frame {
   bool is_array = false;
   long index = -1;  // array: index of the current item
@@ -53,6 +55,16 @@ std::string PointerOf(const std::vector<Frame>& stack, std::size_t depth) {
   return p;
 }
 
+// The pointer of the item the parser is reading (the next item of an array, the
+// value of the last key of an object).
+std::string CurrentPointer(const std::vector<Frame>& stack) {
+  if (stack.empty()) return "";
+  const std::string p = PointerOf(stack, stack.size() - 1);
+  const Frame& top = stack.back();
+  if (top.is_array) return Pointer(p, static_cast<std::size_t>(top.index + 1));
+  return top.key.empty() ? p : Pointer(p, top.key);
+}
+
 }  // namespace
 
 json ParseJsonText(const std::string& text, const std::string& source) {
@@ -60,15 +72,22 @@ json ParseJsonText(const std::string& text, const std::string& source) {
   auto item = [&stack]() {
     if (!stack.empty() && stack.back().is_array) ++stack.back().index;
   };
+  // Refused here, so that nothing after the parser (a copy, a comparison, a
+  // message) can recurse on a value nested deeper than any scene needs.
+  auto open = [&](bool is_array) {
+    if (stack.size() >= kMaxJsonDepth)
+      throw InputError(source, CurrentPointer(stack), fmt::format("nesting deeper than {}", kMaxJsonDepth),
+                       fmt::format("JSON nested at most {} levels deep (a scene needs fewer than 10)", kMaxJsonDepth));
+    item();
+    stack.push_back(Frame{is_array, -1, {}, {}});
+  };
   json::parser_callback_t callback = [&](int, json::parse_event_t event, json& parsed) {
     switch (event) {
       case json::parse_event_t::object_start:
-        item();
-        stack.push_back(Frame{});
+        open(false);
         break;
       case json::parse_event_t::array_start:
-        item();
-        stack.push_back(Frame{true, -1, {}, {}});
+        open(true);
         break;
       case json::parse_event_t::object_end:
       case json::parse_event_t::array_end:
@@ -78,7 +97,7 @@ json ParseJsonText(const std::string& text, const std::string& source) {
         Frame& f = stack.back();
         f.key = parsed.get<std::string>();
         if (!f.keys.insert(f.key).second)
-          throw InputError(source, Pointer(PointerOf(stack, stack.size() - 1), f.key), f.key,
+          throw InputError(source, Pointer(PointerOf(stack, stack.size() - 1), f.key), jsonExcerpt(json(f.key)),
                            "each key at most once in an object (this one is repeated)");
         break;
       }
@@ -90,12 +109,22 @@ json ParseJsonText(const std::string& text, const std::string& source) {
   };
   try {
     return json::parse(text, callback, /*allow_exceptions=*/true, /*ignore_comments=*/false);
-  } catch (const json::parse_error& e) {
-    // e.what() reads "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
+  } catch (const json::exception& e) {
+    // parse_error ("[json.exception.parse_error.101] parse error at line 3, column 5: ...") and
+    // out_of_range (406: a number like 1e400 that overflows a double) alike: the
+    // pointer is where the parser stopped (the item being read).
     std::string what = e.what();
     const auto pos = what.find("] ");
     if (pos != std::string::npos) what = what.substr(pos + 2);
-    throw InputError(source, "(document)", fmt::format("byte {}", e.byte), "valid JSON: " + what);
+    const std::string pointer = CurrentPointer(stack);
+    const auto* parse = dynamic_cast<const json::parse_error*>(&e);
+    std::string value = parse != nullptr ? fmt::format("byte {}", parse->byte) : std::string("a number");
+    // out_of_range 406 reads "number overflow parsing '1e400'": the token is the value.
+    const auto open_quote = what.find("parsing '"), close_quote = what.rfind('\'');
+    if (parse == nullptr && open_quote != std::string::npos && close_quote > open_quote + 9)
+      value = what.substr(open_quote + 9, std::min<std::size_t>(close_quote - open_quote - 9, 64));
+    throw InputError(source, pointer.empty() ? "/" : pointer, value,
+                     parse != nullptr ? "valid JSON: " + what : "a number within the range of a double (" + what + ")");
   }
 }
 
@@ -103,11 +132,7 @@ json LoadJsonFile(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(path, "(file)", path, "an existing, readable JSON file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "(file)", path, "a readable JSON file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ParseJsonText(ss.str(), path);
+  return ParseJsonText(ReadInputFile(path), path);
 }
 
 // ------------------------------------------------------------------ ObjectReader
@@ -198,6 +223,15 @@ std::string ObjectReader::choice(const std::string& key, const std::vector<std::
 Vec3 ObjectReader::vec3(const std::string& key) {
   const json& j = required(key, "a vector [x, y, z] of 3 finite numbers");
   return Vec3At(j, source_, pointer(key));
+}
+
+Vec3 ObjectReader::point(const std::string& key) {
+  const Vec3 p = vec3(key);
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(p(i)) > kMaxCoordinate)
+      FailAt(source_, Pointer(pointer(key), static_cast<std::size_t>(i)), value_.at(key)[static_cast<std::size_t>(i)],
+             fmt::format("a coordinate within +-{:g} m", kMaxCoordinate));
+  return p;
 }
 
 std::vector<double> ObjectReader::numbers(const std::string& key, int size) {

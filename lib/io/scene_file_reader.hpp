@@ -27,6 +27,9 @@
 
 namespace abut::inline io {
 
+// [m] the largest coordinate a point may have: 1000 km, far beyond any city.
+inline constexpr double kMaxCoordinate = 1e6;
+
 // pointer + "/" + key with '~' -> "~0" and '/' -> "~1" (RFC 6901).
 std::string Pointer(const std::string& pointer, const std::string& key);
 std::string Pointer(const std::string& pointer, std::size_t index);
@@ -75,6 +78,9 @@ class ObjectReader {
   std::string choice(const std::string& key, const std::vector<std::string>& choices, const std::string& fallback);
   // [x, y, z] of finite numbers.
   Vec3 vec3(const std::string& key);
+  // A point [x, y, z] [m], each coordinate within +-kMaxCoordinate (a coordinate
+  // of 1e308 makes the base torque about it infinite).
+  Vec3 point(const std::string& key);
   // An array of finite numbers; `size` >= 0 demands that many.
   std::vector<double> numbers(const std::string& key, int size = -1);
   // A JSON array (possibly empty) / an optional one (empty when absent).
@@ -119,7 +125,10 @@ auto GuardInput(const std::string& source, const std::string& pointer, const nlo
     return f();
   } catch (const InputError& e) {
     if (e.source() == source) throw;
-    FailAt(source, pointer, value, std::string("a value the model accepts: ") + e.what());
+    // "<api>: " names no file: the message then starts at the field.
+    std::string what = e.what();
+    if (e.source() == "<api>") what = what.substr(7);
+    FailAt(source, pointer, value, "a value the model accepts: " + what);
   }
 }
 

@@ -20,7 +20,9 @@ void EnvelopeRecorder::Record(const StepSample& sample) {
   for (std::size_t i = 0; i < values_.size(); ++i) {
     const double q = values_[i](sample);
     auto& e = extremes_[i];
-    if (std::abs(q) > e.peak) {
+    // A NaN fails every comparison: it would vanish from the envelope, so the
+    // first non-finite value becomes the peak and stays (NaN > x is never true).
+    if (std::abs(q) > e.peak || (!std::isfinite(q) && std::isfinite(e.peak))) {
       e.peak = std::abs(q);
       e.time = sample.t;
     }

@@ -16,7 +16,7 @@ namespace abut::inline recorders {
 
 struct Envelope {
   std::string name, unit;
-  double peak = 0.0;       // max |q|
+  double peak = 0.0;       // max |q| (non-finite from the first non-finite value on)
   double time = 0.0;       // when it occurs [s]
   double max = 0.0, min = 0.0;
 };

@@ -65,11 +65,18 @@ struct AnalysisSpec {
   TransientOptions transient;  // dt, duration, step control, event tolerance
   std::string lcp_solver = "lemke";
   contact::ContactProblem::Options contact;
+  // Each segment of a pair's normal law is an unknown of the per-step LCP (dense):
+  // a law with more segments than this is refused before the run (a 100000-point
+  // curve would take gigabytes).
+  int max_law_segments = 500;
 };
 
 struct OutputSpec {
-  double history_interval = 0.002;  // [s], 0 = every step; a multiple of dt in practice
+  double history_interval = 0.002;  // [s], 0 or <= dt = every step, else a multiple of dt
   bool record_history = true;
+  // History rows x columns beyond this are refused before the run (lib/scene/run_size.hpp):
+  // 2e7 values are 160 MB in memory and about 300 MB of history.csv.
+  double max_history_values = 2e7;
 };
 
 struct Scene {

@@ -296,6 +296,14 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
       pr.contact_time = tracker.contactTime(j);
       result.pairs.push_back(std::move(pr));
     }
+  // The displacements are checked every step (divergence_limit), but a quantity
+  // derived from them can still overflow (a base torque about a point 1e300 m
+  // away): a non-finite peak is a numerical failure, never a result.
+  for (const Envelope& e : envelopes.envelopes())
+    if (!std::isfinite(e.peak) || !std::isfinite(e.max) || !std::isfinite(e.min))
+      throw NumericalError(fmt::format("scene '{}': the peak of {} is not finite ({}, reached at t = {:g} s); the "
+                                       "model's numbers overflow (check masses, stiffnesses and coordinates)",
+                                       scene_.name, e.name, e.peak, e.time));
   return result;
 }
 

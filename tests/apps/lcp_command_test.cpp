@@ -89,5 +89,15 @@ TEST(LcpCommand, BadInputExitsTwo) {
   EXPECT_EQ(run({"lcp", "--help"}).code, 0);
 }
 
+TEST(LcpCommand, AnEndlessFileIsRefusedAtTheSizeLimit) {
+  // `abut lcp /dev/urandom` read for ever (1.8 GB and growing).
+  const CliRun r = run({"lcp", "/dev/urandom", "--max-file-mb", "1"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("/dev/urandom: field 'file' has value 'more than 1048576 bytes'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--max-file-mb"), std::string::npos) << r.err;
+  EXPECT_EQ(run({"lcp", siconos("lcp_ortiz.dat"), "--max-order", "3"}).code, 2);  // n = 4
+  EXPECT_EQ(run({"lcp", siconos("lcp_ortiz.dat"), "--max-order", "4"}).code, 0);
+}
+
 }  // namespace
 }  // namespace abut::cli

@@ -163,14 +163,15 @@ TEST_F(RunCommand, BadArgumentsAreExitTwo) {
   EXPECT_NE(help.out.find("--step-control"), std::string::npos);
 }
 
-// --tolerance: step doubling from --initial-dt 20 ms (T_A = 0.31 s, so dt0/T ~ 0.06:
-// coarse enough that the estimate matters) on the first 1.5 s, which hold the
-// three impacts of the oscillators.
+// --tolerance: step doubling from --initial-dt 16 ms (T_A = 0.31 s, so dt0/T ~ 0.05:
+// coarse enough that the estimate matters; 2 ms history rows: every halving of
+// 16 ms divides them evenly, 20 ms would not at 1.25 ms) on the first 1.5 s, which
+// hold the three impacts of the oscillators.
 TEST_F(RunCommand, ToleranceChoosesTheStepAndReportsTheEstimatedError) {
-  constexpr double kTolerance = 1e-2, kInitialDt = 0.02, kDuration = 1.5;
+  constexpr double kTolerance = 1e-2, kInitialDt = 0.016, kDuration = 1.5;
   const fs::path out = root_ / "tol";
   const Outcome r = Run({"run", kOscillators, "--out", out.string(), "--duration", "1.5", "--tolerance", "1e-2",
-                         "--initial-dt", "0.02"});
+                         "--initial-dt", "0.016"});
   ASSERT_EQ(r.code, 0) << r.err;
   const json s = ReadJson(out / "summary.json");
   const json& d = s["step_doubling"];
@@ -244,6 +245,12 @@ TEST_F(RunCommand, ToleranceChoosesTheStepAndReportsTheEstimatedError) {
       << r.out;
   EXPECT_NE(r.out.find(fmt::format("{:.3e}", n_estimate)), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("(not checked)"), std::string::npos) << r.out;
+  // An initial step whose halvings would space the history rows unevenly (2 ms rows
+  // at 1.25 ms) is refused before any run.
+  const Outcome uneven = Run({"run", kOscillators, "--out", (root_ / "uneven").string(), "--duration", "1.5",
+                              "--tolerance", "1e-2", "--initial-dt", "0.02"});
+  EXPECT_EQ(uneven.code, 2) << uneven.err;
+  EXPECT_NE(uneven.err.find("history_interval 0.002 s evenly (0.00125 s does not)"), std::string::npos) << uneven.err;
 }
 
 TEST_F(RunCommand, ToleranceNotReachedIsExitOneAndWritesNothing) {
@@ -291,6 +298,62 @@ TEST_F(RunCommand, BadToleranceArgumentsAreExitTwoAndNameTheOptionAndValue) {
   const Outcome help = Run({"run", "--help"});
   EXPECT_NE(help.out.find("--tolerance TOL"), std::string::npos);
   EXPECT_NE(help.out.find("--initial-dt S"), std::string::npos);
+}
+
+// ---------------------------------------------------------------- bad input (issue 11, section 2)
+
+TEST_F(RunCommand, AnInitialDtBeyondTheDurationIsRefused) {
+  // --initial-dt 100 on a 5 s scene picked dt = 25 s (every run one step, estimated
+  // error 0) and reported HxA = 350.6 kN instead of 447.7.
+  const fs::path out = root_ / "coarse";
+  const Outcome r = Run({"run", kOscillators, "--out", out.string(), "--tolerance", "0.01", "--initial-dt", "100"});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("'--initial-dt' has value '100'; expected a first step of at most a tenth of the duration 5 s"),
+            std::string::npos)
+      << r.err;
+  // Within the duration but past half the shortest fundamental period (T_A = 0.31 s).
+  const Outcome p = Run({"run", kOscillators, "--out", out.string(), "--tolerance", "0.01", "--initial-dt", "0.3"});
+  EXPECT_EQ(p.code, 2) << p.err;
+  EXPECT_NE(p.err.find("half the shortest fundamental period"), std::string::npos) << p.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(RunCommand, LimitsAreOptionsNamedInTheirMessages) {
+  // 0.2 s / 0.5 ms = 400 steps.
+  const fs::path out = root_ / "limits";
+  const Outcome steps = Run({"run", kOscillators, "--out", out.string(), "--duration", "0.2", "--max-steps", "399"});
+  EXPECT_EQ(steps.code, 2);
+  EXPECT_NE(steps.err.find("two-oscillators.json: field '/analysis/dt'"), std::string::npos) << steps.err;
+  EXPECT_NE(steps.err.find("at most 399 steps"), std::string::npos) << steps.err;
+  EXPECT_NE(steps.err.find("--max-steps"), std::string::npos) << steps.err;
+  EXPECT_EQ(Run({"run", kOscillators, "--out", out.string(), "--duration", "0.2", "--max-steps", "400"}).code, 0);
+  const Outcome history =
+      Run({"run", kOscillators, "--out", out.string(), "--duration", "0.2", "--max-history-values", "100"});
+  EXPECT_EQ(history.code, 2);
+  EXPECT_NE(history.err.find("--max-history-values"), std::string::npos) << history.err;
+  const Outcome law = Run({"run", kOscillators, "--out", out.string(), "--max-law-segments", "1"});
+  EXPECT_EQ(law.code, 0) << law.err;  // the linear law is one segment
+}
+
+TEST_F(RunCommand, ModelErrorsNameTheFileAndTheStructure) {
+  // A structure without mass was "<api>: field 'structure 'B''": no file, no pointer.
+  const std::string scene = SceneWith("/structures/1/nodes/1/mass", json::array({0, 0, 0}), "massless.json");
+  const Outcome r = Run({"run", scene, "--out", (root_ / "m").string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("massless.json: field '/structures/1'"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("<api>"), std::string::npos) << r.err;
+}
+
+TEST_F(RunCommand, ANumberBeyondADoubleIsExitTwoWithFileAndField) {
+  std::string text = LoadJsonFile(kOscillators).dump();
+  const std::string dt = "\"dt\":0.0005";
+  ASSERT_NE(text.find(dt), std::string::npos);
+  text.replace(text.find(dt), dt.size(), "\"dt\":1e400");
+  const fs::path p = root_ / "overflow.json";
+  std::ofstream(p) << text;
+  const Outcome r = Run({"run", p.string(), "--out", (root_ / "o").string()});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("overflow.json: field '/analysis/dt' has value '1e400'"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -116,6 +116,28 @@ TEST(TransientAnalysis, RejectsBadOptions) {
   EXPECT_THROW(TransientAnalysis(sys, {}, {{paperGroundAcc, Vector::Ones(3)}}, o.B, nullptr, *integ, {}), InputError);
 }
 
+TEST(TransientAnalysis, RefusesMoreStepsThanTheLimitBeforeStarting) {
+  // dt = 1e-300 once gave 0 steps (duration/dt overflowed lround) and all peaks 0.
+  const Oscillators o;
+  auto integ = integrators::makeIntegrator("houbolt");
+  const integrators::SecondOrderSystem sys{&o.M, &o.C, &o.K};
+  const GroundInput g{paperGroundAcc, Vector::Ones(2)};
+  for (const TransientOptions& bad : {TransientOptions{.dt = 1e-300, .duration = 5.0},
+                                      TransientOptions{.dt = 1e-3, .duration = 1e19},
+                                      TransientOptions{.dt = 1e-3, .duration = 0.05, .max_steps = 49}}) {
+    try {
+      TransientAnalysis(sys, {{0, 2, "AB"}}, {g}, o.B, nullptr, *integ, bad);
+      ADD_FAILURE() << bad.dt << " " << bad.duration;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("max_steps"), std::string::npos) << e.what();
+    }
+  }
+  // Exactly at the limit: 50 steps of 1 ms.
+  TransientAnalysis at_limit(sys, {{0, 2, "AB"}}, {g}, o.B, nullptr, *integ, {.dt = 1e-3, .duration = 0.05, .max_steps = 50});
+  RecorderList none;
+  EXPECT_EQ(at_limit.Run(none).steps, 50);
+}
+
 TEST(TransientAnalysis, DivergenceIsReportedWithTime) {
   // A negative stiffness makes K_hat indefinite only for large dt; with small dt
   // the step is stable in K_hat but the response grows exponentially.

@@ -105,3 +105,33 @@ TEST(LcpFile, SiconosErrorsNameFileLineAndField) {
 
 }  // namespace
 }  // namespace abut::contact
+
+namespace abut::contact {
+namespace {
+
+TEST(LcpFile, OrderAndSizeBeyondTheLimitsAreRefusedBeforeAllocating) {
+  // n = 100000 was accepted: a dense M of 80 GB (std::bad_alloc or the OOM killer).
+  const auto siconos = [](const std::string& text, const io::LcpReadLimits& limits) {
+    return errorOf([&] {
+      std::istringstream in(text);
+      (void)parseSiconosLcp(in, "big.dat", limits);
+    });
+  };
+  const std::string huge = "100000 0 100000 100000\n100000 100000\n1 2 3\n";
+  EXPECT_NE(siconos(huge, {}).find("big.dat: field 'line 1: n (problem size)' has value '100000'; expected an "
+                                   "integer in [1, 2000] (the order limit; raise it with abut lcp --max-order)"),
+            std::string::npos)
+      << siconos(huge, {});
+  EXPECT_NE(siconos("3 0 3 3 3 3\n1 0 0 0 1 0 0 0 1\n-1 -1 -1\n", {.max_order = 2}).find("[1, 2]"), std::string::npos);
+  EXPECT_EQ(siconos("3 0 3 3 3 3\n1 0 0 0 1 0 0 0 1\n-1 -1 -1\n", {.max_order = 3}), "no error");
+  std::istringstream plain("100000\n");
+  EXPECT_NE(errorOf([&] { (void)parsePlainLcp(plain, "big.txt"); }).find("--max-order"), std::string::npos);
+  // The size: read no further than the limit.
+  std::istringstream big(std::string(5000, ' ') + "1 1 1\n");
+  EXPECT_NE(errorOf([&] { (void)parseSiconosLcp(big, "pad.dat", {.max_bytes = 4096}); })
+                .find("at most 0.00390625 MiB (raise the limit with abut lcp --max-file-mb)"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace abut::contact

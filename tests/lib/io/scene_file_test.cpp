@@ -405,6 +405,207 @@ TEST(SceneFileBadInput, SyntaxErrorsAndRepeatedKeys) {
   }
 }
 
+// ---------------------------------------------------------------- robustness (issue 11, section 2)
+
+// Reads text as a scene file and returns the InputError (a failure if there is none).
+InputError BadText(const std::string& text, const std::string& name = "robust.json") {
+  TempDir dir;
+  const fs::path file = Write(dir.path(), name, text);
+  try {
+    (void)ReadSceneFile(file.string());
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no InputError";
+  return InputError("", "", "", "");
+}
+
+TEST(SceneFileBadInput, DeepNestingIsRefusedWhereItGoesTooDeep) {
+  // 100000 levels crashed the reader (recursive dump, copy); refused past 64 levels,
+  // at the pointer where the 65th opens, wherever it is.
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  const std::string doc = OscillatorsDocument().dump();
+  std::string at64;
+  for (int i = 0; i < 64; ++i) at64 += "/0";
+  for (const auto& [text, field] :
+       std::vector<std::pair<std::string, std::string>>{
+           {deep, at64},
+           {"{\"description\": " + deep + ", " + doc.substr(1), "/description" + at64.substr(2)},
+           {"{\"zz\": " + deep + ", " + doc.substr(1), "/zz" + at64.substr(2)}}) {
+    const InputError e = BadText(text);
+    EXPECT_EQ(e.field(), field) << e.what();
+    EXPECT_NE(std::string(e.what()).find("robust.json"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("at most 64 levels"), std::string::npos) << e.what();
+  }
+  // 64 levels are read (and then rejected as the wrong type, not as too deep).
+  const InputError ok = BadText("{\"description\": " + std::string(63, '[') + std::string(63, ']') + ", " + doc.substr(1));
+  EXPECT_EQ(ok.field(), "/description") << ok.what();
+}
+
+TEST(SceneFileBadInput, ANumberBeyondADoubleNamesTheFileAndField) {
+  // 1e400 was nlohmann's out_of_range: exit 1 and no file or field.
+  std::string text = OscillatorsDocument().dump();
+  const std::string dt = "\"dt\":0.001";
+  ASSERT_NE(text.find(dt), std::string::npos);
+  text.replace(text.find(dt), dt.size(), "\"dt\":1e400");
+  const InputError e = BadText(text);
+  EXPECT_EQ(e.field(), "/analysis/dt") << e.what();
+  EXPECT_EQ(e.value(), "1e400") << e.what();
+  EXPECT_NE(std::string(e.what()).find("robust.json"), std::string::npos);
+  // A syntax error inside an array names the item.
+  EXPECT_EQ(BadText(R"({"format": "abut-scene-1", "structures": [1, 2, }]})").field(), "/structures/2");
+}
+
+TEST(SceneFileBadInput, IdsAreUniqueAcrossKinds) {
+  json doc = OscillatorsDocument();
+  doc["structures"][0]["springs"][0]["id"] = "A-base";  // a spring named like a node
+  ExpectBadInput(doc, "/structures/0/springs/0/id", "A-base");
+  doc = OscillatorsDocument();
+  doc["interfaces"][0]["pairs"][0]["name"] = "B-storey";  // a pair named like an element
+  ExpectBadInput(doc, "/interfaces/0/pairs/0/name", "B-storey");
+}
+
+TEST(SceneFileBadInput, CoordinatesAreBounded) {
+  // 1e308 gave an infinite Mz (null in summary.json) and exit 0.
+  json doc = OscillatorsDocument();
+  doc["structures"][0]["nodes"][1]["xyz"] = {1e308, 0, 0};
+  ExpectBadInput(doc, "/structures/0/nodes/1/xyz/0", "1e+308");
+  doc = OscillatorsDocument();
+  doc["structures"][1]["reference_point"] = {0, -2e6, 0};
+  ExpectBadInput(doc, "/structures/1/reference_point/1", "-2000000");
+  doc = OscillatorsDocument();
+  doc["structures"][0]["nodes"][1]["xyz"] = {1e6, 0, 0};  // the limit itself is accepted
+  EXPECT_NO_THROW((void)ParseScene(doc, "s.json", "."));
+}
+
+TEST(SceneFileBadInput, RunsBeyondTheStepLimitAreRefused) {
+  // dt 1e-300 and duration 1e19 ran 0 steps (exit 0, all peaks 0); 1e-9 and 5e9 ran for ever.
+  json doc = OscillatorsDocument();
+  doc["analysis"]["dt"] = 1e-300;
+  ExpectBadInput(doc, "/analysis/dt", "1e-300");
+  doc["analysis"]["dt"] = 1e-9;
+  ExpectBadInput(doc, "/analysis/dt", "1e-09");
+  doc = OscillatorsDocument();
+  doc["analysis"]["duration"] = 5e9;
+  ExpectBadInput(doc, "/analysis/duration", "5000000000");
+  doc["analysis"]["duration"] = 1e19;
+  ExpectBadInput(doc, "/analysis/duration", "1e+19");
+  // The limit is a field: 0.5 s / 1 ms = 500 steps.
+  doc = OscillatorsDocument();
+  doc["analysis"]["max_steps"] = 499;
+  try {
+    (void)ParseScene(doc, "s.json", ".");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "/analysis/dt");
+    EXPECT_NE(std::string(e.what()).find("at most 499 steps"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--max-steps"), std::string::npos) << e.what();
+  }
+  doc["analysis"]["max_steps"] = 500;
+  EXPECT_EQ(ParseScene(doc, "s.json", ".").analysis.transient.max_steps, 500);
+}
+
+TEST(SceneFileBadInput, HistoryIntervalIsAMultipleOfDt) {
+  // 2.5 ms at dt = 1 ms gave rows 3 ms and 2 ms apart by turns.
+  json doc = OscillatorsDocument();
+  doc["output"] = {{"history_interval", 0.0025}};
+  ExpectBadInput(doc, "/output/history_interval", "0.0025");
+  for (double ok : {0.0, 0.0005, 0.001, 0.003, 0.1}) {
+    doc["output"] = {{"history_interval", ok}};
+    EXPECT_NO_THROW((void)ParseScene(doc, "s.json", ".")) << ok;
+  }
+  doc["output"] = {{"history_interval", 0.0025}, {"history", false}};  // no history: nothing to space
+  EXPECT_NO_THROW((void)ParseScene(doc, "s.json", "."));
+}
+
+TEST(SceneFileBadInput, HistoryBeyondItsLimitIsRefused) {
+  // 0.5 s every 2 ms: 251 rows x (t, ag, 6 x 2 structures, 3 x 1 pair) = 251 x 17 = 4267 values.
+  json doc = OscillatorsDocument();
+  doc["output"] = {{"max_history_values", 4266}};
+  try {
+    (void)ParseScene(doc, "s.json", ".");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "/output/history_interval");
+    EXPECT_NE(std::string(e.what()).find("251 rows x 17 columns"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--max-history-values"), std::string::npos) << e.what();
+  }
+  doc["output"] = {{"max_history_values", 4267}};
+  EXPECT_NO_THROW((void)ParseScene(doc, "s.json", "."));
+}
+
+TEST(SceneFileBadInput, NormalLawsBeyondTheSegmentLimitAreRefused) {
+  // A 100000-point crushing curve took 2.4 GB (one LCP unknown per segment).
+  json doc = OscillatorsDocument();
+  doc["interfaces"][0]["pairs"][0]["normal_law"] = {{"type", "piecewise_linear"},
+                                                    {"points", {{0, 0}, {0.001, 100}, {0.002, 50}, {0.003, 80}}}};
+  // Four segments: three between the points and the one held beyond the last.
+  doc["analysis"]["max_law_segments"] = 3;
+  try {
+    (void)ParseScene(doc, "s.json", ".");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "/interfaces/0/pairs/0/normal_law");
+    EXPECT_NE(std::string(e.what()).find("at most 3 segments (this one has 4"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--max-law-segments"), std::string::npos) << e.what();
+  }
+  doc["analysis"]["max_law_segments"] = 4;
+  EXPECT_NO_THROW((void)ParseScene(doc, "s.json", "."));
+}
+
+TEST(SceneFileBadInput, RecordSamplingStepsAreBounded) {
+  json doc = OscillatorsDocument();
+  doc["ground_motions"][0] = {{"type", "table"}, {"dt", 1e-300}, {"values", {0, 1, 0}}, {"direction", "x"}};
+  ExpectBadInput(doc, "/ground_motions/0/dt", "1e-300");
+  doc["ground_motions"][0] = {{"type", "table"}, {"times", {0, 1e300}}, {"values", {0, 1}}, {"direction", "x"}};
+  ExpectBadInput(doc, "/ground_motions/0/times/1", "1e+300");
+}
+
+// A scene of the oscillators under a record file written beside it; the InputError.
+InputError RecordError(const std::string& record_name, const std::string& record, const json& motion) {
+  TempDir dir;
+  Write(dir.path(), record_name, record);
+  json doc = OscillatorsDocument();
+  doc["ground_motions"][0] = motion;
+  const fs::path file = Write(dir.path(), "scene.json", doc.dump());
+  try {
+    (void)ReadSceneFile(file.string());
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "/ground_motions/0/file") << e.what();
+    EXPECT_EQ(std::string(e.what()).find("<api>"), std::string::npos) << e.what();
+    return e;
+  }
+  ADD_FAILURE() << "no InputError for " << record_name;
+  return InputError("", "", "", "");
+}
+
+TEST(SceneFileBadInput, MalformedRecordHeadersAndColumns) {
+  const auto at2 = [](const std::string& header) {
+    return "PEER record\nline 2\nline 3\n" + header + "\n0.1 0.2 0.3\n0.4 0.5\n";
+  };
+  const json motion = {{"type", "at2"}, {"file", "r.AT2"}, {"direction", "x"}};
+  // DT 1e-300 squeezed the record into nothing, 1e300 stretched its first value (exit 0, nonsense).
+  for (const char* dt : {"1e-300", "1e300"}) {
+    const InputError e = RecordError("r.AT2", at2(fmt::format("NPTS=    5, DT= {} SEC", dt)), motion);
+    EXPECT_NE(std::string(e.what()).find("sampling step in [1e-06, 10] s"), std::string::npos) << e.what();
+  }
+  // NPTS 1e14 threw std::bad_alloc (exit 1): now the record is merely truncated.
+  const InputError npts = RecordError("r.AT2", at2("NPTS= 100000000000000, DT= .01 SEC"), motion);
+  EXPECT_NE(std::string(npts.what()).find("truncated: 5 values read"), std::string::npos) << npts.what();
+  // Two columns "t a" with a dt: the times were read as accelerations.
+  std::string two;
+  for (int i = 0; i < 10; ++i) two += fmt::format("{} {}\n", 0.01 * i, 0.5 * (i % 3));
+  const InputError cols =
+      RecordError("r.txt", two, {{"type", "plain"}, {"file", "r.txt"}, {"dt", 0.01}, {"direction", "x"}});
+  EXPECT_NE(std::string(cols.what()).find("no \"dt\" for a two-column"), std::string::npos) << cols.what();
+  // ... but several values a line with a dt remain a one-column record read in order.
+  TempDir dir;
+  Write(dir.path(), "r.txt", "0.1 0.2 0.3\n0.4 0.5 0.6\n0.7 0.8\n");
+  json doc = OscillatorsDocument();
+  doc["ground_motions"][0] = {{"type", "plain"}, {"file", "r.txt"}, {"dt", 0.01}, {"direction", "x"}};
+  EXPECT_NO_THROW((void)ReadSceneFile(Write(dir.path(), "scene.json", doc.dump()).string()));
+}
+
 // ---------------------------------------------------------------- ObjectReader
 
 TEST(ObjectReader, PointersEscapeAndUnknownKeysAreReported) {

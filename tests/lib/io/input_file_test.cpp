@@ -1,0 +1,41 @@
+// ReadInputFile: a file is read whole up to its limit and refused beyond it,
+// even when it never ends (/dev/zero).
+#include "lib/io/input_file.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+
+#include "lib/core/errors.hpp"
+
+namespace abut::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(InputFile, ReadsAFileWholeUpToTheLimit) {
+  const fs::path p = fs::temp_directory_path() / fmt::format("abut-input-file-test-{}.txt", ::getpid());
+  std::ofstream(p, std::ios::binary) << std::string(1000, 'x');
+  EXPECT_EQ(ReadInputFile(p.string(), 1000).size(), 1000u);  // exactly the limit
+  try {
+    (void)ReadInputFile(p.string(), 999, "--max-file-mb");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), p.string());
+    EXPECT_NE(std::string(e.what()).find("at most 999 bytes"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--max-file-mb"), std::string::npos) << e.what();
+  }
+  fs::remove(p);
+}
+
+TEST(InputFile, AnEndlessFileIsRefusedAtTheLimit) {
+  // Read to its end, /dev/zero would fill the memory (as `abut lcp /dev/urandom` did).
+  EXPECT_THROW((void)ReadInputFile("/dev/zero", std::uintmax_t{1} << 20), InputError);
+  EXPECT_THROW((void)ReadInputFile("/nonexistent/file.json"), InputError);
+}
+
+}  // namespace
+}  // namespace abut::io

@@ -71,7 +71,8 @@ int runLcp(const Args& args, std::ostream& out, std::ostream&) {
     } else if (a == "--max-order") {
       limits.max_order = ParseInteger(a, cursor.Value(), 1);
     } else if (a == "--max-file-mb") {
-      limits.max_bytes = static_cast<std::uintmax_t>(ParseNumber(a, cursor.Value(), {.min = 0.0, .max = 1e6, .min_open = true}) * (1 << 20));
+      const double mb = ParseNumber(a, cursor.Value(), {.min = 0.0, .max = 1e6, .min_open = true}, "MiB");
+      limits.max_bytes = static_cast<std::uintmax_t>(mb * (1 << 20));
     } else if (a == "--json") {
       json = true;
     } else if (!a.empty() && a[0] == '-') {

@@ -77,7 +77,14 @@ struct TransientOptions {
   double divergence_limit = 1e3;  // [m, rad] |u| beyond it is a divergence
   bool split_on_lcp_failure = true;  // halve the step when no LCP method solves it (above)
   int max_lcp_step_splits = 12;      // halvings per nominal step before giving up (>= 0)
+  // More nominal steps (duration / dt) than this is refused before the run starts
+  // (InputError): a dt of 1e-9 s or a duration of 5e9 s would run for ever.
+  long max_steps = 10'000'000;
 };
+
+// The number of nominal steps duration / dt, as a double (no overflow for any
+// dt, duration > 0); the run makes ceil of it (less the remainder rule).
+inline double NominalSteps(const TransientOptions& o) { return o.duration / o.dt; }
 
 struct TransientStatistics {
   long steps = 0;              // committed nominal steps

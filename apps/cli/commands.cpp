@@ -3,6 +3,7 @@
 
 #include "apps/cli/command.hpp"
 #include "lib/core/errors.hpp"
+#include "lib/core/interrupt.hpp"
 #include "lib/core/logging.hpp"
 
 namespace abut::cli {
@@ -56,6 +57,9 @@ int runMain(const Args& args_in, std::ostream& out, std::ostream& err) {
   } catch (const NumericalError& e) {
     err << "abut: numerical failure: " << e.what() << "\n";
     return 1;
+  } catch (const Interrupted& e) {
+    err << "abut: " << e.what() << "\n";
+    return 128 + e.signal();  // the shell's convention: 130 for SIGINT, 143 for SIGTERM
   } catch (const std::exception& e) {
     err << "abut: error: " << e.what() << "\n";
     return 1;

@@ -30,6 +30,7 @@
 #include "apps/models/liolios_two_buildings.hpp"
 #include "lib/io/atomic_output.hpp"
 #include "lib/core/errors.hpp"
+#include "lib/core/logging.hpp"
 #include "lib/studies/gap_sweep.hpp"
 #include "lib/io/gnuplot.hpp"
 #include "lib/scene/scene_runner.hpp"
@@ -150,7 +151,8 @@ Figure responseFigure(const std::string& title, const HistoryRecorder& c, const 
   return f;
 }
 
-Figure pairForceFigure(const HistoryRecorder& h, double friction) {
+// pairs: the names of the two pairs (their history columns, lib/scene/scene_runner.hpp PairColumnName).
+Figure pairForceFigure(const HistoryRecorder& h, const std::vector<std::string>& pairs, double friction) {
   Figure f;
   f.title = "Contact forces at the two pairs of the common facade, main case C-H-0 (gap 0, holonomic crushing law, "
             "Coulomb friction f = " + fmt::format("{:g}", friction) + ")";
@@ -162,22 +164,25 @@ Figure pairForceFigure(const HistoryRecorder& h, double friction) {
   for (int k = 1; k <= 2; ++k) {
     PlotPanel p{fmt::format("{}: normal force", where[k - 1]), "time t [s]", "N [kN]", {}, {}, true, "top right",
                 {}, {}, {}, {}};
-    p.series.push_back(series(fmt::format("N{}", k), h.times(), h.column(fmt::format("N{}", k)), 1.0, "#b2182b"));
+    const std::string n = PairColumnName("N", pairs.at(k - 1));
+    p.series.push_back(series(n, h.times(), h.column(n), 1.0, "#b2182b"));
     f.panels.push_back(p);
   }
   for (int k = 1; k <= 2; ++k) {
     PlotPanel p{fmt::format("{}: tangential (friction) force", where[k - 1]), "time t [s]", "T [kN]", {}, {}, true,
                 "top right", {}, {}, {}, {}};
-    const auto N = h.column(fmt::format("N{}", k));
+    const auto N = h.column(PairColumnName("N", pairs.at(k - 1)));
+    const std::string t = PairColumnName("T", pairs.at(k - 1));
     p.series.push_back(series("+f N", h.times(), N, friction, "#888888", 2, 1.0));
     p.series.push_back(series("-f N", h.times(), N, -friction, "#888888", 2, 1.0));
-    p.series.push_back(series(fmt::format("T{}", k), h.times(), h.column(fmt::format("T{}", k)), 1.0, "#2166ac"));
+    p.series.push_back(series(t, h.times(), h.column(t), 1.0, "#2166ac"));
     f.panels.push_back(p);
   }
   return f;
 }
 
-Figure loopFigure(const HistoryRecorder& h, const materials::NormalLaw& law, double dt) {
+Figure loopFigure(const HistoryRecorder& h, const std::vector<std::string>& pairs, const materials::NormalLaw& law,
+                  double dt) {
   Figure f;
   f.title = "Normal force against penetration at each pair, main case C-H-0: the crushing/fracture law (grey) and "
             "the path each pair actually took (red)";
@@ -190,7 +195,7 @@ Figure loopFigure(const HistoryRecorder& h, const materials::NormalLaw& law, dou
       dt * 1e3);
   double dmax = 0.0;
   for (int k = 1; k <= 2; ++k)
-    for (double d : h.column(fmt::format("pen{}", k))) dmax = std::max(dmax, d);
+    for (double d : h.column(PairColumnName("pen", pairs.at(k - 1)))) dmax = std::max(dmax, d);
   // Where the law's force ends (fracture), sampled up to 1 m.
   double d_end = 0.0, n_max = 0.0;
   for (int i = 1; i <= 100000; ++i) n_max = std::max(n_max, law.force(1e-5 * i));
@@ -213,8 +218,8 @@ Figure loopFigure(const HistoryRecorder& h, const materials::NormalLaw& law, dou
     for (int k = 1; k <= 2; ++k) {
       PlotPanel p{fmt::format("{}{}", where[k - 1], zoom ? ": zoom on the law" : ": whole run"), "penetration d [mm]",
                   "normal force N [kN]", {backbone}, {}, true, "top right", xmin, xmax, -0.05 * n_max, 1.1 * n_max};
-      PlotSeries path = series("C-H-0 path", h.column(fmt::format("pen{}", k)), h.column(fmt::format("N{}", k)), 1.0,
-                               "#b2182b", 1, 1.0);
+      PlotSeries path = series("C-H-0 path", h.column(PairColumnName("pen", pairs.at(k - 1))),
+                               h.column(PairColumnName("N", pairs.at(k - 1))), 1.0, "#b2182b", 1, 1.0);
       for (double& x : path.x) x *= 1e3;
       path.style = "linespoints";
       path.point_size = 0.6;
@@ -275,10 +280,7 @@ int runExample(const Args& args, std::ostream& out, std::ostream& err) {
   bool help = false;
   const ExampleOptions opt = parseArgs(args, out, &help);
   if (help) return 0;
-  std::error_code ec;
-  if (fs::exists(opt.out, ec) && !fs::is_directory(opt.out, ec))  // checked before the long part
-    throw InputError(kCommandLine, "--out", opt.out.string(), "a folder (it exists and is not one)");
-  AtomicOutput output(opt.out);
+  AtomicOutput output(opt.out);  // checks the target now, before the long part
   const auto& settings = opt.settings;
   const std::vector<double> dts = {settings.dt, settings.dt / 2, settings.dt / 4};
   const std::string other = settings.integrator == "newmark" ? "houbolt" : "newmark";
@@ -297,6 +299,12 @@ int runExample(const Args& args, std::ostream& out, std::ostream& err) {
     for (const auto& p : r.pairs) row.impacts.push_back(p.impacts), row.peak_normal.push_back(p.N.peak);
     rows.push_back(row);
   }
+  // Step-size warnings of the cases at the chosen dt (lib/scene/step_size_check.hpp), each once.
+  std::vector<std::string> warnings;
+  for (const auto& c : cases)
+    for (const auto& w : results.at(c.id).warnings)
+      if (std::find(warnings.begin(), warnings.end(), w) == warnings.end()) warnings.push_back(w);
+  for (const auto& w : warnings) log().warn("{}", w);
   const SceneResult& u0 = results.at("U0");
   const SceneResult& u1 = results.at("U1");
   const SceneResult& main = results.at("C-H-0");
@@ -369,6 +377,7 @@ int runExample(const Args& args, std::ostream& out, std::ostream& err) {
   summary["step_control"] = step_control;
   summary["duration"] = settings.duration;
   summary["units"] = {{"Hx", "kN"}, {"Hy", "kN"}, {"Mz", "kNm"}, {"dt", "s"}, {"gap", "m"}, {"N", "kN"}};
+  summary["warnings"] = warnings;
   summary["cases"] = nlohmann::json::object();
   nlohmann::json pairs = nlohmann::json::object();
   for (const auto& row : rows) {
@@ -432,22 +441,19 @@ int runExample(const Args& args, std::ostream& out, std::ostream& err) {
     Scene scene = models::BuildLioliosScene(models::LioliosCaseById("C-H-0"), settings);
     const auto& pair = scene.interfaces.at(0).pairs.at(0);
     const auto* coulomb = dynamic_cast<const materials::CoulombFriction*>(pair.tangential_law.get());
-    plot(plotter, pairForceFigure(hc, coulomb ? coulomb->options().f : 0.0), "pair-forces.png", &output, &pngs);
-    plot(plotter, loopFigure(*main_fine.history, *pair.normal_law, settings.dt), "normal-force-penetration.png",
-         &output, &pngs);
+    std::vector<std::string> pair_names;
+    for (const auto& p : main.pairs) pair_names.push_back(p.name);
+    plot(plotter, pairForceFigure(hc, pair_names, coulomb ? coulomb->options().f : 0.0), "pair-forces.png", &output,
+         &pngs);
+    plot(plotter, loopFigure(*main_fine.history, pair_names, *pair.normal_law, settings.dt),
+         "normal-force-penetration.png", &output, &pngs);
   }
   if (sweep)
     plot(plotter, GapSweepFigure(*sweep, "Liolios two buildings, holonomic law", reference), "gap-sweep.png",
          &output, &pngs);
+  // A rerun into the same folder replaces the earlier set as a whole: what it wrote
+  // and this run does not (no --sweep-gap now, no gnuplot now) goes with it.
   output.Commit();
-  // A rerun into the same folder replaces the files it writes; remove what an
-  // earlier run wrote and this one did not (no --sweep-gap now, no gnuplot now).
-  for (const char* name : {"gap-sweep.csv", "gap-sweep.png", "roof-displacements.png", "base-forces.png",
-                           "pair-forces.png", "normal-force-penetration.png"}) {
-    const bool now = std::find(pngs.begin(), pngs.end(), name) != pngs.end() ||
-                     (std::string(name) == "gap-sweep.csv" && sweep);
-    if (!now) fs::remove(opt.out / name, ec);
-  }
 
   out << "\nWrote " << opt.out.string() << "/: summary.json, C-H-0.csv, table1.txt"
       << (sweep ? ", gap-sweep.csv" : "");

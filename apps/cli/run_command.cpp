@@ -13,7 +13,8 @@
 //
 // With --tolerance the step is chosen by step doubling (lib/studies/step_doubling.hpp):
 // runs at dt0, dt0/2, dt0/4, ... until the estimated relative error of every peak
-// (Hx, Hy, Mz per structure, N per pair) is within the tolerance; the outputs are
+// (Hx, Hy, Mz per structure, N per pair) is within the tolerance, relative to the
+// scale of the peak's kind (lib/studies/step_doubling.hpp ErrorScales); the outputs are
 // those of that finest run (its own SceneResult, history included), and the
 // estimates go with them (printed, and "step_doubling" in summary.json). Not
 // reaching the tolerance within --max-halvings is a numerical failure: nothing is
@@ -34,6 +35,7 @@
 #include "integrators/integrator_factory.hpp"
 #include "lib/io/atomic_output.hpp"
 #include "lib/core/errors.hpp"
+#include "lib/core/logging.hpp"
 #include "lib/recorders/progress_recorder.hpp"
 #include "lib/io/scene_file.hpp"
 #include "lib/io/scene_file_reader.hpp"
@@ -57,7 +59,8 @@ void PrintHelp(std::ostream& out) {
          "  --out DIR            output folder (created; files in an existing one are replaced)\n"
          "  --dt S               time step [s], > 0\n"
          "  --tolerance TOL      choose dt by step doubling: dt0, dt0/2, ... until every peak (Hx, Hy, Mz\n"
-         "                       per structure, N per pair) has an estimated relative error <= TOL, in (0, 1);\n"
+         "                       per structure, N per pair) has an estimated error <= TOL, in (0, 1), relative\n"
+         "                       to the largest peak of its kind (shears; torques, at least shears x 1 m; N);\n"
          "                       the outputs are those of that run, with the estimates (not with --dt)\n"
          "  --initial-dt S       with --tolerance: the first (coarsest) step dt0 [s] (default: the scene's dt)\n"
          "  --max-halvings N     with --tolerance: give up (exit 1, nothing written) after N halvings (default 12)\n"
@@ -71,17 +74,18 @@ void PrintHelp(std::ostream& out) {
          "Exit codes: 0 success, 1 numerical failure, 2 bad input. Units: kN, m, s, t.\n";
 }
 
-// Peaks this small are reported but not part of the step-doubling criterion
-// (StepDoublingOptions::absolute_floor).
-bool BelowFloor(double peak, const StepDoublingOptions& options) { return std::abs(peak) <= options.absolute_floor; }
+// Peaks whose scale is this small are reported but not part of the step-doubling
+// criterion (StepDoublingOptions::absolute_floor).
+bool BelowFloor(double scale, const StepDoublingOptions& options) { return scale <= options.absolute_floor; }
 
 nlohmann::json StepDoublingJson(const StepDoublingResult& d, const StepDoublingOptions& options) {
   nlohmann::json peaks = nlohmann::json::array();
   for (std::size_t i = 0; i < d.names.size(); ++i)
     peaks.push_back({{"name", d.names[i]},
                      {"peak", d.peaks[i]},
-                     {"estimated_error", BelowFloor(d.peaks[i], options) ? nlohmann::json(nullptr)
-                                                                         : nlohmann::json(d.estimated_error[i])}});
+                     {"scale", d.scales[i]},
+                     {"estimated_error", BelowFloor(d.scales[i], options) ? nlohmann::json(nullptr)
+                                                                          : nlohmann::json(d.estimated_error[i])}});
   return {{"tolerance", options.tolerance},
           {"order", options.order},
           {"initial_dt", options.initial_dt},
@@ -95,11 +99,11 @@ nlohmann::json StepDoublingJson(const StepDoublingResult& d, const StepDoublingO
 void PrintStepDoubling(std::ostream& out, const StepDoublingResult& d, const StepDoublingOptions& options) {
   out << fmt::format("step doubling: dt = {:g} s chosen (tried {:g} s), max estimated error {:.3e} <= tolerance {:g}\n",
                      d.dt, fmt::join(d.dts, ", "), d.max_estimated_error, options.tolerance);
-  out << fmt::format("{:<16}{:>16}{:>18}\n", "peak", "value", "estimated error");
+  out << fmt::format("{:<16}{:>16}{:>16}{:>18}\n", "peak", "value", "scale", "estimated error");
   for (std::size_t i = 0; i < d.names.size(); ++i)
-    out << fmt::format("{:<16}{:>16.6g}{:>18}\n", d.names[i], d.peaks[i],
-                       BelowFloor(d.peaks[i], options) ? std::string("(not checked)")
-                                                       : fmt::format("{:.3e}", d.estimated_error[i]));
+    out << fmt::format("{:<16}{:>16.6g}{:>16.6g}{:>18}\n", d.names[i], d.peaks[i], d.scales[i],
+                       BelowFloor(d.scales[i], options) ? std::string("(not checked)")
+                                                        : fmt::format("{:.3e}", d.estimated_error[i]));
 }
 
 // A short human-readable account of the run.
@@ -223,6 +227,9 @@ int runRun(const Args& args, std::ostream& out, std::ostream& err) {
     result = prepared.Run(scene.coupled, bar ? &*bar : nullptr);
   }
 
+  // A step coarse against the contacts or the shortest mode (lib/scene/step_size_check.hpp):
+  // said on stderr and in summary.json ("warnings"), never silently.
+  for (const auto& w : result.warnings) log().warn("{}", w);
   nlohmann::json summary = SummaryJson(result);
   summary["scene_file"] = *scene_path;
   if (doubling) summary["step_doubling"] = StepDoublingJson(*doubling, doubling_options);

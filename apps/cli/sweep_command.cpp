@@ -23,6 +23,7 @@
 #include "apps/cli/gap_sweep_report.hpp"
 #include "lib/io/atomic_output.hpp"
 #include "lib/core/errors.hpp"
+#include "lib/core/logging.hpp"
 #include "lib/studies/gap_sweep.hpp"
 #include "lib/io/gnuplot.hpp"
 #include "lib/io/scene_file.hpp"
@@ -73,16 +74,14 @@ int runSweep(const Args& args, std::ostream& out, std::ostream& err) {
   if (scene_path.empty()) throw InputError(kCommandLine, "SCENE.json", "", "a scene file (abut sweep SCENE.json --gap F:T:S)");
   if (gap_text.empty()) throw InputError(kCommandLine, "--gap", "", "a gap range FROM:TO:STEP [m]");
   const std::vector<double> gaps = ParseGapRange(gap_text, kCommandLine, "--gap");
-  if (out_dir) {
-    std::error_code ec;
-    if (std::filesystem::exists(*out_dir, ec) && !std::filesystem::is_directory(*out_dir, ec))
-      throw InputError(kCommandLine, "--out", out_dir->string(), "a folder (it exists and is not one)");
-  }
+  std::optional<AtomicOutput> output;  // the target is checked now, before the long part
+  if (out_dir) output.emplace(*out_dir);
 
   SceneOverrides overrides;
   if (dt) overrides.push_back({"/analysis/dt", *dt});
   Scene scene = ReadSceneFile(scene_path, overrides);
   const GapSweepResult r = RunGapSweep(scene, gaps);
+  for (const auto& w : r.warnings) log().warn("{}", w);
   const std::string reference = fmt::format("run of the scene (interfaces ignored, P-Delta {})", scene.pdelta ? "on" : "off");
   std::string text = fmt::format("abut sweep {}: {} gaps from {:g} to {:g} mm; {} dt = {:g} ms\n", scene_path,
                                  gaps.size(), gaps.front() * 1e3, gaps.back() * 1e3, scene.analysis.integrator,
@@ -91,7 +90,6 @@ int runSweep(const Args& args, std::ostream& out, std::ostream& err) {
   out << text;
   if (!out_dir) return 0;
 
-  AtomicOutput output(*out_dir);
   nlohmann::json summary;
   summary["scene"] = scene.name;
   summary["scene_file"] = scene_path;
@@ -99,18 +97,19 @@ int runSweep(const Args& args, std::ostream& out, std::ostream& err) {
   summary["dt"] = scene.analysis.transient.dt;
   summary["units"] = {{"Hx", "kN"}, {"Hy", "kN"}, {"Mz", "kNm"}, {"gap", "m"}, {"N", "kN"}};
   summary["gap_sweep"] = GapSweepJson(r, reference);
-  output.Add("summary.json", summary.dump(2) + "\n");
+  summary["warnings"] = r.warnings;
+  output->Add("summary.json", summary.dump(2) + "\n");
   std::ostringstream csv;
   WriteGapSweepCsv(r, csv);
-  output.Add("gap-sweep.csv", csv.str());
-  output.Add("gap-sweep.txt", text);
+  output->Add("gap-sweep.csv", csv.str());
+  output->Add("gap-sweep.txt", text);
   GnuplotPlotter plotter(&err);
   const bool png = [&] {
     auto bytes = plotter.Render(GapSweepFigure(r, scene.name, reference));
-    if (bytes) output.Add("gap-sweep.png", std::move(*bytes));
+    if (bytes) output->Add("gap-sweep.png", std::move(*bytes));
     return bytes.has_value();
   }();
-  output.Commit();
+  output->Commit();
   out << "\nWrote " << out_dir->string() << "/: summary.json, gap-sweep.csv, gap-sweep.txt"
       << (png ? ", gap-sweep.png" : "") << "\n";
   return 0;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "lib/core/errors.hpp"
+#include "lib/core/interrupt.hpp"
 #include "lib/core/logging.hpp"
 
 namespace abut::inline analysis {
@@ -210,6 +211,7 @@ TransientStatistics TransientAnalysis::Run(Recorder& recorder) {
   const double min_sub = options_.min_substep_fraction * options_.dt;
   Trial trial;
   for (long k = 1; k <= steps; ++k) {
+    ThrowIfInterrupted();  // SIGINT / SIGTERM: stop at this step boundary (lib/core/interrupt.hpp)
     const double t_grid = k == steps ? options_.duration : std::min(k * options_.dt, options_.duration);
     // The nominal step is exactly dt (so that its K_hat factor is reused); only
     // the last step and the remainders after events differ.

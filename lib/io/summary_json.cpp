@@ -51,7 +51,8 @@ json SummaryJson(const SceneResult& r) {
             {"lcp_solves", st.lcp_solves},
             {"lcp_iterations", st.lcp_iterations},
             {"factorizations", st.factorizations}}},
-          {"cpu_seconds", Number(r.cpu_seconds)}};
+          {"cpu_seconds", Number(r.cpu_seconds)},
+          {"warnings", r.warnings}};
 }
 
 }  // namespace abut::io

@@ -37,9 +37,22 @@ std::vector<double> HistoryRecorder::column(const std::string& name) const {
   throw InputError("<api>", "history column", name, "the name of a recorded quantity");
 }
 
+namespace {
+
+// A header field as RFC 4180 wants it: quoted (quotes doubled) if it holds a
+// comma, a quote or a line break, which a pair name may.
+std::string CsvField(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+}  // namespace
+
 void HistoryRecorder::WriteCsv(std::ostream& out) const {
   out << "t [s]";
-  for (const auto& q : quantities_) out << "," << q.name << " [" << q.unit << "]";
+  for (const auto& q : quantities_) out << "," << CsvField(q.name + " [" + q.unit + "]");
   out << "\n";
   for (std::size_t k = 0; k < rows_.size(); ++k) {
     out << fmt::format("{:.6f}", times_[k]);

@@ -2,7 +2,8 @@
 // HistoryRecorder: time histories of quantities, sampled every `interval`
 // seconds on the analysis grid (a multiple of dt; 0 = every grid step), kept in
 // memory and written as CSV with a header naming each column and its unit,
-// e.g. "t [s],HxA [kN]". Sub-steps inserted at contact events are not sampled
+// e.g. "t [s],HxA [kN],N AB [kN]" (a header field with a comma or a quote is
+// quoted as RFC 4180 says). Sub-steps inserted at contact events are not sampled
 // (the columns stay equally spaced).
 #include <iosfwd>
 #include <string>

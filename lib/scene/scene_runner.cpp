@@ -9,6 +9,7 @@
 #include "lib/model/base_reactions.hpp"
 #include "lib/analysis/contact_coupling.hpp"
 #include "lib/core/errors.hpp"
+#include "lib/scene/step_size_check.hpp"
 
 namespace abut::inline scene {
 
@@ -92,6 +93,8 @@ class PairTracker final : public Recorder {
 };
 
 }  // namespace
+
+std::string PairColumnName(const std::string& quantity, const std::string& pair) { return quantity + " " + pair; }
 
 const StructureResult& SceneResult::structure(const std::string& name) const {
   for (const auto& s : structures)
@@ -179,6 +182,12 @@ PreparedScene::PreparedScene(const Scene& scene) : scene_(scene) {
     roof.setFromTriplets(t.begin(), t.end());
     roof_rows_.push_back(std::move(roof));
   }
+  for (const auto& rs : model_.structures) periods_.push_back(ModalAnalysis(model_, rs.id).periods);
+  step_scales_ = std::make_shared<const StepSizeScales>(StepSizeScalesOf(*this, periods_));
+}
+
+std::vector<std::string> PreparedScene::StepSizeWarningsFor(const AnalysisSpec& analysis, bool coupled) const {
+  return StepSizeWarnings(*step_scales_, analysis, coupled && !rows_.empty());
 }
 
 SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
@@ -189,6 +198,7 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
   result.integrator = spec.integrator;
   result.dt = spec.transient.dt;
   result.coupled = coupled && !rows_.empty();
+  result.warnings = StepSizeWarningsFor(spec, result.coupled);
 
   // Interface: fresh law instances for every run (their states evolve).
   contact::Interface iface("interfaces", n);
@@ -239,16 +249,17 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
   std::vector<int> normal_columns;
   for (int j = 0; j < iface.numPairs(); ++j) normal_columns.push_back(iface.column(PairId(j)));
   if (result.coupled) {
+    const auto column = [&](const char* quantity, int j) { return PairColumnName(quantity, rows_[j].name); };
     for (int j = 0; j < iface.numPairs(); ++j)
-      q.push_back(ResponseQuantity::InterfaceForce(fmt::format("N{}", j + 1), normal_columns[j]));
+      q.push_back(ResponseQuantity::InterfaceForce(column("N", j), normal_columns[j]));
     for (int j = 0; j < iface.numPairs(); ++j) {
       if (iface.pair(PairId(j)).numTangents() > 0)
-        q.push_back(ResponseQuantity::InterfaceForce(fmt::format("T{}", j + 1), normal_columns[j] + 1));
+        q.push_back(ResponseQuantity::InterfaceForce(column("T", j), normal_columns[j] + 1));
       else
-        q.push_back({fmt::format("T{}", j + 1), "kN", [](const StepSample&) { return 0.0; }});
+        q.push_back({column("T", j), "kN", [](const StepSample&) { return 0.0; }});
     }
     for (int j = 0; j < iface.numPairs(); ++j)
-      q.push_back(ResponseQuantity::InterfaceKinematics(fmt::format("pen{}", j + 1), normal_columns[j],
+      q.push_back(ResponseQuantity::InterfaceKinematics(column("pen", j), normal_columns[j],
                                                         iface.pair(PairId(j)).gap()));
   }
   EnvelopeRecorder envelopes(q);
@@ -282,16 +293,16 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
     sr.Rz = envelopes["Rz" + rs.name];
     sr.centre = rs.centre;
     sr.mass = rs.total_mass;
-    sr.periods = ModalAnalysis(model_, rs.id).periods;
+    sr.periods = periods_[s];
     result.structures.push_back(std::move(sr));
   }
   if (result.coupled)
     for (int j = 0; j < iface.numPairs(); ++j) {
       PairResult pr;
       pr.name = iface.pair(PairId(j)).name();
-      pr.N = envelopes[fmt::format("N{}", j + 1)];
-      pr.T = envelopes[fmt::format("T{}", j + 1)];
-      pr.penetration = envelopes[fmt::format("pen{}", j + 1)];
+      pr.N = envelopes[PairColumnName("N", pr.name)];
+      pr.T = envelopes[PairColumnName("T", pr.name)];
+      pr.penetration = envelopes[PairColumnName("pen", pr.name)];
       pr.impacts = tracker.impacts(j);
       pr.contact_time = tracker.contactTime(j);
       result.pairs.push_back(std::move(pr));

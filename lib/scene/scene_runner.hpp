@@ -47,12 +47,17 @@ struct SceneResult {
   bool coupled = false;
   std::vector<StructureResult> structures;
   std::vector<PairResult> pairs;
+  // dt coarse against the contact periods or the shortest mode (lib/scene/step_size_check.hpp);
+  // the caller reports them (log, summary.json "warnings").
+  std::vector<std::string> warnings;
   TransientStatistics stats;
   double cpu_seconds = 0.0;                  // the time-stepping loop alone
   std::unique_ptr<HistoryRecorder> history;  // null when OutputSpec::record_history is off
 
   const StructureResult& structure(const std::string& name) const;
 };
+
+struct StepSizeScales;  // lib/scene/step_size_check.hpp
 
 // An assembled scene, ready to run many times.
 class PreparedScene {
@@ -76,6 +81,10 @@ class PreparedScene {
     const PairSpec* spec;
   };
   const std::vector<PairRows>& pairRows() const { return rows_; }
+  // Per structure, its periods alone (ascending; K + G with P-Delta).
+  const std::vector<Vector>& periods() const { return periods_; }
+  // The step-size warnings a run with these analysis settings would carry.
+  std::vector<std::string> StepSizeWarningsFor(const AnalysisSpec& analysis, bool coupled) const;
 
  private:
   const Scene& scene_;
@@ -85,7 +94,13 @@ class PreparedScene {
   SparseMatrix B_;
   std::vector<SparseRowMatrix> base_rows_;  // per structure 3 x n (Hx, Hy, Mz)
   std::vector<SparseRowMatrix> roof_rows_;  // per structure 3 x n (Ux, Uy, Rz)
+  std::vector<Vector> periods_;
+  std::shared_ptr<const StepSizeScales> step_scales_;  // shared: PreparedScene stays copyable
 };
+
+// The history column (and envelope name) of a pair quantity: "N <pair>", "T <pair>",
+// "pen <pair>", with the pair's name as in summary.json, so the two outputs agree.
+[[nodiscard]] std::string PairColumnName(const std::string& quantity, const std::string& pair);
 
 inline SceneResult RunScene(const Scene& scene) { return PreparedScene(scene).Run(); }
 

@@ -1,6 +1,5 @@
 #include "lib/studies/gap_sweep.hpp"
 
-#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <variant>
@@ -21,48 +20,48 @@ StructureId structureOf(const Domain& d, const AttachPoint& p) {
   return d.slabStructure(*p.slab);
 }
 
-// The roof rows (Ux, Uy, Rz; 3 x n) as PreparedScene records them: the master of
-// the structure's highest slab, else its highest node.
-Matrix roofRows(const ReducedModel& model, const Domain& domain, StructureId s) {
-  std::optional<NodeId> top;
-  double z = -1e300;
-  for (int k = 0; k < domain.numSlabs(); ++k)
-    if (domain.slabStructure(SlabId(k)) == s && domain.slab(SlabId(k)).masterPoint().z() > z) {
-      z = domain.slab(SlabId(k)).masterPoint().z();
-      top = domain.slab(SlabId(k)).masterNode();
-    }
-  if (!top)
-    for (int k = 0; k < domain.numNodes(); ++k) {
-      const auto& node = domain.node(NodeId(k));
-      if (node.structure == s && node.coordinates.z() >= z) z = node.coordinates.z(), top = NodeId(k);
-    }
-  Matrix roof = Matrix::Zero(3, model.size());
-  if (!top) return roof;
-  const Matrix nr = model.nodeRows(*top);
-  const int ndof = domain.node(*top).ndof;
-  int r = 0;
-  for (Dof d : {Dof::kUx, Dof::kUy, Dof::kRz}) {
-    const int i = DofIndex(ndof, d);
-    if (i >= 0) roof.row(r) = nr.row(i);
-    ++r;
+// Records, for every pair, each side's displacement along the normal at its own
+// attachment point, u_a(t) = n . u_a(t) and u_b(t) = n . u_b(t), at every committed
+// step: bN = n . (rows_a - rows_b) and the two points are on different structures,
+// so bN's block on A's DOFs is n . rows_a and its block on B's DOFs is -n . rows_b.
+// Any floor, any point: no roof history is needed.
+class PairSideRecorder final : public Recorder {
+ public:
+  void Add(SparseVector a, SparseVector b) {
+    a_.push_back(std::move(a)), b_.push_back(std::move(b));
+    peak_a_.push_back(0.0), peak_b_.push_back(0.0), approach_.push_back(-1e300), time_.push_back(0.0);
   }
-  return roof;
+  void Record(const StepSample& s) override {
+    for (std::size_t j = 0; j < a_.size(); ++j) {
+      const double ua = a_[j].dot(*s.u), ub = b_[j].dot(*s.u);
+      peak_a_[j] = std::max(peak_a_[j], std::abs(ua));
+      peak_b_[j] = std::max(peak_b_[j], std::abs(ub));
+      if (ua - ub > approach_[j]) approach_[j] = ua - ub, time_[j] = s.t;
+    }
+  }
+  double peakA(std::size_t j) const { return peak_a_[j]; }
+  double peakB(std::size_t j) const { return peak_b_[j]; }
+  double approach(std::size_t j) const { return approach_[j]; }
+  double time(std::size_t j) const { return time_[j]; }
+
+ private:
+  std::vector<SparseVector> a_, b_;
+  std::vector<double> peak_a_, peak_b_, approach_, time_;
+};
+
+// The entries of a sparse row inside a DOF range, times `sign`.
+SparseVector restricted(const SparseVector& row, DofRange range, double sign) {
+  SparseVector r(row.size());
+  for (SparseVector::InnerIterator it(row); it; ++it)
+    if (it.index() >= range.offset && it.index() < range.offset + range.count) r.insertBack(it.index()) = sign * it.value();
+  return r;
 }
 
-// Coefficients c with row = c . (Ux, Uy, Rz) of the roof, when the row (restricted
-// to the structure's DOFs) lies in the span of the roof rows.
-std::optional<Vec3> roofCombination(const Matrix& roof, const Vector& row, DofRange range) {
-  const Matrix R = roof.middleCols(range.offset, range.count).transpose();  // count x 3
-  const Vector b = row.segment(range.offset, range.count);
-  const Vector c = R.colPivHouseholderQr().solve(b);
-  // A consistent system is solved to round-off; a point off the roof leaves a
-  // residual of the order of |b|.
-  if ((R * c - b).norm() > 1e-9 * std::max(1.0, b.norm())) return std::nullopt;
-  return Vec3(c(0), c(1), c(2));
-}
-
-// Damping ratio of mode i (ascending omega) of a structure.
-double modeDamping(const DampingModel& damping, int mode, double omega) {
+// Damping ratio of mode i (ascending omega) of a structure: its own damping if
+// the scene gives it one, else the scene's.
+double modeDamping(const Scene& scene, const std::string& structure, int mode, double omega) {
+  const auto own = scene.structure_damping.find(structure);
+  const DampingModel& damping = own != scene.structure_damping.end() ? own->second : scene.damping;
   if (const auto* m = std::get_if<ModalDamping>(&damping)) {
     if (m->ratios.size() == 1) return m->ratios[0];
     return m->ratios.at(static_cast<std::size_t>(mode));
@@ -84,14 +83,7 @@ DominantMode dominantMode(const Scene& scene, const ReducedModel& model, Structu
     const double gamma = n.x() * modes.participation(i, 0) + n.y() * modes.participation(i, 1);
     if (gamma * gamma > best_mass) best_mass = gamma * gamma, best = i;
   }
-  return {modes.periods(best), modeDamping(scene.damping, best, modes.omega(best))};
-}
-
-std::vector<double> combine(const std::vector<double>& ux, const std::vector<double>& uy,
-                            const std::vector<double>& rz, const Vec3& c, double sign) {
-  std::vector<double> r(ux.size());
-  for (std::size_t k = 0; k < ux.size(); ++k) r[k] = sign * (c.x() * ux[k] + c.y() * uy[k] + c.z() * rz[k]);
-  return r;
+  return {modes.periods(best), modeDamping(scene, model.structure(s).name, best, modes.omega(best))};
 }
 
 // Restores the gaps and output settings of a scene on scope exit.
@@ -141,45 +133,38 @@ bool GapSweepPoint::contact() const {
   return std::any_of(impacts.begin(), impacts.end(), [](int i) { return i > 0; });
 }
 
-std::vector<PairSeparation> UncoupledSeparation(const PreparedScene& prepared, const SceneResult& uncoupled) {
-  if (!uncoupled.history)
-    throw InputError(kApi, "uncoupled.history", "(none)", "an uncoupled run with a recorded history");
+std::vector<PairSeparation> UncoupledSeparation(const PreparedScene& prepared, SceneResult* uncoupled) {
   const Scene& scene = prepared.scene();
   const ReducedModel& model = prepared.model();
-  const auto& h = *uncoupled.history;
-  std::vector<PairSeparation> out;
+  PairSideRecorder sides;
+  std::vector<std::pair<StructureId, StructureId>> structures;
   for (const auto& rows : prepared.pairRows()) {
     const PairSpec& spec = *rows.spec;
-    const std::string field = "pairs/" + rows.name;
     const StructureId sa = structureOf(scene.domain, spec.a), sb = structureOf(scene.domain, spec.b);
     if (sa == sb)
-      throw InputError(kApi, field, "both points on one structure", "a pair joining two different structures");
-    const ReducedStructure& A = model.structure(sa);
-    const ReducedStructure& B = model.structure(sb);
-    // bN = n.(rows_a - rows_b): its A block is n.u_a, its B block -n.u_b.
-    const auto ca = roofCombination(roofRows(model, scene.domain, sa), Vector(rows.bN), A.range);
-    const auto cb = roofCombination(roofRows(model, scene.domain, sb), Vector(rows.bN), B.range);
-    if (!ca || !cb)
-      throw InputError(kApi, field, "a point that does not move with its structure's roof",
-                       "attachment points on the roof (slab point or roof node) for the separation study");
-    const auto ua = combine(h.column("Ux" + A.name), h.column("Uy" + A.name), h.column("Rz" + A.name), *ca, 1.0);
-    const auto ub = combine(h.column("Ux" + B.name), h.column("Uy" + B.name), h.column("Rz" + B.name), *cb, -1.0);
+      throw InputError(kApi, "pairs/" + rows.name, "both points on one structure",
+                       "a pair joining two different structures");
+    sides.Add(restricted(rows.bN, model.structure(sa).range, 1.0), restricted(rows.bN, model.structure(sb).range, -1.0));
+    structures.emplace_back(sa, sb);
+  }
+  SceneResult run = prepared.Run(false, &sides);
+  std::vector<PairSeparation> out;
+  for (std::size_t j = 0; j < structures.size(); ++j) {
+    const auto& rows = prepared.pairRows()[j];
+    const auto [sa, sb] = structures[j];
     PairSeparation p;
     p.pair = rows.name;
-    p.structure_a = A.name;
-    p.structure_b = B.name;
-    p.max_approach = -1e300;
-    for (std::size_t k = 0; k < ua.size(); ++k) {
-      p.u_a = std::max(p.u_a, std::abs(ua[k]));
-      p.u_b = std::max(p.u_b, std::abs(ub[k]));
-      if (ua[k] - ub[k] > p.max_approach) p.max_approach = ua[k] - ub[k], p.time = h.times()[k];
-    }
-    const DominantMode ma = dominantMode(scene, model, sa, spec.normal);
-    const DominantMode mb = dominantMode(scene, model, sb, spec.normal);
+    p.structure_a = model.structure(sa).name;
+    p.structure_b = model.structure(sb).name;
+    p.u_a = sides.peakA(j), p.u_b = sides.peakB(j);
+    p.max_approach = sides.approach(j), p.time = sides.time(j);
+    const DominantMode ma = dominantMode(scene, model, sa, rows.spec->normal);
+    const DominantMode mb = dominantMode(scene, model, sb, rows.spec->normal);
     p.T_a = ma.period, p.zeta_a = ma.zeta, p.T_b = mb.period, p.zeta_b = mb.zeta;
     p.rules = RequiredSeparation({p.u_a, p.u_b, p.T_a, p.T_b, p.zeta_a, p.zeta_b});
     out.push_back(p);
   }
+  if (uncoupled) *uncoupled = std::move(run);
   return out;
 }
 
@@ -192,11 +177,10 @@ GapSweepResult RunGapSweep(Scene& scene, const std::vector<double>& gaps) {
   const PreparedScene prepared(scene);
 
   GapSweepResult result;
-  scene.output.record_history = true;
-  scene.output.history_interval = 0.0;  // every step: the exact peak of the approach
-  const SceneResult u = prepared.Run(false);
+  scene.output.record_history = false;  // the pair sides are recorded at every step on their own
+  SceneResult u;
+  result.separation = UncoupledSeparation(prepared, &u);
   result.uncoupled = BasePeaksOf(u);
-  result.separation = UncoupledSeparation(prepared, u);
   for (const auto& p : result.separation) {
     result.exact = std::max(result.exact, p.exact());
     result.abs = std::max(result.abs, p.rules.abs);
@@ -204,11 +188,11 @@ GapSweepResult RunGapSweep(Scene& scene, const std::vector<double>& gaps) {
     result.ddc = std::max(result.ddc, p.rules.ddc);
   }
 
-  scene.output.record_history = false;
   for (double g : gaps) {
     for (auto& i : scene.interfaces)
       for (auto& p : i.pairs) p.gap = g;
     const SceneResult c = prepared.Run(true);
+    if (result.points.empty()) result.warnings = c.warnings;  // the same dt for every gap
     GapSweepPoint point;
     point.gap = g;
     point.peaks = BasePeaksOf(c);

@@ -15,19 +15,18 @@
 // and Mz of a symmetric building shaken along a symmetry axis.
 //
 // Separation from the uncoupled run, per pair (DESIGN.md section 1: approach
-// z_N = n . (u_a - u_b)): each side's displacement along the normal at its
-// attachment point, u_a(t) = n . u_a(t) and u_b(t) = n . u_b(t), their peaks
-// |u_a|max, |u_b|max, and the code rules of lib/studies/separation.hpp with the dominant
-// periods of the two structures (the mode with the largest effective mass along
-// n, of each structure alone, with its damping ratio). The exact clearance that
+// z_N = n . (u_a - u_b)): each side's displacement along the normal at its own
+// attachment point (any floor, any slab point or node), u_a(t) = n . u_a(t) and
+// u_b(t) = n . u_b(t), recorded at every step, their peaks |u_a|max, |u_b|max, and
+// the code rules of lib/studies/separation.hpp with the dominant periods of the two
+// structures (the mode with the largest effective mass along n, of each structure
+// alone, with the damping ratio of that structure's own damping, else the scene's). The exact clearance that
 // avoids contact is max_t z_N(t) of the uncoupled run (no contact at a gap g
 // means the coupled run IS the uncoupled one, so contact occurs iff g < max z_N):
 // the ground truth against which the rules are judged. The smallest swept gap
 // without contact should be the first swept gap >= that value.
 //
-// Requirements: each pair joins two different structures and each attachment
-// point moves with its structure's roof (a point of the roof slab, or the roof
-// node), because the uncoupled motion is read from the roof history.
+// Requirement: each pair joins two different structures.
 #include <optional>
 #include <string>
 #include <vector>
@@ -66,11 +65,10 @@ struct PairSeparation {
   double exact() const { return max_approach > 0.0 ? max_approach : 0.0; }
 };
 
-// From an uncoupled run of `prepared` with a history recorded at every step
-// (OutputSpec::history_interval = 0). Throws InputError if a pair violates the
-// requirements above or the history is missing.
+// Runs `prepared` uncoupled (its result in `uncoupled`, if given) and measures the
+// separation of every pair. Throws InputError if a pair joins a structure to itself.
 [[nodiscard]] std::vector<PairSeparation> UncoupledSeparation(const PreparedScene& prepared,
-                                                              const SceneResult& uncoupled);
+                                                              SceneResult* uncoupled = nullptr);
 
 struct GapSweepPoint {
   double gap = 0.0;  // [m]
@@ -90,6 +88,7 @@ struct GapSweepResult {
   std::vector<PairSeparation> separation;
   // Governing requirements (largest over the pairs) [m].
   double exact = 0.0, abs = 0.0, srss = 0.0, ddc = 0.0;
+  std::vector<std::string> warnings;  // of the coupled runs' step (SceneResult::warnings)
 };
 
 // Throws InputError if the scene has no interface pair or `gaps` is empty. The

@@ -21,12 +21,15 @@ double ModalCorrelation(double T_i, double zeta_i, double T_j, double zeta_j) {
   if (!std::isfinite(T_i) || T_i <= 0.0) throw InputError(kSource, "T_i", fmt::format("{}", T_i), "a period > 0 [s]");
   if (!std::isfinite(T_j) || T_j <= 0.0) throw InputError(kSource, "T_j", fmt::format("{}", T_j), "a period > 0 [s]");
   for (auto [field, z] : {std::pair{"zeta_i", zeta_i}, std::pair{"zeta_j", zeta_j}})
-    if (!(z > 0.0 && z < 1.0)) throw InputError(kSource, field, fmt::format("{}", z), "a damping ratio in (0, 1)");
+    if (!(z >= 0.0 && z < 1.0)) throw InputError(kSource, field, fmt::format("{}", z), "a damping ratio in [0, 1)");
   const double r = T_i / T_j;  // omega_j / omega_i
   const double num = 8.0 * std::sqrt(zeta_i * zeta_j) * (zeta_i + r * zeta_j) * r * std::sqrt(r);
   const double one_minus = 1.0 - r * r;
   const double den = one_minus * one_minus + 4.0 * zeta_i * zeta_j * r * (1.0 + r * r) +
                      4.0 * (zeta_i * zeta_i + zeta_j * zeta_j) * r * r;
+  // Undamped and equal periods: 0/0; the limit of equal ratios zeta -> 0 is 1
+  // (two identical oscillators move in phase). Undamped with r != 1: num = 0, rho = 0.
+  if (den == 0.0) return 1.0;
   // Round-off may lift rho a few ulps above 1 at r = 1 with equal damping.
   return std::min(1.0, num / den);
 }

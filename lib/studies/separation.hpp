@@ -41,7 +41,8 @@
 namespace abut::inline studies {
 
 // Der Kiureghian's rho; throws InputError unless T_i, T_j > 0 and the zetas are in
-// (0, 1) (rho is 0/0 for zero damping at r = 1).
+// [0, 1). Undamped (zeta_i = zeta_j = 0): rho = 0 for r != 1 and, at r = 1 where the
+// formula is 0/0, 1 (the limit of equal ratios zeta -> 0).
 [[nodiscard]] double ModalCorrelation(double T_i, double zeta_i, double T_j, double zeta_j);
 
 // The three rules; throw InputError for negative or non-finite peaks, or rho

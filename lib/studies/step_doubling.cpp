@@ -8,8 +8,21 @@
 
 namespace abut::inline studies {
 
+std::vector<double> ErrorScales(const std::vector<PeakKind>& kinds, const std::vector<double>& peaks) {
+  ABUT_ASSERT(kinds.size() == peaks.size(), "{} kinds for {} peaks", kinds.size(), peaks.size());
+  double shear = 0.0, torque = 0.0, normal = 0.0;
+  for (std::size_t i = 0; i < peaks.size(); ++i) {
+    double& s = kinds[i] == PeakKind::kShear ? shear : kinds[i] == PeakKind::kTorque ? torque : normal;
+    s = std::max(s, std::abs(peaks[i]));
+  }
+  torque = std::max(torque, shear * kTorqueArm);
+  std::vector<double> scales;
+  for (const PeakKind k : kinds) scales.push_back(k == PeakKind::kShear ? shear : k == PeakKind::kTorque ? torque : normal);
+  return scales;
+}
+
 StepDoublingResult RunToTolerance(const PeakFunction& peaks, const std::vector<std::string>& names,
-                                  const StepDoublingOptions& o) {
+                                  const StepDoublingOptions& o, const ScaleFunction& scale_of) {
   const std::string src = "<api> StepDoublingOptions";
   if (!(o.tolerance > 0.0 && o.tolerance < 1.0))
     throw InputError(src, "tolerance", fmt::format("{}", o.tolerance), "a relative accuracy in (0, 1)");
@@ -34,12 +47,21 @@ StepDoublingResult RunToTolerance(const PeakFunction& peaks, const std::vector<s
     if (fine.size() != names.size())
       throw InputError(src, "peaks", fmt::format("{} values", fine.size()), fmt::format("{} (names)", names.size()));
     res.dts.push_back(h);
+    std::vector<double> scales(fine.size());
+    if (scale_of) {
+      scales = scale_of(fine);
+      if (scales.size() != fine.size())
+        throw InputError(src, "scales", fmt::format("{} values", scales.size()), fmt::format("{} (peaks)", fine.size()));
+    } else {
+      for (std::size_t i = 0; i < fine.size(); ++i) scales[i] = std::abs(fine[i]);
+    }
     std::vector<double> est(fine.size(), 0.0);
     for (std::size_t i = 0; i < fine.size(); ++i)
-      if (std::abs(fine[i]) > o.absolute_floor) est[i] = std::abs(fine[i] - coarse[i]) / factor / std::abs(fine[i]);
+      if (scales[i] > o.absolute_floor) est[i] = std::abs(fine[i] - coarse[i]) / factor / scales[i];
     const double worst = est.empty() ? 0.0 : *std::max_element(est.begin(), est.end());
     res.dt = h;
     res.peaks = fine;
+    res.scales = scales;
     res.estimated_error = est;
     res.max_estimated_error = worst;
     // In the asymptotic range every estimate drops by ~2^p per halving; with
@@ -64,6 +86,7 @@ StepDoublingResult RunToTolerance(const PeakFunction& peaks, const std::vector<s
 StepDoublingResult RunSceneToTolerance(Scene& scene, const StepDoublingOptions& options, SceneResult* result) {
   const PreparedScene prepared(scene);
   std::vector<std::string> names;
+  std::vector<PeakKind> kinds;
   SceneResult last;
   std::vector<double> first;  // the naming run, reused as RunToTolerance's first
   const auto peaks = [&](double dt) {
@@ -75,19 +98,23 @@ StepDoublingResult RunSceneToTolerance(Scene& scene, const StepDoublingOptions& 
     for (const auto& s : last.structures) {
       for (const Envelope* e : {&s.Hx, &s.Hy, &s.Mz}) {
         q.push_back(e->peak);
-        if (name_them) names.push_back(e->name.empty() ? s.name : e->name);
+        if (name_them) {
+          names.push_back(e->name.empty() ? s.name : e->name);
+          kinds.push_back(e == &s.Mz ? PeakKind::kTorque : PeakKind::kShear);
+        }
       }
     }
     for (const auto& p : last.pairs) {
       q.push_back(p.N.peak);
-      if (name_them) names.push_back("N " + p.name);
+      if (name_them) names.push_back(PairColumnName("N", p.name)), kinds.push_back(PeakKind::kNormalForce);
     }
     return q;
   };
   // One run names the peaks; RunToTolerance repeats it as its first run.
   first = peaks(options.initial_dt);
   const std::vector<std::string> fixed_names = names;
-  StepDoublingResult res = RunToTolerance(peaks, fixed_names, options);
+  StepDoublingResult res = RunToTolerance(peaks, fixed_names, options,
+                                          [&kinds](const std::vector<double>& q) { return ErrorScales(kinds, q); });
   scene.analysis.transient.dt = res.dt;
   if (result) *result = std::move(last);  // the last run is the finest, the one reported
   return res;

@@ -78,10 +78,15 @@ TEST(ExampleCommand, WritesSummaryHistoryAndPlots) {
   for (std::size_t pos = 0; pos < header.size();) {
     const std::size_t comma = header.find(',', pos);
     const std::string col = header.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
-    names += (names.empty() ? "" : ",") + col.substr(0, col.find(' '));
+    names += (names.empty() ? "" : ",") + col.substr(0, col.rfind(" ["));
     pos = comma == std::string::npos ? header.size() : comma + 1;
   }
-  EXPECT_EQ(names, "t,ag,UxA,UyA,RzA,UxB,UyB,RzB,HxA,HyA,MzA,HxB,HyB,MzB,N1,N2,T1,T2,pen1,pen2");
+  // Pairs by their names, as in summary.json (README.md, C-H-0.csv).
+  EXPECT_EQ(names,
+            "t,ag,UxA,UyA,RzA,UxB,UyB,RzB,HxA,HyA,MzA,HxB,HyB,MzB,N J-J y=14.25,N J-J y=36.75,T J-J y=14.25,"
+            "T J-J y=36.75,pen J-J y=14.25,pen J-J y=36.75");
+  for (const auto& p : j["pairs"]["C-H-0"])
+    EXPECT_NE(names.find("N " + p["name"].get<std::string>()), std::string::npos) << p["name"];
   int lines = 0;
   for (std::string l; std::getline(csv, l);) ++lines;
   EXPECT_EQ(lines, 1001);  // every 5 ms (the step) over 0-5 s, t = 0 included
@@ -118,6 +123,19 @@ TEST(ExampleCommand, BadInputWritesNothing) {
     EXPECT_NE(err.str().find("field '" + field + "'"), std::string::npos) << err.str();
   }
   EXPECT_FALSE(fs::exists(dir.path));
+}
+
+// An output folder that cannot be created is exit 2 at once, naming the path: no
+// case is computed (nothing printed) before it is found out.
+TEST(ExampleCommand, AnUnusableOutputIsExitTwoBeforeAnyCase) {
+  TempFolder dir("target");
+  fs::create_directories(dir.path);
+  std::ofstream(dir.path / "plain-file") << "x";
+  const fs::path bad = dir.path / "plain-file" / "liolios";
+  std::ostringstream out, err;
+  EXPECT_EQ(runMain({"example", "liolios", "--out", bad.string(), "--dt", "0.005"}, out, err), 2);
+  EXPECT_NE(err.str().find(bad.string()), std::string::npos) << err.str();
+  EXPECT_TRUE(out.str().empty()) << out.str();
 }
 
 TEST(ExampleCommand, SweepGapWritesTheStudy) {
@@ -209,8 +227,9 @@ TEST(GapSweep, PairDisplacementsFollowTheRigidSlab) {
   s.history_interval = 0.0;
   Scene scene = models::BuildLioliosScene(models::LioliosCaseById("C-H-0"), s);
   const PreparedScene prepared(scene);
-  const SceneResult u = prepared.Run(false);
-  const auto sep = UncoupledSeparation(prepared, u);
+  SceneResult u;  // the uncoupled run the separation made, its history at every step
+  const auto sep = UncoupledSeparation(prepared, &u);
+  ASSERT_TRUE(u.history);
   ASSERT_EQ(sep.size(), 2u);
   const double yk[] = {14.25, 36.75};
   for (int k = 0; k < 2; ++k) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -93,7 +94,9 @@ TEST_F(RunCommand, WritesTheSummaryAndHistoryOfTheScene) {
   std::ifstream csv(out / "history.csv");
   std::string header;
   std::getline(csv, header);
-  for (const char* col : {"t [s]", "UxA", "UxB", "HxA", "N1"}) EXPECT_NE(header.find(col), std::string::npos) << header;
+  for (const char* col : {"t [s]", "UxA", "UxB", "HxA", "N AB [kN]", "T AB [kN]", "pen AB [m]"})
+    EXPECT_NE(header.find(col), std::string::npos) << header;
+  EXPECT_EQ(header.find("N1"), std::string::npos) << header;  // pairs by name, as in summary.json
   int rows = 0;
   for (std::string line; std::getline(csv, line);) rows += line.empty() ? 0 : 1;
   EXPECT_EQ(rows, 751);  // 1.5 s / 2 ms + the initial state
@@ -120,9 +123,14 @@ TEST_F(RunCommand, ARerunReplacesTheFiles) {
   ASSERT_EQ(Run({"run", kOscillators, "--out", out.string(), "--duration", "0.2"}).code, 0);
   ASSERT_EQ(Run({"run", kOscillators, "--out", out.string(), "--duration", "0.4"}).code, 0);
   EXPECT_EQ(ReadJson(out / "summary.json")["statistics"]["steps"], 800);
-  int entries = 0;
-  for (const auto& e : fs::directory_iterator(out)) entries += e.path().filename().string()[0] == '.' ? 100 : 1;
-  EXPECT_EQ(entries, 2);  // summary.json, history.csv and no temporaries
+  std::vector<std::string> entries;
+  for (const auto& e : fs::directory_iterator(out)) entries.push_back(e.path().filename().string());
+  std::sort(entries.begin(), entries.end());
+  // summary.json, history.csv, the set's manifest and no temporaries, in the folder or beside it.
+  EXPECT_EQ(entries, (std::vector<std::string>{".abut-output", "history.csv", "summary.json"}));
+  int siblings = 0;
+  for (const auto& e : fs::directory_iterator(root_)) siblings += e.path() != out;
+  EXPECT_EQ(siblings, 0);
 }
 
 TEST_F(RunCommand, ABadSceneIsExitTwoAndWritesNothing) {
@@ -193,16 +201,19 @@ TEST_F(RunCommand, ToleranceChoosesTheStepAndReportsTheEstimatedError) {
   EXPECT_EQ(s["statistics"]["steps"].get<long>(), std::lround(kDuration / dt));
 
   // Per peak: Hx, Hy, Mz of A and B, N of the pair; Hy and Mz are zero (the roofs move
-  // along x only) and so not checked (null); every other estimate within the tolerance.
+  // along x only) and so is their estimate; every estimate is within the tolerance,
+  // measured against its kind's scale (shears: the larger Hx; torques: that x 1 m).
   const std::vector<std::string> names = {"HxA", "HyA", "MzA", "HxB", "HyB", "MzB", "N AB"};
   ASSERT_EQ(d["peaks"].size(), names.size());
   double n_estimate = 0.0;
   for (std::size_t i = 0; i < names.size(); ++i) {
     const json& p = d["peaks"][i];
     EXPECT_EQ(p["name"], names[i]);
+    const double shear_scale = std::max(d["peaks"][0]["peak"].get<double>(), d["peaks"][3]["peak"].get<double>());
+    EXPECT_EQ(p["scale"].get<double>(), i == 6 ? p["peak"].get<double>() : shear_scale) << names[i];
     if (names[i].substr(0, 2) == "Hy" || names[i].substr(0, 2) == "Mz") {
       EXPECT_EQ(p["peak"].get<double>(), 0.0) << names[i];
-      EXPECT_TRUE(p["estimated_error"].is_null()) << names[i];
+      EXPECT_EQ(p["estimated_error"].get<double>(), 0.0) << names[i];
       continue;
     }
     EXPECT_GT(p["estimated_error"].get<double>(), 0.0) << names[i];
@@ -243,7 +254,38 @@ TEST_F(RunCommand, ToleranceChoosesTheStepAndReportsTheEstimatedError) {
             std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find(fmt::format("{:.3e}", n_estimate)), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("(not checked)"), std::string::npos) << r.out;
+}
+
+// A target that cannot take the output is exit 2, naming the path, before any
+// computing: the scene diverges at its first step (exit 1 if it were run).
+TEST_F(RunCommand, TheOutputTargetIsCheckedBeforeTheAnalysis) {
+  const std::string scene = SceneWith("/analysis/divergence_limit", 1e-12);
+  ASSERT_EQ(Run({"run", scene, "--out", (root_ / "ok").string()}).code, 1);  // it would fail if run
+  std::ofstream(root_ / "plain-file") << "x";
+  fs::create_directories(root_ / "with-sub" / "sub");
+  for (const fs::path& bad : {root_ / "plain-file", root_ / "plain-file" / "out", root_ / "with-sub"}) {
+    const Outcome r = Run({"run", scene, "--out", bad.string()});
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find(bad.string()), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(std::ifstream(root_ / "plain-file").get(), 'x');
+}
+
+// A coarse step is said (stderr) and kept with the results (summary.json "warnings");
+// the shipped dt of the oscillators is fine.
+TEST_F(RunCommand, ACoarseStepIsWarnedAbout) {
+  const Outcome fine = Run({"run", kOscillators, "--out", (root_ / "fine").string(), "--duration", "0.2"});
+  ASSERT_EQ(fine.code, 0) << fine.err;
+  EXPECT_TRUE(ReadJson(root_ / "fine" / "summary.json")["warnings"].empty());
+  ::testing::internal::CaptureStderr();  // the log (spdlog) writes to the process's stderr
+  const Outcome coarse =
+      Run({"run", kOscillators, "--out", (root_ / "coarse").string(), "--duration", "0.2", "--dt", "0.008"});
+  const std::string log = ::testing::internal::GetCapturedStderr();
+  ASSERT_EQ(coarse.code, 0) << coarse.err;
+  const json w = ReadJson(root_ / "coarse" / "summary.json")["warnings"];
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].get<std::string>().find("dt = 8 ms is coarse for the contacts"), std::string::npos) << w[0];
+  EXPECT_NE(log.find("[warning] dt = 8 ms is coarse for the contacts"), std::string::npos) << log;
 }
 
 TEST_F(RunCommand, ToleranceNotReachedIsExitOneAndWritesNothing) {

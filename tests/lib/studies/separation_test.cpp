@@ -81,7 +81,19 @@ TEST(Separation, BadInputNamesTheField) {
   }
   EXPECT_THROW((void)SeparationDdc(1.0, 1.0, 1.5), InputError);
   EXPECT_THROW((void)ModalCorrelation(0.0, 0.05, 1.0, 0.05), InputError);
-  EXPECT_THROW((void)ModalCorrelation(1.0, 0.0, 1.0, 0.05), InputError);
+  EXPECT_THROW((void)ModalCorrelation(1.0, -0.01, 1.0, 0.05), InputError);
+  EXPECT_THROW((void)ModalCorrelation(1.0, 0.05, 1.0, 1.0), InputError);
+}
+
+// Undamped structures (a scene with "damping": {"type": "none"}) are valid input:
+// the formula's numerator carries sqrt(zeta_i zeta_j), so rho = 0 for distinct
+// periods, and 1 (the limit of equal ratios zeta -> 0) where it is 0/0.
+TEST(ModalCorrelation, UndampedLimits) {
+  EXPECT_EQ(ModalCorrelation(0.3, 0.0, 0.5, 0.0), 0.0);
+  EXPECT_EQ(ModalCorrelation(0.5, 0.0, 0.5, 0.0), 1.0);
+  EXPECT_GT(ModalCorrelation(0.5, 1e-6, 0.5, 1e-6), 1.0 - 1e-12);  // the limit it continues
+  const SeparationRules r = RequiredSeparation({0.03, 0.04, 0.3, 0.5, 0.0, 0.0});
+  EXPECT_DOUBLE_EQ(r.ddc, r.srss);  // rho = 0
 }
 
 }  // namespace

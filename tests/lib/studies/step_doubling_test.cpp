@@ -42,6 +42,44 @@ TEST(StepDoubling, RichardsonIsExactForAPureSecondOrderError) {
   EXPECT_EQ(r.dts.size(), 1u + static_cast<std::size_t>(std::log2(o.initial_dt / r.dt) + 0.5));
 }
 
+// The scene rule: shears against the largest shear, torques against the larger of
+// the largest torque and that shear x 1 m, contact forces against the largest one.
+TEST(StepDoubling, ErrorScalesPerKind) {
+  using K = PeakKind;
+  const std::vector<K> kinds = {K::kShear, K::kShear, K::kTorque, K::kShear, K::kTorque, K::kNormalForce,
+                                K::kNormalForce};
+  const auto s = ErrorScales(kinds, {500.0, -20.0, 0.04, 300.0, 0.01, 1005.0, -3.0});
+  EXPECT_EQ(s, (std::vector<double>{500.0, 500.0, 500.0 * kTorqueArm, 500.0, 500.0 * kTorqueArm, 1005.0, 1005.0}));
+  // A large torque is its own scale.
+  EXPECT_EQ(ErrorScales({K::kShear, K::kTorque}, {10.0, -4000.0})[1], 4000.0);
+}
+
+// A torque near zero beside large shears (0.04 kNm beside 500 kN) whose value moves
+// at round-off level from one dt to the next: relative to itself its error never
+// drops (the old rule halved max_halvings times and failed); relative to its kind's
+// scale it is negligible, and the shear's own h^2 error decides the step.
+TEST(StepDoubling, ANearZeroTorqueDoesNotChaseRoundOff) {
+  const double c = 50.0;
+  const auto peaks = [&](double h) {
+    const double wobble = 0.5 * std::sin(1.0 / h);  // not smooth in h: no asymptotic range
+    return std::vector<double>{500.0 * (1 + c * h * h), 0.04 * (1 + wobble)};
+  };
+  StepDoublingOptions o;
+  o.tolerance = 1e-4;
+  o.initial_dt = 0.01;
+  o.max_halvings = 8;
+  EXPECT_FALSE(RunToTolerance(peaks, {"HxA", "MzA"}, o).converged);
+  const auto r = RunToTolerance(peaks, {"HxA", "MzA"}, o, [](const std::vector<double>& q) {
+    return ErrorScales({PeakKind::kShear, PeakKind::kTorque}, q);
+  });
+  ASSERT_TRUE(r.converged);
+  EXPECT_EQ(r.scales[1], r.peaks[0] * kTorqueArm);
+  EXPECT_LE(r.estimated_error[1], 0.04 / 3.0 / 500.0);  // |dMz| <= 0.04 against 500 kNm
+  // The same step as the shear alone needs.
+  const auto alone = RunToTolerance([&](double h) { return std::vector<double>{peaks(h)[0]}; }, {"HxA"}, o);
+  EXPECT_EQ(r.dt, alone.dt);
+}
+
 TEST(StepDoubling, RejectsBadOptions) {
   const auto peaks = [](double) { return std::vector<double>{1.0}; };
   StepDoublingOptions o;

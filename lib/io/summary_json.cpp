@@ -56,7 +56,8 @@ json SummaryJson(const SceneResult& r) {
             {"lcp_fallback", {{"rescued_by", rescued}, {"rescued", st.lcp_rescues.total()},
                               {"step_splits", st.lcp_step_splits}}},
             {"factorizations", st.factorizations}}},
-          {"cpu_seconds", Number(r.cpu_seconds)}};
+          {"cpu_seconds", Number(r.cpu_seconds)},
+          {"warnings", r.warnings}};
 }
 
 }  // namespace abut::io

@@ -16,6 +16,8 @@
 #include <thread>
 #include <vector>
 
+#include "tests/support/cli_test.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -58,16 +60,9 @@ int RunAndSignal(const std::vector<std::string>& args, int signal, const fs::pat
   return WIFEXITED(status) ? WEXITSTATUS(status) : 1000 + WTERMSIG(status);
 }
 
-class Interrupt : public ::testing::Test {
+class Interrupt : public abut::cli::testing::CliTest {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() / fmt::format("abut-interrupt-test-{}", ::getpid());
-    fs::create_directories(root_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(root_, ec);
-  }
+  Interrupt() : CliTest("abut-interrupt-test") {}
   // An earlier output set in `dir` (as AtomicOutput writes it, with its manifest).
   static void EarlierSet(const fs::path& dir) {
     fs::create_directories(dir);
@@ -83,7 +78,6 @@ class Interrupt : public ::testing::Test {
     std::sort(names.begin(), names.end());
     EXPECT_EQ(names, (std::vector<std::string>{"log.txt", dir.filename().string()}));  // no staging left
   }
-  fs::path root_;
 };
 
 // A run of 1000 s (two million steps): it is inside the time-stepping loop, far

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "apps/cli/command.hpp"
+#include "tests/support/cli_test.hpp"
 #include "lib/io/scene_file.hpp"
 #include "lib/io/scene_file_reader.hpp"
 #include "lib/scene/scene_runner.hpp"
@@ -27,26 +28,9 @@ using nlohmann::json;
 
 const std::string kOscillators = std::string(ABUT_SOURCE_DIR) + "/scenes/two-oscillators.json";
 
-class RunCommand : public ::testing::Test {
+class RunCommand : public testing::CliTest {
  protected:
-  void SetUp() override {
-    static int counter = 0;
-    root_ = fs::temp_directory_path() / fmt::format("abut-run-command-test-{}-{}", ::getpid(), counter++);
-    fs::create_directories(root_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(root_, ec);
-  }
-  struct Outcome {
-    int code;
-    std::string out, err;
-  };
-  static Outcome Run(const Args& args) {
-    std::ostringstream out, err;
-    const int code = runMain(args, out, err);
-    return {code, out.str(), err.str()};
-  }
+  RunCommand() : CliTest("abut-run-command-test") {}
   // The shipped oscillators scene with one change, written to the test folder.
   std::string SceneWith(const std::string& pointer, const json& value, const std::string& name = "scene.json") {
     json doc = LoadJsonFile(kOscillators);
@@ -56,7 +40,6 @@ class RunCommand : public ::testing::Test {
     return p.string();
   }
   static json ReadJson(const fs::path& p) { return LoadJsonFile(p.string()); }
-  fs::path root_;
 };
 
 TEST_F(RunCommand, WritesTheSummaryAndHistoryOfTheScene) {

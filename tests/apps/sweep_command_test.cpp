@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "apps/cli/command.hpp"
+#include "tests/support/cli_test.hpp"
 
 namespace abut::cli {
 namespace {
@@ -19,27 +20,10 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kScenes = std::string(ABUT_SOURCE_DIR) + "/scenes/";
 
-class SweepCli : public ::testing::Test {
+class SweepCli : public testing::CliTest {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() / fmt::format("abut-sweep-command-test-{}", ::getpid());
-    fs::create_directories(root_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(root_, ec);
-  }
-  struct Outcome {
-    int code;
-    std::string out, err;
-  };
-  static Outcome Run(const Args& args) {
-    std::ostringstream out, err;
-    const int code = runMain(args, out, err);
-    return {code, out.str(), err.str()};
-  }
+  SweepCli() : CliTest("abut-sweep-command-test") {}
   static nlohmann::json ReadJson(const fs::path& p) { return nlohmann::json::parse(std::ifstream(p)); }
-  fs::path root_;
 };
 
 TEST_F(SweepCli, WorksOnTheShippedTwoOscillators) {

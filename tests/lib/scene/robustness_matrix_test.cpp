@@ -189,6 +189,39 @@ TEST(RobustnessMatrix, RunsThatFailedBeforeTheChainNowPassAndCountTheirRescues) 
   }
 }
 
+// Rigid-stick Coulomb under event location (the third class): the paper's
+// scene with the south pair rigid (the north one elastic: two rigid pairs on the
+// facade x = 0 would be one redundant constraint, refused as singular stick
+// equations). Before the chain 54 of 72 located runs of this scene (3 integrators x
+// dt 2, 1, 0.5, 0.2 ms x lemke, murty, bpp x f 0.4, 1) stopped with "inaccurate" or
+// "singular pivot"; these two stopped at the first contact steps.
+TEST(RobustnessMatrix, RigidStickUnderEventLocationRunsThrough) {
+  struct RigidRun {
+    const char* integrator;
+    const char* solver;
+    double dt, duration;
+  };
+  const RigidRun runs[] = {
+      {"generalized-alpha", "lemke", 0.0002, 0.01},  // failed at t = 0.0002 s: lemke inaccurate (3.5e-10)
+      {"generalized-alpha", "murty", 0.0005, 0.7},   // failed at t = 0.6325 s: murty singular pivot
+  };
+  const json base = ReadJson(std::string(ABUT_SOURCE_DIR) + "/scenes/liolios-two-buildings.json");
+  for (const RigidRun& run : runs) {
+    SCOPED_TRACE(fmt::format("{} {} dt = {}", run.integrator, run.solver, run.dt));
+    const double f = 0.4;
+    json doc = Perturb(base, run.solver, 0.0, &f, false, "pulse");
+    doc["interfaces"][0]["pairs"][0]["tangential_law"] = {{"type", "coulomb"}, {"f", f}, {"stick", "rigid"}};
+    Scene scene = ParseScene(doc, "paper-rigid", ABUT_SOURCE_DIR "/scenes");
+    scene.analysis.integrator = run.integrator;
+    scene.analysis.transient.dt = run.dt;
+    scene.analysis.transient.duration = run.duration;
+    scene.analysis.transient.step_control = StepControl::kLocate;
+    SceneResult r;
+    ASSERT_NO_THROW(r = RunScene(scene));
+    EXPECT_GT(r.stats.lcp_rescues.total() + r.stats.lcp_step_splits, 0);
+  }
+}
+
 // The same run without the chain stops, and the error names the pairs, not "interfaces".
 TEST(RobustnessMatrix, WithoutTheChainTheErrorNamesThePairsAndTheCounts) {
   Scene scene = PaperScene({"newmark", 0.0001, 0.002, 1.4});

@@ -1,0 +1,54 @@
+// JsonParameters and toParameterSet: a JSON object of a scene file read through the
+// Parameters interface (lib/core/parameters.hpp), errors naming the file and the
+// JSON pointer of the value.
+#include "lib/io/json_parameters.hpp"
+
+#include <gtest/gtest.h>
+
+#include "lib/core/errors.hpp"
+#include "lib/core/parameters.hpp"
+
+namespace abut::io {
+namespace {
+
+using nlohmann::json;
+
+TEST(JsonParameters, ReadsEveryKindAndRejectsWhatWasNotRead) {
+  const json o = json::parse(R"({"k": 2.5, "n": 3, "on": true, "mode": "fast", "points": [[0, 0], [1, 2]], "typo": 1})");
+  JsonParameters p(o, "scene.json", "/law/", "law 'x'");
+  Parameters& base = p;
+  EXPECT_EQ(base.number("k"), 2.5);
+  EXPECT_EQ(base.integer("n"), 3);
+  EXPECT_TRUE(base.boolean("on", false));
+  EXPECT_EQ(base.choice("mode", {"slow", "fast"}, "slow"), "fast");
+  EXPECT_EQ(base.pairs("points", "pairs")[1][1], 2.0);
+  try {
+    base.RejectUnread();
+    FAIL() << "the unread key was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "/law/typo");
+    EXPECT_EQ(e.source(), "scene.json");
+  }
+}
+
+TEST(JsonParameters, ANonObjectIsBadInput) {
+  EXPECT_THROW(JsonParameters(json::array({1, 2}), "s.json", "/law/", "law 'x'"), InputError);
+  EXPECT_NO_THROW(JsonParameters(json(nullptr), "s.json", "/law/", "law 'x'"));  // null: no parameters
+}
+
+TEST(ToParameterSet, KeepsValuesAndNamesTheFieldOfABadOne) {
+  const ParameterSet s = toParameterSet(json::parse(R"({"beta": 0.25, "lump": false, "name": "a"})"), "s.json",
+                                        "/analysis/integrator_options/");
+  EXPECT_EQ(std::get<double>(s.values().at("beta")), 0.25);
+  EXPECT_EQ(std::get<bool>(s.values().at("lump")), false);
+  EXPECT_EQ(s.prefix(), "/analysis/integrator_options/");
+  try {
+    (void)toParameterSet(json::parse(R"({"beta": {"nested": 1}})"), "s.json", "/analysis/integrator_options/");
+    FAIL() << "an object value was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "/analysis/integrator_options/beta");
+  }
+}
+
+}  // namespace
+}  // namespace abut::io

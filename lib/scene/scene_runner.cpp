@@ -186,6 +186,35 @@ PreparedScene::PreparedScene(const Scene& scene) : scene_(scene) {
   step_scales_ = std::make_shared<const StepSizeScales>(StepSizeScalesOf(*this, periods_));
 }
 
+PreparedScene::PreparedScene(const PreparedScene& same_structures, const Scene& scene)
+    : scene_(scene),
+      model_(same_structures.model_),
+      K_eff_(same_structures.K_eff_),
+      rows_(same_structures.rows_),
+      B_(same_structures.B_),
+      base_rows_(same_structures.base_rows_),
+      roof_rows_(same_structures.roof_rows_),
+      periods_(same_structures.periods_) {
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < scene.interfaces.size(); ++i) {
+    const auto& iface = scene.interfaces[i];
+    for (std::size_t j = 0; j < iface.pairs.size(); ++j, ++k) {
+      const PairSpec& p = iface.pairs[j];
+      ABUT_ASSERT(k < rows_.size(), "PreparedScene: the scene has more pairs than the prepared one");
+      const PairSpec& q = *rows_[k].spec;
+      const auto same_point = [](const AttachPoint& x, const AttachPoint& y) {
+        return x.node == y.node && x.slab == y.slab && x.point == y.point;
+      };
+      ABUT_ASSERT(same_point(p.a, q.a) && same_point(p.b, q.b) && p.normal == q.normal && p.tangents == q.tangents,
+                  "PreparedScene: the scene's interface geometry differs from the prepared one");
+      rows_[k].name = p.name.empty() ? fmt::format("{}/{}", iface.name, j + 1) : p.name;
+      rows_[k].spec = &p;
+    }
+  }
+  ABUT_ASSERT(k == rows_.size(), "PreparedScene: the scene has fewer pairs than the prepared one");
+  step_scales_ = std::make_shared<const StepSizeScales>(StepSizeScalesOf(*this, periods_));
+}
+
 std::vector<std::string> PreparedScene::StepSizeWarningsFor(const AnalysisSpec& analysis, bool coupled) const {
   return StepSizeWarnings(*step_scales_, analysis, coupled && !rows_.empty());
 }

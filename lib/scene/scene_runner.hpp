@@ -63,6 +63,12 @@ struct StepSizeScales;  // lib/scene/step_size_check.hpp
 class PreparedScene {
  public:
   explicit PreparedScene(const Scene& scene);
+  // `scene` with the assembled model, interface rows and periods of `same_structures`,
+  // which must have been prepared from a scene with the same structures, damping
+  // and interface geometry (pair points, normals, tangents): only laws, gaps, ground
+  // motions, analysis and output may differ. A study (lib/batch) prepares each
+  // structural variant once; the runs are bit for bit those of PreparedScene(scene).
+  PreparedScene(const PreparedScene& same_structures, const Scene& scene);
 
   // Runs with the scene's settings; `coupled` false ignores the interfaces.
   // `extra` (optional) also observes every committed step (e.g. a progress bar).

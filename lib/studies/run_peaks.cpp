@@ -1,0 +1,48 @@
+#include "lib/studies/run_peaks.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+namespace abut::inline studies {
+
+namespace {
+
+constexpr const char* kStructureQuantities[] = {"Hx", "Hy", "Mz", "Ux", "Uy", "Rz"};
+constexpr const char* kPairQuantities[] = {"N", "T", "penetration", "impacts", "contact_time"};
+
+}  // namespace
+
+std::vector<RunPeak> runPeaksOf(const SceneResult& result) {
+  std::vector<RunPeak> peaks;
+  for (const auto& s : result.structures) {
+    const Envelope* e[] = {&s.Hx, &s.Hy, &s.Mz, &s.Ux, &s.Uy, &s.Rz};
+    for (int i = 0; i < 6; ++i) peaks.push_back({s.name + "." + kStructureQuantities[i], e[i]->peak, false});
+  }
+  for (const auto& p : result.pairs) {
+    peaks.push_back({p.name + ".N", p.N.peak, false});
+    peaks.push_back({p.name + ".T", p.T.peak, false});
+    // As summary.json: the largest penetration, 0 when the pair never closed.
+    peaks.push_back({p.name + ".penetration", std::max(0.0, p.penetration.max), false});
+    peaks.push_back({p.name + ".impacts", static_cast<double>(p.impacts), true});
+    peaks.push_back({p.name + ".contact_time", p.contact_time, false});
+  }
+  return peaks;
+}
+
+std::vector<RunPeakColumn> runPeakColumnsOf(const Scene& scene) {
+  std::vector<RunPeakColumn> columns;
+  for (int k = 0; k < scene.domain.numStructures(); ++k)
+    for (const char* q : kStructureQuantities)
+      columns.push_back({scene.domain.structure(StructureId(k)).name + "." + q, false});
+  for (const auto& iface : scene.interfaces)
+    for (std::size_t j = 0; j < iface.pairs.size(); ++j) {
+      const auto& p = iface.pairs[j];
+      // The pair's name as PreparedScene gives it.
+      const std::string name = p.name.empty() ? fmt::format("{}/{}", iface.name, j + 1) : p.name;
+      for (const char* q : kPairQuantities) columns.push_back({name + "." + q, std::string(q) == "impacts"});
+    }
+  return columns;
+}
+
+}  // namespace abut::studies

@@ -1,0 +1,33 @@
+#pragma once
+// The peaks of one run as named numbers, one per column of a study's results
+// (lib/batch): per structure "<structure>.Hx", ".Hy", ".Mz" (peak base forces, kN,
+// kNm) and ".Ux", ".Uy", ".Rz" (peak roof displacements, m, rad); per pair
+// "<pair>.N", ".T" (peak forces, kN), ".penetration" (largest, m, >= 0),
+// ".impacts" (count) and ".contact_time" (s). The values are those summary.json
+// reports for the same run (lib/io/summary_json.hpp), bit for bit.
+#include <string>
+#include <vector>
+
+#include "lib/scene/scene.hpp"
+#include "lib/scene/scene_runner.hpp"
+
+namespace abut::inline studies {
+
+struct RunPeak {
+  std::string name;
+  double value = 0.0;
+  bool integer = false;  // a count (impacts)
+};
+
+struct RunPeakColumn {
+  std::string name;
+  bool integer = false;
+};
+
+// The peaks of a result, in column order: structures, then pairs (none uncoupled).
+[[nodiscard]] std::vector<RunPeak> runPeaksOf(const SceneResult& result);
+// The columns a run of `scene` has, in the same order, pairs included even when the
+// scene is uncoupled (their cells are then empty).
+[[nodiscard]] std::vector<RunPeakColumn> runPeakColumnsOf(const Scene& scene);
+
+}  // namespace abut::studies

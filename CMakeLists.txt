@@ -45,7 +45,7 @@ include(cmake/AbutTargets.cmake)
 # Dependency layers, lowest first (a lower one never includes a higher one;
 # scripts/check-layers.sh checks every include against this order):
 #   lib/core -> materials -> elements -> integrators -> contact -> lib/model -> lib/ground
-#   -> lib/analysis -> lib/recorders -> lib/scene -> lib/studies -> lib/io -> apps
+#   -> lib/analysis -> lib/recorders -> lib/scene -> lib/studies -> lib/io -> lib/batch -> apps
 add_subdirectory(lib/core)
 add_subdirectory(materials)
 add_subdirectory(elements)
@@ -56,7 +56,7 @@ add_subdirectory(lib)
 # abut::abut is everything a user's model script needs.
 add_library(abut INTERFACE)
 target_link_libraries(abut INTERFACE abut_core abut_materials abut_elements abut_integrators abut_contact
-  abut_model abut_ground abut_analysis abut_recorders abut_scene abut_studies abut_io)
+  abut_model abut_ground abut_analysis abut_recorders abut_scene abut_studies abut_io abut_batch)
 # C++20 is part of the interface (the headers use it): consumers get it without
 # setting CMAKE_CXX_STANDARD.
 target_compile_features(abut INTERFACE cxx_std_20)

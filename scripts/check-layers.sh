@@ -8,7 +8,7 @@ cd "${1:-$(dirname "$0")/..}"
 
 # The layers, lowest first (CMakeLists.txt states the same order).
 layers="lib/core materials elements integrators contact lib/model lib/ground lib/analysis
-        lib/recorders lib/scene lib/studies lib/io apps/models apps/cli apps"
+        lib/recorders lib/scene lib/studies lib/io lib/batch apps/models apps/cli apps"
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

@@ -14,6 +14,7 @@ int runSweep(const Args&, std::ostream&, std::ostream&);
 int runAccuracy(const Args&, std::ostream&, std::ostream&);
 int runRun(const Args&, std::ostream&, std::ostream&);
 int runLcp(const Args&, std::ostream&, std::ostream&);
+int runStudy(const Args&, std::ostream&, std::ostream&);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
@@ -21,6 +22,7 @@ const std::vector<Command>& commands() {
       {"sweep", "gap study of a scene file: peaks per gap, no-contact gap vs code separation rules", &runSweep},
       {"accuracy", "period elongation, amplitude decay, spectral radius of an integrator", &runAccuracy},
       {"run", "run a scene file (JSON): summary.json with the peaks, history.csv", &runRun},
+      {"study", "a parameter study: every run of a study file (records x scales x gaps ...) into SQLite", &runStudy},
       {"lcp", "solve a linear complementarity problem from a file (Siconos .dat or plain)", &runLcp},
   };
   return list;

@@ -38,6 +38,7 @@ class InputError : public Error {
   const std::string& source() const { return source_; }
   const std::string& field() const { return field_; }
   const std::string& value() const { return value_; }
+  const std::string& expected() const { return expected_; }
 
  private:
   std::string source_, field_, value_, expected_;

@@ -1,0 +1,303 @@
+#include "lib/batch/mpi_workers.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <optional>
+#include <string>
+
+#include "lib/core/errors.hpp"
+
+#if ABUT_WITH_MPI
+#include <mpi.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <thread>
+
+#include "lib/batch/study_progress.hpp"
+#include "lib/batch/study_rows.hpp"
+#include "lib/batch/study_task.hpp"
+#include "lib/core/interrupt.hpp"
+#endif
+
+namespace abut::inline batch {
+
+MpiLaunch detectMpiLaunch() {
+  for (const char* size : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "MV2_COMM_WORLD_SIZE"}) {
+    const char* value = std::getenv(size);
+    if (value == nullptr) continue;
+    char* end = nullptr;
+    const long n = std::strtol(value, &end, 10);
+    if (end == value || *end != '\0' || n < 1) continue;
+    MpiLaunch launch;
+    launch.processes = static_cast<int>(n);
+    launch.variable = size;
+    for (const char* rank : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "MV2_COMM_WORLD_RANK"})
+      if (const char* r = std::getenv(rank)) launch.rank = std::atoi(r);
+    return launch;
+  }
+  return {};
+}
+
+#if !ABUT_WITH_MPI
+
+bool mpiAvailable() { return false; }
+
+MpiStudySummary RunStudyOnMpi(const std::string&, const std::filesystem::path&, const StudyRunOptions&, std::ostream&,
+                              const MpiLaunch& launch) {
+  throw InputError("<environment>", launch.variable, std::to_string(launch.processes),
+                   "a single process: this abut was built without MPI, so under mpirun every rank would run the "
+                   "whole study (install libopenmpi-dev and rebuild, or run shards with --task I --of N)");
+}
+
+#else
+
+bool mpiAvailable() { return true; }
+
+namespace {
+
+constexpr int kTagResult = 1;  // worker -> rank 0: a result (or an empty "ready")
+constexpr int kTagTask = 2;    // rank 0 -> worker: a task index, or kStop
+constexpr long long kStop = -1;
+
+std::string Encode(const StudyTaskResult& r) {
+  nlohmann::json peaks = nlohmann::json::array();
+  for (const auto& p : r.peaks) peaks.push_back({p.name, p.value, p.integer});
+  const auto bytes = nlohmann::json::to_msgpack(
+      nlohmann::json{{"task", r.task}, {"ok", r.ok}, {"message", r.message}, {"wall_s", r.wall_s}, {"peaks", peaks}});
+  return std::string(bytes.begin(), bytes.end());
+}
+
+StudyTaskResult Decode(const std::string& bytes) {
+  const nlohmann::json j = nlohmann::json::from_msgpack(bytes);
+  StudyTaskResult r;
+  r.task = j.at("task").get<std::int64_t>();
+  r.ok = j.at("ok").get<bool>();
+  r.message = j.at("message").get<std::string>();
+  r.wall_s = j.at("wall_s").get<double>();
+  for (const auto& p : j.at("peaks")) r.peaks.push_back({p[0].get<std::string>(), p[1].get<double>(), p[2].get<bool>()});
+  return r;
+}
+
+void SendTask(int rank, long long task) { MPI_Send(&task, 1, MPI_LONG_LONG, rank, kTagTask, MPI_COMM_WORLD); }
+
+// A worker rank: asks for a task with its last result, until told to stop.
+StudyRunSummary Worker(const Study& study) {
+  StudyRunSummary summary;
+  StudyTaskRunner runner(study);
+  std::string payload;  // empty: "ready"
+  while (true) {
+    MPI_Send(payload.data(), static_cast<int>(payload.size()), MPI_BYTE, 0, kTagResult, MPI_COMM_WORLD);
+    long long task = kStop;
+    MPI_Recv(&task, 1, MPI_LONG_LONG, 0, kTagTask, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (task == kStop) break;
+    try {
+      const StudyTaskResult r = runner.Run(task);
+      ++summary.ran;
+      summary.failed += r.ok ? 0 : 1;
+      payload = Encode(r);
+    } catch (const Interrupted&) {
+      payload.clear();  // not recorded; rank 0 stops handing out tasks when it sees the signal too
+    }
+  }
+  summary.preparations = runner.preparations();
+  summary.reuses = runner.reuses();
+  return summary;
+}
+
+// Rank 0's own worker thread: one task at a time from the dispatcher.
+class LocalWorker {
+ public:
+  explicit LocalWorker(const Study& study) : runner_(study), thread_([this] { Loop(); }) {}
+  ~LocalWorker() {
+    {
+      const std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_one();
+    thread_.join();
+  }
+  bool busy() const {
+    const std::lock_guard lock(mutex_);
+    return task_.has_value() || result_.has_value();
+  }
+  void Give(long long task) {
+    {
+      const std::lock_guard lock(mutex_);
+      task_ = task;
+    }
+    wake_.notify_one();
+  }
+  // The finished result, if any (an interrupted run gives none).
+  std::optional<StudyTaskResult> Take(bool& finished) {
+    const std::lock_guard lock(mutex_);
+    finished = done_;
+    done_ = false;
+    std::optional<StudyTaskResult> r = std::move(result_);
+    result_.reset();
+    return r;
+  }
+  std::size_t preparations() const { return runner_.preparations(); }
+  std::size_t reuses() const { return runner_.reuses(); }
+
+ private:
+  void Loop() {
+    std::unique_lock lock(mutex_);
+    while (true) {
+      wake_.wait(lock, [&] { return stop_ || task_.has_value(); });
+      if (stop_) return;
+      const long long task = *task_;
+      lock.unlock();
+      std::optional<StudyTaskResult> r;
+      try {
+        r = runner_.Run(task);
+      } catch (const Interrupted&) {
+      } catch (...) {
+        r = StudyTaskResult{task, false, "unexpected failure of the worker", 0.0, {}};
+      }
+      lock.lock();
+      task_.reset();
+      result_ = std::move(r);
+      done_ = true;
+    }
+  }
+  StudyTaskRunner runner_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::optional<long long> task_;
+  std::optional<StudyTaskResult> result_;
+  bool done_ = false, stop_ = false;
+  std::thread thread_;
+};
+
+// Answers every worker's next message with kStop (after a failure before any run).
+void StopWorkers(int ranks) {
+  for (int k = 1; k < ranks; ++k) {
+    MPI_Status status;
+    MPI_Probe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &status);
+    int bytes = 0;
+    MPI_Get_count(&status, MPI_BYTE, &bytes);
+    std::string ignored(static_cast<std::size_t>(bytes), '\0');
+    MPI_Recv(ignored.data(), bytes, MPI_BYTE, status.MPI_SOURCE, kTagResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    SendTask(status.MPI_SOURCE, kStop);
+  }
+}
+
+StudyRunSummary Dispatcher(const Study& study, const std::filesystem::path& dir, const StudyRunOptions& options,
+                           std::ostream& log, int ranks) {
+  const auto start = std::chrono::steady_clock::now();
+  StudyRunSummary summary;
+  std::optional<StudyPlan> plan;
+  std::optional<StudyDatabase> db;
+  std::vector<std::int64_t> pending;
+  try {
+    plan = PlanStudy(study, 1);
+    PrepareStudyFolder(dir);
+    summary.database = studyDatabasePath(dir, options.shard, options.shards);
+    summary.csv = studyCsvPath(dir, options.shard, options.shards);
+    db.emplace(StudyDatabase::Open(summary.database, studyIdentityOf(study, options.shard, options.shards),
+                                   plan->columns));
+    pending = pendingTasks(study.taskCount(), options.shard, options.shards, db->finishedTasks());
+    summary.tasks = static_cast<std::int64_t>(pendingTasks(study.taskCount(), options.shard, options.shards, {}).size());
+    summary.skipped = summary.tasks - static_cast<std::int64_t>(pending.size());
+  } catch (...) {
+    StopWorkers(ranks);
+    throw;
+  }
+  if (options.progress && summary.skipped > 0)
+    log << fmt::format("study: resuming, {} of {} runs done before\n", summary.skipped, summary.tasks);
+  StudyProgress progress(log, static_cast<std::int64_t>(pending.size()), options.terminal);
+  const auto write = [&](const StudyTaskResult& r) {
+    db->Insert(studyRowOf(r, study, *plan));
+    ++summary.ran;
+    summary.failed += r.ok ? 0 : 1;
+    if (options.progress) progress.Done(r.ok);
+  };
+  std::size_t next = 0;
+  const auto more = [&] { return next < pending.size() && InterruptSignal() == 0; };
+  LocalWorker local(study);
+  bool local_active = more();
+  if (local_active) local.Give(pending[next++]);
+  int remote_active = ranks - 1;
+  std::string buffer;
+  while (remote_active > 0 || local_active) {
+    bool progressed = false;
+    int flag = 0;
+    MPI_Status status;
+    MPI_Iprobe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &flag, &status);
+    if (flag != 0) {
+      int bytes = 0;
+      MPI_Get_count(&status, MPI_BYTE, &bytes);
+      buffer.assign(static_cast<std::size_t>(bytes), '\0');
+      MPI_Recv(buffer.data(), bytes, MPI_BYTE, status.MPI_SOURCE, kTagResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      if (!buffer.empty()) write(Decode(buffer));
+      if (more()) {
+        SendTask(status.MPI_SOURCE, pending[next++]);
+      } else {
+        SendTask(status.MPI_SOURCE, kStop);
+        --remote_active;
+      }
+      progressed = true;
+    }
+    if (local_active) {
+      bool finished = false;
+      if (auto r = local.Take(finished)) write(*r);
+      if (finished) {
+        if (more()) local.Give(pending[next++]);
+        else local_active = false;
+        progressed = true;
+      }
+    }
+    // Sleep rather than spin: on a machine with as many ranks as cores the
+    // dispatcher must not take a core from the workers.
+    if (!progressed) std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  if (options.progress) progress.Finish();
+  summary.preparations = local.preparations();
+  summary.reuses = local.reuses();
+  ThrowIfInterrupted();
+  db->WriteCsv(summary.csv);
+  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace
+
+MpiStudySummary RunStudyOnMpi(const std::string& study_file, const std::filesystem::path& dir,
+                              const StudyRunOptions& options, std::ostream& log, const MpiLaunch& launch) {
+  int provided = 0;
+  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+  struct Finalize {
+    ~Finalize() { MPI_Finalize(); }
+  } finalize;
+  MpiStudySummary result;
+  MPI_Comm_size(MPI_COMM_WORLD, &result.ranks);
+  MPI_Comm_rank(MPI_COMM_WORLD, &result.rank);
+  if (result.ranks != launch.processes)
+    throw InputError("<environment>", launch.variable, std::to_string(launch.processes),
+                     fmt::format("as many processes as MPI_COMM_WORLD has ({}): this abut's MPI is not the one of the "
+                                 "mpirun that started it, and every rank would run the whole study",
+                                 result.ranks));
+  // Every rank reads the study: a bad file is the same error on all of them, before any message.
+  const Study study = ReadStudyFile(study_file);
+  try {
+    result.study = result.rank == 0 ? Dispatcher(study, dir, options, log, result.ranks) : Worker(study);
+  } catch (const InputError&) {
+    throw;  // rank 0 told the workers to stop before any run
+  } catch (const Interrupted&) {
+    throw;
+  } catch (const std::exception& e) {
+    // Rank 0 failed in the middle (e.g. the disk is full): the workers wait for it.
+    log << "abut: error on rank " << result.rank << ": " << e.what() << "\n";
+    MPI_Abort(MPI_COMM_WORLD, 1);
+  }
+  return result;
+}
+
+#endif
+
+}  // namespace abut::batch

@@ -27,6 +27,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
+find_package(SQLite3 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(ABUT_SANITIZE)

@@ -1,0 +1,220 @@
+// MergeStudyDatabases (lib/io/study_merge.hpp): shards of one study join into
+// the database a single process would have written; shards of other studies, a
+// shard given twice and an existing output are refused, naming file and field;
+// missing tasks are reported; nothing half-written is left.
+#include "lib/io/study_merge.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <sstream>
+
+#include "lib/core/errors.hpp"
+#include "lib/io/study_database.hpp"
+
+namespace abut::io {
+namespace {
+
+namespace fs = std::filesystem;
+using Kind = StudyColumn::Kind;
+
+class StudyMergeTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    static int counter = 0;
+    dir_ = fs::temp_directory_path() / fmt::format("abut-study-merge-test-{}-{}", ::getpid(), counter++);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+
+  static constexpr long long kTasks = 30;
+  static StudyIdentity identity(int shard, int shards) {
+    StudyIdentity id;
+    id.study_file = "gap.json";
+    id.study_text = "{}";
+    id.study_hash = "aa11";
+    id.scene_hash = "bb22";
+    id.abut_version = "0.1.0";
+    id.task_count = kTasks;
+    id.shard = shard;
+    id.shards = shards;
+    return id;
+  }
+  static std::vector<StudyColumn> columns() {
+    return {{"gap", Kind::kReal}, {"A.Hx", Kind::kReal}, {"impacts", Kind::kInteger}, {"message", Kind::kText}};
+  }
+  static StudyRow row(long long t) {
+    return {t,
+            {0.001 * static_cast<double>(t), -0.0 + 1.0 / (3.0 + static_cast<double>(t)), t % 4,
+             t % 5 == 0 ? StudyValue(std::monostate{}) : StudyValue(fmt::format("run {}, \"ok\"", t))}};
+  }
+  // Shard `shard` of `shards` with its tasks, except those in `skip`.
+  fs::path WriteShard(int shard, int shards, const std::vector<long long>& skip = {}, StudyIdentity id = identity(0, 1),
+                      std::vector<StudyColumn> cols = columns()) {
+    id.shard = shard;
+    id.shards = shards;
+    const fs::path path = dir_ / fmt::format("shard-{}-of-{}-{}.sqlite", shard, shards, files_++);
+    StudyDatabase db = StudyDatabase::Open(path, id, cols);
+    std::vector<StudyRow> rows;
+    for (long long t = shard; t < id.task_count; t += shards)
+      if (std::find(skip.begin(), skip.end(), t) == skip.end()) rows.push_back(row(t));
+    db.InsertMany(rows);
+    return path;
+  }
+  std::size_t FileCount(const fs::path& dir) const {
+    return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+  }
+  static std::string Read(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+
+  fs::path dir_;
+  int files_ = 0;
+};
+
+TEST_F(StudyMergeTest, ThreeShardsMergeIntoWhatOneProcessWrites) {
+  const fs::path single = WriteShard(0, 1);
+  const std::vector<fs::path> shards{WriteShard(2, 3), WriteShard(0, 3), WriteShard(1, 3)};
+  const fs::path out = dir_ / "merged" / "study.sqlite";
+  const MergeSummary summary = MergeStudyDatabases(shards, out);
+  EXPECT_EQ(summary.rows, kTasks);
+  EXPECT_EQ(summary.task_count, kTasks);
+  EXPECT_TRUE(summary.missing.empty());
+  EXPECT_EQ(summary.inputs, shards);
+  EXPECT_EQ(summary.database, out);
+  EXPECT_EQ(summary.csv, dir_ / "merged" / "study.csv");
+
+  StudyDatabase merged = StudyDatabase::OpenExisting(out);
+  StudyDatabase reference = StudyDatabase::OpenExisting(single);
+  EXPECT_EQ(merged.rows(), reference.rows());
+  EXPECT_EQ(merged.columns(), reference.columns());
+  EXPECT_EQ(merged.identity(), identity(0, 1));
+  EXPECT_EQ(merged.connection().integrityCheck(), "ok");
+  EXPECT_EQ(Read(summary.csv), reference.csv());
+  merged.Close();
+  // Only the database and its CSV: no temporary file, no WAL left.
+  EXPECT_EQ(FileCount(out.parent_path()), 2u);
+  // The merged database is the study's (shard 0 of 1): a study resumes on it.
+  EXPECT_EQ(StudyDatabase::Open(out, identity(0, 1), columns()).finishedTasks().size(), static_cast<size_t>(kTasks));
+}
+
+TEST_F(StudyMergeTest, MissingTasksAreReported) {
+  const std::vector<fs::path> shards{WriteShard(0, 3, {3, 27}), WriteShard(2, 3, {2})};  // shard 1 absent
+  const fs::path out = dir_ / "merged.sqlite";
+  const MergeSummary summary = MergeStudyDatabases(shards, out);
+  std::vector<long long> missing{2, 3, 27};
+  for (long long t = 1; t < kTasks; t += 3) missing.push_back(t);
+  std::sort(missing.begin(), missing.end());
+  EXPECT_EQ(summary.missing, missing);
+  EXPECT_EQ(summary.rows, kTasks - static_cast<long long>(missing.size()));
+  StudyDatabase merged = StudyDatabase::OpenExisting(out);
+  EXPECT_EQ(merged.rowCount(), summary.rows);
+  std::vector<long long> expected;
+  for (long long t = 0; t < kTasks; ++t)
+    if (!std::binary_search(missing.begin(), missing.end(), t)) expected.push_back(t);
+  EXPECT_EQ(merged.finishedTasks(), expected);
+}
+
+TEST_F(StudyMergeTest, ShardsOfAnotherStudyAreRefused) {
+  const fs::path good = WriteShard(0, 2);
+  const auto expectRefused = [&](const fs::path& bad, const std::string& field) {
+    const fs::path out = dir_ / fmt::format("out-{}.sqlite", field);
+    try {
+      (void)MergeStudyDatabases({good, bad}, out);
+      ADD_FAILURE() << field << ": no error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.source(), bad.string()) << e.what();
+      EXPECT_EQ(e.field(), field) << e.what();
+      EXPECT_NE(std::string(e.what()).find(good.string()), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_FALSE(fs::exists(studyCsvPath(out)));
+  };
+  StudyIdentity other = identity(0, 1);
+  other.study_hash = "aa12";
+  expectRefused(WriteShard(1, 2, {}, other), "study_hash");
+  other = identity(0, 1);
+  other.scene_hash = "bb23";
+  expectRefused(WriteShard(1, 2, {}, other), "scene_hash");
+  other = identity(0, 1);
+  other.task_count = kTasks + 1;
+  expectRefused(WriteShard(1, 2, {}, other), "task_count");
+  expectRefused(WriteShard(1, 3), "shards");
+  std::vector<StudyColumn> cols = columns();
+  cols[1].name = "A.Hy";
+  expectRefused(WriteShard(1, 2, {}, identity(0, 1), cols), "columns");
+  // A differing version is only a warning.
+  other = identity(0, 1);
+  other.abut_version = "0.2.0";
+  EXPECT_EQ(MergeStudyDatabases({good, WriteShard(1, 2, {}, other)}, dir_ / "versions.sqlite").rows, kTasks);
+}
+
+TEST_F(StudyMergeTest, AShardGivenTwiceIsRefused) {
+  const fs::path a = WriteShard(1, 3);
+  const fs::path b = WriteShard(1, 3);  // another file, the same shard
+  const fs::path c = WriteShard(0, 3);
+  for (const fs::path& twice : {a, b}) {
+    try {
+      (void)MergeStudyDatabases({a, c, twice}, dir_ / "out.sqlite");
+      ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.source(), twice.string()) << e.what();
+      EXPECT_EQ(e.field(), "shard") << e.what();
+      EXPECT_NE(std::string(e.what()).find(a.string()), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "out.sqlite"));
+}
+
+TEST_F(StudyMergeTest, AnExistingOutputOrAMissingInputIsRefused) {
+  const fs::path shard = WriteShard(0, 1);
+  const fs::path out = dir_ / "merged.sqlite";
+  (void)MergeStudyDatabases({shard}, out);
+  const std::string before = Read(out);
+  try {
+    (void)MergeStudyDatabases({shard}, out);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), out.string()) << e.what();
+  }
+  EXPECT_EQ(Read(out), before);
+  try {
+    (void)MergeStudyDatabases({shard, dir_ / "absent.sqlite"}, dir_ / "other.sqlite");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), (dir_ / "absent.sqlite").string()) << e.what();
+  }
+  EXPECT_THROW((void)MergeStudyDatabases({}, dir_ / "none.sqlite"), InputError);
+  EXPECT_THROW((void)MergeStudyDatabases({shard}, dir_ / "table.csv"), InputError);
+}
+
+TEST_F(StudyMergeTest, TemporariesOfADeadMergeAreRemoved) {
+  const fs::path shard = WriteShard(0, 1);
+  // What a merge killed by SIGKILL leaves: a temporary database of a process that is gone.
+  const pid_t dead = ::fork();
+  if (dead == 0) ::_exit(0);
+  ASSERT_GT(dead, 0);
+  int status = 0;
+  ::waitpid(dead, &status, 0);
+  const fs::path out = dir_ / "m" / "study.sqlite";
+  fs::create_directories(out.parent_path());
+  const fs::path stale = out.parent_path() / fmt::format(".study.sqlite.tmp-{}-0", static_cast<long>(dead));
+  std::ofstream(stale) << "half a database";
+  std::ofstream(stale.string() + "-wal") << "half a log";
+  (void)MergeStudyDatabases({shard}, out);
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_FALSE(fs::exists(stale.string() + "-wal"));
+  EXPECT_EQ(FileCount(out.parent_path()), 2u);
+}
+
+}  // namespace
+}  // namespace abut::io

@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build demo test asan install-test bench robustness fuzz clean
+.PHONY: deps configure build demo test asan install-test bench robustness fuzz study-example bench-study clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -45,6 +45,20 @@ FUZZ_SEED ?= 1
 FUZZ_RUNS ?= 10000
 fuzz: build
 	./$(BUILD)/bin/abut_fuzz --seed $(FUZZ_SEED) --runs $(FUZZ_RUNS) --save out/fuzz-failures
+
+# The shipped example study: the paper's buildings x the four records of
+# ../shared/ground-motions x two scale factors x five gaps (40 runs) into
+# out/study-example (study.sqlite, runs.csv) and a plot of the peak base shears
+# against the gap, a line per record and scale.
+study-example: build
+	./$(BUILD)/bin/abut study studies/liolios-gaps-records.json --out out/study-example
+	./$(BUILD)/bin/abut study plot out/study-example --y A.Hx,B.Hx,A.Mz,B.Mz --x gap
+
+# A study's per-run overhead and parallel efficiency (docs/benchmarks.md "Studies"):
+# 200 runs of the paper scene on 1, 2 and 4 threads and, when built with MPI,
+# mpirun -np 1, 2, 4 (the table printed by scripts/bench-study.sh).
+bench-study: build
+	bash scripts/bench-study.sh $(BUILD)
 
 bench: build
 	@cmake --build $(BUILD) -j $(JOBS) --target abut_bench lcp_gbench

@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(cmake g++ make ccache libeigen3-dev libboost-dev libboost-math-dev libfmt-dev libspdlog-dev
           nlohmann-json3-dev libgtest-dev libgmock-dev googletest libbenchmark-dev gnuplot-nox
-          libsqlite3-dev sqlite3)
+          libsqlite3-dev sqlite3 libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -68,7 +68,7 @@ std::string Encode(const StudyTaskResult& r) {
   nlohmann::json peaks = nlohmann::json::array();
   for (const auto& p : r.peaks) peaks.push_back({p.name, p.value, p.integer});
   const auto bytes = nlohmann::json::to_msgpack(
-      nlohmann::json{{"task", r.task}, {"ok", r.ok}, {"message", r.message}, {"wall_s", r.wall_s}, {"peaks", peaks}});
+      nlohmann::json{{"task", r.task}, {"ok", r.ok}, {"message", r.message}, {"wall_s", r.wall_s}, {"analysis_s", r.analysis_s}, {"peaks", peaks}});
   return std::string(bytes.begin(), bytes.end());
 }
 
@@ -79,6 +79,7 @@ StudyTaskResult Decode(const std::string& bytes) {
   r.ok = j.at("ok").get<bool>();
   r.message = j.at("message").get<std::string>();
   r.wall_s = j.at("wall_s").get<double>();
+  r.analysis_s = j.at("analysis_s").get<double>();
   for (const auto& p : j.at("peaks")) r.peaks.push_back({p[0].get<std::string>(), p[1].get<double>(), p[2].get<bool>()});
   return r;
 }
@@ -157,7 +158,7 @@ class LocalWorker {
         r = runner_.Run(task);
       } catch (const Interrupted&) {
       } catch (...) {
-        r = StudyTaskResult{task, false, "unexpected failure of the worker", 0.0, {}};
+        r = StudyTaskResult{task, false, "unexpected failure of the worker", 0.0, 0.0, {}};
       }
       lock.lock();
       task_.reset();

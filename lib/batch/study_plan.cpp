@@ -64,6 +64,7 @@ StudyPlan PlanStudy(const Study& study, int jobs) {
   plan.columns.push_back({"status", StudyColumn::Kind::kText});
   plan.columns.push_back({"message", StudyColumn::Kind::kText});
   plan.columns.push_back({"wall_s", StudyColumn::Kind::kReal});
+  plan.columns.push_back({"analysis_s", StudyColumn::Kind::kReal});
   plan.first_peak = plan.columns.size();
   std::set<std::string> seen;
   for (const auto& task_columns : columns)

@@ -3,7 +3,7 @@
 // invalid combination of axis values is reported before hours of runs, not in the
 // middle of them), and the columns of its results table:
 //
-//   task | <axis>... | status | message | wall_s | <structure>.<peak>... | <pair>.<peak>...
+//   task | <axis>... | status | message | wall_s | analysis_s | <structure>.<peak>... | <pair>.<peak>...
 //
 // the peak columns being the union over the tasks (in the order of first
 // appearance: an axis may replace an interface) of lib/studies/run_peaks.hpp's.

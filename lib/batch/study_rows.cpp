@@ -15,6 +15,7 @@ StudyRow studyRowOf(const StudyTaskResult& result, const Study& study, const Stu
   row.values[status] = std::string(result.ok ? "ok" : "failed");
   row.values[status + 1] = result.message;
   row.values[status + 2] = result.wall_s;
+  if (result.ok) row.values[status + 3] = result.analysis_s;
   std::unordered_map<std::string, std::size_t> index;
   for (std::size_t c = plan.first_peak; c < plan.columns.size(); ++c) index.emplace(plan.columns[c].name, c);
   for (const RunPeak& p : result.peaks) {

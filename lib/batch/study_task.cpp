@@ -61,12 +61,16 @@ StudyTaskResult StudyTaskRunner::Run(std::int64_t task) {
       cache_.push_front({key, std::move(scene), std::move(prepared)});
       if (cache_.size() > capacity_) cache_.pop_back();
       ++preparations_;
-      result.peaks = runPeaksOf(GuardSceneFile(source, [&] { return cache_.front().prepared->Run(); }));
+      const SceneResult r = GuardSceneFile(source, [&] { return cache_.front().prepared->Run(); });
+      result.peaks = runPeaksOf(r);
+      result.analysis_s = r.cpu_seconds;
     } else {
       cache_.splice(cache_.begin(), cache_, hit);
       ++reuses_;
       const PreparedScene reused(*hit->prepared, *scene);
-      result.peaks = runPeaksOf(GuardSceneFile(source, [&] { return reused.Run(); }));
+      const SceneResult r = GuardSceneFile(source, [&] { return reused.Run(); });
+      result.peaks = runPeaksOf(r);
+      result.analysis_s = r.cpu_seconds;
     }
     result.ok = true;
   } catch (const Interrupted&) {

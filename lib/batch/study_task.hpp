@@ -29,7 +29,8 @@ struct StudyTaskResult {
   std::int64_t task = -1;
   bool ok = false;
   std::string message;  // why it failed; empty when ok
-  double wall_s = 0.0;  // parsing, preparing and running [s]
+  double wall_s = 0.0;      // parsing, preparing and running [s]
+  double analysis_s = 0.0;  // the time-stepping loop alone [s] (SceneResult::cpu_seconds)
   std::vector<RunPeak> peaks;
 };
 

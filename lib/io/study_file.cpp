@@ -173,7 +173,7 @@ Study ParseStudy(const std::string& text, const std::string& path) {
     if (!IsValidAxisName(axis.name))
       ar.fail("name", "a column name of letters, digits, '_', '.' and '-' (at most 64)");
     if (!names.insert(axis.name).second)
-      ar.fail("name", "a name no other axis has and not one of task, status, message, wall_s");
+      ar.fail("name", "a name no other axis has and not one of task, status, message, wall_s, analysis_s");
     axis.pointers = ReadPointers(ar, "pointer");
     for (std::size_t k = 0; k < axis.pointers.size(); ++k)
       (void)expandPointerPattern(study.scene, axis.pointers[k], path,

@@ -27,7 +27,7 @@ namespace abut::inline io {
 inline constexpr const char* kStudyFormat = "abut-study-1";
 
 // Column names of every runs table besides the axes (an axis may not take them).
-inline const std::vector<std::string> kStudyReservedColumns = {"task", "status", "message", "wall_s"};
+inline const std::vector<std::string> kStudyReservedColumns = {"task", "status", "message", "wall_s", "analysis_s"};
 
 struct StudyAxis {
   std::string name;                   // its column in the results

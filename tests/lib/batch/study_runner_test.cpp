@@ -55,13 +55,13 @@ class StudyRunnerTest : public ::testing::Test {
     std::ostringstream log;
     return RunStudy(study, dir, {.jobs = jobs, .shard = shard, .shards = shards}, log);
   }
-  // The rows without the wall times (column "wall_s"), which differ run to run.
+  // The rows without the times (wall_s, analysis_s), which differ run to run.
   static std::vector<StudyRow> Timeless(const fs::path& db) {
     const StudyDatabase d = StudyDatabase::OpenExisting(db);
     std::size_t wall = 0;
     while (d.columns()[wall].name != "wall_s") ++wall;
     auto rows = d.rows();
-    for (auto& r : rows) r.values[wall] = std::monostate{};
+    for (auto& r : rows) r.values[wall] = r.values[wall + 1] = std::monostate{};  // wall_s, analysis_s
     return rows;
   }
   fs::path root_;
@@ -151,7 +151,7 @@ TEST_F(StudyRunnerTest, AFailedRunIsARowWithItsMessage) {
     EXPECT_EQ(std::get<std::string>(row.values[status]), fails ? "failed" : "ok") << row.task;
     if (fails) {
       EXPECT_NE(std::get<std::string>(row.values[status + 1]).find("diverg"), std::string::npos);
-      EXPECT_TRUE(std::holds_alternative<std::monostate>(row.values[status + 3]));  // no peaks
+      EXPECT_TRUE(std::holds_alternative<std::monostate>(row.values[status + 4]));  // no peaks
     }
   }
 }

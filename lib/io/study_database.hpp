@@ -32,7 +32,10 @@
 // 23-24 us per row, FULL 0.22-3.9 ms per row (10 to 160 times more, as the
 // disk is busy; an fsync each), one transaction for all 100 rows 5 us per row.
 // Another connection (the sqlite3 shell, a progress reader) may read while the
-// study writes; a writer waits up to 10 s for a lock (busy timeout).
+// study writes; a writer waits up to 10 s for a lock (busy timeout). One
+// StudyDatabase is used by one thread at a time (the study's writer); two
+// processes writing one shard's database are not prevented, but a task stored
+// twice is refused.
 #include <filesystem>
 #include <optional>
 #include <string>

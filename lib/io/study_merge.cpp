@@ -39,7 +39,8 @@ void RemoveQuietly(const fs::path& db) {
 
 bool ProcessAlive(long pid) { return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM; }
 
-// Removes ".<name>.tmp-<pid>-<n>[-wal|-shm|-journal]" of processes no longer alive.
+// Removes ".<name>.tmp-<pid>-<n>[-wal|-shm|-journal]" of processes no longer
+// alive (the database's, and the CSV's of WriteFileAtomically).
 void RemoveStaleTemporaries(const fs::path& out) {
   const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
   const std::string prefix = TemporaryPrefix(out);
@@ -183,6 +184,7 @@ MergeSummary MergeStudyDatabases(const std::vector<fs::path>& shards, const fs::
   fs::create_directories(dir, ec);
   if (ec) throw InputError(out.string(), "(output)", ec.message(), "a folder that can be created");
   RemoveStaleTemporaries(out);
+  RemoveStaleTemporaries(summary.csv);
   const fs::path temporary =
       dir / fmt::format("{}{}-{}", TemporaryPrefix(out), static_cast<long>(::getpid()), g_counter++);
   try {

@@ -14,8 +14,9 @@
 // out's folder (".<name>.tmp-<pid>-<n>") and renamed onto `out` (without
 // replacing a file that appeared meanwhile) after the CSV was written
 // atomically: a merge killed at any moment leaves no `out` or a complete one
-// (whose CSV is complete too); temporary files of a killed merge are removed by
-// the next merge into the same folder.
+// (whose CSV is complete too; a CSV without its database may be left, complete);
+// temporary files of a killed merge (the database's and the CSV's) are removed
+// by the next merge into the same folder.
 #include <filesystem>
 #include <vector>
 

@@ -5,7 +5,12 @@
 #include "lib/io/study_merge.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <thread>
 
 #include <filesystem>
 #include <fmt/format.h>
@@ -210,10 +215,71 @@ TEST_F(StudyMergeTest, TemporariesOfADeadMergeAreRemoved) {
   const fs::path stale = out.parent_path() / fmt::format(".study.sqlite.tmp-{}-0", static_cast<long>(dead));
   std::ofstream(stale) << "half a database";
   std::ofstream(stale.string() + "-wal") << "half a log";
+  const fs::path stale_csv = out.parent_path() / fmt::format(".study.csv.tmp-{}-3", static_cast<long>(dead));
+  std::ofstream(stale_csv) << "task,gap\n0,";
   (void)MergeStudyDatabases({shard}, out);
   EXPECT_FALSE(fs::exists(stale));
   EXPECT_FALSE(fs::exists(stale.string() + "-wal"));
+  EXPECT_FALSE(fs::exists(stale_csv));
   EXPECT_EQ(FileCount(out.parent_path()), 2u);
+}
+
+// A merge killed by SIGKILL at moments spread over its run leaves either no
+// database at `out` or the complete one (with its complete CSV); a CSV alone is
+// complete too; the next merge succeeds and removes what the killed one left.
+TEST_F(StudyMergeTest, AMergeKilledAtAnyMomentLeavesNoHalfDatabase) {
+  StudyIdentity big = identity(0, 1);
+  big.task_count = 30000;
+  const std::vector<fs::path> shards{WriteShard(0, 3, {}, big), WriteShard(1, 3, {}, big), WriteShard(2, 3, {}, big)};
+  const fs::path reference = dir_ / "reference.sqlite";
+  const auto start = std::chrono::steady_clock::now();
+  (void)MergeStudyDatabases(shards, reference);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::vector<StudyRow> rows = StudyDatabase::OpenExisting(reference).rows();
+  ASSERT_EQ(rows.size(), 30000u);
+  const std::string csv = Read(studyCsvPath(reference));
+
+  const fs::path out = dir_ / "m" / "study.sqlite";
+  const int rounds = 10;
+  int complete = 0;
+  for (int round = 0; round < rounds; ++round) {
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      try {
+        (void)MergeStudyDatabases(shards, out);
+      } catch (...) {
+        ::_exit(2);
+      }
+      ::_exit(0);
+    }
+    // From the start to beyond the end of a merge (the child's may take longer).
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds * 2.0 * (round + 0.5) / rounds));
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) == 0)) << "status " << status;
+    if (fs::exists(out)) {
+      ++complete;
+      StudyDatabase merged = StudyDatabase::OpenExisting(out);
+      EXPECT_EQ(merged.connection().integrityCheck(), "ok") << "round " << round;
+      EXPECT_EQ(merged.rows(), rows) << "round " << round;
+      EXPECT_EQ(Read(studyCsvPath(out)), csv) << "round " << round;  // written before the database appeared
+      merged.Close();
+      fs::remove(out);
+    }
+    if (fs::exists(studyCsvPath(out))) {
+      EXPECT_EQ(Read(studyCsvPath(out)), csv) << "round " << round;
+      fs::remove(studyCsvPath(out));
+    }
+  }
+  std::printf("[ measure  ] merge of 3 x 10000 rows: %.0f ms; killed merges that had finished: %d of %d\n",
+              1e3 * seconds, complete, rounds);
+  (void)MergeStudyDatabases(shards, out);
+  EXPECT_EQ(StudyDatabase::OpenExisting(out).rows(), rows);
+  std::string files;
+  for (const auto& e : fs::directory_iterator(out.parent_path())) files += e.path().filename().string() + " ";
+  EXPECT_EQ(FileCount(out.parent_path()), 2u) << files;  // the database and its CSV, nothing a killed merge left
 }
 
 }  // namespace

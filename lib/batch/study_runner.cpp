@@ -11,6 +11,7 @@
 #include "lib/batch/thread_workers.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/core/version.hpp"
+#include "lib/io/study_merge.hpp"
 
 namespace abut::inline batch {
 
@@ -21,7 +22,7 @@ fs::path studyDatabasePath(const fs::path& dir, int shard, int shards) {
 }
 
 fs::path studyCsvPath(const fs::path& dir, int shard, int shards) {
-  return dir / (shards == 1 ? std::string("runs.csv") : fmt::format("runs-shard-{}-of-{}.csv", shard, shards));
+  return io::studyCsvPath(studyDatabasePath(dir, shard, shards));
 }
 
 StudyIdentity studyIdentityOf(const Study& study, int shard, int shards) {

@@ -103,9 +103,9 @@ void CheckSameStudy(const fs::path& path, const StudyDatabase& db, const fs::pat
 }  // namespace
 
 fs::path studyCsvPath(const fs::path& database) {
-  fs::path csv = database;
-  csv.replace_extension(".csv");
-  return csv;
+  std::string stem = database.stem().string();
+  if (stem.rfind("study", 0) == 0) stem = "runs" + stem.substr(5);
+  return database.parent_path() / (stem + ".csv");
 }
 
 MergeSummary MergeStudyDatabases(const std::vector<fs::path>& shards, const fs::path& out) {

@@ -33,7 +33,9 @@ struct MergeSummary {
 
 MergeSummary MergeStudyDatabases(const std::vector<std::filesystem::path>& shards, const std::filesystem::path& out);
 
-// The CSV file that belongs to the database `database` (extension replaced by ".csv").
+// The CSV file that belongs to the database `database`: in its folder, its name with
+// a leading "study" replaced by "runs" and the extension by ".csv" (study.sqlite ->
+// runs.csv, study-shard-1-of-4.sqlite -> runs-shard-1-of-4.csv, other.db -> other.csv).
 [[nodiscard]] std::filesystem::path studyCsvPath(const std::filesystem::path& database);
 
 }  // namespace abut::io

@@ -35,7 +35,7 @@ class StudyCommandTest : public testing::CliTest {
     json axes = {{{"name", "gap"}, {"pointer", "/interfaces/*/pairs/*/gap"}, {"values", {0.0, 0.002, 0.05}}},
                  {{"name", "kc"}, {"pointer", "/interfaces/0/pairs/0/normal_law/kc"}, {"values", {2e5, 1e6}}}};
     if (large)
-      axes.push_back({{"name", "u0"}, {"pointer", "/ground_motions/0/u0"}, {"values", {0.01, 0.012, 0.014, 0.016, 0.018, 0.02}}});
+      axes.push_back({{"name", "u0"}, {"pointer", "/ground_motions/0/u0"}, {"values", {0.01, 0.011, 0.012, 0.013, 0.014, 0.015, 0.016, 0.017, 0.018, 0.019, 0.02, 0.021}}});
     const json study = {{"format", "abut-study-1"},
                         {"scene", fs::path(ABUT_SOURCE_DIR) / "scenes" / "two-oscillators.json"},
                         {"set", {{"/analysis/duration", duration}}},
@@ -120,10 +120,10 @@ TEST_F(StudyCommandTest, ShardsMergeIntoTheWholeStudy) {
             2);
 }
 
-// SIGKILL at random moments of a 36-run study on 2 workers, each time rerun: in the
+// SIGKILL at random moments of a 72-run study on 2 workers, each time rerun: in the
 // end every task has exactly one row, equal to an uninterrupted study's.
 TEST_F(StudyCommandTest, ResumesAfterSigkillAtRandomMomentsWithoutLostOrDuplicatedRows) {
-  const fs::path study = WriteStudy(2.0, true);
+  const fs::path study = WriteStudy(60.0, true);  // about 40 ms a run, 1.5 s in all
   const std::string args = fmt::format("study {} --out {} --jobs 2 --no-progress", study.string(), (root_ / "killed").string());
   std::mt19937 random(12345);
   int kills = 0;
@@ -134,7 +134,7 @@ TEST_F(StudyCommandTest, ResumesAfterSigkillAtRandomMomentsWithoutLostOrDuplicat
       ::execl("/bin/sh", "sh", "-c", fmt::format("exec {} {} > /dev/null 2>&1", ABUT_EXE, args).c_str(), nullptr);
       ::_exit(127);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(20, 250)(random)));
+    std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(30, 300)(random)));
     ::kill(pid, SIGKILL);
     int status = 0;
     ::waitpid(pid, &status, 0);
@@ -144,7 +144,7 @@ TEST_F(StudyCommandTest, ResumesAfterSigkillAtRandomMomentsWithoutLostOrDuplicat
   ASSERT_EQ(Exe(args), 0);
   ASSERT_EQ(Exe(fmt::format("study {} --out {} --jobs 1 --no-progress", study.string(), (root_ / "clean").string())), 0);
   const auto killed = Timeless(root_ / "killed" / "study.sqlite");
-  ASSERT_EQ(killed.size(), 36u);
+  ASSERT_EQ(killed.size(), 72u);
   for (std::size_t i = 0; i < killed.size(); ++i) EXPECT_EQ(killed[i].task, static_cast<long long>(i));
   EXPECT_EQ(killed, Timeless(root_ / "clean" / "study.sqlite"));
 }
@@ -198,7 +198,7 @@ TEST_F(StudyCommandTest, ShowListsTasksAndPlotDrawsPeaksAgainstAnAxis) {
   const auto show = Run({"study", "show", study.string()});
   ASSERT_EQ(show.code, 0) << show.err;
   EXPECT_NE(show.out.find("6 tasks (product)"), std::string::npos) << show.out;
-  EXPECT_NE(show.out.find("task 5 (gap = 0.05, kc = 1000000)"), std::string::npos) << show.out;
+  EXPECT_NE(show.out.find("task 5 (gap = 0.05, kc = 1000000.0)"), std::string::npos) << show.out;
   ASSERT_EQ(Run({"study", study.string(), "--out", (root_ / "out").string(), "--no-progress"}).code, 0);
   EXPECT_EQ(Run({"study", "plot", (root_ / "out").string(), "--y", "A.Hx", "--x", "nothing"}).code, 2);
   EXPECT_EQ(Run({"study", "plot", (root_ / "out").string(), "--y", "A.Hx", "--x", "status"}).code, 2);

@@ -96,7 +96,9 @@ TEST_F(StudyMergeTest, ThreeShardsMergeIntoWhatOneProcessWrites) {
   EXPECT_TRUE(summary.missing.empty());
   EXPECT_EQ(summary.inputs, shards);
   EXPECT_EQ(summary.database, out);
-  EXPECT_EQ(summary.csv, dir_ / "merged" / "study.csv");
+  EXPECT_EQ(summary.csv, dir_ / "merged" / "runs.csv");
+  EXPECT_EQ(studyCsvPath(dir_ / "study-shard-1-of-4.sqlite"), dir_ / "runs-shard-1-of-4.csv");
+  EXPECT_EQ(studyCsvPath(dir_ / "other.db"), dir_ / "other.csv");
 
   StudyDatabase merged = StudyDatabase::OpenExisting(out);
   StudyDatabase reference = StudyDatabase::OpenExisting(single);
@@ -215,7 +217,7 @@ TEST_F(StudyMergeTest, TemporariesOfADeadMergeAreRemoved) {
   const fs::path stale = out.parent_path() / fmt::format(".study.sqlite.tmp-{}-0", static_cast<long>(dead));
   std::ofstream(stale) << "half a database";
   std::ofstream(stale.string() + "-wal") << "half a log";
-  const fs::path stale_csv = out.parent_path() / fmt::format(".study.csv.tmp-{}-3", static_cast<long>(dead));
+  const fs::path stale_csv = out.parent_path() / fmt::format(".runs.csv.tmp-{}-3", static_cast<long>(dead));
   std::ofstream(stale_csv) << "task,gap\n0,";
   (void)MergeStudyDatabases({shard}, out);
   EXPECT_FALSE(fs::exists(stale));

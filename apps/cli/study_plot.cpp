@@ -30,6 +30,25 @@ std::string CellText(const StudyValue& v) {
   return "";
 }
 
+// A file name as its last part, in legends (records are given by path).
+std::string LegendText(const StudyValue& v) {
+  std::string text = CellText(v);
+  if (std::holds_alternative<std::string>(v) && text.find('/') != std::string::npos && text.front() != '{')
+    text = std::filesystem::path(text).filename().string();
+  return text;
+}
+
+// The unit of a peak column of lib/studies/run_peaks.hpp, by its quantity suffix.
+std::string PeakUnit(const std::string& column) {
+  const std::string q = column.substr(column.rfind('.') + 1);
+  if (q == "Hx" || q == "Hy" || q == "N" || q == "T") return " [kN]";
+  if (q == "Mz") return " [kNm]";
+  if (q == "Ux" || q == "Uy" || q == "penetration") return " [m]";
+  if (q == "Rz") return " [rad]";
+  if (q == "contact_time" || q == "wall_s" || q == "analysis_s") return " [s]";
+  return "";
+}
+
 double CellNumber(const StudyValue& v) {
   if (const auto* d = std::get_if<double>(&v)) return *d;
   if (const auto* i = std::get_if<long long>(&v)) return static_cast<double>(*i);
@@ -58,14 +77,15 @@ Figure studyFigure(const StudyDatabase& db, const std::vector<std::string>& y, c
       if (CellText(row.values[status]) != "ok") continue;
       std::string label;
       for (const std::size_t c : others)
-        label += fmt::format("{}{} = {}", label.empty() ? "" : ", ", db.columns()[c].name, CellText(row.values[c]));
+        label += fmt::format("{}{} = {}", label.empty() ? "" : ", ", db.columns()[c].name, LegendText(row.values[c]));
       lines[label].emplace_back(CellNumber(row.values[xi]), CellNumber(row.values[yi]));
     }
     PlotPanel panel;
     panel.title = name;
     panel.xlabel = x;
-    panel.ylabel = name;
-    panel.key = lines.size() > 1 ? "outside right top" : "off";
+    panel.ylabel = name + PeakUnit(name);
+    // One legend, in the first panel: the lines are the same in every panel.
+    panel.key = lines.size() > 1 && figure.panels.empty() ? "top left" : "off";
     for (auto& [label, points] : lines) {
       std::sort(points.begin(), points.end());
       PlotSeries s;

@@ -13,9 +13,12 @@
 
 #include "lib/batch/study_task.hpp"
 #include "lib/core/errors.hpp"
+#include "lib/io/scene_file.hpp"
 #include "lib/studies/run_peaks.hpp"
 
 namespace abut::inline batch {
+
+namespace fs = std::filesystem;
 
 StudyValue axisCell(const nlohmann::json& value, StudyColumn::Kind kind) {
   if (kind == StudyColumn::Kind::kReal) return value.get<double>();
@@ -30,10 +33,27 @@ StudyPlan PlanStudy(const Study& study, int jobs) {
   std::atomic<std::size_t> next{0};
   std::exception_ptr other;  // anything but bad input (out of memory): rethrown
   std::mutex other_mutex;
+  const fs::path folder = study.scene_file.parent_path();
   const auto work = [&] {
+    // Per structural variant the model's names and the structures' columns: the
+    // other tasks of a variant are parsed on that model (lib/io/scene_file.hpp).
+    std::map<std::string, std::pair<std::shared_ptr<const scene_file::ModelNames>, std::vector<RunPeakColumn>>> models;
     for (std::size_t t; (t = next.fetch_add(1)) < n;) {
+      const auto task = static_cast<std::int64_t>(t);
       try {
-        columns[t] = runPeakColumnsOf(parseTaskScene(study, static_cast<std::int64_t>(t)));
+        const nlohmann::json document = taskSceneDocument(study, task);
+        const std::string variant = structuralVariantOf(study, task);
+        auto known = models.find(variant);
+        std::optional<Scene> scene;
+        if (known == models.end()) {
+          ParsedScene parsed = ParseSceneKeepingModel(document, taskSource(study, task), folder);
+          known = models.emplace(variant, std::make_pair(parsed.model, structurePeakColumnsOf(parsed.scene.domain))).first;
+          scene.emplace(std::move(parsed.scene));
+        } else {
+          scene.emplace(ParseSceneOnModel(document, taskSource(study, task), folder, *known->second.first));
+        }
+        columns[t] = known->second.second;
+        for (auto& c : pairPeakColumnsOf(*scene)) columns[t].push_back(std::move(c));
       } catch (const InputError& e) {
         errors[t] = e;
       } catch (...) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <exception>
+#include <set>
 
 #include "lib/core/interrupt.hpp"
 #include "lib/io/scene_file.hpp"
@@ -11,12 +12,15 @@ namespace abut::inline batch {
 
 namespace {
 
-std::string TaskSource(const Study& study, std::int64_t task) {
+namespace fs = std::filesystem;
+
+}  // namespace
+
+std::string taskSource(const Study& study, std::int64_t task) {
   return study.file.string() + ", " + study.taskLabel(task);
 }
 
-// The task's scene document without history output.
-nlohmann::json TaskSceneDocument(const Study& study, std::int64_t task) {
+nlohmann::json taskSceneDocument(const Study& study, std::int64_t task) {
   nlohmann::json document = study.taskDocument(task);
   if (document.contains("output") && document["output"].is_object())
     document["output"]["history"] = false;
@@ -25,10 +29,30 @@ nlohmann::json TaskSceneDocument(const Study& study, std::int64_t task) {
   return document;
 }
 
-}  // namespace
-
 Scene parseTaskScene(const Study& study, std::int64_t task) {
-  return ParseScene(TaskSceneDocument(study, task), TaskSource(study, task), study.scene_file.parent_path());
+  return ParseScene(taskSceneDocument(study, task), taskSource(study, task), study.scene_file.parent_path());
+}
+
+bool touchesStructures(const std::string& pointer) {
+  std::vector<std::string> t;
+  for (std::size_t start = 1; start <= pointer.size();) {
+    const std::size_t end = std::min(pointer.find('/', start), pointer.size());
+    t.push_back(pointer.substr(start, end - start));
+    start = end + 1;
+  }
+  if (pointer.empty() || t.empty()) return true;  // the whole document
+  static const std::set<std::string> settings = {"name", "description", "coupled", "ground_motions", "analysis", "output"};
+  if (settings.count(t[0]) > 0) return false;
+  static const std::set<std::string> pair_settings = {"gap", "normal_law", "tangential_law"};
+  return !(t.size() >= 5 && t[0] == "interfaces" && t[2] == "pairs" && pair_settings.count(t[4]) > 0);
+}
+
+std::string structuralVariantOf(const Study& study, std::int64_t task) {
+  std::string variant;
+  for (std::size_t a = 0; a < study.axes.size(); ++a)
+    if (std::any_of(study.axes[a].pointers.begin(), study.axes[a].pointers.end(), touchesStructures))
+      variant += study.tasks[static_cast<std::size_t>(task)][a].dump() + "\n";
+  return variant;
 }
 
 std::string structuralKey(const nlohmann::json& scene_document) {
@@ -51,27 +75,29 @@ StudyTaskResult StudyTaskRunner::Run(std::int64_t task) {
   result.task = task;
   const auto start = std::chrono::steady_clock::now();
   try {
-    const std::string source = TaskSource(study_, task);
-    const nlohmann::json document = TaskSceneDocument(study_, task);
-    auto scene = std::make_unique<Scene>(ParseScene(document, source, study_.scene_file.parent_path()));
-    const std::string key = structuralKey(document);
-    auto hit = std::find_if(cache_.begin(), cache_.end(), [&](const Prepared& p) { return p.key == key; });
+    const std::string source = taskSource(study_, task);
+    const nlohmann::json document = taskSceneDocument(study_, task);
+    const fs::path folder = study_.scene_file.parent_path();
+    const std::string variant = structuralVariantOf(study_, task);
+    auto hit = std::find_if(cache_.begin(), cache_.end(), [&](const Prepared& p) { return p.variant == variant; });
+    SceneResult r;
     if (hit == cache_.end()) {
+      ParsedScene parsed = ParseSceneKeepingModel(document, source, folder);
+      auto scene = std::make_unique<Scene>(std::move(parsed.scene));
       auto prepared = GuardSceneFile(source, [&] { return std::make_unique<PreparedScene>(*scene); });
-      cache_.push_front({key, std::move(scene), std::move(prepared)});
+      cache_.push_front({variant, std::move(scene), std::move(parsed.model), std::move(prepared)});
       if (cache_.size() > capacity_) cache_.pop_back();
       ++preparations_;
-      const SceneResult r = GuardSceneFile(source, [&] { return cache_.front().prepared->Run(); });
-      result.peaks = runPeaksOf(r);
-      result.analysis_s = r.cpu_seconds;
+      r = GuardSceneFile(source, [&] { return cache_.front().prepared->Run(); });
     } else {
       cache_.splice(cache_.begin(), cache_, hit);
       ++reuses_;
-      const PreparedScene reused(*hit->prepared, *scene);
-      const SceneResult r = GuardSceneFile(source, [&] { return reused.Run(); });
-      result.peaks = runPeaksOf(r);
-      result.analysis_s = r.cpu_seconds;
+      const Scene scene = ParseSceneOnModel(document, source, folder, *hit->model);
+      const PreparedScene reused(*hit->prepared, scene);
+      r = GuardSceneFile(source, [&] { return reused.Run(); });
     }
+    result.peaks = runPeaksOf(r);
+    result.analysis_s = r.cpu_seconds;
     result.ok = true;
   } catch (const Interrupted&) {
     throw;

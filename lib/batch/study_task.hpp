@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/io/scene_file.hpp"
 #include "lib/io/study_file.hpp"
 #include "lib/scene/scene.hpp"
 #include "lib/scene/scene_runner.hpp"
@@ -34,6 +35,11 @@ struct StudyTaskResult {
   std::vector<RunPeak> peaks;
 };
 
+// "study.json, task 5 (gap = 0.01)": the source of a task's messages.
+[[nodiscard]] std::string taskSource(const Study& study, std::int64_t task);
+// The task's scene document, with "output.history" switched off.
+[[nodiscard]] nlohmann::json taskSceneDocument(const Study& study, std::int64_t task);
+
 // The scene of a task, parsed (InputError naming the study, the task and the scene
 // field). Studies record no histories: "output.history" is switched off.
 [[nodiscard]] Scene parseTaskScene(const Study& study, std::int64_t task);
@@ -42,6 +48,15 @@ struct StudyTaskResult {
 // but the name, description, "coupled", ground motions, analysis, output and each
 // pair's gap and laws.
 [[nodiscard]] std::string structuralKey(const nlohmann::json& scene_document);
+
+// Whether a pointer (pattern) may change the prepared structures: anything but
+// /name, /description, /coupled, /ground_motions..., /analysis..., /output... and
+// /interfaces/<i>/pairs/<j>/gap, normal_law..., tangential_law... .
+[[nodiscard]] bool touchesStructures(const std::string& pointer);
+// The values of the task's axes that touch the structures, as text: two tasks of a
+// study with the same variant have the same structuralKey() (tested), found
+// without building and printing their documents.
+[[nodiscard]] std::string structuralVariantOf(const Study& study, std::int64_t task);
 
 class StudyTaskRunner {
  public:
@@ -53,8 +68,9 @@ class StudyTaskRunner {
 
  private:
   struct Prepared {
-    std::string key;
-    std::unique_ptr<Scene> scene;  // the scene the structures were prepared from (PreparedScene refers to it)
+    std::string variant;                                  // structuralVariantOf
+    std::unique_ptr<Scene> scene;                         // the scene prepared (PreparedScene refers to it)
+    std::shared_ptr<const scene_file::ModelNames> model;  // its names, to parse the next ones on it
     std::unique_ptr<PreparedScene> prepared;
   };
   const Study& study_;

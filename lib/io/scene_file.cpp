@@ -303,7 +303,7 @@ void ReadOutput(ObjectReader& o, OutputSpec& spec) {
 }
 
 // The run's size against its limits, before anything runs (lib/scene/run_size.hpp).
-void CheckRunSize(const json& document, const std::string& source, const Scene& scene) {
+void CheckRunSize(const json& document, const std::string& source, const Scene& scene, int structures) {
   const TransientOptions& t = scene.analysis.transient;
   // The value as written (the default when the field is absent).
   const auto at = [&](const std::string& pointer, double fallback) {
@@ -334,12 +334,12 @@ void CheckRunSize(const json& document, const std::string& source, const Scene& 
   if (o.record_history && !EvenHistoryInterval(o.history_interval, t.dt))
     FailAt(source, "/output/history_interval", at("/output/history_interval", o.history_interval),
            fmt::format("0, at most dt or a whole multiple of dt = {:g} s (else the rows are unevenly spaced)", t.dt));
-  if (!(HistoryValues(scene, t.dt) <= o.max_history_values))
+  if (!(HistoryValues(scene, t.dt, structures) <= o.max_history_values))
     FailAt(source, "/output/history_interval", at("/output/history_interval", o.history_interval),
            fmt::format("a history of at most {:g} values (this one has {:g} rows x {:g} columns); sample less "
                        "often, set \"history\": false, or raise \"max_history_values\" in \"output\" or abut run "
                        "--max-history-values",
-                       o.max_history_values, HistoryRows(scene, t.dt), HistoryColumns(scene)));
+                       o.max_history_values, HistoryRows(scene, t.dt), HistoryColumns(scene, structures)));
 }
 
 void ReadAssembly(ObjectReader& r, const ModelNames& names, AssemblyOptions& o) {
@@ -389,7 +389,13 @@ void ApplySceneOverrides(json& document, const SceneOverrides& overrides, const 
   }
 }
 
-Scene ParseScene(const json& document, const std::string& source, const std::filesystem::path& folder) {
+namespace {
+
+// ParseScene, reading the model ("sections", "structures") unless `model` gives its
+// names (the domain is then left empty); `names_out` receives the model's names
+// as read, before the interfaces claim their pair names.
+Scene ParseDocument(const json& document, const std::string& source, const std::filesystem::path& folder,
+                    const ModelNames* model, ModelNames* names_out) {
   ObjectReader root(document, source, "");
   {
     const std::string expected = fmt::format("\"{}\" (the scene-file format identifier)", kSceneFormat);
@@ -402,7 +408,15 @@ Scene ParseScene(const json& document, const std::string& source, const std::fil
   if (const json* d = root.optional("description"))
     if (!d->is_string()) root.fail("description", "a string (free text)");
 
-  ModelNames names = scene_file::ReadModel(root, scene);
+  ModelNames names;
+  if (model != nullptr) {
+    names = *model;
+    (void)root.optional("sections");  // the caller vouches they equal the model's
+    (void)root.optional("structures");
+  } else {
+    names = scene_file::ReadModel(root, scene);
+    if (names_out != nullptr) *names_out = names;
+  }
   // The structures' own "damping" (read with the model) overrides the global one.
   if (root.has("damping")) {
     ObjectReader d = root.object("damping");
@@ -431,8 +445,27 @@ Scene ParseScene(const json& document, const std::string& source, const std::fil
     ReadOutput(o, scene.output);
   }
   root.Finish();
-  CheckRunSize(document, source, scene);
+  CheckRunSize(document, source, scene,
+               model != nullptr ? static_cast<int>(model->structures.size()) : scene.domain.numStructures());
   return scene;
+}
+
+}  // namespace
+
+Scene ParseScene(const json& document, const std::string& source, const std::filesystem::path& folder) {
+  return ParseDocument(document, source, folder, nullptr, nullptr);
+}
+
+ParsedScene ParseSceneKeepingModel(const json& document, const std::string& source,
+                                   const std::filesystem::path& folder) {
+  auto names = std::make_shared<ModelNames>();
+  Scene scene = ParseDocument(document, source, folder, nullptr, names.get());
+  return {std::move(scene), std::move(names)};
+}
+
+Scene ParseSceneOnModel(const json& document, const std::string& source, const std::filesystem::path& folder,
+                        const ModelNames& model) {
+  return ParseDocument(document, source, folder, &model, nullptr);
 }
 
 Scene ReadSceneFile(const std::string& path, const SceneOverrides& overrides) {

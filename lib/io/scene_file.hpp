@@ -21,6 +21,7 @@
 // reference to an undefined node/slab/section, a law parameter the law rejects,
 // a ground-motion file that is missing or malformed.
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -50,6 +51,26 @@ void ApplySceneOverrides(nlohmann::json& document, const SceneOverrides& overrid
 // Builds the Scene of a parsed document; `source` names it in messages and
 // `folder` is where relative file names resolve.
 Scene ParseScene(const nlohmann::json& document, const std::string& source, const std::filesystem::path& folder);
+
+namespace scene_file {
+struct ModelNames;  // lib/io/scene_file_model.hpp
+}
+
+// Scenes that share their structures (the runs of a study, lib/batch): the first is
+// parsed whole, keeping the names of its model's nodes, slabs and structures; the
+// others are parsed ON that model: everything but "sections" and "structures",
+// whose references (pair points, assembly) resolve through the kept names, and
+// whose Scene::domain stays EMPTY (PreparedScene(same_structures, scene) does not
+// read it). The caller vouches that their "sections" and "structures" equal the
+// first's (lib/batch/study_task.hpp: by the study's axes).
+struct ParsedScene {
+  Scene scene;
+  std::shared_ptr<const scene_file::ModelNames> model;
+};
+ParsedScene ParseSceneKeepingModel(const nlohmann::json& document, const std::string& source,
+                                   const std::filesystem::path& folder);
+Scene ParseSceneOnModel(const nlohmann::json& document, const std::string& source, const std::filesystem::path& folder,
+                        const scene_file::ModelNames& model);
 
 // Reads, overrides and parses a scene file.
 Scene ReadSceneFile(const std::string& path, const SceneOverrides& overrides = {});

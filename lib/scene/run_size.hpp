@@ -30,16 +30,21 @@ inline double HistoryRows(const Scene& scene, double dt) {
 
 // History columns: t, the ground accelerations, Ux Uy Rz Hx Hy Mz per structure
 // and N T pen per pair of a coupled run (lib/scene/scene_runner.cpp).
-inline double HistoryColumns(const Scene& scene) {
+// `structures`: their number (a scene parsed on a shared model has an empty domain).
+inline double HistoryColumns(const Scene& scene, int structures) {
   double pairs = 0.0;
   if (scene.coupled)
     for (const auto& i : scene.interfaces) pairs += static_cast<double>(i.pairs.size());
-  return 1.0 + static_cast<double>(scene.ground.size()) + 6.0 * scene.domain.numStructures() + 3.0 * pairs;
+  return 1.0 + static_cast<double>(scene.ground.size()) + 6.0 * structures + 3.0 * pairs;
 }
+inline double HistoryColumns(const Scene& scene) { return HistoryColumns(scene, scene.domain.numStructures()); }
 
 // The values a run at step dt records in its history (0 without one).
+inline double HistoryValues(const Scene& scene, double dt, int structures) {
+  return scene.output.record_history ? HistoryRows(scene, dt) * HistoryColumns(scene, structures) : 0.0;
+}
 inline double HistoryValues(const Scene& scene, double dt) {
-  return scene.output.record_history ? HistoryRows(scene, dt) * HistoryColumns(scene) : 0.0;
+  return HistoryValues(scene, dt, scene.domain.numStructures());
 }
 
 }  // namespace abut::scene

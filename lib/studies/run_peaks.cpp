@@ -30,11 +30,21 @@ std::vector<RunPeak> runPeaksOf(const SceneResult& result) {
   return peaks;
 }
 
-std::vector<RunPeakColumn> runPeakColumnsOf(const Scene& scene) {
+std::vector<RunPeakColumn> structurePeakColumnsOf(const Domain& domain) {
   std::vector<RunPeakColumn> columns;
-  for (int k = 0; k < scene.domain.numStructures(); ++k)
-    for (const char* q : kStructureQuantities)
-      columns.push_back({scene.domain.structure(StructureId(k)).name + "." + q, false});
+  for (int k = 0; k < domain.numStructures(); ++k)
+    for (const char* q : kStructureQuantities) columns.push_back({domain.structure(StructureId(k)).name + "." + q, false});
+  return columns;
+}
+
+std::vector<RunPeakColumn> runPeakColumnsOf(const Scene& scene) {
+  std::vector<RunPeakColumn> columns = structurePeakColumnsOf(scene.domain);
+  for (auto& c : pairPeakColumnsOf(scene)) columns.push_back(std::move(c));
+  return columns;
+}
+
+std::vector<RunPeakColumn> pairPeakColumnsOf(const Scene& scene) {
+  std::vector<RunPeakColumn> columns;
   for (const auto& iface : scene.interfaces)
     for (std::size_t j = 0; j < iface.pairs.size(); ++j) {
       const auto& p = iface.pairs[j];

@@ -29,5 +29,8 @@ struct RunPeakColumn {
 // The columns a run of `scene` has, in the same order, pairs included even when the
 // scene is uncoupled (their cells are then empty).
 [[nodiscard]] std::vector<RunPeakColumn> runPeakColumnsOf(const Scene& scene);
+// Its two parts: the structures' columns (from the domain) and the pairs' (from the interfaces).
+[[nodiscard]] std::vector<RunPeakColumn> structurePeakColumnsOf(const Domain& domain);
+[[nodiscard]] std::vector<RunPeakColumn> pairPeakColumnsOf(const Scene& scene);
 
 }  // namespace abut::studies

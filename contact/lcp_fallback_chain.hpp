@@ -26,10 +26,10 @@
 #include <string>
 #include <vector>
 
-#include "contact/lcp_bpp_solver.hpp"
+#include "contact/lcp_block_principal_pivoting_solver.hpp"
 #include "contact/lcp_enumeration_solver.hpp"
 #include "contact/lcp_lemke_solver.hpp"
-#include "contact/lcp_murty_solver.hpp"
+#include "contact/lcp_murty_pivoting_solver.hpp"
 #include "contact/lcp_solver.hpp"
 
 namespace abut::contact {

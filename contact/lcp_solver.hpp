@@ -21,9 +21,9 @@
 // as solved, whatever a solver does.
 //
 // Implementations (one header each): EnumerationSolver (lcp_enumeration_solver.hpp),
-// LemkeSolver (lcp_lemke_solver.hpp), MurtyPivotingSolver (lcp_murty_solver.hpp),
-// BlockPrincipalPivotingSolver (lcp_bpp_solver.hpp), ProjectedGaussSeidelSolver
-// (lcp_pgs_solver.hpp); makeLcpSolver() (lcp_solver_registry.hpp) builds one by name.
+// LemkeSolver (lcp_lemke_solver.hpp), MurtyPivotingSolver (lcp_murty_pivoting_solver.hpp),
+// BlockPrincipalPivotingSolver (lcp_block_principal_pivoting_solver.hpp), ProjectedGaussSeidelSolver
+// (lcp_projected_gauss_seidel_solver.hpp); makeLcpSolver() (lcp_solver_registry.hpp) builds one by name.
 // Reference: R. W. Cottle, J.-S. Pang, R. E. Stone, The Linear Complementarity
 // Problem, SIAM 2009 (CPS); K. G. Murty, Linear Complementarity, Linear and
 // Nonlinear Programming, 1988.

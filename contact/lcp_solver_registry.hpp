@@ -11,11 +11,11 @@
 #include <string_view>
 #include <vector>
 
-#include "contact/lcp_bpp_solver.hpp"
+#include "contact/lcp_block_principal_pivoting_solver.hpp"
 #include "contact/lcp_enumeration_solver.hpp"
 #include "contact/lcp_lemke_solver.hpp"
-#include "contact/lcp_murty_solver.hpp"
-#include "contact/lcp_pgs_solver.hpp"
+#include "contact/lcp_murty_pivoting_solver.hpp"
+#include "contact/lcp_projected_gauss_seidel_solver.hpp"
 #include "contact/lcp_solver.hpp"
 #include "lib/core/registry.hpp"
 

@@ -35,7 +35,7 @@
 
 #include "elements/element.hpp"
 #include "elements/frame_transformation.hpp"
-#include "materials/section.hpp"
+#include "materials/elastic_section.hpp"
 
 namespace abut::elements {
 

@@ -5,9 +5,9 @@
 
 #include "lib/core/errors.hpp"
 #include "materials/normal_law_hertz.hpp"
-#include "materials/normal_law_linear.hpp"
+#include "materials/normal_law_linear_elastic.hpp"
 #include "materials/normal_law_piecewise_linear.hpp"
-#include "materials/tangential_law_coulomb.hpp"
+#include "materials/tangential_law_coulomb_friction.hpp"
 
 namespace abut::materials {
 

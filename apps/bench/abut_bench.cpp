@@ -6,7 +6,7 @@
 // Sections (each prints a table; --json prints one JSON document instead):
 //  (a) two oscillators, variant D (../shared/scenes/two-oscillators.md): error of
 //      the peak contact force and of peak |uA|, |uB| against the event-driven exact
-//      solution (lib/studies/exact_pounding.hpp), CPU time per run and per step, for
+//      solution (lib/studies/exact_pounding_solver.hpp), CPU time per run and per step, for
 //      integrator x dt x step control;
 //  (b) the paper scene C-H-0 (apps/models/liolios_two_buildings): errors of the six
 //      Table-1 peaks and of the peak pair force against a converged reference
@@ -50,12 +50,12 @@
 #include "lib/analysis/contact_coupling.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/core/logging.hpp"
-#include "lib/studies/exact_pounding.hpp"
+#include "lib/studies/exact_pounding_solver.hpp"
 #include "lib/scene/scene_runner.hpp"
 #include "lib/analysis/transient_analysis.hpp"
 #include "materials/normal_law_hertz.hpp"
-#include "materials/normal_law_linear.hpp"
-#include "materials/tangential_law_coulomb.hpp"
+#include "materials/normal_law_linear_elastic.hpp"
+#include "materials/tangential_law_coulomb_friction.hpp"
 
 namespace {
 

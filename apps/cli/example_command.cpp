@@ -35,7 +35,7 @@
 #include "lib/studies/gap_sweep.hpp"
 #include "lib/io/gnuplot.hpp"
 #include "lib/scene/scene_runner.hpp"
-#include "materials/tangential_law_coulomb.hpp"
+#include "materials/tangential_law_coulomb_friction.hpp"
 
 namespace abut::cli {
 

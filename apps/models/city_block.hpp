@@ -28,7 +28,7 @@
 // That separates the cost of the implementation (it must be m times that of one
 // row) from the physics of longer rows (longer chains of pounding buildings).
 //
-// Ground motion: u_g = u0 exp(-2t) sin(4 pi t) along X (lib/ground/ground_motion_analytic.hpp).
+// Ground motion: u_g = u0 exp(-2t) sin(4 pi t) along X (lib/ground/ground_motion_analytic_decaying_sine.hpp).
 // Units: kN, m, s, tonne.
 #include "lib/scene/scene.hpp"
 #include "lib/scene/scene_runner.hpp"

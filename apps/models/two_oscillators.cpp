@@ -8,8 +8,8 @@
 #include <memory>
 
 #include "elements/zero_length_spring.hpp"
-#include "lib/ground/ground_motion_analytic.hpp"
-#include "materials/normal_law_linear.hpp"
+#include "lib/ground/ground_motion_analytic_decaying_sine.hpp"
+#include "materials/normal_law_linear_elastic.hpp"
 
 namespace abut::models {
 

@@ -12,8 +12,8 @@
 //
 // Units: s, m/s^2 (records in g are converted when read; see ground_motion_io.hpp).
 // Sign: a_g > 0 accelerates the ground towards +d.
-// Implementations: AnalyticDecayingSine (ground_motion_analytic.hpp),
-// TabulatedAcceleration (ground_motion_tabulated.hpp).
+// Implementations: AnalyticDecayingSine (ground_motion_analytic_decaying_sine.hpp),
+// TabulatedAcceleration (ground_motion_tabulated_acceleration.hpp).
 #include <memory>
 #include <optional>
 #include <string>

@@ -23,7 +23,7 @@
 #include <optional>
 #include <string>
 
-#include "lib/ground/ground_motion_tabulated.hpp"
+#include "lib/ground/ground_motion_tabulated_acceleration.hpp"
 
 namespace abut::inline io {
 

@@ -9,9 +9,9 @@
 
 #include "contact/lcp_solver_registry.hpp"
 #include "lib/core/errors.hpp"
-#include "lib/ground/ground_motion_analytic.hpp"
+#include "lib/ground/ground_motion_analytic_decaying_sine.hpp"
 #include "lib/io/ground_motion_io.hpp"
-#include "lib/ground/ground_motion_tabulated.hpp"
+#include "lib/ground/ground_motion_tabulated_acceleration.hpp"
 #include "lib/io/scene_file_model.hpp"
 #include "lib/io/json_parameters.hpp"
 #include "lib/io/law_spec.hpp"

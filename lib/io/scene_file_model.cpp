@@ -11,7 +11,7 @@
 #include "elements/lumped_mass.hpp"
 #include "elements/zero_length_spring.hpp"
 #include "lib/core/errors.hpp"
-#include "materials/section.hpp"
+#include "materials/elastic_section.hpp"
 
 namespace abut::inline io::scene_file {
 

@@ -18,7 +18,7 @@
 // z_N = n . (u_a - u_b)): each side's displacement along the normal at its own
 // attachment point (any floor, any slab point or node), u_a(t) = n . u_a(t) and
 // u_b(t) = n . u_b(t), recorded at every step, their peaks |u_a|max, |u_b|max, and
-// the code rules of lib/studies/separation.hpp with the dominant periods of the two
+// the code rules of lib/studies/separation_rules.hpp with the dominant periods of the two
 // structures (the mode with the largest effective mass along n, of each structure
 // alone, with the damping ratio of that structure's own damping, else the scene's). The exact clearance that
 // avoids contact is max_t z_N(t) of the uncoupled run (no contact at a gap g
@@ -33,7 +33,7 @@
 
 #include "lib/scene/scene.hpp"
 #include "lib/scene/scene_runner.hpp"
-#include "lib/studies/separation.hpp"
+#include "lib/studies/separation_rules.hpp"
 
 namespace abut::inline studies {
 

@@ -1,6 +1,6 @@
 // The shipped scene files (scenes/*.json) against the C++ model scripts of the
 // same scenes (apps/models/), and the two oscillators against the exact
-// event-driven solution (lib/studies/exact_pounding.hpp).
+// event-driven solution (lib/studies/exact_pounding_solver.hpp).
 #include <gtest/gtest.h>
 
 #include <array>
@@ -12,7 +12,7 @@
 #include "apps/models/liolios_two_buildings.hpp"
 #include "apps/models/two_oscillators.hpp"
 #include "integrators/accuracy.hpp"
-#include "lib/studies/exact_pounding.hpp"
+#include "lib/studies/exact_pounding_solver.hpp"
 #include "lib/io/scene_file.hpp"
 #include "lib/scene/scene_runner.hpp"
 

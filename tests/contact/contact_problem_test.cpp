@@ -21,9 +21,9 @@
 #include "contact/lcp_solver_registry.hpp"
 #include "lib/core/errors.hpp"
 #include "materials/normal_law_hertz.hpp"
-#include "materials/normal_law_linear.hpp"
+#include "materials/normal_law_linear_elastic.hpp"
 #include "materials/normal_law_piecewise_linear.hpp"
-#include "materials/tangential_law_coulomb.hpp"
+#include "materials/tangential_law_coulomb_friction.hpp"
 
 namespace abut::contact {
 namespace {

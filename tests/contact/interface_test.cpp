@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "lib/core/errors.hpp"
-#include "materials/normal_law_linear.hpp"
-#include "materials/tangential_law_coulomb.hpp"
+#include "materials/normal_law_linear_elastic.hpp"
+#include "materials/tangential_law_coulomb_friction.hpp"
 
 namespace abut::contact {
 namespace {

@@ -14,7 +14,7 @@ namespace abut::contracts {
 namespace {
 
 // Pivoting methods are exact on every P-matrix; PGS only converges on symmetric
-// positive definite M and on H-matrices with positive diagonal (lcp_pgs_solver.hpp).
+// positive definite M and on H-matrices with positive diagonal (lcp_projected_gauss_seidel_solver.hpp).
 template <const char* Name, bool ExactOnP, bool IsReference = false>
 struct BuiltIn {
   static constexpr const char* kName = Name;

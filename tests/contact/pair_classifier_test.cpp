@@ -7,9 +7,9 @@
 
 #include <numbers>
 
-#include "materials/normal_law_linear.hpp"
+#include "materials/normal_law_linear_elastic.hpp"
 #include "materials/normal_law_piecewise_linear.hpp"
-#include "materials/tangential_law_coulomb.hpp"
+#include "materials/tangential_law_coulomb_friction.hpp"
 
 namespace abut::contact {
 namespace {

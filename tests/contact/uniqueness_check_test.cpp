@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "materials/normal_law_linear.hpp"
+#include "materials/normal_law_linear_elastic.hpp"
 #include "materials/normal_law_piecewise_linear.hpp"
 
 namespace abut::contact {

@@ -10,7 +10,7 @@
 #include "elements/frame_element.hpp"
 #include "elements/lumped_mass.hpp"
 #include "elements/zero_length_spring.hpp"
-#include "materials/section.hpp"
+#include "materials/elastic_section.hpp"
 
 namespace abut::contracts {
 namespace {

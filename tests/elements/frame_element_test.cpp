@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "lib/core/errors.hpp"
-#include "materials/section.hpp"
+#include "materials/elastic_section.hpp"
 
 namespace abut::elements {
 namespace {

@@ -9,7 +9,7 @@
 
 #include "materials/law_registry.hpp"
 #include "materials/normal_law_hertz.hpp"
-#include "materials/normal_law_linear.hpp"
+#include "materials/normal_law_linear_elastic.hpp"
 #include "materials/normal_law_piecewise_linear.hpp"
 
 namespace abut::contracts {

@@ -8,7 +8,7 @@
 #include <set>
 
 #include "materials/law_registry.hpp"
-#include "materials/tangential_law_coulomb.hpp"
+#include "materials/tangential_law_coulomb_friction.hpp"
 
 namespace abut::contracts {
 namespace {

@@ -4,7 +4,7 @@
 
 #include "elements/frame_element.hpp"
 #include "lib/model/domain.hpp"
-#include "materials/section.hpp"
+#include "materials/elastic_section.hpp"
 
 namespace abut::testing {
 

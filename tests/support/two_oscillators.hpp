@@ -10,12 +10,12 @@
 
 #include "integrators/transient_integrator.hpp"
 #include "lib/core/types.hpp"
-#include "lib/ground/ground_motion_analytic.hpp"
-#include "lib/studies/exact_pounding.hpp"
+#include "lib/ground/ground_motion_analytic_decaying_sine.hpp"
+#include "lib/studies/exact_pounding_solver.hpp"
 
 namespace abut::testing {
 
-// The paper's ground acceleration a_g(t) [m/s^2] (ground_motion_analytic.hpp
+// The paper's ground acceleration a_g(t) [m/s^2] (ground_motion_analytic_decaying_sine.hpp
 // defaults: 10 mm exp(-2 t) sin(4 pi t)), as the function the analysis takes.
 inline double paperGroundAcc(double t) {
   static const AnalyticDecayingSine motion;
@@ -39,7 +39,7 @@ struct TwoOscillators {
     M = Md.sparseView(), C = Cd.sparseView(), K = Kd.sparseView();
   }
   integrators::SecondOrderSystem system() const { return {&M, &C, &K}; }
-  // The event-driven exact solution with the pair (lib/studies/exact_pounding.hpp).
+  // The event-driven exact solution with the pair (lib/studies/exact_pounding_solver.hpp).
   ExactPoundingResult exact(double duration = 5.0) const {
     ExactPoundingOptions o;
     o.duration = duration;

@@ -1,5 +1,5 @@
 // The transient analysis with an interface: two pounding oscillators against the
-// event-driven exact solution (lib/studies/exact_pounding.hpp), with and without event
+// event-driven exact solution (lib/studies/exact_pounding_solver.hpp), with and without event
 // location.
 #include "lib/analysis/contact_coupling.hpp"
 
@@ -10,10 +10,10 @@
 #include "contact/lcp_solver_registry.hpp"
 #include "integrators/integrator_registry.hpp"
 #include "lib/recorders/envelope_recorder.hpp"
-#include "lib/studies/exact_pounding.hpp"
+#include "lib/studies/exact_pounding_solver.hpp"
 #include "lib/analysis/transient_analysis.hpp"
-#include "materials/normal_law_linear.hpp"
-#include "materials/tangential_law_coulomb.hpp"
+#include "materials/normal_law_linear_elastic.hpp"
+#include "materials/tangential_law_coulomb_friction.hpp"
 #include "tests/support/two_oscillators.hpp"
 
 namespace abut {

@@ -22,8 +22,8 @@
 #include "lib/analysis/contact_coupling.hpp"
 #include "lib/recorders/envelope_recorder.hpp"
 #include "lib/analysis/transient_analysis.hpp"
-#include "materials/normal_law_linear.hpp"
-#include "materials/tangential_law_coulomb.hpp"
+#include "materials/normal_law_linear_elastic.hpp"
+#include "materials/tangential_law_coulomb_friction.hpp"
 
 namespace abut {
 namespace {

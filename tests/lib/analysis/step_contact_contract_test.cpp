@@ -9,9 +9,9 @@
 #include "contact/interface.hpp"
 #include "contact/lcp_solver_registry.hpp"
 #include "lib/analysis/contact_coupling.hpp"
-#include "materials/normal_law_linear.hpp"
+#include "materials/normal_law_linear_elastic.hpp"
 #include "materials/normal_law_piecewise_linear.hpp"
-#include "materials/tangential_law_coulomb.hpp"
+#include "materials/tangential_law_coulomb_friction.hpp"
 
 namespace abut::contracts {
 namespace {

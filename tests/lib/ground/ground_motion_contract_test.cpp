@@ -4,8 +4,8 @@
 
 #include <gtest/gtest-spi.h>
 
-#include "lib/ground/ground_motion_analytic.hpp"
-#include "lib/ground/ground_motion_tabulated.hpp"
+#include "lib/ground/ground_motion_analytic_decaying_sine.hpp"
+#include "lib/ground/ground_motion_tabulated_acceleration.hpp"
 
 namespace abut::contracts {
 namespace {

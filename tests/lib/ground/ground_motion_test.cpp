@@ -14,9 +14,9 @@
 
 #include "integrators/integrator_registry.hpp"
 #include "lib/core/errors.hpp"
-#include "lib/ground/ground_motion_analytic.hpp"
+#include "lib/ground/ground_motion_analytic_decaying_sine.hpp"
 #include "lib/io/ground_motion_io.hpp"
-#include "lib/ground/ground_motion_tabulated.hpp"
+#include "lib/ground/ground_motion_tabulated_acceleration.hpp"
 
 namespace abut {
 namespace {

@@ -11,7 +11,7 @@
 #include "lib/io/law_spec.hpp"
 #include "materials/normal_law_hertz.hpp"
 #include "materials/normal_law_piecewise_linear.hpp"
-#include "materials/tangential_law_coulomb.hpp"
+#include "materials/tangential_law_coulomb_friction.hpp"
 #include "tests/contracts/normal_law_contract.hpp"
 
 namespace abut::materials {

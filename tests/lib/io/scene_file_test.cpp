@@ -21,8 +21,8 @@
 #include "lib/io/ground_motion_io.hpp"
 #include "lib/io/scene_file_reader.hpp"
 #include "lib/scene/scene_runner.hpp"
-#include "materials/normal_law_linear.hpp"
-#include "materials/section.hpp"
+#include "materials/normal_law_linear_elastic.hpp"
+#include "materials/elastic_section.hpp"
 
 namespace abut {
 namespace {

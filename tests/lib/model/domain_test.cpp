@@ -8,7 +8,7 @@
 #include "elements/zero_length_spring.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/model/dof_map.hpp"
-#include "materials/section.hpp"
+#include "materials/elastic_section.hpp"
 
 namespace abut {
 namespace {

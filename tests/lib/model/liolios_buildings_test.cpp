@@ -18,7 +18,7 @@
 #include "lib/model/damping.hpp"
 #include "lib/model/domain.hpp"
 #include "lib/model/modal_analysis.hpp"
-#include "materials/section.hpp"
+#include "materials/elastic_section.hpp"
 
 namespace abut {
 namespace {

@@ -10,7 +10,7 @@
 #include "integrators/integrator_registry.hpp"
 #include "lib/analysis/contact_coupling.hpp"
 #include "lib/analysis/transient_analysis.hpp"
-#include "materials/normal_law_linear.hpp"
+#include "materials/normal_law_linear_elastic.hpp"
 #include "tests/support/two_oscillators.hpp"
 
 namespace abut {

@@ -15,13 +15,13 @@
 #include "lib/model/assembly.hpp"
 #include "lib/analysis/contact_coupling.hpp"
 #include "lib/core/errors.hpp"
-#include "lib/studies/exact_pounding.hpp"
+#include "lib/studies/exact_pounding_solver.hpp"
 #include "lib/io/scene_file.hpp"
 #include "lib/scene/scene_runner.hpp"
 #include "lib/analysis/transient_analysis.hpp"
-#include "materials/normal_law_linear.hpp"
-#include "materials/section.hpp"
-#include "materials/tangential_law_coulomb.hpp"
+#include "materials/normal_law_linear_elastic.hpp"
+#include "materials/elastic_section.hpp"
+#include "materials/tangential_law_coulomb_friction.hpp"
 #include "tests/support/two_oscillators.hpp"
 
 namespace abut {

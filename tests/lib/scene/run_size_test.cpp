@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "lib/ground/ground_motion_analytic.hpp"
-#include "materials/normal_law_linear.hpp"
+#include "lib/ground/ground_motion_analytic_decaying_sine.hpp"
+#include "materials/normal_law_linear_elastic.hpp"
 
 namespace abut {
 namespace {

@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "lib/scene/scene_runner.hpp"
-#include "materials/normal_law_linear.hpp"
-#include "materials/tangential_law_coulomb.hpp"
+#include "materials/normal_law_linear_elastic.hpp"
+#include "materials/tangential_law_coulomb_friction.hpp"
 #include "tests/support/test_models.hpp"
 
 namespace abut {

@@ -1,6 +1,6 @@
 // Separation rules (ABS, SRSS, DDC) and Der Kiureghian's correlation coefficient
 // against hand-computed values and their limiting cases.
-#include "lib/studies/separation.hpp"
+#include "lib/studies/separation_rules.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
-#include "contact/lcp_bpp_solver.hpp"
+#include "contact/lcp_block_principal_pivoting_solver.hpp"
 
 #include <cmath>
 
 #include <fmt/format.h>
 
 #include "contact/lcp_dense_lu.hpp"
-#include "contact/lcp_murty_solver.hpp"
+#include "contact/lcp_murty_pivoting_solver.hpp"
 #include "lib/core/errors.hpp"
 
 namespace abut::contact {

@@ -1,4 +1,4 @@
-#include "lib/studies/exact_pounding.hpp"
+#include "lib/studies/exact_pounding_solver.hpp"
 
 #include <unsupported/Eigen/MatrixFunctions>
 

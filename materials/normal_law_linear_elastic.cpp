@@ -1,4 +1,4 @@
-#include "materials/normal_law_linear.hpp"
+#include "materials/normal_law_linear_elastic.hpp"
 
 #include <cmath>
 #include <fmt/format.h>

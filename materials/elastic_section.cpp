@@ -1,4 +1,4 @@
-#include "materials/section.hpp"
+#include "materials/elastic_section.hpp"
 
 #include <fmt/format.h>
 

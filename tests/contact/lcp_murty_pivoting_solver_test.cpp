@@ -1,4 +1,4 @@
-#include "contact/lcp_murty_solver.hpp"
+#include "contact/lcp_murty_pivoting_solver.hpp"
 
 #include <gtest/gtest.h>
 

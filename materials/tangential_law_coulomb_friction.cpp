@@ -1,4 +1,4 @@
-#include "materials/tangential_law_coulomb.hpp"
+#include "materials/tangential_law_coulomb_friction.hpp"
 
 #include <cmath>
 #include <numbers>

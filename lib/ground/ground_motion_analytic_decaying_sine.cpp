@@ -1,4 +1,4 @@
-#include "lib/ground/ground_motion_analytic.hpp"
+#include "lib/ground/ground_motion_analytic_decaying_sine.hpp"
 
 #include <cmath>
 #include <fmt/format.h>

@@ -1,4 +1,4 @@
-#include "lib/ground/ground_motion_tabulated.hpp"
+#include "lib/ground/ground_motion_tabulated_acceleration.hpp"
 
 #include <algorithm>
 #include <cmath>

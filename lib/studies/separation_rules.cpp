@@ -1,4 +1,4 @@
-#include "lib/studies/separation.hpp"
+#include "lib/studies/separation_rules.hpp"
 
 #include <algorithm>
 #include <cmath>

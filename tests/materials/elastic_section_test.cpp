@@ -1,6 +1,6 @@
 // ElasticSection and RectangularSection against the Liolios scene's tabulated
 // section properties (shared/scenes/liolios-two-buildings.md, section 2).
-#include "materials/section.hpp"
+#include "materials/elastic_section.hpp"
 
 #include <gtest/gtest.h>
 

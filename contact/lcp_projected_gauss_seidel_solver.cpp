@@ -1,4 +1,4 @@
-#include "contact/lcp_pgs_solver.hpp"
+#include "contact/lcp_projected_gauss_seidel_solver.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "contact/lcp_bpp_solver.hpp"
+#include "contact/lcp_block_principal_pivoting_solver.hpp"
 
 #include <gtest/gtest.h>
 

@@ -58,6 +58,42 @@ std::unique_ptr<FrameElement> FrameElement::Planar(NodeId i, NodeId j, const mat
   return Planar(i, j, section, Options{});
 }
 
+std::unique_ptr<Element> FrameElement::FromParameters(Parameters& p, ElementContext& context) {
+  const auto [i, j] = twoNodes(p, context);
+  const materials::ElasticSection& section = context.section(p.string("section"), p.field("section"));
+  Options o;
+  o.planar = p.boolean("planar", false);
+  o.mass_per_length = p.number("mass_per_length", 0.0);
+  p.check(o.mass_per_length >= 0.0, "mass_per_length", "a mass per unit length >= 0 [t/m]");
+  o.mass = p.choice("mass", {"consistent", "lumped"}, "consistent") == "consistent" ? FrameMass::kConsistent
+                                                                                  : FrameMass::kLumped;
+  o.geometric = p.choice("geometric", {"string", "consistent"}, "string") == "string"
+                    ? FrameGeometricStiffness::kString
+                    : FrameGeometricStiffness::kConsistent;
+  const int ndof = o.planar ? 3 : 6;
+  p.check(i.ndof == ndof && j.ndof == ndof, "nodes",
+          o.planar ? "two 3-DOF nodes (a planar frame)" : "two 6-DOF nodes (a 3D frame; \"planar\": true for 3-DOF)");
+  const Vec3 xi = i.coordinates, xj = j.coordinates;
+  p.check((xj - xi).norm() > 0.0, "nodes", "two nodes at different points (a member of length > 0)");
+  std::unique_ptr<FrameElement> e;
+  if (o.planar) {
+    p.check(!p.has("vy"), "vy", "no \"vy\" for a planar member (its local y is Z x e_x)");
+    e = Planar(i.id, j.id, section, o);
+  } else {
+    Vec3 vy = FrameTransformation::DefaultVy(xi, xj);
+    if (p.has("vy")) {
+      const std::vector<double> v = p.numbers("vy", 3);
+      vy = Vec3(v[0], v[1], v[2]);
+    }
+    const double parallel = (xj - xi).normalized().cross(vy).norm();
+    p.check(parallel >= 1e-8 * vy.norm() && vy.norm() != 0.0, "vy",
+            "a non-zero local-y orientation vector not parallel to the member");
+    e = std::make_unique<FrameElement>(i.id, j.id, section, vy, o);
+  }
+  context.SetAxialForce(p.number("axial_force", 0.0));
+  return e;
+}
+
 Matrix FrameElement::localStiffness(double L) const {
   const auto& s = section_;
   Matrix k = Matrix::Zero(12, 12);

@@ -34,6 +34,7 @@
 #include <memory>
 
 #include "elements/element.hpp"
+#include "elements/element_context.hpp"
 #include "elements/frame_transformation.hpp"
 #include "materials/elastic_section.hpp"
 
@@ -59,6 +60,10 @@ class FrameElement final : public Element {
   static std::unique_ptr<FrameElement> Planar(NodeId i, NodeId j, const materials::ElasticSection& section,
                                               Options options);
   static std::unique_ptr<FrameElement> Planar(NodeId i, NodeId j, const materials::ElasticSection& section);
+  // The "frames" kind of elements/element_registry.hpp: "nodes" [i, j], "section",
+  // "planar", "mass_per_length", "mass", "geometric", "vy", "axial_force"
+  // (docs/scene-format.md, section 4).
+  static std::unique_ptr<Element> FromParameters(Parameters& params, ElementContext& context);
 
   const materials::ElasticSection& section() const { return section_; }
   const Options& options() const { return options_; }

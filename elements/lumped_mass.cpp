@@ -8,6 +8,13 @@
 
 namespace abut::elements {
 
+std::unique_ptr<Element> LumpedMass::FromParameters(Parameters& p, ElementContext& context) {
+  const ElementNode n = context.node(p.string("node"), p.field("node"));
+  const std::vector<double> m = p.numbers("m", n.ndof);
+  for (double x : m) p.check(x >= 0.0, "m", "masses >= 0 ([t] on translations, [t m^2] on rotations)");
+  return std::make_unique<LumpedMass>(n.id, Eigen::Map<const Vector>(m.data(), n.ndof));
+}
+
 LumpedMass::LumpedMass(NodeId node, const Vector& masses)
     : Element({node}, static_cast<int>(masses.size()), "LumpedMass"), m_(masses) {
   for (int d = 0; d < m_.size(); ++d)

@@ -8,6 +8,14 @@
 
 namespace abut::elements {
 
+std::unique_ptr<Element> ZeroLengthSpring::FromParameters(Parameters& p, ElementContext& context) {
+  const auto [i, j] = twoNodes(p, context);
+  p.check(i.ndof == j.ndof, "nodes", "two nodes with the same number of DOFs");
+  const std::vector<double> k = p.numbers("k", i.ndof);
+  for (double x : k) p.check(x >= 0.0, "k", "stiffnesses >= 0 ([kN/m] on translations, [kNm/rad] on rotations)");
+  return std::make_unique<ZeroLengthSpring>(i.id, j.id, Eigen::Map<const Vector>(k.data(), i.ndof));
+}
+
 ZeroLengthSpring::ZeroLengthSpring(NodeId i, NodeId j, const Vector& k)
     : Element({i, j}, static_cast<int>(k.size()), "ZeroLengthSpring"), k_(k) {
   if (i == j) throw InputError("<api>", "ZeroLengthSpring.nodes", fmt::format("{}, {}", i.value, j.value), "two distinct nodes");

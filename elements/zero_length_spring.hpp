@@ -10,7 +10,10 @@
 // not coincide (the springs are in global axes and carry no moment from the
 // offset: use it only for nodes at the same point or for DOF-wise springs).
 // Units: kN, m, rad.
+#include <memory>
+
 #include "elements/element.hpp"
+#include "elements/element_context.hpp"
 
 namespace abut::elements {
 
@@ -18,6 +21,9 @@ class ZeroLengthSpring final : public Element {
  public:
   // k: one stiffness per DOF of the nodes (size 3 or 6 = dofs per node).
   ZeroLengthSpring(NodeId i, NodeId j, const Vector& k);
+  // The "springs" kind of elements/element_registry.hpp: "nodes" [i, j] (same DOF
+  // count), "k" one stiffness >= 0 per DOF.
+  static std::unique_ptr<Element> FromParameters(Parameters& params, ElementContext& context);
 
   const Vector& springStiffness() const { return k_; }
 

@@ -32,6 +32,10 @@ std::string ParameterSet::text(const std::string& key) const {
     std::string operator()(const std::vector<std::array<double, 2>>& v) const {
       return fmt::format("a list of {} pairs", v.size());
     }
+    std::string operator()(const std::vector<double>& v) const { return fmt::format("a list of {} numbers", v.size()); }
+    std::string operator()(const std::vector<std::string>& v) const {
+      return fmt::format("a list of {} strings", v.size());
+    }
   };
   return std::visit(Text{}, values_.at(key));
 }
@@ -46,6 +50,18 @@ bool ParameterSet::isString(const std::string& key) const {
 std::string ParameterSet::toString(const std::string& key) const { return std::get<std::string>(values_.at(key)); }
 bool ParameterSet::toPairs(const std::string& key, std::vector<std::array<double, 2>>& out) const {
   const auto* v = std::get_if<std::vector<std::array<double, 2>>>(&values_.at(key));
+  if (v == nullptr) return false;
+  out = *v;
+  return true;
+}
+bool ParameterSet::toNumbers(const std::string& key, std::vector<double>& out) const {
+  const auto* v = std::get_if<std::vector<double>>(&values_.at(key));
+  if (v == nullptr) return false;
+  out = *v;
+  return true;
+}
+bool ParameterSet::toStrings(const std::string& key, std::vector<std::string>& out) const {
+  const auto* v = std::get_if<std::vector<std::string>>(&values_.at(key));
   if (v == nullptr) return false;
   out = *v;
   return true;

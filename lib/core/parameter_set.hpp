@@ -17,7 +17,8 @@ namespace abut {
 
 class ParameterSet final : public Parameters {
  public:
-  using Value = std::variant<double, bool, std::string, std::vector<std::array<double, 2>>>;
+  using Value = std::variant<double, bool, std::string, std::vector<std::array<double, 2>>, std::vector<double>,
+                             std::vector<std::string>>;
 
   explicit ParameterSet(std::string source = "<api>", std::string prefix = "", std::string owner = "the factory");
 
@@ -39,6 +40,8 @@ class ParameterSet final : public Parameters {
   [[nodiscard]] bool isString(const std::string& key) const override;
   [[nodiscard]] std::string toString(const std::string& key) const override;
   [[nodiscard]] bool toPairs(const std::string& key, std::vector<std::array<double, 2>>& out) const override;
+  [[nodiscard]] bool toNumbers(const std::string& key, std::vector<double>& out) const override;
+  [[nodiscard]] bool toStrings(const std::string& key, std::vector<std::string>& out) const override;
 
  private:
   std::map<std::string, Value> values_;

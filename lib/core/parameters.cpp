@@ -67,6 +67,32 @@ std::vector<std::array<double, 2>> Parameters::pairs(const std::string& key, con
   return out;
 }
 
+std::string Parameters::string(const std::string& key) {
+  markRead(key);
+  if (!isString(key) || toString(key).empty()) fail(key, text(key), "a non-empty string");
+  return toString(key);
+}
+
+std::vector<double> Parameters::numbers(const std::string& key, int size) {
+  markRead(key);
+  const std::string expected =
+      size >= 0 ? fmt::format("an array of {} finite numbers", size) : std::string("an array of finite numbers");
+  std::vector<double> out;
+  if (!toNumbers(key, out) || (size >= 0 && static_cast<int>(out.size()) != size)) fail(key, text(key), expected);
+  for (double x : out)
+    if (!std::isfinite(x)) fail(key, text(key), expected);
+  return out;
+}
+
+std::vector<std::string> Parameters::strings(const std::string& key, int size, const std::string& expected) {
+  markRead(key);
+  std::vector<std::string> out;
+  if (!toStrings(key, out) || static_cast<int>(out.size()) != size) fail(key, text(key), expected);
+  for (const auto& s : out)
+    if (s.empty()) fail(key, text(key), expected);
+  return out;
+}
+
 void Parameters::check(bool ok, const std::string& key, const std::string& expected) const {
   if (!ok) fail(key, has(key) ? text(key) : "(missing)", expected);
 }

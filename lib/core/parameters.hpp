@@ -33,6 +33,12 @@ class Parameters {
   std::string choice(const std::string& key, const std::vector<std::string>& choices, const std::string& fallback);
   // A required list of number pairs [[x, y], ...]; `expected` describes it in errors.
   std::vector<std::array<double, 2>> pairs(const std::string& key, const std::string& expected);
+  // A required non-empty string.
+  std::string string(const std::string& key);
+  // A required list of finite numbers; `size` >= 0 demands that many.
+  std::vector<double> numbers(const std::string& key, int size = -1);
+  // A required list of `size` non-empty strings (e.g. node ids); `expected` describes it.
+  std::vector<std::string> strings(const std::string& key, int size, const std::string& expected);
 
   // InputError on `key` (with its value) unless `ok`.
   void check(bool ok, const std::string& key, const std::string& expected) const;
@@ -55,8 +61,10 @@ class Parameters {
   [[nodiscard]] virtual bool toBoolean(const std::string& key) const = 0;
   [[nodiscard]] virtual bool isString(const std::string& key) const = 0;
   [[nodiscard]] virtual std::string toString(const std::string& key) const = 0;
-  // False when the value is not a list of number pairs.
+  // False when the value is not a list of number pairs / numbers / strings.
   [[nodiscard]] virtual bool toPairs(const std::string& key, std::vector<std::array<double, 2>>& out) const = 0;
+  [[nodiscard]] virtual bool toNumbers(const std::string& key, std::vector<double>& out) const = 0;
+  [[nodiscard]] virtual bool toStrings(const std::string& key, std::vector<std::string>& out) const = 0;
 
  private:
   void markRead(const std::string& key);

@@ -9,6 +9,10 @@
 // Scene files, the command line, benchmarks and tests read the names from the
 // registry, so a new implementation is usable everywhere once registered.
 // Names keep their registration order.
+//
+// Registry<Product, Context...>: factories that need more than their parameters
+// (an element resolves the node ids it names) take the Context objects as well,
+// passed through create() (elements/element_registry.hpp).
 #include <functional>
 #include <memory>
 #include <string>
@@ -19,10 +23,10 @@
 
 namespace abut {
 
-template <class Product>
+template <class Product, class... Context>
 class Registry {
  public:
-  using Factory = std::function<std::unique_ptr<Product>(Parameters&)>;
+  using Factory = std::function<std::unique_ptr<Product>(Parameters&, Context&...)>;
   struct Entry {
     std::string name, description;
     Factory factory;
@@ -59,24 +63,39 @@ class Registry {
   // (default params.prefix() + "type"); parameters the factory did not read are
   // InputError on their field.
   [[nodiscard]] std::unique_ptr<Product> create(const std::string& name, Parameters& params,
-                                                const std::string& name_field = "") const {
+                                                const std::string& name_field = "") const
+    requires(sizeof...(Context) == 0)
+  {
+    return make(name, params, name_field);
+  }
+  // The same from stored parameters (read through a copy, which names the product).
+  [[nodiscard]] std::unique_ptr<Product> create(const std::string& name, const ParameterSet& params = ParameterSet(),
+                                                const std::string& name_field = "") const
+    requires(sizeof...(Context) == 0)
+  {
+    ParameterSet p = params.For(kind_ + " '" + name + "'");
+    return make(name, p, name_field);
+  }
+  // With the factories' context.
+  [[nodiscard]] std::unique_ptr<Product> create(const std::string& name, Parameters& params,
+                                                Context&... context) const
+    requires(sizeof...(Context) > 0)
+  {
+    return make(name, params, "", context...);
+  }
+
+ private:
+  std::unique_ptr<Product> make(const std::string& name, Parameters& params, const std::string& name_field,
+                                Context&... context) const {
     const Entry* e = find(name);
     if (e == nullptr)
       throw InputError(params.source(), name_field.empty() ? params.prefix() + "type" : name_field, name,
                        "a registered " + kind_ + ": " + list());
-    std::unique_ptr<Product> product = e->factory(params);
+    std::unique_ptr<Product> product = e->factory(params, context...);
     ABUT_ASSERT(product != nullptr, "the factory of {} '{}' returned null", kind_, name);
     params.RejectUnread();
     return product;
   }
-  // The same from stored parameters (read through a copy, which names the product).
-  [[nodiscard]] std::unique_ptr<Product> create(const std::string& name, const ParameterSet& params = ParameterSet(),
-                                                const std::string& name_field = "") const {
-    ParameterSet p = params.For(kind_ + " '" + name + "'");
-    return create(name, static_cast<Parameters&>(p), name_field);
-  }
-
- private:
   const Entry* find(const std::string& name) const {
     for (const auto& e : entries_)
       if (e.name == name) return &e;

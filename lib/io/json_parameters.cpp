@@ -37,6 +37,28 @@ bool JsonParameters::toPairs(const std::string& key, std::vector<std::array<doub
   return true;
 }
 
+bool JsonParameters::toNumbers(const std::string& key, std::vector<double>& out) const {
+  const json& list = params_.at(key);
+  if (!list.is_array()) return false;
+  out.clear();
+  for (const json& x : list) {
+    if (!x.is_number()) return false;
+    out.push_back(x.get<double>());
+  }
+  return true;
+}
+
+bool JsonParameters::toStrings(const std::string& key, std::vector<std::string>& out) const {
+  const json& list = params_.at(key);
+  if (!list.is_array()) return false;
+  out.clear();
+  for (const json& x : list) {
+    if (!x.is_string()) return false;
+    out.push_back(x.get<std::string>());
+  }
+  return true;
+}
+
 ParameterSet toParameterSet(const json& params, const std::string& source, const std::string& prefix) {
   ParameterSet set(source, prefix);
   if (params.is_null()) return set;

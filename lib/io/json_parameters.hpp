@@ -29,6 +29,8 @@ class JsonParameters final : public Parameters {
     return params_.at(key).get<std::string>();
   }
   [[nodiscard]] bool toPairs(const std::string& key, std::vector<std::array<double, 2>>& out) const override;
+  [[nodiscard]] bool toNumbers(const std::string& key, std::vector<double>& out) const override;
+  [[nodiscard]] bool toStrings(const std::string& key, std::vector<std::string>& out) const override;
 
  private:
   nlohmann::json params_;

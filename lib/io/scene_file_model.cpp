@@ -1,16 +1,15 @@
-// The model part of a scene file: sections, structures, nodes, frames, springs,
-// masses, rigid slabs, damping (docs/scene-format.md, sections 3-5).
+// The model part of a scene file: sections, structures, nodes, the elements
+// (created by kind through elements/element_registry.hpp), rigid slabs, damping
+// (docs/scene-format.md, sections 3-5).
 #include "lib/io/scene_file_model.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
 #include <memory>
 
-#include "elements/frame_element.hpp"
-#include "elements/frame_transformation.hpp"
-#include "elements/lumped_mass.hpp"
-#include "elements/zero_length_spring.hpp"
+#include "elements/element_registry.hpp"
 #include "lib/core/errors.hpp"
+#include "lib/io/json_parameters.hpp"
 #include "materials/elastic_section.hpp"
 
 namespace abut::inline io::scene_file {
@@ -69,7 +68,9 @@ struct NodeInfo {
   int ndof;
 };
 
-class StructureReader {
+// Reads one structure; its element entries are created through the element
+// registry, for which it resolves the node and section ids.
+class StructureReader final : public elements::ElementContext {
  public:
   StructureReader(Scene& scene, ModelNames& names, const std::map<std::string, materials::ElasticSection>& sections)
       : scene_(scene), domain_(scene.domain), names_(names), sections_(sections) {}
@@ -88,16 +89,37 @@ class StructureReader {
       ObjectReader n(nodes[i], source_, Pointer(s.pointer("nodes"), i));
       ReadNode(n);
     }
-    ForEach(s, "frames", [this](ObjectReader& r) { ReadFrame(r); });
-    ForEach(s, "springs", [this](ObjectReader& r) { ReadSpring(r); });
-    ForEach(s, "masses", [this](ObjectReader& r) { ReadMass(r); });
+    const auto& kinds = elements::elementRegistry();
+    for (const auto& kind : kinds.entries()) {
+      // A kind's array is a structure key: it must not take one of the structure's own.
+      for (const char* taken : {"name", "reference_point", "nodes", "slabs", "damping"})
+        if (kind.name == taken)
+          throw InputError("<api>", "element kind name", kind.name, "a name that is not a structure field");
+      ForEach(s, kind.name, [&](ObjectReader& r) { ReadElement(kind.name, r); });
+    }
     ForEach(s, "slabs", [this](ObjectReader& r) { ReadSlab(r); });
     if (s.has("damping")) {
       ObjectReader d = s.object("damping");
       scene_.structure_damping[name] = ReadDamping(d);
     }
-    s.Finish();
+    s.Finish(fmt::format(
+        "no such field here: a structure has name, reference_point, nodes, slabs, damping and the arrays of the "
+        "registered element kinds {} (docs/scene-format.md)",
+        kinds.list()));
   }
+
+  // ElementContext: this structure's nodes and the top-level sections.
+  elements::ElementNode node(const std::string& id, const std::string& field) const override {
+    const NodeInfo& n = NodeOf(json(id), field);
+    return {n.id, n.ndof, domain_.node(n.id).coordinates};
+  }
+  const materials::ElasticSection& section(const std::string& name, const std::string& field) const override {
+    const auto it = sections_.find(name);
+    if (it == sections_.end())
+      FailAt(source_, field, json(name), "the name of a section defined in the top-level \"sections\"");
+    return it->second;
+  }
+  void SetAxialForce(double axial_force) override { axial_force_ = axial_force; }
 
  private:
   template <class F>
@@ -160,79 +182,19 @@ class StructureReader {
     return it->second;
   }
 
-  // "nodes": [i, j] of this structure, distinct.
-  std::pair<NodeInfo, NodeInfo> TwoNodes(ObjectReader& r) {
-    const json& nodes = r.required("nodes", "two node ids [\"i\", \"j\"]");
-    if (!nodes.is_array() || nodes.size() != 2) r.fail("nodes", "two node ids [\"i\", \"j\"]");
-    const NodeInfo a = NodeOf(nodes[0], Pointer(r.pointer("nodes"), 0));
-    const NodeInfo b = NodeOf(nodes[1], Pointer(r.pointer("nodes"), 1));
-    r.check(a.id != b.id, "nodes", "two different nodes");
-    return {a, b};
-  }
-
-  void NameElement(ObjectReader& r, elements::Element& e) {
-    if (!r.has("id")) return;
-    const std::string id = r.string("id");
-    names_.Claim(id, source_, r.pointer("id"));
-    e.SetName(id);
-  }
-
-  void ReadFrame(ObjectReader& r) {
-    const auto [i, j] = TwoNodes(r);
-    const std::string section_name = r.string("section");
-    const auto sec = sections_.find(section_name);
-    if (sec == sections_.end()) r.fail("section", "the name of a section defined in the top-level \"sections\"");
-    elements::FrameElement::Options o;
-    o.planar = r.boolean("planar", false);
-    o.mass_per_length = r.number("mass_per_length", 0.0);
-    r.check(o.mass_per_length >= 0.0, "mass_per_length", "a mass per unit length >= 0 [t/m]");
-    o.mass = r.choice("mass", {"consistent", "lumped"}, "consistent") == "consistent" ? elements::FrameMass::kConsistent
-                                                                                    : elements::FrameMass::kLumped;
-    o.geometric = r.choice("geometric", {"string", "consistent"}, "string") == "string"
-                      ? elements::FrameGeometricStiffness::kString
-                      : elements::FrameGeometricStiffness::kConsistent;
-    const int ndof = o.planar ? 3 : 6;
-    r.check(i.ndof == ndof && j.ndof == ndof, "nodes",
-            o.planar ? "two 3-DOF nodes (a planar frame)" : "two 6-DOF nodes (a 3D frame; \"planar\": true for 3-DOF)");
-    const Vec3 xi = domain_.node(i.id).coordinates, xj = domain_.node(j.id).coordinates;
-    r.check((xj - xi).norm() > 0.0, "nodes", "two nodes at different points (a member of length > 0)");
-    std::unique_ptr<elements::FrameElement> e;
-    if (o.planar) {
-      if (r.has("vy")) r.fail("vy", "no \"vy\" for a planar member (its local y is Z x e_x)");
-      e = elements::FrameElement::Planar(i.id, j.id, sec->second, o);
-    } else {
-      const Vec3 vy = r.has("vy") ? r.vec3("vy") : elements::FrameTransformation::DefaultVy(xi, xj);
-      const double parallel = (xj - xi).normalized().cross(vy).norm();
-      if (!(parallel >= 1e-8 * vy.norm()) || vy.norm() == 0.0)
-        r.fail("vy", "a non-zero local-y orientation vector not parallel to the member");
-      e = std::make_unique<elements::FrameElement>(i.id, j.id, sec->second, vy, o);
+  // One entry of the array of element kind `kind`; its "id" names the element.
+  void ReadElement(const std::string& kind, const ObjectReader& r) {
+    JsonParameters p(r.value(), source_, r.pointer() + "/", "element '" + kind + "'");
+    const std::string id = p.has("id") ? p.string("id") : std::string();
+    axial_force_ = 0.0;
+    std::unique_ptr<elements::Element> e = elements::elementRegistry().create(kind, p, *this);
+    if (!id.empty()) {
+      names_.Claim(id, source_, p.field("id"));
+      e->SetName(id);
     }
-    NameElement(r, *e);
-    const double axial = r.number("axial_force", 0.0);
-    const ElementId id = GuardInput(source_, r.pointer(), r.value(), [&] { return domain_.AddElement(std::move(e)); });
-    if (axial != 0.0) domain_.SetAxialForce(id, axial);
-    r.Finish();
-  }
-
-  void ReadSpring(ObjectReader& r) {
-    const auto [i, j] = TwoNodes(r);
-    r.check(i.ndof == j.ndof, "nodes", "two nodes with the same number of DOFs");
-    const std::vector<double> k = r.numbers("k", i.ndof);
-    for (double x : k) r.check(x >= 0.0, "k", "stiffnesses >= 0 ([kN/m] on translations, [kNm/rad] on rotations)");
-    auto e = std::make_unique<elements::ZeroLengthSpring>(i.id, j.id, Eigen::Map<const Vector>(k.data(), i.ndof));
-    NameElement(r, *e);
-    GuardInput(source_, r.pointer(), r.value(), [&] { return domain_.AddElement(std::move(e)); });
-    r.Finish();
-  }
-
-  void ReadMass(ObjectReader& r) {
-    const NodeInfo n = NodeOf(r.required("node", "a node id"), r.pointer("node"));
-    const std::vector<double> m = r.numbers("m", n.ndof);
-    for (double x : m) r.check(x >= 0.0, "m", "masses >= 0 ([t] on translations, [t m^2] on rotations)");
-    auto e = std::make_unique<elements::LumpedMass>(n.id, Eigen::Map<const Vector>(m.data(), n.ndof));
-    NameElement(r, *e);
-    GuardInput(source_, r.pointer(), r.value(), [&] { return domain_.AddElement(std::move(e)); });
-    r.Finish();
+    const ElementId element =
+        GuardInput(source_, r.pointer(), r.value(), [&] { return domain_.AddElement(std::move(e)); });
+    if (axial_force_ != 0.0) domain_.SetAxialForce(element, axial_force_);
   }
 
   void ReadSlab(ObjectReader& r) {
@@ -273,6 +235,7 @@ class StructureReader {
   std::string source_;
   StructureId structure_;
   std::map<std::string, NodeInfo> node_info_;
+  double axial_force_ = 0.0;  // of the element being read (ElementContext::SetAxialForce)
 };
 
 }  // namespace

@@ -1,6 +1,7 @@
 #pragma once
 // The model part of a scene file (lib/io/scene_file.hpp, docs/scene-format.md):
-// "sections" and "structures" (nodes, frames, springs, masses, slabs, per-
+// "sections" and "structures" (nodes, the elements of every registered kind --
+// elements/element_registry.hpp: frames, springs, masses, ... --, slabs, per-
 // structure damping) into Scene::domain, and the damping models. Used by
 // lib/io/scene_file.cpp; not a public entry point.
 #include <map>

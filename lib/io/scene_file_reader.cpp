@@ -258,10 +258,9 @@ ObjectReader ObjectReader::object(const std::string& key) {
   return ObjectReader(required(key, "a JSON object {...}"), source_, pointer(key));
 }
 
-void ObjectReader::Finish() const {
+void ObjectReader::Finish(const std::string& expected) const {
   for (const auto& [key, val] : value_.items()) {
-    if (used_.count(key) == 0)
-      FailAt(source_, pointer(key), val, "no such field here (unknown fields are rejected; see docs/scene-format.md)");
+    if (used_.count(key) == 0) FailAt(source_, pointer(key), val, expected);
   }
 }
 

@@ -96,8 +96,10 @@ class ObjectReader {
     if (!ok) fail(key, expected);
   }
 
-  // Throws InputError naming the first key that no accessor consumed.
-  void Finish() const;
+  // Throws InputError naming the first key that no accessor consumed; `expected`
+  // says what the object holds instead.
+  void Finish(const std::string& expected = "no such field here (unknown fields are rejected; see "
+                                            "docs/scene-format.md)") const;
 
  private:
   const nlohmann::json& value_;

@@ -8,6 +8,8 @@
 
 #include <variant>
 
+#include "elements/element_registry.hpp"
+#include "elements/zero_length_spring.hpp"
 #include "lib/core/errors.hpp"
 
 namespace abut::scene_file {
@@ -96,6 +98,76 @@ TEST(SceneFileModel, ReadsStructuresNodesAndTheirNames) {
     EXPECT_NE(std::string(e.what()).find("/interfaces/0/pairs/0/a"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("C-roof"), std::string::npos) << e.what();
   }
+}
+
+// The InputError of reading the model of `doc`.
+InputError modelError(const nlohmann::json& doc) {
+  ObjectReader root(doc, "m.json", "");
+  Scene scene;
+  try {
+    (void)ReadModel(root, scene);
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error";
+  return InputError("", "", "", "");
+}
+
+TEST(SceneFileModel, UnknownElementKindListsTheRegisteredKinds) {
+  nlohmann::json doc = ParseJsonText(kTwoStructures, "m.json");
+  doc["structures"][1]["beams"] = nlohmann::json::array();
+  const InputError e = modelError(doc);
+  EXPECT_EQ(e.source(), "m.json");
+  EXPECT_EQ(e.field(), "/structures/1/beams");
+  EXPECT_EQ(e.value(), "[]");
+  EXPECT_NE(std::string(e.what()).find("element kinds frames, springs, masses"), std::string::npos) << e.what();
+}
+
+TEST(SceneFileModel, ElementEntryErrorsNameTheirField) {
+  nlohmann::json doc = ParseJsonText(kTwoStructures, "m.json");
+  doc["structures"][0]["springs"][0]["k"] = {40000, 0};
+  InputError e = modelError(doc);
+  EXPECT_EQ(e.field(), "/structures/0/springs/0/k");
+  EXPECT_NE(std::string(e.what()).find("an array of 3 finite numbers"), std::string::npos) << e.what();
+  doc = ParseJsonText(kTwoStructures, "m.json");
+  doc["structures"][0]["springs"][0]["nodes"][1] = "B-roof";  // a node of the other structure
+  e = modelError(doc);
+  EXPECT_EQ(e.field(), "/structures/0/springs/0/nodes/1");
+  EXPECT_NE(e.value().find("B-roof"), std::string::npos) << e.value();
+}
+
+// A kind registered by a model script: a spring from a node to a fixed node with one
+// stiffness on every DOF.
+void RegisterAnchors() {
+  auto& registry = elements::elementRegistry();
+  if (registry.contains("anchors")) return;  // --gtest_repeat
+  registry.add("anchors", "a node tied to a fixed node", [](Parameters& p, elements::ElementContext& c) {
+    const elements::ElementNode n = c.node(p.string("node"), p.field("node"));
+    const elements::ElementNode ground = c.node(p.string("ground"), p.field("ground"));
+    return std::unique_ptr<elements::Element>(
+        std::make_unique<elements::ZeroLengthSpring>(n.id, ground.id, Vector::Constant(n.ndof, p.number("k"))));
+  });
+}
+
+TEST(SceneFileModel, UserRegisteredElementKindIsReadFromTheSceneDocument) {
+  RegisterAnchors();
+  nlohmann::json doc = ParseJsonText(kTwoStructures, "m.json");
+  doc["structures"][1]["anchors"] = {{{"id", "B-anchor"}, {"node", "B-roof"}, {"ground", "B-base"}, {"k", 500.0}}};
+  ObjectReader root(doc, "m.json", "");
+  Scene scene;
+  const ModelNames names = ReadModel(root, scene);
+  ASSERT_EQ(scene.domain.numElements(), 3);  // A's spring, B's spring, B's anchor (kinds in registration order)
+  const auto& anchor = dynamic_cast<const elements::ZeroLengthSpring&>(scene.domain.element(ElementId(2)));
+  EXPECT_EQ(anchor.name(), "B-anchor");
+  EXPECT_EQ(anchor.nodes(), (std::vector<NodeId>{names.nodes.at("B-roof"), names.nodes.at("B-base")}));
+  EXPECT_EQ(anchor.springStiffness(), Vector::Constant(3, 500.0));
+  EXPECT_EQ(names.ids.count("B-anchor"), 1u);
+  // Its entries are checked like the built-in ones, and its name is listed.
+  doc["structures"][1]["anchors"][0]["kk"] = 1;
+  EXPECT_EQ(modelError(doc).field(), "/structures/1/anchors/0/kk");
+  doc["structures"][1]["anchors"][0].erase("kk");
+  doc["structures"][1]["anchor"] = nlohmann::json::array();
+  EXPECT_NE(std::string(modelError(doc).what()).find("masses, anchors"), std::string::npos);
 }
 
 TEST(SceneFileModel, NoStructuresIsAnError) {

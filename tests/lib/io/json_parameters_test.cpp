@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "lib/core/errors.hpp"
 #include "lib/core/parameters.hpp"
 
@@ -29,6 +31,47 @@ TEST(JsonParameters, ReadsEveryKindAndRejectsWhatWasNotRead) {
     EXPECT_EQ(e.field(), "/law/typo");
     EXPECT_EQ(e.source(), "scene.json");
   }
+}
+
+// The field of the InputError `f` throws ("" if none).
+template <class F>
+std::string errorField(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.field();
+  }
+  return "";
+}
+
+TEST(JsonParameters, StringsAndLists) {
+  const json o = json::parse(R"({"id": "c1", "empty": "", "k": [1, 2.5, 3], "mixed": [1, "x"], "nodes": ["a", "b"],
+                                 "blank": ["a", ""], "three": ["a", "b", "c"]})");
+  JsonParameters p(o, "scene.json", "/e/", "element 'x'");
+  EXPECT_EQ(p.string("id"), "c1");
+  EXPECT_EQ(p.numbers("k"), (std::vector<double>{1, 2.5, 3}));
+  EXPECT_EQ(p.numbers("k", 3), (std::vector<double>{1, 2.5, 3}));
+  EXPECT_EQ(p.strings("nodes", 2, "two ids"), (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(errorField([&] { p.string("empty"); }), "/e/empty");
+  EXPECT_EQ(errorField([&] { p.string("k"); }), "/e/k");
+  EXPECT_EQ(errorField([&] { p.numbers("k", 2); }), "/e/k");  // wrong count
+  EXPECT_EQ(errorField([&] { p.numbers("mixed"); }), "/e/mixed");
+  EXPECT_EQ(errorField([&] { p.numbers("id"); }), "/e/id");
+  EXPECT_EQ(errorField([&] { p.strings("blank", 2, "two ids"); }), "/e/blank");
+  EXPECT_EQ(errorField([&] { p.strings("three", 2, "two ids"); }), "/e/three");
+  EXPECT_EQ(errorField([&] { p.strings("mixed", 2, "two ids"); }), "/e/mixed");
+  EXPECT_EQ(errorField([&] { p.numbers("absent"); }), "/e/absent");
+}
+
+TEST(ParameterSetLists, ReadLikeJson) {
+  ParameterSet s("api", "/e/", "element 'x'");
+  s.set("k", std::vector<double>{1, 2}).set("nodes", std::vector<std::string>{"a", "b"}).set("id", std::string("c"));
+  EXPECT_EQ(s.numbers("k", 2), (std::vector<double>{1, 2}));
+  EXPECT_EQ(s.strings("nodes", 2, "two ids"), (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(errorField([&] { s.numbers("nodes"); }), "/e/nodes");
+  EXPECT_EQ(errorField([&] { s.strings("k", 2, "two ids"); }), "/e/k");
+  s.set("inf", std::vector<double>{1, std::numeric_limits<double>::infinity()});
+  EXPECT_EQ(errorField([&] { s.numbers("inf"); }), "/e/inf");
 }
 
 TEST(JsonParameters, ANonObjectIsBadInput) {

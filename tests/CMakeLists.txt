@@ -15,3 +15,11 @@ endif()
 
 # The layering check: no include points up the declared order of folders, no cycle.
 add_test(NAME layering COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh ${PROJECT_SOURCE_DIR})
+
+# The project includes of every .hpp/.cpp sorted (scripts/sort-includes.py fixes them);
+# Python is needed for this check only.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME sort-includes
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/sort-includes.py --check ${PROJECT_SOURCE_DIR})
+endif()

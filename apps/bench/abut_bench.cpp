@@ -41,18 +41,18 @@
 #include <string>
 #include <vector>
 
-#include "lib/io/gnuplot.hpp"
 #include "apps/cli/arguments.hpp"
+#include "apps/models/city_block.hpp"
 #include "apps/models/liolios_two_buildings.hpp"
 #include "contact/lcp_solver_registry.hpp"
 #include "integrators/integrator_registry.hpp"
-#include "apps/models/city_block.hpp"
 #include "lib/analysis/contact_coupling.hpp"
+#include "lib/analysis/transient_analysis.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/core/logging.hpp"
-#include "lib/studies/exact_pounding_solver.hpp"
+#include "lib/io/gnuplot.hpp"
 #include "lib/scene/scene_runner.hpp"
-#include "lib/analysis/transient_analysis.hpp"
+#include "lib/studies/exact_pounding_solver.hpp"
 #include "materials/normal_law_hertz.hpp"
 #include "materials/normal_law_linear_elastic.hpp"
 #include "materials/tangential_law_coulomb_friction.hpp"

@@ -18,8 +18,8 @@
 #include "integrators/generalized_alpha.hpp"
 #include "integrators/integrator_registry.hpp"
 #include "lib/core/errors.hpp"
-#include "lib/model/modal_analysis.hpp"
 #include "lib/io/scene_file.hpp"
+#include "lib/model/modal_analysis.hpp"
 #include "lib/scene/scene_runner.hpp"
 
 namespace abut::cli {

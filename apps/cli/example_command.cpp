@@ -29,12 +29,12 @@
 #include "apps/cli/table1.hpp"
 #include "apps/models/liolios_two_buildings.hpp"
 #include "integrators/integrator_registry.hpp"
-#include "lib/io/atomic_output.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/core/logging.hpp"
-#include "lib/studies/gap_sweep.hpp"
+#include "lib/io/atomic_output.hpp"
 #include "lib/io/gnuplot.hpp"
 #include "lib/scene/scene_runner.hpp"
+#include "lib/studies/gap_sweep.hpp"
 #include "materials/tangential_law_coulomb_friction.hpp"
 
 namespace abut::cli {

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "lib/studies/gap_sweep.hpp"
 #include "lib/io/gnuplot.hpp"
+#include "lib/studies/gap_sweep.hpp"
 
 namespace abut::cli {
 

@@ -14,10 +14,10 @@
 
 #include "apps/cli/arguments.hpp"
 #include "apps/cli/command.hpp"
-#include "lib/io/lcp_file.hpp"
 #include "contact/lcp_solver_registry.hpp"
 #include "contact/p_matrix.hpp"
 #include "lib/core/errors.hpp"
+#include "lib/io/lcp_file.hpp"
 
 namespace abut::cli {
 

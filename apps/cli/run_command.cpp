@@ -35,17 +35,17 @@
 #include "apps/cli/arguments.hpp"
 #include "apps/cli/command.hpp"
 #include "integrators/integrator_registry.hpp"
-#include "lib/io/atomic_output.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/core/logging.hpp"
-#include "lib/recorders/progress_recorder.hpp"
+#include "lib/io/atomic_output.hpp"
 #include "lib/io/scene_file.hpp"
 #include "lib/io/scene_file_reader.hpp"
+#include "lib/io/summary_json.hpp"
 #include "lib/model/modal_analysis.hpp"
+#include "lib/recorders/progress_recorder.hpp"
 #include "lib/scene/run_size.hpp"
 #include "lib/scene/scene_runner.hpp"
 #include "lib/studies/step_doubling.hpp"
-#include "lib/io/summary_json.hpp"
 
 namespace abut::cli {
 

@@ -21,12 +21,12 @@
 #include "apps/cli/arguments.hpp"
 #include "apps/cli/command.hpp"
 #include "apps/cli/gap_sweep_report.hpp"
-#include "lib/io/atomic_output.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/core/logging.hpp"
-#include "lib/studies/gap_sweep.hpp"
+#include "lib/io/atomic_output.hpp"
 #include "lib/io/gnuplot.hpp"
 #include "lib/io/scene_file.hpp"
+#include "lib/studies/gap_sweep.hpp"
 
 namespace abut::cli {
 

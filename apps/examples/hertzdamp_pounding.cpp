@@ -28,8 +28,8 @@
 #include "contact/lcp_solver_registry.hpp"
 #include "integrators/integrator_registry.hpp"
 #include "lib/analysis/contact_coupling.hpp"
-#include "lib/ground/ground_motion_analytic_decaying_sine.hpp"
 #include "lib/analysis/transient_analysis.hpp"
+#include "lib/ground/ground_motion_analytic_decaying_sine.hpp"
 #include "lib/io/law_spec.hpp"
 
 namespace {

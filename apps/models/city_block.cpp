@@ -8,8 +8,8 @@
 #include "elements/frame_element.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/ground/ground_motion_analytic_decaying_sine.hpp"
-#include "materials/normal_law_linear_elastic.hpp"
 #include "materials/elastic_section.hpp"
+#include "materials/normal_law_linear_elastic.hpp"
 #include "materials/tangential_law_coulomb_friction.hpp"
 
 namespace abut::models {

@@ -10,11 +10,11 @@
 #include "contact/lcp_solver_registry.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/ground/ground_motion_analytic_decaying_sine.hpp"
-#include "lib/io/ground_motion_io.hpp"
 #include "lib/ground/ground_motion_tabulated_acceleration.hpp"
-#include "lib/io/scene_file_model.hpp"
+#include "lib/io/ground_motion_io.hpp"
 #include "lib/io/json_parameters.hpp"
 #include "lib/io/law_spec.hpp"
+#include "lib/io/scene_file_model.hpp"
 #include "lib/scene/run_size.hpp"
 
 namespace abut::inline io {

@@ -8,9 +8,9 @@
 #include <set>
 #include <string>
 
+#include "lib/io/scene_file_reader.hpp"
 #include "lib/model/damping.hpp"
 #include "lib/scene/scene.hpp"
-#include "lib/io/scene_file_reader.hpp"
 
 namespace abut::inline io::scene_file {
 

@@ -5,8 +5,8 @@
 #include <Eigen/SparseCholesky>
 #include <cmath>
 
-#include "lib/model/condensation.hpp"
 #include "lib/core/errors.hpp"
+#include "lib/model/condensation.hpp"
 #include "lib/model/pdelta.hpp"
 
 namespace abut::inline model {

@@ -5,9 +5,9 @@
 #include <Eigen/SparseCholesky>
 #include <cmath>
 
+#include "lib/core/errors.hpp"
 #include "lib/model/assembly.hpp"
 #include "lib/model/condensation.hpp"
-#include "lib/core/errors.hpp"
 #include "lib/model/dof_map.hpp"
 
 namespace abut::inline model {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "lib/core/types.hpp"
 #include "lib/analysis/recorder.hpp"
+#include "lib/core/types.hpp"
 
 namespace abut::inline recorders {
 

@@ -25,12 +25,12 @@
 
 #include "contact/contact_problem.hpp"
 #include "integrators/integrator_registry.hpp"
+#include "lib/analysis/transient_analysis.hpp"
 #include "lib/core/parameter_set.hpp"
+#include "lib/ground/ground_motion.hpp"
 #include "lib/model/assembly.hpp"
 #include "lib/model/damping.hpp"
 #include "lib/model/domain.hpp"
-#include "lib/ground/ground_motion.hpp"
-#include "lib/analysis/transient_analysis.hpp"
 #include "materials/normal_law.hpp"
 #include "materials/tangential_law.hpp"
 

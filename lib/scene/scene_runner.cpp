@@ -6,9 +6,9 @@
 #include <utility>
 
 #include "contact/lcp_solver_registry.hpp"
-#include "lib/model/base_reactions.hpp"
 #include "lib/analysis/contact_coupling.hpp"
 #include "lib/core/errors.hpp"
+#include "lib/model/base_reactions.hpp"
 #include "lib/scene/step_size_check.hpp"
 
 namespace abut::inline scene {

@@ -17,10 +17,10 @@
 #include <vector>
 
 #include "contact/interface.hpp"
-#include "lib/recorders/envelope_recorder.hpp"
-#include "lib/recorders/history_recorder.hpp"
 #include "lib/model/modal_analysis.hpp"
 #include "lib/model/reduced_model.hpp"
+#include "lib/recorders/envelope_recorder.hpp"
+#include "lib/recorders/history_recorder.hpp"
 #include "lib/scene/scene.hpp"
 
 namespace abut::inline scene {

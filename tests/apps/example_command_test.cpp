@@ -15,8 +15,8 @@
 
 #include "apps/cli/command.hpp"
 #include "apps/models/liolios_two_buildings.hpp"
-#include "lib/studies/gap_sweep.hpp"
 #include "lib/io/gnuplot.hpp"
+#include "lib/studies/gap_sweep.hpp"
 
 namespace abut::cli {
 namespace {

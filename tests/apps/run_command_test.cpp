@@ -15,10 +15,10 @@
 #include <sstream>
 
 #include "apps/cli/command.hpp"
-#include "tests/support/cli_test.hpp"
 #include "lib/io/scene_file.hpp"
 #include "lib/io/scene_file_reader.hpp"
 #include "lib/scene/scene_runner.hpp"
+#include "tests/support/cli_test.hpp"
 
 namespace abut::cli {
 namespace {

@@ -12,9 +12,9 @@
 #include "apps/models/liolios_two_buildings.hpp"
 #include "apps/models/two_oscillators.hpp"
 #include "integrators/accuracy.hpp"
-#include "lib/studies/exact_pounding_solver.hpp"
 #include "lib/io/scene_file.hpp"
 #include "lib/scene/scene_runner.hpp"
+#include "lib/studies/exact_pounding_solver.hpp"
 
 namespace abut {
 namespace {

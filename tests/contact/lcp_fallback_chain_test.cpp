@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include "lib/io/lcp_file.hpp"
 #include "contact/lcp_solver_registry.hpp"
 #include "lib/core/errors.hpp"
+#include "lib/io/lcp_file.hpp"
 
 namespace abut::contact {
 namespace {

@@ -6,9 +6,9 @@
 #include <ostream>
 #include <string>
 
-#include "lib/io/lcp_file.hpp"
 #include "contact/lcp_solver_registry.hpp"
 #include "contact/p_matrix.hpp"
+#include "lib/io/lcp_file.hpp"
 
 namespace abut::contact {
 namespace {

@@ -9,9 +9,9 @@
 
 #include "contact/lcp_solver_registry.hpp"
 #include "integrators/integrator_registry.hpp"
+#include "lib/analysis/transient_analysis.hpp"
 #include "lib/recorders/envelope_recorder.hpp"
 #include "lib/studies/exact_pounding_solver.hpp"
-#include "lib/analysis/transient_analysis.hpp"
 #include "materials/normal_law_linear_elastic.hpp"
 #include "materials/tangential_law_coulomb_friction.hpp"
 #include "tests/support/two_oscillators.hpp"

@@ -7,8 +7,8 @@
 #include "integrators/integrator_registry.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/recorders/envelope_recorder.hpp"
-#include "lib/studies/exact_pounding_solver.hpp"
 #include "lib/recorders/history_recorder.hpp"
+#include "lib/studies/exact_pounding_solver.hpp"
 #include "tests/support/two_oscillators.hpp"
 
 namespace abut {

@@ -15,8 +15,8 @@
 #include "integrators/integrator_registry.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/ground/ground_motion_analytic_decaying_sine.hpp"
-#include "lib/io/ground_motion_io.hpp"
 #include "lib/ground/ground_motion_tabulated_acceleration.hpp"
+#include "lib/io/ground_motion_io.hpp"
 
 namespace abut {
 namespace {

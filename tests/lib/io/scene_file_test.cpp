@@ -14,15 +14,15 @@
 
 #include "contact/lcp_solver_registry.hpp"
 #include "elements/frame_element.hpp"
+#include "elements/frame_transformation.hpp"
 #include "integrators/integrator_registry.hpp"
 #include "integrators/newmark.hpp"
-#include "elements/frame_transformation.hpp"
-#include "lib/model/assembly.hpp"
 #include "lib/io/ground_motion_io.hpp"
 #include "lib/io/scene_file_reader.hpp"
+#include "lib/model/assembly.hpp"
 #include "lib/scene/scene_runner.hpp"
-#include "materials/normal_law_linear_elastic.hpp"
 #include "materials/elastic_section.hpp"
+#include "materials/normal_law_linear_elastic.hpp"
 
 namespace abut {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "lib/model/assembly.hpp"
 #include "lib/core/errors.hpp"
+#include "lib/model/assembly.hpp"
 #include "lib/model/modal_analysis.hpp"
 #include "tests/support/test_models.hpp"
 

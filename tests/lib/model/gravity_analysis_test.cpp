@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "lib/model/assembly.hpp"
 #include "lib/core/errors.hpp"
+#include "lib/model/assembly.hpp"
 #include "tests/support/test_models.hpp"
 
 namespace abut {

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "lib/model/assembly.hpp"
 #include "lib/core/errors.hpp"
+#include "lib/model/assembly.hpp"
 #include "tests/support/test_models.hpp"
 
 namespace abut {

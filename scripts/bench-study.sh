@@ -15,37 +15,39 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cores=$(nproc)
 
-run() {  # name, command...: wall seconds and max RSS [kB] of the whole command
+# name, command...: "<process wall s> <max RSS kB> <study wall s>", the last as the study
+# reports it (from reading the study to the last row, without process or mpirun start-up).
+run() {
   local name=$1; shift
   /usr/bin/time -f "%e %M" -o "$work/$name.time" "$@" > "$work/$name.log" 2>&1
-  cat "$work/$name.time"
+  echo "$(cat "$work/$name.time") $(grep -o 'in [0-9.]* s on' "$work/$name.log" | awk '{print $2}')"
 }
+# T1 / (min(N, cores) T_N): the efficiency of N workers on this machine's cores.
+efficiency() { awk -v t1="$1" -v tn="$2" -v n="$3" -v c="$cores" 'BEGIN { if (n > c) n = c; printf "%.2f", t1 / (n * tn) }'; }
 
-printf "%-14s %10s %11s %12s\n" "workers" "wall [s]" "efficiency" "RSS/worker"
-declare -A wall
+printf "%-14s %12s %11s %13s %11s %10s\n" "workers" "process [s]" "efficiency" "in study [s]" "efficiency" "peak RSS"
 for n in 1 2 4; do
-  read -r t rss < <(run "threads$n" "$abut" study "$study" --out "$work/threads$n" --jobs "$n" --no-progress)
-  wall[t$n]=$t
-  used=$(( n < cores ? n : cores ))
-  eff=$(awk -v t1="${wall[t1]}" -v tn="$t" -v n="$used" 'BEGIN { printf "%.2f", t1 / (n * tn) }')
-  printf "%-14s %10s %11s %9d MB\n" "threads $n" "$t" "$eff" $(( rss / 1024 ))
+  read -r t rss ts < <(run "threads$n" "$abut" study "$study" --out "$work/threads$n" --jobs "$n" --no-progress)
+  [ "$n" = 1 ] && { t1=$t; ts1=$ts; }
+  printf "%-14s %12s %11s %13s %11s %7d MB\n" "threads $n" "$t" "$(efficiency "$t1" "$t" "$n")" "$ts" \
+    "$(efficiency "$ts1" "$ts" "$n")" $(( rss / 1024 ))
 done
 if "$abut" study --help | grep -q "built with MPI"; then
-  for n in 1 2 4; do
-    read -r t rss < <(run "mpi$n" mpirun --allow-run-as-root --oversubscribe -np "$n" \
-                        "$abut" study "$study" --out "$work/mpi$n" --no-progress)
-    used=$(( n < cores ? n : cores ))
-    eff=$(awk -v t1="${wall[t1]}" -v tn="$t" -v n="$used" 'BEGIN { printf "%.2f", t1 / (n * tn) }')
-    # /usr/bin/time reports mpirun's own RSS; each rank's is in its log-free measurement below
-    printf "%-14s %10s %11s %12s\n" "mpirun -np $n" "$t" "$eff" "(see below)"
+  # -np 1 is a single process: abut then runs as without mpirun (threads); -np N > 1: N ranks,
+  # each one worker (rank 0 dispatches on a second, mostly sleeping, thread).
+  for n in 2 3 4; do
+    read -r t rss ts < <(run "mpi$n" mpirun --allow-run-as-root --oversubscribe -np "$n" \
+                           "$abut" study "$study" --out "$work/mpi$n" --no-progress)
+    printf "%-14s %12s %11s %13s %11s %10s\n" "mpirun -np $n" "$t" "$(efficiency "$t1" "$t" "$n")" "$ts" \
+      "$(efficiency "$ts1" "$ts" "$n")" "-"
   done
 fi
 # Per-run overhead: everything but the time-stepping loops, per run, with one worker.
 sqlite3 "$work/threads1/study.sqlite" \
   "SELECT printf('runs %d, mean analysis %.3f ms, mean wall per run %.3f ms', COUNT(*), 1e3 * AVG(analysis_s), 1e3 * AVG(wall_s)) FROM runs"
-awk -v t1="${wall[t1]}" -v db="$work/threads1/study.sqlite" 'BEGIN {
+awk -v t1="$ts1" -v db="$work/threads1/study.sqlite" 'BEGIN {
   cmd = "sqlite3 " db " \"SELECT SUM(analysis_s), COUNT(*) FROM runs\""
   cmd | getline line; split(line, f, "|")
   overhead = (t1 - f[1]) / f[2]; mean = f[1] / f[2]
-  printf "per-run overhead (study wall, 1 worker, minus the loops, per run): %.3f ms = %.1f %% of one run'"'"'s analysis (%.3f ms)\n", 1e3 * overhead, 100 * overhead / mean, 1e3 * mean
+  printf "per-run overhead (study time, 1 worker, minus the loops, per run): %.3f ms = %.1f %% of one run'"'"'s analysis (%.3f ms)\n", 1e3 * overhead, 100 * overhead / mean, 1e3 * mean
 }'

@@ -13,6 +13,9 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <deque>
+#include <utility>
+#include <vector>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -86,31 +89,35 @@ StudyTaskResult Decode(const std::string& bytes) {
 
 void SendTask(int rank, long long task) { MPI_Send(&task, 1, MPI_LONG_LONG, rank, kTagTask, MPI_COMM_WORLD); }
 
-// A worker rank: asks for a task with its last result, until told to stop.
+// A worker rank: says it is ready, then runs the tasks rank 0 sends (up to
+// kInFlight queued, so it never waits for the next one) and answers each with its
+// result, until told to stop.
 StudyRunSummary Worker(const Study& study) {
   StudyRunSummary summary;
   StudyTaskRunner runner(study);
-  std::string payload;  // empty: "ready"
+  std::string payload;  // empty: "ready", or a run that was interrupted
+  MPI_Send(payload.data(), 0, MPI_BYTE, 0, kTagResult, MPI_COMM_WORLD);
   while (true) {
-    MPI_Send(payload.data(), static_cast<int>(payload.size()), MPI_BYTE, 0, kTagResult, MPI_COMM_WORLD);
     long long task = kStop;
     MPI_Recv(&task, 1, MPI_LONG_LONG, 0, kTagTask, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (task == kStop) break;
+    payload.clear();
     try {
       const StudyTaskResult r = runner.Run(task);
       ++summary.ran;
       summary.failed += r.ok ? 0 : 1;
       payload = Encode(r);
     } catch (const Interrupted&) {
-      payload.clear();  // not recorded; rank 0 stops handing out tasks when it sees the signal too
+      // not recorded; rank 0 stops handing out tasks when it sees the signal too
     }
+    MPI_Send(payload.data(), static_cast<int>(payload.size()), MPI_BYTE, 0, kTagResult, MPI_COMM_WORLD);
   }
   summary.preparations = runner.preparations();
   summary.reuses = runner.reuses();
   return summary;
 }
 
-// Rank 0's own worker thread: one task at a time from the dispatcher.
+// Rank 0's own worker thread: runs the tasks queued by the dispatcher, in order.
 class LocalWorker {
  public:
   explicit LocalWorker(const Study& study) : runner_(study), thread_([this] { Loop(); }) {}
@@ -122,25 +129,20 @@ class LocalWorker {
     wake_.notify_one();
     thread_.join();
   }
-  bool busy() const {
-    const std::lock_guard lock(mutex_);
-    return task_.has_value() || result_.has_value();
-  }
   void Give(long long task) {
     {
       const std::lock_guard lock(mutex_);
-      task_ = task;
+      tasks_.push_back(task);
     }
     wake_.notify_one();
   }
-  // The finished result, if any (an interrupted run gives none).
-  std::optional<StudyTaskResult> Take(bool& finished) {
+  // The results finished since the last call (an interrupted run gives none) and
+  // how many tasks ended (with or without a result).
+  std::vector<StudyTaskResult> Take(int& ended) {
     const std::lock_guard lock(mutex_);
-    finished = done_;
-    done_ = false;
-    std::optional<StudyTaskResult> r = std::move(result_);
-    result_.reset();
-    return r;
+    ended = ended_;
+    ended_ = 0;
+    return std::exchange(results_, {});
   }
   std::size_t preparations() const { return runner_.preparations(); }
   std::size_t reuses() const { return runner_.reuses(); }
@@ -149,9 +151,10 @@ class LocalWorker {
   void Loop() {
     std::unique_lock lock(mutex_);
     while (true) {
-      wake_.wait(lock, [&] { return stop_ || task_.has_value(); });
+      wake_.wait(lock, [&] { return stop_ || !tasks_.empty(); });
       if (stop_) return;
-      const long long task = *task_;
+      const long long task = tasks_.front();
+      tasks_.pop_front();
       lock.unlock();
       std::optional<StudyTaskResult> r;
       try {
@@ -161,17 +164,17 @@ class LocalWorker {
         r = StudyTaskResult{task, false, "unexpected failure of the worker", 0.0, 0.0, {}};
       }
       lock.lock();
-      task_.reset();
-      result_ = std::move(r);
-      done_ = true;
+      if (r) results_.push_back(std::move(*r));
+      ++ended_;
     }
   }
   StudyTaskRunner runner_;
-  mutable std::mutex mutex_;
+  std::mutex mutex_;
   std::condition_variable wake_;
-  std::optional<long long> task_;
-  std::optional<StudyTaskResult> result_;
-  bool done_ = false, stop_ = false;
+  std::deque<long long> tasks_;
+  std::vector<StudyTaskResult> results_;
+  int ended_ = 0;
+  bool stop_ = false;
   std::thread thread_;
 };
 
@@ -220,38 +223,43 @@ StudyRunSummary Dispatcher(const Study& study, const std::filesystem::path& dir,
   };
   std::size_t next = 0;
   const auto more = [&] { return next < pending.size() && InterruptSignal() == 0; };
+  // Every worker (the ranks and the local thread) holds up to kInFlight tasks, so
+  // that none waits for the dispatcher between two runs.
+  constexpr int kInFlight = 2;
   LocalWorker local(study);
-  bool local_active = more();
-  if (local_active) local.Give(pending[next++]);
+  int local_queued = 0;
+  for (; local_queued < kInFlight && more(); ++local_queued) local.Give(pending[next++]);
+  std::vector<int> queued(static_cast<std::size_t>(ranks), 0);  // per rank; -1 once stopped
   int remote_active = ranks - 1;
   std::string buffer;
-  while (remote_active > 0 || local_active) {
+  while (remote_active > 0 || local_queued > 0) {
     bool progressed = false;
     int flag = 0;
     MPI_Status status;
     MPI_Iprobe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &flag, &status);
     if (flag != 0) {
+      const int source = status.MPI_SOURCE;
       int bytes = 0;
       MPI_Get_count(&status, MPI_BYTE, &bytes);
       buffer.assign(static_cast<std::size_t>(bytes), '\0');
-      MPI_Recv(buffer.data(), bytes, MPI_BYTE, status.MPI_SOURCE, kTagResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      MPI_Recv(buffer.data(), bytes, MPI_BYTE, source, kTagResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      int& q = queued[static_cast<std::size_t>(source)];
       if (!buffer.empty()) write(Decode(buffer));
-      if (more()) {
-        SendTask(status.MPI_SOURCE, pending[next++]);
-      } else {
-        SendTask(status.MPI_SOURCE, kStop);
+      if (q > 0) --q;  // a result (or an interrupted run); the first message is "ready"
+      for (; q < kInFlight && more(); ++q) SendTask(source, pending[next++]);
+      if (q == 0) {
+        SendTask(source, kStop);
+        q = -1;
         --remote_active;
       }
       progressed = true;
     }
-    if (local_active) {
-      bool finished = false;
-      if (auto r = local.Take(finished)) write(*r);
-      if (finished) {
-        if (more()) local.Give(pending[next++]);
-        else local_active = false;
-        progressed = true;
-      }
+    int ended = 0;
+    for (const auto& r : local.Take(ended)) write(r);
+    if (ended > 0) {
+      local_queued -= ended;
+      for (; local_queued < kInFlight && more(); ++local_queued) local.Give(pending[next++]);
+      progressed = true;
     }
     // Sleep rather than spin: on a machine with as many ranks as cores the
     // dispatcher must not take a core from the workers.

@@ -38,6 +38,7 @@ StudyPlan PlanStudy(const Study& study, int jobs) {
     // Per structural variant the model's names and the structures' columns: the
     // other tasks of a variant are parsed on that model (lib/io/scene_file.hpp).
     std::map<std::string, std::pair<std::shared_ptr<const scene_file::ModelNames>, std::vector<RunPeakColumn>>> models;
+    RecordCache records;
     for (std::size_t t; (t = next.fetch_add(1)) < n;) {
       const auto task = static_cast<std::int64_t>(t);
       try {
@@ -46,11 +47,11 @@ StudyPlan PlanStudy(const Study& study, int jobs) {
         auto known = models.find(variant);
         std::optional<Scene> scene;
         if (known == models.end()) {
-          ParsedScene parsed = ParseSceneKeepingModel(document, taskSource(study, task), folder);
+          ParsedScene parsed = ParseSceneKeepingModel(document, taskSource(study, task), folder, &records);
           known = models.emplace(variant, std::make_pair(parsed.model, structurePeakColumnsOf(parsed.scene.domain))).first;
           scene.emplace(std::move(parsed.scene));
         } else {
-          scene.emplace(ParseSceneOnModel(document, taskSource(study, task), folder, *known->second.first));
+          scene.emplace(ParseSceneOnModel(document, taskSource(study, task), folder, *known->second.first, &records));
         }
         columns[t] = known->second.second;
         for (auto& c : pairPeakColumnsOf(*scene)) columns[t].push_back(std::move(c));

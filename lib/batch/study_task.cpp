@@ -82,7 +82,7 @@ StudyTaskResult StudyTaskRunner::Run(std::int64_t task) {
     auto hit = std::find_if(cache_.begin(), cache_.end(), [&](const Prepared& p) { return p.variant == variant; });
     SceneResult r;
     if (hit == cache_.end()) {
-      ParsedScene parsed = ParseSceneKeepingModel(document, source, folder);
+      ParsedScene parsed = ParseSceneKeepingModel(document, source, folder, &records_);
       auto scene = std::make_unique<Scene>(std::move(parsed.scene));
       auto prepared = GuardSceneFile(source, [&] { return std::make_unique<PreparedScene>(*scene); });
       cache_.push_front({variant, std::move(scene), std::move(parsed.model), std::move(prepared)});
@@ -92,7 +92,7 @@ StudyTaskResult StudyTaskRunner::Run(std::int64_t task) {
     } else {
       cache_.splice(cache_.begin(), cache_, hit);
       ++reuses_;
-      const Scene scene = ParseSceneOnModel(document, source, folder, *hit->model);
+      const Scene scene = ParseSceneOnModel(document, source, folder, *hit->model, &records_);
       const PreparedScene reused(*hit->prepared, scene);
       r = GuardSceneFile(source, [&] { return reused.Run(); });
     }

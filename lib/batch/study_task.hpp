@@ -76,6 +76,7 @@ class StudyTaskRunner {
   const Study& study_;
   std::size_t capacity_;
   std::list<Prepared> cache_;  // most recently used first
+  RecordCache records_;        // the record files' samples
   std::size_t preparations_ = 0, reuses_ = 0;
 };
 

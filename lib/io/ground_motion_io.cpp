@@ -75,8 +75,16 @@ TabulatedAcceleration::Options motionOptions(const std::string& path, const Acce
 
 }  // namespace
 
-std::shared_ptr<TabulatedAcceleration> readAt2(const std::string& path, const AccelerationFileOptions& options) {
+std::shared_ptr<TabulatedAcceleration> readAt2(const std::string& path, const AccelerationFileOptions& options,
+                                               RecordCache* cache) {
   const auto motion_options = motionOptions(path, options);
+  RecordSamples parsed;
+  const RecordSamples& samples =
+      cache != nullptr ? cache->Samples(path, [&] { return parseAt2File(path); }) : (parsed = parseAt2File(path));
+  return std::make_shared<TabulatedAcceleration>(samples.dt, samples.values, motion_options);
+}
+
+RecordSamples parseAt2File(const std::string& path) {
   const std::vector<std::string> lines = readLines(path);
   static const std::regex header(R"(NPTS\s*=\s*(\d+)\s*,\s*DT\s*=\s*([0-9.Ee+-]+))", std::regex::icase);
   std::size_t header_line = lines.size();
@@ -125,7 +133,7 @@ std::shared_ptr<TabulatedAcceleration> readAt2(const std::string& path, const Ac
     throw InputError::AtLine(path, static_cast<int>(last_data_line + 1),
                              fmt::format("truncated: {} values read, NPTS = {} (header line {})", values.size(), npts,
                                          header_line + 1));
-  return std::make_shared<TabulatedAcceleration>(dt, std::move(values), motion_options);
+  return {dt, std::move(values)};
 }
 
 std::shared_ptr<TabulatedAcceleration> readPlainMotion(const std::string& path, const PlainFileOptions& options) {

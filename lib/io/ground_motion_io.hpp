@@ -24,6 +24,7 @@
 #include <string>
 
 #include "lib/ground/ground_motion_tabulated_acceleration.hpp"
+#include "lib/io/record_cache.hpp"
 
 namespace abut::inline io {
 
@@ -43,7 +44,11 @@ struct AccelerationFileOptions {
   std::string name;          // motion name; default: the file name
 };
 
-std::shared_ptr<TabulatedAcceleration> readAt2(const std::string& path, const AccelerationFileOptions& options = {});
+// `cache` (optional) keeps the file's samples for the next read of the same file.
+std::shared_ptr<TabulatedAcceleration> readAt2(const std::string& path, const AccelerationFileOptions& options = {},
+                                               RecordCache* cache = nullptr);
+// The samples of an AT2 file as written (in g), checked as readAt2 checks them.
+RecordSamples parseAt2File(const std::string& path);
 
 struct PlainFileOptions : AccelerationFileOptions {
   // Sampling step [s] of a one-column file; std::nullopt: two columns "t a".

@@ -158,7 +158,7 @@ void ReadFileOptions(ObjectReader& r, AccelerationFileOptions& o, const std::str
   o.name = r.string("name", default_name);
 }
 
-GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& folder) {
+GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& folder, RecordCache* records) {
   const std::string type = r.choice("type", {"decaying_sine", "at2", "plain", "table"});
   std::shared_ptr<const GroundMotion> motion;
   if (type == "decaying_sine") {
@@ -179,7 +179,7 @@ GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& 
     if (type == "at2") {
       AccelerationFileOptions o;
       ReadFileOptions(r, o, path.filename().string());
-      motion = GuardInput(r.source(), file_field, file_value, [&] { return readAt2(path.string(), o); });
+      motion = GuardInput(r.source(), file_field, file_value, [&] { return readAt2(path.string(), o, records); });
     } else {
       PlainFileOptions o;
       o.in_g = r.boolean("in_g", false);
@@ -395,7 +395,7 @@ namespace {
 // names (the domain is then left empty); `names_out` receives the model's names
 // as read, before the interfaces claim their pair names.
 Scene ParseDocument(const json& document, const std::string& source, const std::filesystem::path& folder,
-                    const ModelNames* model, ModelNames* names_out) {
+                    const ModelNames* model, ModelNames* names_out, RecordCache* records) {
   ObjectReader root(document, source, "");
   {
     const std::string expected = fmt::format("\"{}\" (the scene-file format identifier)", kSceneFormat);
@@ -434,7 +434,7 @@ Scene ParseDocument(const json& document, const std::string& source, const std::
   if (ground.empty()) root.fail("ground_motions", "at least one ground motion");
   for (std::size_t k = 0; k < ground.size(); ++k) {
     ObjectReader g(ground[k], source, Pointer(root.pointer("ground_motions"), k));
-    scene.ground.push_back(ReadGroundMotion(g, folder));
+    scene.ground.push_back(ReadGroundMotion(g, folder, records));
   }
   {
     ObjectReader a = root.object("analysis");
@@ -453,19 +453,19 @@ Scene ParseDocument(const json& document, const std::string& source, const std::
 }  // namespace
 
 Scene ParseScene(const json& document, const std::string& source, const std::filesystem::path& folder) {
-  return ParseDocument(document, source, folder, nullptr, nullptr);
+  return ParseDocument(document, source, folder, nullptr, nullptr, nullptr);
 }
 
 ParsedScene ParseSceneKeepingModel(const json& document, const std::string& source,
-                                   const std::filesystem::path& folder) {
+                                   const std::filesystem::path& folder, RecordCache* records) {
   auto names = std::make_shared<ModelNames>();
-  Scene scene = ParseDocument(document, source, folder, nullptr, names.get());
+  Scene scene = ParseDocument(document, source, folder, nullptr, names.get(), records);
   return {std::move(scene), std::move(names)};
 }
 
 Scene ParseSceneOnModel(const json& document, const std::string& source, const std::filesystem::path& folder,
-                        const ModelNames& model) {
-  return ParseDocument(document, source, folder, &model, nullptr);
+                        const ModelNames& model, RecordCache* records) {
+  return ParseDocument(document, source, folder, &model, nullptr, records);
 }
 
 Scene ReadSceneFile(const std::string& path, const SceneOverrides& overrides) {

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "lib/core/errors.hpp"
+#include "lib/io/record_cache.hpp"
 #include "lib/scene/scene.hpp"
 
 namespace abut::inline io {
@@ -67,10 +68,11 @@ struct ParsedScene {
   Scene scene;
   std::shared_ptr<const scene_file::ModelNames> model;
 };
+// `records` (optional) keeps the samples of the record files read (lib/io/record_cache.hpp).
 ParsedScene ParseSceneKeepingModel(const nlohmann::json& document, const std::string& source,
-                                   const std::filesystem::path& folder);
+                                   const std::filesystem::path& folder, RecordCache* records = nullptr);
 Scene ParseSceneOnModel(const nlohmann::json& document, const std::string& source, const std::filesystem::path& folder,
-                        const scene_file::ModelNames& model);
+                        const scene_file::ModelNames& model, RecordCache* records = nullptr);
 
 // Reads, overrides and parses a scene file.
 Scene ReadSceneFile(const std::string& path, const SceneOverrides& overrides = {});

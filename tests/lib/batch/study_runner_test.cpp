@@ -96,6 +96,33 @@ TEST_F(StudyRunnerTest, RowsHoldThePeaksOfTheSingleRunBitForBit) {
   EXPECT_TRUE(fs::is_regular_file(summary.csv));
 }
 
+// Records read once per worker (lib/io/record_cache.hpp) and models shared: still
+// each run's own peaks.
+TEST_F(StudyRunnerTest, RecordStudiesHoldThePeaksOfTheSingleRunBitForBit) {
+  const std::string records = std::string(ABUT_SHARED_DIR) + "/ground-motions/";
+  const json document = {
+      {"format", "abut-study-1"},
+      {"scene", fs::path(ABUT_SOURCE_DIR) / "scenes" / "two-oscillators.json"},
+      {"set", {{"/analysis/duration", 3.0}, {"/ground_motions/0", {{"type", "at2"}, {"file", records + "TAK000.AT2"}, {"direction", "x"}}}}},
+      {"axes",
+       {{{"name", "record"}, {"pointer", "/ground_motions/0/file"}, {"values", {records + "TAK000.AT2", records + "ARL360.at2"}}},
+        {{"name", "scale"}, {"pointer", "/ground_motions/0/scale"}, {"values", {0.25, 0.5}}}}}};
+  std::ofstream(root_ / "records.json") << document.dump();
+  const Study study = ReadStudyFile((root_ / "records.json").string());
+  const auto summary = Run(study, root_ / "out", 1);
+  ASSERT_EQ(summary.ran, 4);
+  EXPECT_EQ(summary.failed, 0);
+  const StudyDatabase db = StudyDatabase::OpenExisting(summary.database);
+  for (const auto& row : db.rows()) {
+    const auto peaks = runPeaksOf(RunScene(ParseScene(study.taskDocument(row.task), "task", study.scene_file.parent_path())));
+    for (const auto& p : peaks) {
+      std::size_t c = 0;
+      while (db.columns()[c].name != p.name) ++c;
+      if (!p.integer) EXPECT_EQ(std::get<double>(row.values[c]), p.value) << p.name << " of task " << row.task;
+    }
+  }
+}
+
 TEST_F(StudyRunnerTest, TheDatabaseDoesNotDependOnTheNumberOfWorkers) {
   const Study study = Write();
   const auto one = Run(study, root_ / "one", 1), two = Run(study, root_ / "two", 2), four = Run(study, root_ / "four", 4);

@@ -56,8 +56,8 @@ void PrintHelp(std::ostream& out) {
          "the database (abut built with Open MPI: `abut study --help` says whether it was).\n"
          "  merge  joins the shard databases found in the folders into DIR/study.sqlite and runs.csv\n"
          "         of the first folder (or of --out), checking they belong to the same study\n"
-         "  show   lists the tasks, or prints one task's scene document (file names absolute), which\n"
-         "         `abut run` accepts as it is\n"
+         "  show   lists the tasks, or prints one task's scene document as the study runs it (file names\n"
+         "         absolute, no history, storey peaks on), which `abut run` accepts as it is\n"
          "  plot   a PNG of peak columns against a numeric axis, a line per value of the other axes\n\n"
       << "This abut was built " << (mpiAvailable() ? "with" : "without") << " MPI.\n"
       << "Exit codes: 0 success, 1 failure, 2 bad input, 130/143 interrupted (rerun to resume).\n";
@@ -77,7 +77,7 @@ int RunShow(const Args& args, std::ostream& out) {
   if (task) {
     if (*task >= study.taskCount())
       throw InputError(kCommandLine, "--task", std::to_string(*task), fmt::format("a task of the study, 0 ... {}", study.taskCount() - 1));
-    out << study.taskDocument(*task).dump(2) << "\n";
+    out << batch::taskSceneDocument(study, *task).dump(2) << "\n";
     return 0;
   }
   out << fmt::format("{}: {} tasks ({}), base scene {}\n", study.file.string(), study.taskCount(), study.mode,

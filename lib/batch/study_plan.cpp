@@ -48,7 +48,7 @@ StudyPlan PlanStudy(const Study& study, int jobs) {
         std::optional<Scene> scene;
         if (known == models.end()) {
           ParsedScene parsed = ParseSceneKeepingModel(document, taskSource(study, task), folder, &records);
-          known = models.emplace(variant, std::make_pair(parsed.model, structurePeakColumnsOf(parsed.scene.domain))).first;
+          known = models.emplace(variant, std::make_pair(parsed.model, structurePeakColumnsOf(parsed.scene.domain, parsed.scene.output.storey_peaks))).first;
           scene.emplace(std::move(parsed.scene));
         } else {
           scene.emplace(ParseSceneOnModel(document, taskSource(study, task), folder, *known->second.first, &records));

@@ -22,10 +22,9 @@ std::string taskSource(const Study& study, std::int64_t task) {
 
 nlohmann::json taskSceneDocument(const Study& study, std::int64_t task) {
   nlohmann::json document = study.taskDocument(task);
-  if (document.contains("output") && document["output"].is_object())
-    document["output"]["history"] = false;
-  else
-    document["output"] = {{"history", false}};
+  if (!document.contains("output") || !document["output"].is_object()) document["output"] = nlohmann::json::object();
+  document["output"]["history"] = false;
+  document["output"]["storeys"] = true;
   return document;
 }
 

@@ -37,7 +37,8 @@ struct StudyTaskResult {
 
 // "study.json, task 5 (gap = 0.01)": the source of a task's messages.
 [[nodiscard]] std::string taskSource(const Study& study, std::int64_t task);
-// The task's scene document, with "output.history" switched off.
+// The task's scene document, with "output.history" switched off and
+// "output.storeys" on (studies record storey peaks, no histories).
 [[nodiscard]] nlohmann::json taskSceneDocument(const Study& study, std::int64_t task);
 
 // The scene of a task, parsed (InputError naming the study, the task and the scene

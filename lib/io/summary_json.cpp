@@ -28,6 +28,18 @@ json SummaryJson(const SceneResult& r) {
                           {"periods", periods},
                           {"centre", {Number(s.centre.x()), Number(s.centre.y()), Number(s.centre.z())}},
                           {"mass", Number(s.mass)}};
+    if (!s.storeys.empty()) {
+      json storeys = json::array();
+      for (const auto& st : s.storeys)
+        storeys.push_back({{"level", st.level},
+                           {"z", Number(st.z)},
+                           {"height", Number(st.height)},
+                           {"drift_x", EnvelopeJson(st.drift_x)},
+                           {"drift_y", EnvelopeJson(st.drift_y)},
+                           {"acc_x", EnvelopeJson(st.acc_x)},
+                           {"acc_y", EnvelopeJson(st.acc_y)}});
+      structures[s.name]["storeys"] = storeys;
+    }
   }
   json pairs = json::object();
   for (const auto& p : r.pairs)

@@ -76,6 +76,10 @@ struct AnalysisSpec {
 struct OutputSpec {
   double history_interval = 0.002;  // [s], 0 or <= dt = every step, else a multiple of dt
   bool record_history = true;
+  // Per structure and slab level (rigid slabs by height): the peak interstorey drift
+  // ratios and absolute floor accelerations (StructureResult::storeys). Off by
+  // default: four more quantities per storey and step.
+  bool storey_peaks = false;
   // History rows x columns beyond this are refused before the run (lib/scene/run_size.hpp):
   // 2e7 values are 160 MB in memory and about 300 MB of history.csv.
   double max_history_values = 2e7;

@@ -182,6 +182,41 @@ PreparedScene::PreparedScene(const Scene& scene) : scene_(scene) {
     roof.setFromTriplets(t.begin(), t.end());
     roof_rows_.push_back(std::move(roof));
   }
+  // Storeys: each structure's slabs by height, the base its lowest node.
+  std::vector<double> base_z(ns, 1e300);
+  for (int k = 0; k < scene.domain.numNodes(); ++k) {
+    const auto& node = scene.domain.node(NodeId(k));
+    const auto s = static_cast<std::size_t>(node.structure.value);
+    base_z[s] = std::min(base_z[s], node.coordinates.z());
+  }
+  std::vector<std::vector<std::pair<double, NodeId>>> levels(ns);
+  for (int k = 0; k < scene.domain.numSlabs(); ++k) {
+    const auto& slab = scene.domain.slab(SlabId(k));
+    levels[static_cast<std::size_t>(scene.domain.slabStructure(SlabId(k)).value)].emplace_back(slab.masterPoint().z(),
+                                                                                             slab.masterNode());
+  }
+  storey_rows_.resize(ns);
+  for (std::size_t s = 0; s < ns; ++s) {
+    std::sort(levels[s].begin(), levels[s].end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    SparseVector below_x(n), below_y(n);
+    double below_z = base_z[s];
+    for (const auto& [z, master] : levels[s]) {
+      const SparseRowMatrix rows = model_.nodeRowsSparse(master);
+      const int ndof = scene.domain.node(master).ndof;
+      const auto row = [&](Dof d) {
+        const int i = DofIndex(ndof, d);
+        return i >= 0 ? SparseVector(rows.row(i).transpose()) : SparseVector(n);
+      };
+      StoreyRows st{z, z - below_z, {}, {}, row(Dof::kUx), row(Dof::kUy)};
+      if (!(st.height > 0.0))
+        throw InputError("<api>", fmt::format("structure '{}'", model_.structures[s].name), fmt::format("{}", z),
+                         "slabs at distinct heights above the structure's base (storey peaks)");
+      st.drift_x = (st.ux - below_x) / st.height;
+      st.drift_y = (st.uy - below_y) / st.height;
+      below_x = st.ux, below_y = st.uy, below_z = z;
+      storey_rows_[s].push_back(std::move(st));
+    }
+  }
   for (const auto& rs : model_.structures) periods_.push_back(ModalAnalysis(model_, rs.id).periods);
   step_scales_ = std::make_shared<const StepSizeScales>(StepSizeScalesOf(*this, periods_));
 }
@@ -194,6 +229,7 @@ PreparedScene::PreparedScene(const PreparedScene& same_structures, const Scene& 
       B_(same_structures.B_),
       base_rows_(same_structures.base_rows_),
       roof_rows_(same_structures.roof_rows_),
+      storey_rows_(same_structures.storey_rows_),
       periods_(same_structures.periods_) {
   std::size_t k = 0;
   for (std::size_t i = 0; i < scene.interfaces.size(); ++i) {
@@ -295,7 +331,33 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
       q.push_back(ResponseQuantity::InterfaceKinematics(column("pen", j), normal_columns[j],
                                                         iface.pair(PairId(j)).gap()));
   }
-  EnvelopeRecorder envelopes(q);
+  // Storey peaks: envelopes only (the history keeps its columns).
+  std::vector<ResponseQuantity> all = q;
+  const auto storey_name = [&](std::size_t s, int level, const char* quantity) {
+    return fmt::format("{}.storey{}.{}", model_.structures[s].name, level, quantity);
+  };
+  if (scene_.output.storey_peaks) {
+    Vector ground_x(scene_.ground.size()), ground_y(scene_.ground.size());
+    for (std::size_t k = 0; k < scene_.ground.size(); ++k)
+      ground_x(static_cast<Eigen::Index>(k)) = scene_.ground[k].direction.x(),
+      ground_y(static_cast<Eigen::Index>(k)) = scene_.ground[k].direction.y();
+    const auto absolute = [](SparseVector row, Vector ground) {
+      return [row = std::move(row), ground = std::move(ground)](const StepSample& s) {
+        if (s.a == nullptr) return 0.0;
+        return row.dot(*s.a) + (s.ground_acceleration != nullptr ? ground.dot(*s.ground_acceleration) : 0.0);
+      };
+    };
+    for (std::size_t s = 0; s < storey_rows_.size(); ++s)
+      for (std::size_t k = 0; k < storey_rows_[s].size(); ++k) {
+        const auto& st = storey_rows_[s][k];
+        const int level = static_cast<int>(k) + 1;
+        all.push_back(ResponseQuantity::Linear(storey_name(s, level, "drift_x"), "-", st.drift_x));
+        all.push_back(ResponseQuantity::Linear(storey_name(s, level, "drift_y"), "-", st.drift_y));
+        all.push_back({storey_name(s, level, "acc_x"), "m/s^2", absolute(st.ux, ground_x)});
+        all.push_back({storey_name(s, level, "acc_y"), "m/s^2", absolute(st.uy, ground_y)});
+      }
+  }
+  EnvelopeRecorder envelopes(all);
   PairTracker tracker(normal_columns);
   RecorderList recorders;
   recorders.Add(&envelopes);
@@ -327,6 +389,14 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
     sr.centre = rs.centre;
     sr.mass = rs.total_mass;
     sr.periods = periods_[s];
+    if (scene_.output.storey_peaks)
+      for (std::size_t k = 0; k < storey_rows_[s].size(); ++k) {
+        const int level = static_cast<int>(k) + 1;
+        StoreyResult st{level, storey_rows_[s][k].z, storey_rows_[s][k].height,
+                        envelopes[storey_name(s, level, "drift_x")], envelopes[storey_name(s, level, "drift_y")],
+                        envelopes[storey_name(s, level, "acc_x")], envelopes[storey_name(s, level, "acc_y")]};
+        sr.storeys.push_back(std::move(st));
+      }
     result.structures.push_back(std::move(sr));
   }
   if (result.coupled)

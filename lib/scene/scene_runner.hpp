@@ -25,6 +25,15 @@
 
 namespace abut::inline scene {
 
+// A storey of a structure: from the level below (the structure's base for the
+// first) to a rigid slab, the slabs in the order of their master points' heights.
+struct StoreyResult {
+  int level = 0;               // 1 for the lowest slab
+  double z = 0.0, height = 0.0;  // [m] the slab master's height and the storey's
+  Envelope drift_x, drift_y;   // [-] interstorey drift ratio: (u_k - u_{k-1}) / height, of the slab masters
+  Envelope acc_x, acc_y;       // [m/s^2] absolute acceleration of the slab master (relative + ground)
+};
+
 struct StructureResult {
   std::string name;
   Envelope Hx, Hy, Mz;  // [kN, kN, kNm] base forces about the reference point
@@ -32,6 +41,7 @@ struct StructureResult {
   Vector periods;       // [s] of the structure alone (K + G when P-Delta is on)
   Vec3 centre;          // reference point
   double mass = 0.0;    // [t]
+  std::vector<StoreyResult> storeys;  // with OutputSpec::storey_peaks only
 };
 
 struct PairResult {
@@ -100,6 +110,12 @@ class PreparedScene {
   SparseMatrix B_;
   std::vector<SparseRowMatrix> base_rows_;  // per structure 3 x n (Hx, Hy, Mz)
   std::vector<SparseRowMatrix> roof_rows_;  // per structure 3 x n (Ux, Uy, Rz)
+  struct StoreyRows {
+    double z = 0.0, height = 0.0;
+    SparseVector drift_x, drift_y;  // (u_k - u_{k-1}) / height
+    SparseVector ux, uy;            // the slab master's translations
+  };
+  std::vector<std::vector<StoreyRows>> storey_rows_;  // per structure, by level
   std::vector<Vector> periods_;
   std::shared_ptr<const StepSizeScales> step_scales_;  // shared: PreparedScene stays copyable
 };

@@ -9,6 +9,7 @@ namespace abut::inline studies {
 namespace {
 
 constexpr const char* kStructureQuantities[] = {"Hx", "Hy", "Mz", "Ux", "Uy", "Rz"};
+constexpr const char* kStoreyQuantities[] = {"drift_x", "drift_y", "acc_x", "acc_y"};
 constexpr const char* kPairQuantities[] = {"N", "T", "penetration", "impacts", "contact_time"};
 
 }  // namespace
@@ -18,6 +19,11 @@ std::vector<RunPeak> runPeaksOf(const SceneResult& result) {
   for (const auto& s : result.structures) {
     const Envelope* e[] = {&s.Hx, &s.Hy, &s.Mz, &s.Ux, &s.Uy, &s.Rz};
     for (int i = 0; i < 6; ++i) peaks.push_back({s.name + "." + kStructureQuantities[i], e[i]->peak, false});
+    for (const auto& st : s.storeys) {
+      const Envelope* q[] = {&st.drift_x, &st.drift_y, &st.acc_x, &st.acc_y};
+      for (int i = 0; i < 4; ++i)
+        peaks.push_back({fmt::format("{}.storey{}.{}", s.name, st.level, kStoreyQuantities[i]), q[i]->peak, false});
+    }
   }
   for (const auto& p : result.pairs) {
     peaks.push_back({p.name + ".N", p.N.peak, false});
@@ -30,15 +36,22 @@ std::vector<RunPeak> runPeaksOf(const SceneResult& result) {
   return peaks;
 }
 
-std::vector<RunPeakColumn> structurePeakColumnsOf(const Domain& domain) {
+std::vector<RunPeakColumn> structurePeakColumnsOf(const Domain& domain, bool storeys) {
+  std::vector<int> slabs(static_cast<std::size_t>(domain.numStructures()), 0);
+  for (int k = 0; k < domain.numSlabs(); ++k) ++slabs[static_cast<std::size_t>(domain.slabStructure(SlabId(k)).value)];
   std::vector<RunPeakColumn> columns;
-  for (int k = 0; k < domain.numStructures(); ++k)
-    for (const char* q : kStructureQuantities) columns.push_back({domain.structure(StructureId(k)).name + "." + q, false});
+  for (int k = 0; k < domain.numStructures(); ++k) {
+    const std::string& name = domain.structure(StructureId(k)).name;
+    for (const char* q : kStructureQuantities) columns.push_back({name + "." + q, false});
+    if (storeys)
+      for (int level = 1; level <= slabs[static_cast<std::size_t>(k)]; ++level)
+        for (const char* q : kStoreyQuantities) columns.push_back({fmt::format("{}.storey{}.{}", name, level, q), false});
+  }
   return columns;
 }
 
 std::vector<RunPeakColumn> runPeakColumnsOf(const Scene& scene) {
-  std::vector<RunPeakColumn> columns = structurePeakColumnsOf(scene.domain);
+  std::vector<RunPeakColumn> columns = structurePeakColumnsOf(scene.domain, scene.output.storey_peaks);
   for (auto& c : pairPeakColumnsOf(scene)) columns.push_back(std::move(c));
   return columns;
 }

@@ -3,7 +3,10 @@
 // (lib/batch): per structure "<structure>.Hx", ".Hy", ".Mz" (peak base forces, kN,
 // kNm) and ".Ux", ".Uy", ".Rz" (peak roof displacements, m, rad); per pair
 // "<pair>.N", ".T" (peak forces, kN), ".penetration" (largest, m, >= 0),
-// ".impacts" (count) and ".contact_time" (s). The values are those summary.json
+// ".impacts" (count) and ".contact_time" (s); with OutputSpec::storey_peaks per
+// storey k of a structure "<structure>.storey<k>.drift_x", ".drift_y" (peak
+// interstorey drift ratios) and ".acc_x", ".acc_y" (peak absolute floor
+// accelerations, m/s^2), after its roof columns. The values are those summary.json
 // reports for the same run (lib/io/summary_json.hpp), bit for bit.
 #include <string>
 #include <vector>
@@ -30,7 +33,8 @@ struct RunPeakColumn {
 // scene is uncoupled (their cells are then empty).
 [[nodiscard]] std::vector<RunPeakColumn> runPeakColumnsOf(const Scene& scene);
 // Its two parts: the structures' columns (from the domain) and the pairs' (from the interfaces).
-[[nodiscard]] std::vector<RunPeakColumn> structurePeakColumnsOf(const Domain& domain);
+// `storeys`: with the storey columns (one level per slab of a structure).
+[[nodiscard]] std::vector<RunPeakColumn> structurePeakColumnsOf(const Domain& domain, bool storeys);
 [[nodiscard]] std::vector<RunPeakColumn> pairPeakColumnsOf(const Scene& scene);
 
 }  // namespace abut::studies

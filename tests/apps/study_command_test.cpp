@@ -61,7 +61,15 @@ class StudyCommandTest : public testing::CliTest {
 };
 
 TEST_F(StudyCommandTest, EachRowIsTheSummaryOfAbutRunBitForBit) {
-  const fs::path study = WriteStudy(1.0);
+  // The paper's buildings (a slab each: storey peaks too) over gaps and amplitudes.
+  const fs::path study = root_ / "paper.json";
+  std::ofstream(study) << json{{"format", "abut-study-1"},
+                               {"scene", fs::path(ABUT_SOURCE_DIR) / "scenes" / "liolios-two-buildings.json"},
+                               {"set", {{"/analysis/duration", 1.5}}},
+                               {"axes",
+                                {{{"name", "gap"}, {"pointer", "/interfaces/*/pairs/*/gap"}, {"values", {0.0, 0.004, 0.05}}},
+                                 {{"name", "u0"}, {"pointer", "/ground_motions/0/u0"}, {"values", {0.01, 0.02}}}}}}
+                              .dump();
   const auto r = Run({"study", study.string(), "--out", (root_ / "out").string(), "--jobs", "2", "--no-progress"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("6 runs (0 failed)"), std::string::npos) << r.out;
@@ -81,9 +89,16 @@ TEST_F(StudyCommandTest, EachRowIsTheSummaryOfAbutRunBitForBit) {
     const auto run = Run({"run", scene.string(), "--out", out.string(), "--no-progress"});
     ASSERT_EQ(run.code, 0) << run.err;
     const json summary = json::parse(std::ifstream(out / "summary.json"));
-    for (const auto& [name, s] : summary["structures"].items())
+    for (const auto& [name, s] : summary["structures"].items()) {
       for (const char* q : {"Hx", "Hy", "Mz", "Ux", "Uy", "Rz"})
         EXPECT_EQ(std::get<double>(row.values[column(name + "." + q)]), s[q]["peak"].get<double>()) << name << q;
+      ASSERT_EQ(s["storeys"].size(), 1u) << name;
+      for (const auto& st : s["storeys"])
+        for (const char* q : {"drift_x", "drift_y", "acc_x", "acc_y"})
+          EXPECT_EQ(std::get<double>(row.values[column(fmt::format("{}.storey{}.{}", name, st["level"].get<int>(), q))]),
+                    st[q]["peak"].get<double>())
+              << name << q;
+    }
     for (const auto& [name, p] : summary["pairs"].items()) {
       EXPECT_EQ(std::get<double>(row.values[column(name + ".N")]), p["N"]["peak"].get<double>());
       EXPECT_EQ(std::get<double>(row.values[column(name + ".T")]), p["T"]["peak"].get<double>());

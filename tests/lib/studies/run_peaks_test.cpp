@@ -22,7 +22,7 @@ SceneOverrides NoHistory(SceneOverrides more = {}) {
 
 TEST(RunPeaks, ColumnsOfTheSceneAreThePeaksOfItsRun) {
   for (const char* file : {"two-oscillators.json", "liolios-two-buildings.json", "row-of-three.json"}) {
-    const Scene scene = ReadSceneFile(kScenes + file, NoHistory({{"/analysis/duration", 0.5}}));
+    const Scene scene = ReadSceneFile(kScenes + file, NoHistory({{"/analysis/duration", 0.5}, {"/output/storeys", true}}));
     const SceneResult r = RunScene(scene);
     const auto peaks = runPeaksOf(r);
     const auto columns = runPeakColumnsOf(scene);

@@ -108,7 +108,6 @@ std::string Study::taskLabel(std::int64_t task) const {
 }
 
 std::string Study::studyHash() const { return fnv1aHex(document.dump()); }
-std::string Study::sceneHash() const { return fnv1aHex(scene.dump()); }
 
 json Study::taskDocument(std::int64_t task) const {
   ABUT_ASSERT(task >= 0 && task < taskCount(), "study task index out of range");
@@ -123,8 +122,6 @@ json Study::taskDocument(std::int64_t task) const {
       doc[at] = Resolved(value, at, folder);
     }
   };
-  if (const auto it = document.find("set"); it != document.end())
-    for (const auto& [pattern, value] : it->items()) set(pattern, value, Pointer("/set", pattern));
   for (std::size_t a = 0; a < axes.size(); ++a)
     for (std::size_t k = 0; k < axes[a].pointers.size(); ++k)
       set(axes[a].pointers[k], tasks[static_cast<std::size_t>(task)][a],
@@ -153,10 +150,15 @@ Study ParseStudy(const std::string& text, const std::string& path) {
   study.scene = GuardInput(path, "/scene", study.document["scene"], [&] { return LoadJsonFile(study.scene_file.string()); });
   if (study.scene.contains("ground_motions") && study.scene["ground_motions"].is_array())
     for (auto& g : study.scene["ground_motions"]) ResolveFiles(g, study.scene_file.parent_path());
+  study.scene_digest = fnv1aHex(study.scene.dump());
+  // "set" changes the base of every run, in order: the axes expand against its result.
   if (const json* set = r.optional("set")) {
     if (!set->is_object()) r.fail("set", "an object {\"<pointer>\": value, ...} applied to every run");
-    for (const auto& [pattern, value] : set->items())
-      (void)expandPointerPattern(study.scene, pattern, path, Pointer("/set", pattern));
+    for (const auto& [pattern, value] : set->items()) {
+      const std::string field = Pointer("/set", pattern);
+      for (const auto& at : expandPointerPattern(study.scene, pattern, path, field))
+        study.scene[at] = Resolved(value, at, study.folder);
+    }
   }
 
   // The axes.

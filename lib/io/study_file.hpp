@@ -43,7 +43,8 @@ struct Study {
   std::string text;                  // the study file's text
   nlohmann::json document;           // the parsed study
   std::filesystem::path scene_file;  // absolute
-  nlohmann::json scene;              // the base scene document (its record files made absolute)
+  nlohmann::json scene;              // the base scene document (its record files made absolute) with "set" applied
+  std::string scene_digest;          // of the base scene document as read, before "set"
   std::string mode;                  // "product", "runs" or "sample"
   std::vector<StudyAxis> axes;
   std::vector<std::vector<nlohmann::json>> tasks;  // per task, the value of each axis
@@ -56,7 +57,7 @@ struct Study {
   // Hex digests (FNV-1a 64) of the canonical study and base-scene documents: a resumed or
   // merged study must match both.
   [[nodiscard]] std::string studyHash() const;
-  [[nodiscard]] std::string sceneHash() const;
+  [[nodiscard]] std::string sceneHash() const { return scene_digest; }
 };
 
 // Reads a study file and its base scene document, expands every axis pointer

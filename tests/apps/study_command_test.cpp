@@ -19,6 +19,7 @@
 #include "lib/batch/study_runner.hpp"
 #include "lib/io/study_database.hpp"
 #include "tests/support/cli_test.hpp"
+#include "tests/support/study_results.hpp"
 
 namespace abut::cli {
 namespace {
@@ -44,15 +45,7 @@ class StudyCommandTest : public testing::CliTest {
     std::ofstream(path) << study.dump(2);
     return path;
   }
-  // The rows without wall times.
-  static std::vector<StudyRow> Timeless(const fs::path& db) {
-    const StudyDatabase d = StudyDatabase::OpenExisting(db);
-    std::size_t wall = 0;
-    while (d.columns()[wall].name != "wall_s") ++wall;
-    auto rows = d.rows();
-    for (auto& r : rows) r.values[wall] = r.values[wall + 1] = std::monostate{};  // wall_s, analysis_s
-    return rows;
-  }
+  static std::vector<StudyRow> Timeless(const fs::path& db) { return abut::testing::timelessRows(db); }
   // Runs the abut executable; the exit code (-signal when killed).
   static int Exe(const std::string& args) {
     const int status = std::system(fmt::format("{} {} > /dev/null 2>&1", ABUT_EXE, args).c_str());

@@ -17,6 +17,7 @@
 #include "lib/io/scene_file.hpp"
 #include "lib/io/study_merge.hpp"
 #include "lib/studies/run_peaks.hpp"
+#include "tests/support/study_results.hpp"
 
 namespace abut {
 namespace {
@@ -55,15 +56,7 @@ class StudyRunnerTest : public ::testing::Test {
     std::ostringstream log;
     return RunStudy(study, dir, {.jobs = jobs, .shard = shard, .shards = shards}, log);
   }
-  // The rows without the times (wall_s, analysis_s), which differ run to run.
-  static std::vector<StudyRow> Timeless(const fs::path& db) {
-    const StudyDatabase d = StudyDatabase::OpenExisting(db);
-    std::size_t wall = 0;
-    while (d.columns()[wall].name != "wall_s") ++wall;
-    auto rows = d.rows();
-    for (auto& r : rows) r.values[wall] = r.values[wall + 1] = std::monostate{};  // wall_s, analysis_s
-    return rows;
-  }
+  static std::vector<StudyRow> Timeless(const fs::path& db) { return abut::testing::timelessRows(db); }
   fs::path root_;
 };
 

@@ -143,7 +143,11 @@ TEST_F(StudyFileTest, HashesFollowTheContentNotTheLayout) {
   spaced["description"] = "same study, described";
   EXPECT_NE(Read(spaced).studyHash(), a.studyHash());
   EXPECT_EQ(Read(study).studyHash(), a.studyHash());
-  EXPECT_EQ(a.sceneHash(), fnv1aHex(a.scene.dump()));
+  json with_set = study;
+  with_set["set"] = {{"/analysis/dt", 0.002}};
+  EXPECT_EQ(Read(with_set).sceneHash(), a.sceneHash());  // the base scene's, not the study's changes
+  EXPECT_NE(Read(with_set).studyHash(), a.studyHash());
+  EXPECT_EQ(Read(with_set).scene["analysis"]["dt"], 0.002);
   EXPECT_EQ(fnv1aHex(""), "cbf29ce484222325");  // the FNV-1a 64 offset basis
   EXPECT_EQ(fnv1aHex("a"), "af63dc4c8601ec8c");  // published test vector
 }

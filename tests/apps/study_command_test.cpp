@@ -173,6 +173,22 @@ TEST_F(StudyCommandTest, MpiRanksGiveTheSameDatabaseAsThreads) {
   }
 }
 
+// The classic mismatch: a launcher that started 3 processes (here: its PMI_SIZE) for
+// an abut whose MPI sees a world of one. Every rank would run the whole study.
+TEST_F(StudyCommandTest, AWorldSizeThatDisagreesWithTheLauncherIsRefused) {
+  if (!mpiAvailable()) GTEST_SKIP() << "built without MPI (BadStudiesExitTwoNamingFileAndPointer covers that case)";
+  const fs::path log = root_ / "mismatch.log";
+  const int status = std::system(fmt::format("PMI_SIZE=3 {} study {} --out {} --no-progress > {} 2>&1", ABUT_EXE,
+                                             WriteStudy(0.2).string(), (root_ / "out").string(), log.string())
+                                     .c_str());
+  std::ifstream in(log);
+  const std::string text(std::istreambuf_iterator<char>(in), {});
+  EXPECT_EQ(WEXITSTATUS(status), 2) << text;
+  EXPECT_NE(text.find("PMI_SIZE"), std::string::npos) << text;
+  EXPECT_NE(text.find("MPI_COMM_WORLD has (1)"), std::string::npos) << text;
+  EXPECT_FALSE(fs::exists(root_ / "out"));
+}
+
 TEST_F(StudyCommandTest, BadStudiesExitTwoNamingFileAndPointer) {
   const fs::path study = root_ / "bad.json";
   std::ofstream(study) << json{{"format", "abut-study-1"},

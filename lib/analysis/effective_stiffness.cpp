@@ -1,7 +1,7 @@
 #include "lib/analysis/effective_stiffness.hpp"
 
 #include <atomic>
-#include <ctime>
+#include <chrono>
 
 #include <algorithm>
 
@@ -75,13 +75,14 @@ const EffectiveStiffness::Factor& EffectiveStiffness::factor(const integrators::
       if (it != cache_.begin()) cache_.splice(cache_.begin(), cache_, it);
       return *cache_.front();
     }
-  // Thread CPU time: the set-up share of a run (a transient analysis with a fixed
-  // dt factorizes a few times, at the start), reported apart from the stepping.
-  timespec t0{}, t1{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
+  // The set-up share of a run (a transient analysis with a fixed dt factorizes a
+  // few times, at the start), reported apart from the stepping. steady_clock, not
+  // the thread CPU clock: that is a system call (1.3 us on this VM), and a run with
+  // event location factorizes for every new sub-step (1131 times in 5000 steps of
+  // the paper scene), which made such runs 16 % slower.
+  const auto t0 = std::chrono::steady_clock::now();
   cache_.push_front(Build(c));
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
-  factorization_seconds_ += double(t1.tv_sec - t0.tv_sec) + 1e-9 * double(t1.tv_nsec - t0.tv_nsec);
+  factorization_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++factorizations_;
   while (static_cast<int>(cache_.size()) > options_.cache_capacity) cache_.pop_back();
   return *cache_.front();

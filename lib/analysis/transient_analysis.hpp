@@ -95,7 +95,7 @@ struct TransientStatistics {
   contact::LcpRescueCounts lcp_rescues;  // LCP solves rescued, per fallback method (trial steps included)
   long lcp_step_splits = 0;    // step halvings after an LCP no method solved
   int factorizations = 0;
-  double factorization_seconds = 0.0;  // thread CPU time of the factorizations (with Phi, W) [s]
+  double factorization_seconds = 0.0;  // wall time (steady clock) of the factorizations (with Phi, W) [s]
 };
 
 class TransientAnalysis final {

@@ -117,7 +117,7 @@ int RunMerge(const Args& args, std::ostream& out) {
 }
 
 void PrintOutcome(std::ostream& out, const std::string& file, const batch::StudyRunSummary& s, const std::string& workers) {
-  out << fmt::format("study {}: {} runs ({} failed){} in {:.2f} s on {}; {}\n", file, s.ran, s.failed,
+  out << fmt::format("study {}: {} runs ({} failed){} in {:.3f} s on {}; {}\n", file, s.ran, s.failed,
                      s.skipped > 0 ? fmt::format(", {} done before", s.skipped) : std::string(), s.wall_s, workers,
                      s.database.string());
 }

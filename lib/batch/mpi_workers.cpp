@@ -120,7 +120,8 @@ StudyRunSummary Worker(const Study& study) {
 // Rank 0's own worker thread: runs the tasks queued by the dispatcher, in order.
 class LocalWorker {
  public:
-  explicit LocalWorker(const Study& study) : runner_(study), thread_([this] { Loop(); }) {}
+  LocalWorker(const Study& study, CheckedScenes* checked)
+      : runner_(study, StudyTaskRunner::kCachedStructures, checked), thread_([this] { Loop(); }) {}
   ~LocalWorker() {
     {
       const std::lock_guard lock(mutex_);
@@ -195,11 +196,12 @@ StudyRunSummary Dispatcher(const Study& study, const std::filesystem::path& dir,
                            std::ostream& log, int ranks) {
   const auto start = std::chrono::steady_clock::now();
   StudyRunSummary summary;
+  CheckedScenes checked(study.taskCount());  // for the local worker's runs
   std::optional<StudyPlan> plan;
   std::optional<StudyDatabase> db;
   std::vector<std::int64_t> pending;
   try {
-    plan = PlanStudy(study, 1);
+    plan = PlanStudy(study, 1, &checked);
     PrepareStudyFolder(dir);
     summary.database = studyDatabasePath(dir, options.shard, options.shards);
     summary.csv = studyCsvPath(dir, options.shard, options.shards);
@@ -226,7 +228,7 @@ StudyRunSummary Dispatcher(const Study& study, const std::filesystem::path& dir,
   // Every worker (the ranks and the local thread) holds up to kInFlight tasks, so
   // that none waits for the dispatcher between two runs.
   constexpr int kInFlight = 2;
-  LocalWorker local(study);
+  LocalWorker local(study, &checked);
   int local_queued = 0;
   for (; local_queued < kInFlight && more(); ++local_queued) local.Give(pending[next++]);
   std::vector<int> queued(static_cast<std::size_t>(ranks), 0);  // per rank; -1 once stopped
@@ -262,8 +264,9 @@ StudyRunSummary Dispatcher(const Study& study, const std::filesystem::path& dir,
       progressed = true;
     }
     // Sleep rather than spin: on a machine with as many ranks as cores the
-    // dispatcher must not take a core from the workers.
-    if (!progressed) std::this_thread::sleep_for(std::chrono::microseconds(200));
+    // dispatcher shares rank 0's core with the local worker. Every worker holds
+    // kInFlight tasks, so half a millisecond of latency starves none of them.
+    if (!progressed) std::this_thread::sleep_for(std::chrono::microseconds(500));
   }
   if (options.progress) progress.Finish();
   summary.preparations = local.preparations();

@@ -26,7 +26,7 @@ StudyValue axisCell(const nlohmann::json& value, StudyColumn::Kind kind) {
   return value.dump();
 }
 
-StudyPlan PlanStudy(const Study& study, int jobs) {
+StudyPlan PlanStudy(const Study& study, int jobs, CheckedScenes* keep) {
   const auto n = static_cast<std::size_t>(study.taskCount());
   std::vector<std::vector<RunPeakColumn>> columns(n);
   std::vector<std::optional<InputError>> errors(n);
@@ -42,19 +42,20 @@ StudyPlan PlanStudy(const Study& study, int jobs) {
     for (std::size_t t; (t = next.fetch_add(1)) < n;) {
       const auto task = static_cast<std::int64_t>(t);
       try {
-        const nlohmann::json document = taskSceneDocument(study, task);
         const std::string variant = structuralVariantOf(study, task);
         auto known = models.find(variant);
         std::optional<Scene> scene;
-        if (known == models.end()) {
-          ParsedScene parsed = ParseSceneKeepingModel(document, taskSource(study, task), folder, &records);
+        const bool on_model = known != models.end();  // else the first of its variant: parsed with its model
+        if (!on_model) {
+          ParsedScene parsed = ParseSceneKeepingModel(taskSceneDocument(study, task), taskSource(study, task), folder, &records);
           known = models.emplace(variant, std::make_pair(parsed.model, structurePeakColumnsOf(parsed.scene.domain, parsed.scene.output.storey_peaks))).first;
           scene.emplace(std::move(parsed.scene));
         } else {
-          scene.emplace(ParseSceneOnModel(document, taskSource(study, task), folder, *known->second.first, &records));
+          scene.emplace(ParseSceneOnModel(taskSceneDocument(study, task, true), taskSource(study, task), folder, *known->second.first, &records));
         }
         columns[t] = known->second.second;
         for (auto& c : pairPeakColumnsOf(*scene)) columns[t].push_back(std::move(c));
+        if (keep != nullptr && on_model) keep->Keep(task, std::move(*scene));
       } catch (const InputError& e) {
         errors[t] = e;
       } catch (...) {

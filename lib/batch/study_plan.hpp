@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/batch/checked_scenes.hpp"
 #include "lib/io/study_database.hpp"
 #include "lib/io/study_file.hpp"
 
@@ -25,8 +26,9 @@ struct StudyPlan {
 
 // Parses every task's scene on `jobs` threads. An invalid task is an InputError
 // (the lowest such task, with the study file, the task's axis values and the scene
-// field), saying how many other tasks are invalid.
-[[nodiscard]] StudyPlan PlanStudy(const Study& study, int jobs);
+// field), saying how many other tasks are invalid. `keep` (optional) receives the
+// scenes parsed on a prepared model, for the runs (lib/batch/checked_scenes.hpp).
+[[nodiscard]] StudyPlan PlanStudy(const Study& study, int jobs, CheckedScenes* keep = nullptr);
 
 // The cell of an axis value (see above).
 [[nodiscard]] StudyValue axisCell(const nlohmann::json& value, StudyColumn::Kind kind);

@@ -57,7 +57,8 @@ void PrepareStudyFolder(const fs::path& dir) {
 StudyRunSummary RunStudy(const Study& study, const fs::path& dir, const StudyRunOptions& options, std::ostream& log) {
   const auto start = std::chrono::steady_clock::now();
   StudyRunSummary summary;
-  const StudyPlan plan = PlanStudy(study, options.jobs);
+  CheckedScenes checked(study.taskCount());  // parsed once: by the check, for the runs
+  const StudyPlan plan = PlanStudy(study, options.jobs, &checked);
   PrepareStudyFolder(dir);
   summary.database = studyDatabasePath(dir, options.shard, options.shards);
   summary.csv = studyCsvPath(dir, options.shard, options.shards);
@@ -76,7 +77,7 @@ StudyRunSummary RunStudy(const Study& study, const fs::path& dir, const StudyRun
     summary.failed += r.ok ? 0 : 1;
     if (options.progress) progress.Done(r.ok);
   };
-  const WorkerStatistics workers = RunOnThreads(study, pending, options.jobs, write);
+  const WorkerStatistics workers = RunOnThreads(study, pending, options.jobs, write, &checked);
   if (options.progress) progress.Finish();
   summary.preparations = workers.preparations;
   summary.reuses = workers.reuses;

@@ -5,6 +5,7 @@
 #include <exception>
 #include <set>
 
+#include "lib/core/errors.hpp"
 #include "lib/core/interrupt.hpp"
 #include "lib/io/scene_file.hpp"
 
@@ -14,14 +15,26 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// GuardSceneFile (lib/io/scene_file.hpp) with the task's source made only when an
+// error needs it (formatting the axis values is a noticeable part of a short run's set-up).
+template <class F>
+auto GuardTask(const Study& study, std::int64_t task, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    if (e.source() != "<api>") throw;
+    throw SceneFileError(e, taskSource(study, task));
+  }
+}
+
 }  // namespace
 
 std::string taskSource(const Study& study, std::int64_t task) {
   return study.file.string() + ", " + study.taskLabel(task);
 }
 
-nlohmann::json taskSceneDocument(const Study& study, std::int64_t task) {
-  nlohmann::json document = study.taskDocument(task);
+nlohmann::json taskSceneDocument(const Study& study, std::int64_t task, bool without_model) {
+  nlohmann::json document = without_model ? study.taskDocumentWithoutModel(task) : study.taskDocument(task);
   if (!document.contains("output") || !document["output"].is_object()) document["output"] = nlohmann::json::object();
   document["output"]["history"] = false;
   document["output"]["storeys"] = true;
@@ -66,34 +79,35 @@ std::string structuralKey(const nlohmann::json& scene_document) {
   return d.dump();
 }
 
-StudyTaskRunner::StudyTaskRunner(const Study& study, std::size_t cached_structures)
-    : study_(study), capacity_(std::max<std::size_t>(1, cached_structures)) {}
+StudyTaskRunner::StudyTaskRunner(const Study& study, std::size_t cached_structures, CheckedScenes* checked)
+    : study_(study), capacity_(std::max<std::size_t>(1, cached_structures)), checked_(checked) {}
 
 StudyTaskResult StudyTaskRunner::Run(std::int64_t task) {
   StudyTaskResult result;
   result.task = task;
   const auto start = std::chrono::steady_clock::now();
   try {
-    const std::string source = taskSource(study_, task);
-    const nlohmann::json document = taskSceneDocument(study_, task);
+    std::unique_ptr<Scene> checked = checked_ != nullptr ? checked_->Take(task) : nullptr;
     const fs::path folder = study_.scene_file.parent_path();
     const std::string variant = structuralVariantOf(study_, task);
     auto hit = std::find_if(cache_.begin(), cache_.end(), [&](const Prepared& p) { return p.variant == variant; });
     SceneResult r;
     if (hit == cache_.end()) {
-      ParsedScene parsed = ParseSceneKeepingModel(document, source, folder, &records_);
+      ParsedScene parsed = ParseSceneKeepingModel(taskSceneDocument(study_, task), taskSource(study_, task), folder, &records_);
       auto scene = std::make_unique<Scene>(std::move(parsed.scene));
-      auto prepared = GuardSceneFile(source, [&] { return std::make_unique<PreparedScene>(*scene); });
+      auto prepared = GuardTask(study_, task, [&] { return std::make_unique<PreparedScene>(*scene); });
       cache_.push_front({variant, std::move(scene), std::move(parsed.model), std::move(prepared)});
       if (cache_.size() > capacity_) cache_.pop_back();
       ++preparations_;
-      r = GuardSceneFile(source, [&] { return cache_.front().prepared->Run(); });
+      r = GuardTask(study_, task, [&] { return cache_.front().prepared->Run(); });
     } else {
       cache_.splice(cache_.begin(), cache_, hit);
       ++reuses_;
-      const Scene scene = ParseSceneOnModel(document, source, folder, *hit->model, &records_);
+      const Scene scene = checked != nullptr ? std::move(*checked)
+                                             : ParseSceneOnModel(taskSceneDocument(study_, task, true),
+                                                                 taskSource(study_, task), folder, *hit->model, &records_);
       const PreparedScene reused(*hit->prepared, scene);
-      r = GuardSceneFile(source, [&] { return reused.Run(); });
+      r = GuardTask(study_, task, [&] { return reused.Run(); });
     }
     result.peaks = runPeaksOf(r);
     result.analysis_s = r.cpu_seconds;

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/batch/checked_scenes.hpp"
 #include "lib/io/scene_file.hpp"
 #include "lib/io/study_file.hpp"
 #include "lib/scene/scene.hpp"
@@ -38,8 +39,9 @@ struct StudyTaskResult {
 // "study.json, task 5 (gap = 0.01)": the source of a task's messages.
 [[nodiscard]] std::string taskSource(const Study& study, std::int64_t task);
 // The task's scene document, with "output.history" switched off and
-// "output.storeys" on (studies record storey peaks, no histories).
-[[nodiscard]] nlohmann::json taskSceneDocument(const Study& study, std::int64_t task);
+// "output.storeys" on (studies record storey peaks, no histories); without the
+// model (Study::taskDocumentWithoutModel) for a parse on a prepared one.
+[[nodiscard]] nlohmann::json taskSceneDocument(const Study& study, std::int64_t task, bool without_model = false);
 
 // The scene of a task, parsed (InputError naming the study, the task and the scene
 // field). Studies record no histories: "output.history" is switched off.
@@ -61,7 +63,10 @@ struct StudyTaskResult {
 
 class StudyTaskRunner {
  public:
-  explicit StudyTaskRunner(const Study& study, std::size_t cached_structures = 4);
+  // `checked` (optional): the scenes the study's check kept (lib/batch/checked_scenes.hpp).
+  static constexpr std::size_t kCachedStructures = 4;
+  explicit StudyTaskRunner(const Study& study, std::size_t cached_structures = kCachedStructures,
+                           CheckedScenes* checked = nullptr);
   StudyTaskResult Run(std::int64_t task);
 
   [[nodiscard]] std::size_t preparations() const { return preparations_; }  // structures prepared afresh
@@ -78,6 +83,7 @@ class StudyTaskRunner {
   std::size_t capacity_;
   std::list<Prepared> cache_;  // most recently used first
   RecordCache records_;        // the record files' samples
+  CheckedScenes* checked_;
   std::size_t preparations_ = 0, reuses_ = 0;
 };
 

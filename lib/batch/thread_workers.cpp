@@ -12,7 +12,7 @@
 namespace abut::inline batch {
 
 WorkerStatistics RunOnThreads(const Study& study, const std::vector<std::int64_t>& tasks, int jobs,
-                              const std::function<void(StudyTaskResult&&)>& done) {
+                              const std::function<void(StudyTaskResult&&)>& done, CheckedScenes* checked) {
   const std::size_t n = tasks.size();
   const int workers = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(std::max(1, jobs)), std::max<std::size_t>(n, 1)));
   std::atomic<std::size_t> next{0};
@@ -24,7 +24,7 @@ WorkerStatistics RunOnThreads(const Study& study, const std::vector<std::int64_t
   WorkerStatistics statistics;
 
   const auto work = [&] {
-    StudyTaskRunner runner(study);
+    StudyTaskRunner runner(study, StudyTaskRunner::kCachedStructures, checked);
     try {
       for (std::size_t k; InterruptSignal() == 0 && (k = next.fetch_add(1)) < n;) {
         StudyTaskResult r = runner.Run(tasks[k]);

@@ -21,7 +21,8 @@ struct WorkerStatistics {
   std::size_t preparations = 0, reuses = 0;  // prepared structures made afresh / reused, summed over workers
 };
 
+// `checked` (optional): the scenes the study's check kept for the runs.
 WorkerStatistics RunOnThreads(const Study& study, const std::vector<std::int64_t>& tasks, int jobs,
-                              const std::function<void(StudyTaskResult&&)>& done);
+                              const std::function<void(StudyTaskResult&&)>& done, CheckedScenes* checked = nullptr);
 
 }  // namespace abut::batch

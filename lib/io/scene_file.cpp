@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <regex>
 #include <fmt/format.h>
 
@@ -101,7 +102,11 @@ PairSpec ReadPair(ObjectReader& r, const ModelNames& names) {
   return p;
 }
 
-void ReadInterfaces(ObjectReader& root, ModelNames& names, Scene& scene) {
+// Pair names share the id space of the model's names (docs/scene-format.md); they
+// are claimed beside `names`, not in a copy of them (a study parses thousands of
+// scenes on one model).
+void ReadInterfaces(ObjectReader& root, const ModelNames& names, Scene& scene) {
+  std::map<std::string, std::string> pair_names;  // name -> the pointer that defined it
   const json& interfaces = root.array("interfaces", kEmptyArray);
   for (std::size_t i = 0; i < interfaces.size(); ++i) {
     ObjectReader r(interfaces[i], root.source(), Pointer(root.pointer("interfaces"), i));
@@ -114,7 +119,11 @@ void ReadInterfaces(ObjectReader& root, ModelNames& names, Scene& scene) {
       PairSpec p = ReadPair(pr, names);
       // The runner's default name for an unnamed pair.
       const std::string name = p.name.empty() ? fmt::format("{}/{}", spec.name, j + 1) : p.name;
-      names.Claim(name, root.source(), Pointer(pr.pointer(), "name"));
+      const std::string pointer = Pointer(pr.pointer(), "name");
+      if (const auto model_id = names.ids.find(name); model_id != names.ids.end())
+        scene_file::FailIdTaken(name, root.source(), pointer, model_id->second);
+      if (const auto [it, added] = pair_names.emplace(name, pointer); !added)
+        scene_file::FailIdTaken(name, root.source(), pointer, it->second);
       spec.pairs.push_back(std::move(p));
     }
     r.Finish();
@@ -409,15 +418,15 @@ Scene ParseDocument(const json& document, const std::string& source, const std::
   if (const json* d = root.optional("description"))
     if (!d->is_string()) root.fail("description", "a string (free text)");
 
-  ModelNames names;
+  ModelNames read;
   if (model != nullptr) {
-    names = *model;
     (void)root.optional("sections");  // the caller vouches they equal the model's
     (void)root.optional("structures");
   } else {
-    names = scene_file::ReadModel(root, scene);
-    if (names_out != nullptr) *names_out = names;
+    read = scene_file::ReadModel(root, scene);
+    if (names_out != nullptr) *names_out = read;
   }
+  const ModelNames& names = model != nullptr ? *model : read;
   // The structures' own "damping" (read with the model) overrides the global one.
   if (root.has("damping")) {
     ObjectReader d = root.object("damping");

@@ -240,13 +240,17 @@ class StructureReader final : public elements::ElementContext {
 
 }  // namespace
 
+void FailIdTaken(const std::string& id, const std::string& source, const std::string& pointer,
+                 const std::string& taken_at) {
+  FailAt(source, pointer, id,
+         fmt::format("an id not used elsewhere (ids of nodes, slabs, elements and pairs are unique in the scene; "
+                     "this one is taken at {})",
+                     taken_at));
+}
+
 void ModelNames::Claim(const std::string& id, const std::string& source, const std::string& pointer) {
   const auto [it, added] = ids.emplace(id, pointer);
-  if (!added)
-    FailAt(source, pointer, id,
-           fmt::format("an id not used elsewhere (ids of nodes, slabs, elements and pairs are unique in the scene; "
-                       "this one is taken at {})",
-                       it->second));
+  if (!added) FailIdTaken(id, source, pointer, it->second);
 }
 
 ModelNames ReadModel(ObjectReader& root, Scene& scene) {

@@ -27,6 +27,10 @@ struct ModelNames {
   void Claim(const std::string& id, const std::string& source, const std::string& pointer);
 };
 
+// InputError(source, pointer, id): `id` is defined already, at `taken_at`.
+[[noreturn]] void FailIdTaken(const std::string& id, const std::string& source, const std::string& pointer,
+                              const std::string& taken_at);
+
 // Reads root["sections"] and root["structures"] into scene.domain (and
 // scene.structure_damping).
 ModelNames ReadModel(ObjectReader& root, Scene& scene);

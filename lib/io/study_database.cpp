@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -264,9 +265,9 @@ void AppendValue(std::string& out, const StudyValue& value) {
         } else if constexpr (std::is_same_v<T, std::string>) {
           AppendField(out, v);
         } else if constexpr (std::is_same_v<T, double>) {
+          // The shortest text that reads back to the same double (std::to_chars).
           char buffer[32];
-          std::snprintf(buffer, sizeof buffer, "%.17g", v);
-          out += buffer;
+          out.append(buffer, std::to_chars(buffer, buffer + sizeof buffer, v).ptr);
         } else {
           out += std::to_string(v);
         }
@@ -403,9 +404,7 @@ void StudyDatabase::InsertPrepared(const StudyRow& row) {
 void StudyDatabase::Insert(const StudyRow& row) {
   ABUT_ASSERT(insert_.has_value(), "insert into the closed database {}", path().string());
   CheckRow(row);
-  SqliteTransaction transaction(connection_);
-  InsertPrepared(row);
-  transaction.Commit();
+  InsertPrepared(row);  // one statement: its own transaction (autocommit), no BEGIN / COMMIT to parse
 }
 
 void StudyDatabase::InsertMany(const std::vector<StudyRow>& rows) {

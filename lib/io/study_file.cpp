@@ -109,25 +109,49 @@ std::string Study::taskLabel(std::int64_t task) const {
 
 std::string Study::studyHash() const { return fnv1aHex(document.dump()); }
 
-json Study::taskDocument(std::int64_t task) const {
-  ABUT_ASSERT(task >= 0 && task < taskCount(), "study task index out of range");
-  json doc = scene;
-  const auto set = [&](const std::string& pattern, const json& value, const std::string& field) {
-    for (const auto& at : expandPointerPattern(scene, pattern, file.string(), field)) {
-      // An earlier axis may have replaced the node this pointer goes into.
-      if (!doc.contains(at.parent_pointer()))
-        throw InputError(file.string(), field, pattern,
-                         fmt::format("a pointer that exists in the scene of {} (an earlier axis replaced its parent)",
-                                     taskLabel(task)));
-      doc[at] = Resolved(value, at, folder);
-    }
-  };
-  for (std::size_t a = 0; a < axes.size(); ++a)
-    for (std::size_t k = 0; k < axes[a].pointers.size(); ++k)
-      set(axes[a].pointers[k], tasks[static_cast<std::size_t>(task)][a],
-          axes[a].pointers.size() == 1 ? fmt::format("/axes/{}/pointer", a) : fmt::format("/axes/{}/pointer/{}", a, k));
+namespace {
+
+// Whether `at` points into the model ("sections", "structures").
+bool inModel(const json::json_pointer& at) {
+  const std::string p = at.to_string();
+  const auto under = [&](const std::string& key) { return p.rfind(key, 0) == 0 && (p.size() == key.size() || p[key.size()] == '/'); };
+  return under("/sections") || under("/structures");
+}
+
+// The base (with or without its model) with the task's values set at the targets
+// of each axis' patterns.
+json taskDocumentOf(const Study& study, std::int64_t task, bool without_model) {
+  ABUT_ASSERT(task >= 0 && task < study.taskCount(), "study task index out of range");
+  json doc = without_model ? study.scene_without_model : study.scene;
+  for (std::size_t a = 0; a < study.axes.size(); ++a) {
+    const StudyAxis& axis = study.axes[a];
+    const json& value = study.tasks[static_cast<std::size_t>(task)][a];
+    for (std::size_t k = 0; k < axis.pointers.size(); ++k)
+      for (const auto& at : axis.targets[k]) {
+        if (without_model && inModel(at)) continue;
+        // An earlier axis may have replaced the node this pointer goes into.
+        if (!doc.contains(at.parent_pointer()))
+          throw InputError(study.file.string(),
+                           axis.pointers.size() == 1 ? fmt::format("/axes/{}/pointer", a)
+                                                     : fmt::format("/axes/{}/pointer/{}", a, k),
+                           axis.pointers[k],
+                           fmt::format("a pointer that exists in the scene of {} (an earlier axis replaced its parent)",
+                                       study.taskLabel(task)));
+        doc[at] = Resolved(value, at, study.folder);
+        if (without_model && at.empty()) {
+          doc.erase("sections");
+          doc.erase("structures");
+        }
+      }
+  }
   return doc;
 }
+
+}  // namespace
+
+json Study::taskDocument(std::int64_t task) const { return taskDocumentOf(*this, task, false); }
+
+json Study::taskDocumentWithoutModel(std::int64_t task) const { return taskDocumentOf(*this, task, true); }
 
 Study ParseStudy(const std::string& text, const std::string& path) {
   Study study;
@@ -178,8 +202,9 @@ Study ParseStudy(const std::string& text, const std::string& path) {
       ar.fail("name", "a name no other axis has and not one of task, status, message, wall_s, analysis_s");
     axis.pointers = ReadPointers(ar, "pointer");
     for (std::size_t k = 0; k < axis.pointers.size(); ++k)
-      (void)expandPointerPattern(study.scene, axis.pointers[k], path,
-                                 axis.pointers.size() == 1 ? ar.pointer("pointer") : Pointer(ar.pointer("pointer"), k));
+      axis.targets.push_back(expandPointerPattern(
+          study.scene, axis.pointers[k], path,
+          axis.pointers.size() == 1 ? ar.pointer("pointer") : Pointer(ar.pointer("pointer"), k)));
     if (study.mode == "runs") {
       if (ar.has("values")) ar.fail("values", "no values: the study's \"runs\" list gives them");
     } else if (study.mode == "sample" && ar.has("range")) {
@@ -259,6 +284,9 @@ Study ParseStudy(const std::string& text, const std::string& path) {
     }
   }
   r.Finish();
+  study.scene_without_model = study.scene;
+  if (study.scene_without_model.is_object())
+    for (const char* key : {"sections", "structures"}) study.scene_without_model.erase(key);
   return study;
 }
 

@@ -32,6 +32,8 @@ inline const std::vector<std::string> kStudyReservedColumns = {"task", "status",
 struct StudyAxis {
   std::string name;                   // its column in the results
   std::vector<std::string> pointers;  // patterns into the scene
+  // Per pattern, the pointers it stands for in the base scene (expanded once).
+  std::vector<std::vector<nlohmann::json::json_pointer>> targets;
   std::vector<nlohmann::json> values; // product / sample over a discrete set (empty for a range or "runs")
   bool has_range = false;             // sample: uniform in [low, high]
   double low = 0.0, high = 0.0;
@@ -44,6 +46,7 @@ struct Study {
   nlohmann::json document;           // the parsed study
   std::filesystem::path scene_file;  // absolute
   nlohmann::json scene;              // the base scene document (its record files made absolute) with "set" applied
+  nlohmann::json scene_without_model;  // the same without "sections" and "structures"
   std::string scene_digest;          // of the base scene document as read, before "set"
   std::string mode;                  // "product", "runs" or "sample"
   std::vector<StudyAxis> axes;
@@ -54,6 +57,10 @@ struct Study {
   [[nodiscard]] std::string taskLabel(std::int64_t task) const;
   // The scene document of a task: the base with the task's values set (file names absolute).
   [[nodiscard]] nlohmann::json taskDocument(std::int64_t task) const;
+  // The same without "sections" and "structures" and the values set inside them:
+  // all that a parse on an already prepared model reads (ParseSceneOnModel), for a
+  // fraction of the copying.
+  [[nodiscard]] nlohmann::json taskDocumentWithoutModel(std::int64_t task) const;
   // Hex digests (FNV-1a 64) of the canonical study and base-scene documents: a resumed or
   // merged study must match both.
   [[nodiscard]] std::string studyHash() const;

@@ -195,7 +195,7 @@ PreparedScene::PreparedScene(const Scene& scene) : scene_(scene) {
     levels[static_cast<std::size_t>(scene.domain.slabStructure(SlabId(k)).value)].emplace_back(slab.masterPoint().z(),
                                                                                              slab.masterNode());
   }
-  storey_rows_.resize(ns);
+  std::vector<std::vector<StoreyRows>> storey_rows(ns);
   for (std::size_t s = 0; s < ns; ++s) {
     std::sort(levels[s].begin(), levels[s].end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     SparseVector below_x(n), below_y(n);
@@ -207,16 +207,21 @@ PreparedScene::PreparedScene(const Scene& scene) : scene_(scene) {
         const int i = DofIndex(ndof, d);
         return i >= 0 ? SparseVector(rows.row(i).transpose()) : SparseVector(n);
       };
-      StoreyRows st{z, z - below_z, {}, {}, row(Dof::kUx), row(Dof::kUy)};
+      const int level = static_cast<int>(storey_rows[s].size()) + 1;
+      StoreyRows st{z, z - below_z, {}, {}, row(Dof::kUx), row(Dof::kUy), {}};
+      int q = 0;
+      for (const char* quantity : {"drift_x", "drift_y", "acc_x", "acc_y"})
+        st.names[q++] = fmt::format("{}.storey{}.{}", model_.structures[s].name, level, quantity);
       if (!(st.height > 0.0))
         throw InputError("<api>", fmt::format("structure '{}'", model_.structures[s].name), fmt::format("{}", z),
                          "slabs at distinct heights above the structure's base (storey peaks)");
       st.drift_x = (st.ux - below_x) / st.height;
       st.drift_y = (st.uy - below_y) / st.height;
       below_x = st.ux, below_y = st.uy, below_z = z;
-      storey_rows_[s].push_back(std::move(st));
+      storey_rows[s].push_back(std::move(st));
     }
   }
+  storey_rows_ = std::make_shared<const std::vector<std::vector<StoreyRows>>>(std::move(storey_rows));
   for (const auto& rs : model_.structures) periods_.push_back(ModalAnalysis(model_, rs.id).periods);
   step_scales_ = std::make_shared<const StepSizeScales>(StepSizeScalesOf(*this, periods_));
 }
@@ -331,11 +336,15 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
       q.push_back(ResponseQuantity::InterfaceKinematics(column("pen", j), normal_columns[j],
                                                         iface.pair(PairId(j)).gap()));
   }
-  // Storey peaks: envelopes only (the history keeps its columns).
-  std::vector<ResponseQuantity> all = q;
-  const auto storey_name = [&](std::size_t s, int level, const char* quantity) {
-    return fmt::format("{}.storey{}.{}", model_.structures[s].name, level, quantity);
-  };
+  // The envelopes' quantities: q and, for the storey peaks, the storeys' (the
+  // history keeps q's columns; q is copied only when there is a history).
+  std::vector<ResponseQuantity> all;
+  if (scene_.output.record_history) {
+    result.history = std::make_unique<HistoryRecorder>(q, scene_.output.history_interval);
+    all = q;
+  } else {
+    all = std::move(q);
+  }
   if (scene_.output.storey_peaks) {
     Vector ground_x(scene_.ground.size()), ground_y(scene_.ground.size());
     for (std::size_t k = 0; k < scene_.ground.size(); ++k)
@@ -347,25 +356,20 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
         return row.dot(*s.a) + (s.ground_acceleration != nullptr ? ground.dot(*s.ground_acceleration) : 0.0);
       };
     };
-    for (std::size_t s = 0; s < storey_rows_.size(); ++s)
-      for (std::size_t k = 0; k < storey_rows_[s].size(); ++k) {
-        const auto& st = storey_rows_[s][k];
-        const int level = static_cast<int>(k) + 1;
-        all.push_back(ResponseQuantity::Linear(storey_name(s, level, "drift_x"), "-", st.drift_x));
-        all.push_back(ResponseQuantity::Linear(storey_name(s, level, "drift_y"), "-", st.drift_y));
-        all.push_back({storey_name(s, level, "acc_x"), "m/s^2", absolute(st.ux, ground_x)});
-        all.push_back({storey_name(s, level, "acc_y"), "m/s^2", absolute(st.uy, ground_y)});
+    for (const auto& structure : *storey_rows_)
+      for (const auto& st : structure) {
+        all.push_back(ResponseQuantity::Linear(st.names[0], "-", st.drift_x));
+        all.push_back(ResponseQuantity::Linear(st.names[1], "-", st.drift_y));
+        all.push_back({st.names[2], "m/s^2", absolute(st.ux, ground_x)});
+        all.push_back({st.names[3], "m/s^2", absolute(st.uy, ground_y)});
       }
   }
-  EnvelopeRecorder envelopes(all);
+  EnvelopeRecorder envelopes(std::move(all));
   PairTracker tracker(normal_columns);
   RecorderList recorders;
   recorders.Add(&envelopes);
   if (result.coupled) recorders.Add(&tracker);
-  if (scene_.output.record_history) {
-    result.history = std::make_unique<HistoryRecorder>(q, scene_.output.history_interval);
-    recorders.Add(result.history.get());
-  }
+  if (result.history) recorders.Add(result.history.get());
   if (extra != nullptr) recorders.Add(extra);
 
   auto integrator = integrators::makeIntegrator(spec.integrator, spec.integrator_options);
@@ -390,12 +394,10 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
     sr.mass = rs.total_mass;
     sr.periods = periods_[s];
     if (scene_.output.storey_peaks)
-      for (std::size_t k = 0; k < storey_rows_[s].size(); ++k) {
-        const int level = static_cast<int>(k) + 1;
-        StoreyResult st{level, storey_rows_[s][k].z, storey_rows_[s][k].height,
-                        envelopes[storey_name(s, level, "drift_x")], envelopes[storey_name(s, level, "drift_y")],
-                        envelopes[storey_name(s, level, "acc_x")], envelopes[storey_name(s, level, "acc_y")]};
-        sr.storeys.push_back(std::move(st));
+      for (std::size_t k = 0; k < (*storey_rows_)[s].size(); ++k) {
+        const StoreyRows& rows = (*storey_rows_)[s][k];
+        sr.storeys.push_back({static_cast<int>(k) + 1, rows.z, rows.height, envelopes[rows.names[0]],
+                              envelopes[rows.names[1]], envelopes[rows.names[2]], envelopes[rows.names[3]]});
       }
     result.structures.push_back(std::move(sr));
   }

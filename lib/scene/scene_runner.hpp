@@ -12,6 +12,7 @@
 // without any n-sized dense intermediate, so preparing a row of N buildings and
 // each recorded step cost O(N), not O(N^2) (issue 6, city blocks).
 #include <chrono>
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -114,8 +115,10 @@ class PreparedScene {
     double z = 0.0, height = 0.0;
     SparseVector drift_x, drift_y;  // (u_k - u_{k-1}) / height
     SparseVector ux, uy;            // the slab master's translations
+    std::array<std::string, 4> names;  // "<structure>.storey<k>." drift_x, drift_y, acc_x, acc_y
   };
-  std::vector<std::vector<StoreyRows>> storey_rows_;  // per structure, by level
+  // Per structure, by level; shared with the rebound copies (made once per structures).
+  std::shared_ptr<const std::vector<std::vector<StoreyRows>>> storey_rows_;
   std::vector<Vector> periods_;
   std::shared_ptr<const StepSizeScales> step_scales_;  // shared: PreparedScene stays copyable
 };

@@ -354,7 +354,7 @@ TEST_F(StudyDatabaseTest, CsvIsExact) {
       "0,0.01,3,1e-300,2.5,ok\n"
       "1,,,inf,100,\"two\nlines\"\n"
       "2,0.30000000000000004,-7,-0,,\"diverged at t = 1.5 s, pair \"\"A-B\"\"\"\n"
-      "3,1e+21,0,4.9406564584124654e-324,-1,\"\"\n"
+      "3,1e+21,0,5e-324,-1,\"\"\n"
       "4,0.5,1,2,3,\n";
   EXPECT_EQ(db.csv(), expected);
   const fs::path csv = dir_ / "out" / "study.csv";
@@ -365,7 +365,7 @@ TEST_F(StudyDatabaseTest, CsvIsExact) {
   text << in.rdbuf();
   EXPECT_EQ(text.str(), expected);
   EXPECT_EQ(std::distance(fs::directory_iterator(csv.parent_path()), fs::directory_iterator()), 1);  // no temp left
-  // %.17g reads back to the same double.
+  // The CSV's numbers read back to the same double.
   for (const double x : {0.1 + 0.2, 1e-300, 5e-324, 1.0 / 3.0, -2.0 / 7.0e200}) {
     StudyDatabase one = StudyDatabase::Open(dir_ / "one.sqlite", id, {{"x", Kind::kReal}});
     one.Insert({0, {x}});

@@ -180,5 +180,29 @@ TEST_F(StudyFileTest, BadStudiesNameTheFieldAndValue) {
   EXPECT_EQ(Error({{"axes", {axis}}, {"set", {{"/nowhere/x", 1}}}}).field(), "/set/~1nowhere~1x");
 }
 
+// A parse on a prepared model reads everything but the model: the task document
+// without it is the full one less "sections" and "structures", for axes inside and
+// outside the model and for an axis that replaces the whole scene.
+TEST_F(StudyFileTest, TaskDocumentWithoutModelIsTheFullOneLessTheModel) {
+  const Study s = Read({{"axes",
+                         {{{"name", "mass"}, {"pointer", "/structures/*/nodes/1/mass/0"}, {"values", {50.0, 100.0}}},
+                          {{"name", "gap"}, {"pointer", "/interfaces/*/pairs/*/gap"}, {"values", {0.0, 0.01}}},
+                          {{"name", "dt"}, {"pointer", "/analysis/dt"}, {"values", {1e-3, 5e-4}}}}}});
+  ASSERT_EQ(s.taskCount(), 8);
+  for (std::int64_t t = 0; t < s.taskCount(); ++t) {
+    json full = s.taskDocument(t);
+    ASSERT_TRUE(full.contains("structures"));
+    full.erase("structures");
+    EXPECT_EQ(s.taskDocumentWithoutModel(t), full) << "task " << t;
+  }
+  json whole = s.scene;
+  whole["name"] = "replaced";
+  const Study w = Read({{"axes", {{{"name", "scene"}, {"pointer", ""}, {"values", {whole}}}}}});
+  json expected = w.taskDocument(0);
+  expected.erase("structures");
+  EXPECT_EQ(w.taskDocumentWithoutModel(0), expected);
+  EXPECT_EQ(w.taskDocumentWithoutModel(0).at("name"), "replaced");
+}
+
 }  // namespace
 }  // namespace abut

@@ -23,11 +23,11 @@ void InstallSignalHandlers() {
 
 int main(int argc, char** argv) {
   InstallSignalHandlers();
-  const int code = abut::cli::runMain(abut::cli::Args(argv + 1, argv + argc), std::cout, std::cerr);
+  const int code = abut::cli::RunMain(abut::cli::Args(argv + 1, argv + argc), std::cout, std::cerr);
   // A signal after the output was committed: the files are complete, but the
   // caller asked to stop, so say so and exit as interrupted.
-  if (const int s = abut::InterruptSignal(); s != 0 && code == 0) {
-    std::cerr << "abut: interrupted by " << abut::SignalName(s) << " after the output was written\n";
+  if (const int s = abut::interruptSignal(); s != 0 && code == 0) {
+    std::cerr << "abut: interrupted by " << abut::signalName(s) << " after the output was written\n";
     return 128 + s;
   }
   return code;

@@ -45,7 +45,7 @@ bool ActiveSetCache::Try(const Matrix& M, const Vector& q, double tolerance, Lcp
     }
   }
   sol.status = LcpStatus::kSolved;
-  validateLcpSolution(M, q, tolerance, sol);
+  ValidateLcpSolution(M, q, tolerance, sol);
   if (!sol.solved()) return false;
   sol.iterations = 0;
   // The basis is the set, zero-valued basic variables included (the warm start).

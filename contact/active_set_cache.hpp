@@ -7,7 +7,7 @@
 //     M_AA v_A = -q_A,   v = 0 off A
 // with the LU of M_AA (factored once per set, kept while the set is unchanged),
 // and accepts v only if v_A >= 0 and the answer then passes
-// validateLcpSolution() (contact/lcp_solver.hpp) -- the same residual and
+// ValidateLcpSolution() (contact/lcp_solver.hpp) -- the same residual and
 // complementarity check every solver's answer goes through -- with the
 // solver's tolerance. An accepted answer is therefore a solution of LCP(M, q)
 // exactly as a solver's would be (the same one when M is a P-matrix); a

@@ -51,7 +51,7 @@ ContactProblem::ContactProblem(ContactProblem&&) noexcept = default;
 
 // ---- one LCP
 
-void ContactProblem::solveSet(double time, const Vector& z_hat, const Matrix& W, const LcpSolver& solver,
+void ContactProblem::SolveSet(double time, const Vector& z_hat, const Matrix& W, const LcpSolver& solver,
                               const RateMap* rate) {
   Workspace& ws = *ws_;
   ws.r.setZero(interface_.numColumns());
@@ -87,7 +87,7 @@ void ContactProblem::CheckUniqueness(double time, const Matrix& W, bool rebuilt)
                 ws.lcp.normalVariables().size());
   if (ws.check.verdict != PMatrixCheck::kNotP) return;
   const int enumerate = options_.continue_on_non_p ? 0 : options_.fallback.enumeration_max_order;
-  NotPMatrixInfo info = diagnoseNotP(interface_, ws.lcp, W, ws.check, enumerate);
+  NotPMatrixInfo info = DiagnoseNotP(interface_, ws.lcp, W, ws.check, enumerate);
   result_.critical_pair = info.pair;
   if (!options_.continue_on_non_p) throw NotPMatrixError(time, std::move(info));
   log().warn("t = {:.6g} s: LCP not a P-matrix, continuing with the solver's answer: pair '{}': 1 - w k_s = {:.6g} "
@@ -230,7 +230,7 @@ void ContactProblem::SolveScreened(double time, const Vector& z_hat, const Matri
                                    const RateMap* rate) {
   Workspace& ws = *ws_;
   for (;;) {
-    solveSet(time, z_hat, W, solver, rate);
+    SolveSet(time, z_hat, W, solver, rate);
     ws.z = z_hat;
     ws.z.noalias() -= W * ws.r;
     bool added = false;
@@ -294,7 +294,7 @@ void ContactProblem::FinishPairs(const Matrix& W) {
     if (pr.in_lcp) ++result.pairs_in_lcp;
     // s = z_T - C_T q_T: the stick equation (q_T = 0 when open: the slip follows z_T).
     if (const auto* tl = pair.tangentialLaw()) pr.slip = pr.z_t - tl->stickCompliance() * pr.q_t;
-    setPairTrialState(pair, pr.penetration, pr.slip);
+    SetPairTrialState(pair, pr.penetration, pr.slip);
     pr.status = classifyPair(pair, pr.penetration, pr.p, pr.slip, options_.status_tolerance);
     result.status[static_cast<size_t>(j)] = pr.status;
   }

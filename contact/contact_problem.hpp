@@ -97,7 +97,7 @@
 // Solving (contact/lcp_fallback_chain.hpp): the active set of the last solution
 // first (below), then the configured solver, then -- when it fails and
 // Options::fallback.enabled (default) -- the other pivoting methods and complete
-// enumeration; every answer passes the same validation (validateLcpSolution).
+// enumeration; every answer passes the same validation (ValidateLcpSolution).
 // Result::rescues counts the LCPs a fallback solved. When nothing solves it,
 // LcpNotSolvedError (a DivergenceError) names the order, the pairs in the LCP by
 // name and every method's status; lib/transient_analysis.hpp may then split
@@ -240,7 +240,7 @@ class ContactProblem {
   void FinishPairs(const Matrix& W);
   // Solves the LCP of the pairs flagged in ws.in_lcp (ws.damped: with damping);
   // the global forces go to ws.r.
-  void solveSet(double time, const Vector& z_hat, const Matrix& W, const LcpSolver& solver, const RateMap* rate);
+  void SolveSet(double time, const Vector& z_hat, const Matrix& W, const LcpSolver& solver, const RateMap* rate);
   void CheckUniqueness(double time, const Matrix& W, bool rebuilt);
   void SolveLcp(double time, const LcpSolver& solver);
   void SetWarmStart();

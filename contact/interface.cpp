@@ -31,7 +31,7 @@ Interface::Interface(std::string name, int ndof) : name_(std::move(name)), ndof_
   if (ndof <= 0) throw InputError("<api>", fmt::format("interface {}: ndof", name_), fmt::format("{}", ndof), "> 0");
 }
 
-PairId Interface::addPair(std::string name, const SparseVector& b_n, const SparseMatrix& b_t, double gap,
+PairId Interface::AddPair(std::string name, const SparseVector& b_n, const SparseMatrix& b_t, double gap,
                           std::unique_ptr<materials::NormalLaw> normal,
                           std::unique_ptr<materials::TangentialLaw> tangential) {
   const auto field = [&](const char* what) { return fmt::format("interface {}: pair {}.{}", name_, name, what); };
@@ -69,39 +69,39 @@ PairId Interface::addPair(std::string name, const SparseVector& b_n, const Spars
   return PairId(numPairs() - 1);
 }
 
-PairId Interface::addPair(std::string name, const Vector& b_n, const Matrix& b_t, double gap,
+PairId Interface::AddPair(std::string name, const Vector& b_n, const Matrix& b_t, double gap,
                           std::unique_ptr<materials::NormalLaw> normal,
                           std::unique_ptr<materials::TangentialLaw> tangential) {
   // sparseView() drops the exact zeros only: non-finite entries reach the checks.
-  return addPair(std::move(name), SparseVector(b_n.sparseView()), SparseMatrix(b_t.sparseView()), gap,
+  return AddPair(std::move(name), SparseVector(b_n.sparseView()), SparseMatrix(b_t.sparseView()), gap,
                  std::move(normal), std::move(tangential));
 }
 
-PairId Interface::addPair(std::string name, const SparseVector& b_n, double gap,
+PairId Interface::AddPair(std::string name, const SparseVector& b_n, double gap,
                           std::unique_ptr<materials::NormalLaw> normal) {
-  return addPair(std::move(name), b_n, SparseMatrix(ndof_, 0), gap, std::move(normal), nullptr);
+  return AddPair(std::move(name), b_n, SparseMatrix(ndof_, 0), gap, std::move(normal), nullptr);
 }
 
-PairId Interface::addPair(std::string name, const Vector& b_n, double gap, std::unique_ptr<materials::NormalLaw> normal) {
-  return addPair(std::move(name), b_n, Matrix(ndof_, 0), gap, std::move(normal), nullptr);
+PairId Interface::AddPair(std::string name, const Vector& b_n, double gap, std::unique_ptr<materials::NormalLaw> normal) {
+  return AddPair(std::move(name), b_n, Matrix(ndof_, 0), gap, std::move(normal), nullptr);
 }
 
-void Interface::check(PairId id) const {
+void Interface::Check(PairId id) const {
   if (id.value < 0 || id.value >= numPairs())
     throw InputError("<api>", fmt::format("interface {}: pair id", name_), fmt::format("{}", id.value),
                      fmt::format("0..{}", numPairs() - 1));
 }
 
 ContactPair& Interface::pair(PairId id) {
-  check(id);
+  Check(id);
   return pairs_[static_cast<size_t>(id.value)];
 }
 const ContactPair& Interface::pair(PairId id) const {
-  check(id);
+  Check(id);
   return pairs_[static_cast<size_t>(id.value)];
 }
 int Interface::column(PairId id) const {
-  check(id);
+  Check(id);
   return columns_[static_cast<size_t>(id.value)];
 }
 

@@ -29,7 +29,7 @@
 // bodies it joins, e.g. 4 of a city block's thousands), so an interface of P
 // pairs holds O(sum of the rows' nonzeros) numbers, B is assembled from them
 // directly, and z = B^T u, -B r cost O(nnz(B)). Entries that are exactly zero are
-// never stored. The dense addPair overloads are kept for small models and tests;
+// never stored. The dense AddPair overloads are kept for small models and tests;
 // they drop the exact zeros of the given rows.
 #include <memory>
 #include <string>
@@ -44,7 +44,7 @@ namespace abut::contact {
 
 class ContactPair {
  public:
-  // b_n: ndof, b_t: ndof x n_t (exact zeros already dropped by Interface::addPair).
+  // b_n: ndof, b_t: ndof x n_t (exact zeros already dropped by Interface::AddPair).
   ContactPair(std::string name, SparseVector b_n, SparseMatrix b_t, double gap,
               std::unique_ptr<materials::NormalLaw> normal, std::unique_ptr<materials::TangentialLaw> tangential);
 
@@ -81,13 +81,13 @@ class Interface {
   // not ndof x {0,1,2} or non-finite, a non-finite gap, a null normal law, a
   // tangential law missing when n_t > 0 (or given when n_t = 0) or with another
   // number of tangents. Cost O(nonzeros of the rows) (O(ndof) for the dense overloads).
-  PairId addPair(std::string name, const SparseVector& b_n, const SparseMatrix& b_t, double gap,
+  PairId AddPair(std::string name, const SparseVector& b_n, const SparseMatrix& b_t, double gap,
                  std::unique_ptr<materials::NormalLaw> normal, std::unique_ptr<materials::TangentialLaw> tangential);
-  PairId addPair(std::string name, const Vector& b_n, const Matrix& b_t, double gap,
+  PairId AddPair(std::string name, const Vector& b_n, const Matrix& b_t, double gap,
                  std::unique_ptr<materials::NormalLaw> normal, std::unique_ptr<materials::TangentialLaw> tangential);
   // Frictionless pair without tangential rows.
-  PairId addPair(std::string name, const SparseVector& b_n, double gap, std::unique_ptr<materials::NormalLaw> normal);
-  PairId addPair(std::string name, const Vector& b_n, double gap, std::unique_ptr<materials::NormalLaw> normal);
+  PairId AddPair(std::string name, const SparseVector& b_n, double gap, std::unique_ptr<materials::NormalLaw> normal);
+  PairId AddPair(std::string name, const Vector& b_n, double gap, std::unique_ptr<materials::NormalLaw> normal);
 
   [[nodiscard]] const std::string& name() const { return name_; }
   [[nodiscard]] int ndof() const { return ndof_; }
@@ -114,7 +114,7 @@ class Interface {
   [[nodiscard]] Vector nodalForces(const Vector& r) const;
 
  private:
-  void check(PairId id) const;
+  void Check(PairId id) const;
   std::string name_;
   int ndof_;
   int num_columns_ = 0;

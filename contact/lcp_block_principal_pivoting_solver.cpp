@@ -18,8 +18,8 @@ struct BppScratch {
   std::vector<char> in, previous;  // membership of alpha, and of the previous alpha
   std::vector<int> infeasible;
   std::vector<bool> guess;
-  void reserve(Eigen::Index n) {
-    dense.reserve(n);
+  void Reserve(Eigen::Index n) {
+    dense.Reserve(n);
     if (v.size() < n) {
       v.resize(n);
       w.resize(n);
@@ -37,14 +37,14 @@ BlockPrincipalPivotingSolver::BlockPrincipalPivotingSolver() : BlockPrincipalPiv
 std::unique_ptr<LcpSolver> BlockPrincipalPivotingSolver::FromParameters(Parameters& p) {
   Options o;
   o.tolerance = p.number("tolerance", o.tolerance);
-  p.check(o.tolerance > 0.0, "tolerance", "a residual tolerance > 0");
+  p.Check(o.tolerance > 0.0, "tolerance", "a residual tolerance > 0");
   o.max_iterations = p.integer("max_iterations", o.max_iterations);
-  p.check(o.max_iterations >= 1, "max_iterations", "an iteration limit >= 1");
+  p.Check(o.max_iterations >= 1, "max_iterations", "an iteration limit >= 1");
   o.max_block_tries = p.integer("max_block_tries", o.max_block_tries);
-  p.check(o.max_block_tries >= 0, "max_block_tries", "an integer >= 0");
+  p.Check(o.max_block_tries >= 0, "max_block_tries", "an integer >= 0");
   o.murty_fallback = p.boolean("murty_fallback", o.murty_fallback);
   o.pivot_tolerance = p.number("pivot_tolerance", o.pivot_tolerance);
-  p.check(o.pivot_tolerance >= 0.0 && o.pivot_tolerance <= 1e-3, "pivot_tolerance", "a relative pivot threshold in [0, 1e-3]");
+  p.Check(o.pivot_tolerance >= 0.0 && o.pivot_tolerance <= 1e-3, "pivot_tolerance", "a relative pivot threshold in [0, 1e-3]");
   return std::make_unique<BlockPrincipalPivotingSolver>(o);
 }
 
@@ -63,14 +63,14 @@ namespace {
 // v on the basis alpha = {i : s.in[i]} (M_aa v_a = -q_a, v = 0 elsewhere); false
 // for a singular or negative-determinant M_aa (status in `bad`). k = |alpha|.
 template <class V>
-bool solveBasis(const Matrix& M, const Vector& q, BppScratch& s, int n, double pivot_tolerance, V& v, int& k,
+bool SolveBasis(const Matrix& M, const Vector& q, BppScratch& s, int n, double pivot_tolerance, V& v, int& k,
                 LcpStatus& bad) {
   k = 0;
   for (int i = 0; i < n; ++i)
     if (s.in[static_cast<size_t>(i)]) s.dense.index[k++] = i;
   v.setZero();
   if (k == 0) return true;
-  const detail::LuInfo info = detail::solvePrincipal(M, q, s.dense, k, pivot_tolerance);
+  const detail::LuInfo info = detail::SolvePrincipal(M, q, s.dense, k, pivot_tolerance);
   if (info.singular || info.det_sign < 0) {
     bad = info.singular ? LcpStatus::kSingularPivot : LcpStatus::kNotPMatrix;
     return false;
@@ -81,7 +81,7 @@ bool solveBasis(const Matrix& M, const Vector& q, BppScratch& s, int n, double p
 
 // The indices whose basic value (v on alpha, w off it) is below -feasible (or NaN).
 template <class V>
-void collectInfeasible(BppScratch& s, const V& v, const V& w, int n, double feasible) {
+void CollectInfeasible(BppScratch& s, const V& v, const V& w, int n, double feasible) {
   s.infeasible.clear();
   for (int i = 0; i < n; ++i) {
     const double x = s.in[static_cast<size_t>(i)] ? v[i] : w[i];
@@ -95,7 +95,7 @@ void BlockPrincipalPivotingSolver::DoSolve(const Matrix& M, const Vector& q, con
                                            LcpResult& result) const {
   const int n = static_cast<int>(q.size());
   thread_local BppScratch s;
-  s.reserve(n);
+  s.Reserve(n);
   auto v = s.v.head(n);
   auto w = s.w.head(n);
   const double threshold = options_.tolerance * (1.0 + q.lpNorm<Eigen::Infinity>());
@@ -113,7 +113,7 @@ void BlockPrincipalPivotingSolver::DoSolve(const Matrix& M, const Vector& q, con
     ++result.iterations;
     int k = 0;
     LcpStatus bad_status = LcpStatus::kSingularPivot;
-    const bool bad_basis = !solveBasis(M, q, s, n, options_.pivot_tolerance, v, k, bad_status);
+    const bool bad_basis = !SolveBasis(M, q, s, n, options_.pivot_tolerance, v, k, bad_status);
     if (bad_basis) {
       if (result.iterations == 1 && k > 0 && !warm_start.empty()) {
         std::fill(s.in.begin(), s.in.begin() + n, 0);  // a useless warm start: start cold
@@ -134,7 +134,7 @@ void BlockPrincipalPivotingSolver::DoSolve(const Matrix& M, const Vector& q, con
     }
     w.noalias() = M * v;
     w += q;
-    collectInfeasible(s, v, w, n, feasible);
+    CollectInfeasible(s, v, w, n, feasible);
     const int ninf = static_cast<int>(s.infeasible.size());
     if (ninf == 0) {
       status = LcpStatus::kSolved;
@@ -176,7 +176,7 @@ void BlockPrincipalPivotingSolver::DoSolve(const Matrix& M, const Vector& q, con
   for (int i = 0; i < n; ++i) result.v[i] = std::max(0.0, v[i]);
   result.status = status;
   if (status == LcpStatus::kSolved)
-    detail::polishOnSupport(M, q, result.v, threshold, s.dense, s.polish_w, detail::kDefaultPivotTolerance);
+    detail::PolishOnSupport(M, q, result.v, threshold, s.dense, s.polish_w, detail::kDefaultPivotTolerance);
 }
 
 }  // namespace abut::contact

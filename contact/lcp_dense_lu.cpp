@@ -35,7 +35,7 @@ void exchangePivotSmall(double* T, Eigen::Index ld, int rows, int cols, int r, i
 }
 }  // namespace
 
-ABUT_KERNEL_CLONES void exchangePivot(double* T, Eigen::Index ld, int rows, int cols, int r, int c) {
+ABUT_KERNEL_CLONES void ExchangePivot(double* T, Eigen::Index ld, int rows, int cols, int r, int c) {
   if (rows <= 4) {
     exchangePivotSmall(T, ld, rows, cols, r, c);
     return;
@@ -55,7 +55,7 @@ ABUT_KERNEL_CLONES void exchangePivot(double* T, Eigen::Index ld, int rows, int 
   pc[r] = inv;
 }
 
-LuInfo luFactor(Eigen::Ref<Matrix> A, Eigen::Ref<Eigen::VectorXi> perm, double pivot_tolerance) {
+LuInfo LuFactor(Eigen::Ref<Matrix> A, Eigen::Ref<Eigen::VectorXi> perm, double pivot_tolerance) {
   LuInfo info;
   const Eigen::Index k = A.rows();
   const double scale = A.cwiseAbs().maxCoeff();
@@ -84,7 +84,7 @@ LuInfo luFactor(Eigen::Ref<Matrix> A, Eigen::Ref<Eigen::VectorXi> perm, double p
   return info;
 }
 
-void luSolve(const Eigen::Ref<const Matrix>& LU, const Eigen::Ref<const Eigen::VectorXi>& perm, Eigen::Ref<Vector> b) {
+void LuSolve(const Eigen::Ref<const Matrix>& LU, const Eigen::Ref<const Eigen::VectorXi>& perm, Eigen::Ref<Vector> b) {
   const Eigen::Index k = LU.rows();
   for (Eigen::Index j = 0; j < k; ++j)
     if (perm[j] != j) std::swap(b[j], b[perm[j]]);
@@ -92,36 +92,36 @@ void luSolve(const Eigen::Ref<const Matrix>& LU, const Eigen::Ref<const Eigen::V
   LU.triangularView<Eigen::Upper>().solveInPlace(b);
 }
 
-LuInfo solvePrincipal(const Matrix& M, const Vector& q, DenseScratch& s, int k, double pivot_tolerance) {
+LuInfo SolvePrincipal(const Matrix& M, const Vector& q, DenseScratch& s, int k, double pivot_tolerance) {
   auto A = s.A.topLeftCorner(k, k);
   for (int c = 0; c < k; ++c) {
     const int jc = s.index[c];
     for (int r = 0; r < k; ++r) A(r, c) = M(s.index[r], jc);
   }
   for (int r = 0; r < k; ++r) s.b[r] = -q[s.index[r]];
-  const LuInfo info = luFactor(A, s.perm.head(k), pivot_tolerance);
-  if (!info.singular) luSolve(A, s.perm.head(k), s.b.head(k));
+  const LuInfo info = LuFactor(A, s.perm.head(k), pivot_tolerance);
+  if (!info.singular) LuSolve(A, s.perm.head(k), s.b.head(k));
   return info;
 }
 
-double polishOnSupport(const Matrix& M, const Vector& q, Vector& v, double threshold, DenseScratch& s,
+double PolishOnSupport(const Matrix& M, const Vector& q, Vector& v, double threshold, DenseScratch& s,
                        Vector& w_scratch, double pivot_tolerance) {
   const Eigen::Index n = q.size();
-  s.reserve(n);
+  s.Reserve(n);
   w_scratch.resize(n);
-  affine(M, q, v, w_scratch);
+  Affine(M, q, v, w_scratch);
   const double before = complementarityResidual(v, w_scratch);
   if (before <= threshold) return before;
   int k = 0;
   for (Eigen::Index i = 0; i < n; ++i)
     if (v[i] > 0) s.index[k++] = static_cast<int>(i);
   if (k == 0) return before;
-  const LuInfo info = solvePrincipal(M, q, s, k, pivot_tolerance);
+  const LuInfo info = SolvePrincipal(M, q, s, k, pivot_tolerance);
   if (info.singular || !s.b.head(k).allFinite()) return before;
   // Rare path (only when a pivoting answer misses the tolerance): a temporary is fine.
   Vector full = Vector::Zero(n);
   for (int r = 0; r < k; ++r) full[s.index[r]] = std::max(0.0, s.b[r]);
-  affine(M, q, full, w_scratch);
+  Affine(M, q, full, w_scratch);
   const double after = complementarityResidual(full, w_scratch);
   if (after < before) {
     v = full;

@@ -17,7 +17,7 @@ namespace abut::contact::detail {
 constexpr double kDefaultPivotTolerance = 4.0 * 2.220446049250313e-16;
 
 // y += a x on raw columns (no aliasing, so the loop vectorises).
-inline void axpy(double a, const double* __restrict x, double* __restrict y, Eigen::Index n) {
+inline void Axpy(double a, const double* __restrict x, double* __restrict y, Eigen::Index n) {
   for (Eigen::Index i = 0; i < n; ++i) y[i] += a * x[i];
 }
 
@@ -28,14 +28,14 @@ inline void axpy(double a, const double* __restrict x, double* __restrict y, Eig
 //   T(i, c) = -T(i, c) / p           (i != r),           T(r, c) = 1 / p.
 // Columns with T(r, j) = 0 are skipped. Compiled also for AVX2 and picked at run
 // time where the CPU has it (it is the inner loop of Lemke and Murty).
-void exchangePivot(double* T, Eigen::Index ld, int rows, int cols, int r, int c);
+void ExchangePivot(double* T, Eigen::Index ld, int rows, int cols, int r, int c);
 
 // w = M v + q by columns, skipping v_j = 0 (most of v, in contact problems).
-inline void affine(const Matrix& M, const Vector& q, const Vector& v, Vector& w) {
+inline void Affine(const Matrix& M, const Vector& q, const Vector& v, Vector& w) {
   w = q;
   const Eigen::Index n = q.size();
   for (Eigen::Index j = 0; j < n; ++j)
-    if (v[j] != 0.0) axpy(v[j], M.data() + j * M.rows(), w.data(), n);
+    if (v[j] != 0.0) Axpy(v[j], M.data() + j * M.rows(), w.data(), n);
 }
 
 // Grow-only workspace: capacity() >= every size used so far.
@@ -44,7 +44,7 @@ struct DenseScratch {
   Vector b;               // right-hand side / solution
   Eigen::VectorXi perm;   // row interchanges of the LU
   Eigen::VectorXi index;  // the subset alpha
-  void reserve(Eigen::Index n) {
+  void Reserve(Eigen::Index n) {
     if (A.rows() < n) {
       A.resize(n, n);
       b.resize(n);
@@ -61,21 +61,21 @@ struct LuInfo {
 
 // In-place LU with partial pivoting of the k x k matrix A (k = A.rows()); perm[j]
 // is the row swapped with row j at step j.
-LuInfo luFactor(Eigen::Ref<Matrix> A, Eigen::Ref<Eigen::VectorXi> perm, double pivot_tolerance);
+LuInfo LuFactor(Eigen::Ref<Matrix> A, Eigen::Ref<Eigen::VectorXi> perm, double pivot_tolerance);
 
-// Solves A x = b in place with the factors of luFactor.
-void luSolve(const Eigen::Ref<const Matrix>& LU, const Eigen::Ref<const Eigen::VectorXi>& perm, Eigen::Ref<Vector> b);
+// Solves A x = b in place with the factors of LuFactor.
+void LuSolve(const Eigen::Ref<const Matrix>& LU, const Eigen::Ref<const Eigen::VectorXi>& perm, Eigen::Ref<Vector> b);
 
 // Solves M(alpha, alpha) x = -q(alpha) for alpha = s.index.head(k); x is left in
 // s.b.head(k). Returns the LU information (x is undefined when singular).
-LuInfo solvePrincipal(const Matrix& M, const Vector& q, DenseScratch& s, int k, double pivot_tolerance);
+LuInfo SolvePrincipal(const Matrix& M, const Vector& q, DenseScratch& s, int k, double pivot_tolerance);
 
 // Polishing of a pivoting method's answer: if the residual of v exceeds
 // `threshold`, re-solves v on its support alpha = {i : v_i > 0} by a fresh LU with
 // partial pivoting (backward stable, unlike a long sequence of tableau pivots),
 // v(alpha) = -M(alpha,alpha)^-1 q(alpha), negative rounding clipped to 0, and keeps
 // the new v only if its residual is smaller. Returns the residual of the v kept.
-double polishOnSupport(const Matrix& M, const Vector& q, Vector& v, double threshold, DenseScratch& s,
+double PolishOnSupport(const Matrix& M, const Vector& q, Vector& v, double threshold, DenseScratch& s,
                        Vector& w_scratch, double pivot_tolerance);
 
 }  // namespace abut::contact::detail

@@ -13,7 +13,7 @@ namespace abut::contact {
 
 namespace {
 
-void checkOptions(const EnumerationSolver::Options& o) {
+void CheckOptions(const EnumerationSolver::Options& o) {
   if (!(o.tolerance > 0.0))
     throw InputError("<api> EnumerationSolver", "tolerance", fmt::format("{}", o.tolerance), "> 0");
   if (o.max_size < 1 || o.max_size > 24)
@@ -35,7 +35,7 @@ int forEachBasicSolution(const Matrix& M, const Vector& q, const EnumerationSolv
                          int& tried, Visit&& visit) {
   const int n = static_cast<int>(q.size());
   const double threshold = o.tolerance * (1.0 + q.lpNorm<Eigen::Infinity>());
-  s.dense.reserve(n);
+  s.dense.Reserve(n);
   s.v.resize(n);
   s.w.resize(n);
   int singular = 0;
@@ -48,7 +48,7 @@ int forEachBasicSolution(const Matrix& M, const Vector& q, const EnumerationSolv
       if (mask & (std::uint32_t{1} << i)) s.dense.index[k++] = i;
     s.v.setZero();
     if (k > 0) {
-      const detail::LuInfo info = detail::solvePrincipal(M, q, s.dense, k, o.pivot_tolerance);
+      const detail::LuInfo info = detail::SolvePrincipal(M, q, s.dense, k, o.pivot_tolerance);
       if (info.singular) {
         ++singular;
         continue;
@@ -80,15 +80,15 @@ EnumerationSolver::EnumerationSolver() : EnumerationSolver(Options()) {}
 std::unique_ptr<LcpSolver> EnumerationSolver::FromParameters(Parameters& p) {
   Options o;
   o.tolerance = p.number("tolerance", o.tolerance);
-  p.check(o.tolerance > 0.0, "tolerance", "a residual tolerance > 0");
+  p.Check(o.tolerance > 0.0, "tolerance", "a residual tolerance > 0");
   o.max_size = p.integer("max_size", o.max_size);
-  p.check(o.max_size >= 1 && o.max_size <= 24, "max_size", "an order limit in [1, 24]");
+  p.Check(o.max_size >= 1 && o.max_size <= 24, "max_size", "an order limit in [1, 24]");
   o.pivot_tolerance = p.number("pivot_tolerance", o.pivot_tolerance);
-  p.check(o.pivot_tolerance >= 0.0 && o.pivot_tolerance <= 1e-3, "pivot_tolerance", "a relative pivot threshold in [0, 1e-3]");
+  p.Check(o.pivot_tolerance >= 0.0 && o.pivot_tolerance <= 1e-3, "pivot_tolerance", "a relative pivot threshold in [0, 1e-3]");
   return std::make_unique<EnumerationSolver>(o);
 }
 
-EnumerationSolver::EnumerationSolver(const Options& options) : options_(options) { checkOptions(options_); }
+EnumerationSolver::EnumerationSolver(const Options& options) : options_(options) { CheckOptions(options_); }
 
 void EnumerationSolver::DoSolve(const Matrix& M, const Vector& q, const std::vector<bool>&, LcpResult& result) const {
   const Eigen::Index n = q.size();
@@ -117,7 +117,7 @@ void EnumerationSolver::DoSolve(const Matrix& M, const Vector& q, const std::vec
 }
 
 LcpEnumeration enumerateLcpSolutions(const Matrix& M, const Vector& q, const EnumerationSolver::Options& options) {
-  checkOptions(options);
+  CheckOptions(options);
   if (M.rows() != M.cols() || M.rows() != q.size())
     throw InputError("<api> enumerateLcpSolutions", "M, q", fmt::format("M {}x{}, q {}", M.rows(), M.cols(), q.size()),
                      "M square and q of its order");

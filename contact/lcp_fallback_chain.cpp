@@ -29,7 +29,7 @@ EnumerationSolver::Options enumerationOptions(const LcpFallbackChain::Options& o
   return e;
 }
 
-void record(const LcpSolver& solver, const LcpResult& sol, std::string& attempts) {
+void Record(const LcpSolver& solver, const LcpResult& sol, std::string& attempts) {
   attempts += fmt::format("{}'{}': {} (residual {:.3g})", attempts.empty() ? "" : "; ", solver.name(),
                           toString(sol.status), sol.residual);
 }
@@ -48,7 +48,7 @@ bool LcpFallbackChain::Solve(const LcpSolver& configured, const Matrix& M, const
   outcome.attempts.clear();
   configured.Solve(M, q, warm_start, sol);
   if (sol.solved()) return true;
-  record(configured, sol, outcome.attempts);
+  Record(configured, sol, outcome.attempts);
   if (!options_.enabled) return false;
   const std::array<const LcpSolver*, LcpRescueCounts::kMethods> methods = {&lemke_, &murty_, &bpp_, &enumeration_};
   for (int k = 0; k < LcpRescueCounts::kMethods; ++k) {
@@ -64,7 +64,7 @@ bool LcpFallbackChain::Solve(const LcpSolver& configured, const Matrix& M, const
       outcome.rescuer = k;
       return true;
     }
-    record(s, sol, outcome.attempts);
+    Record(s, sol, outcome.attempts);
   }
   return false;
 }

@@ -13,7 +13,7 @@
 //      few ms for the orders that occur; an interface LCP is one component of
 //      the interface, contact/component_partition.hpp);
 // and reports what it did. Every answer, the configured solver's and each
-// fallback's, passes the same validation (validateLcpSolution(),
+// fallback's, passes the same validation (ValidateLcpSolution(),
 // contact/lcp_solver.hpp): a fallback's answer is accepted only if it is a
 // solution within its solver's tolerance. When nothing solves the LCP the
 // caller decides (ContactProblem throws LcpNotSolvedError; the transient

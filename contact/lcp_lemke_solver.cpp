@@ -25,7 +25,7 @@ struct LemkeScratch {
   std::vector<char> is_basic;   // variable -> basic?
   std::vector<int> candidates;  // ratio-test ties
   detail::DenseScratch dense;
-  void reserve(Eigen::Index n) {
+  void Reserve(Eigen::Index n) {
     if (T.rows() < n) {
       T.resize(n, n + 2);
       basic.resize(static_cast<size_t>(n));
@@ -42,7 +42,7 @@ class Tableau {
   Tableau(LemkeScratch& s, int n, const LemkeSolver::Options& o)
       : s_(s), n_(n), rhs_(n + 1), T_(s.T.topLeftCorner(n, n + 2)), o_(o) {}
 
-  void init(const Matrix& M, const Vector& q) {
+  void Init(const Matrix& M, const Vector& q) {
     const Eigen::Index ld = s_.T.rows();
     double* T = s_.T.data();
     for (int j = 0; j < n_; ++j) {
@@ -132,8 +132,8 @@ class Tableau {
 
   // Exchange the basic variable of row r with the nonbasic one of column c;
   // returns the variable that left the basis.
-  int pivot(int r, int c) {
-    detail::exchangePivot(s_.T.data(), s_.T.rows(), n_, n_ + 2, r, c);
+  int Pivot(int r, int c) {
+    detail::ExchangePivot(s_.T.data(), s_.T.rows(), n_, n_ + 2, r, c);
     const int entering = s_.nonbasic[static_cast<size_t>(c)];
     const int left = s_.basic[static_cast<size_t>(r)];
     s_.basic[static_cast<size_t>(r)] = entering;
@@ -145,7 +145,7 @@ class Tableau {
     return left;
   }
 
-  void extract(Vector& v) const {
+  void Extract(Vector& v) const {
     v.setZero();
     for (int i = 0; i < n_; ++i) {
       const int var = s_.basic[static_cast<size_t>(i)];
@@ -172,13 +172,13 @@ LemkeSolver::LemkeSolver() : LemkeSolver(Options()) {}
 std::unique_ptr<LcpSolver> LemkeSolver::FromParameters(Parameters& p) {
   Options o;
   o.tolerance = p.number("tolerance", o.tolerance);
-  p.check(o.tolerance > 0.0, "tolerance", "a residual tolerance > 0");
+  p.Check(o.tolerance > 0.0, "tolerance", "a residual tolerance > 0");
   o.max_pivots = p.integer("max_pivots", o.max_pivots);
-  p.check(o.max_pivots >= 1, "max_pivots", "a pivot limit >= 1");
+  p.Check(o.max_pivots >= 1, "max_pivots", "a pivot limit >= 1");
   o.pivot_tolerance = p.number("pivot_tolerance", o.pivot_tolerance);
-  p.check(o.pivot_tolerance >= 0.0 && o.pivot_tolerance <= 1e-3, "pivot_tolerance", "a relative pivot threshold in [0, 1e-3]");
+  p.Check(o.pivot_tolerance >= 0.0 && o.pivot_tolerance <= 1e-3, "pivot_tolerance", "a relative pivot threshold in [0, 1e-3]");
   o.tie_tolerance = p.number("tie_tolerance", o.tie_tolerance);
-  p.check(o.tie_tolerance >= 0.0 && o.tie_tolerance <= 1e-3, "tie_tolerance", "a relative tie tolerance in [0, 1e-3]");
+  p.Check(o.tie_tolerance >= 0.0 && o.tie_tolerance <= 1e-3, "tie_tolerance", "a relative tie tolerance in [0, 1e-3]");
   return std::make_unique<LemkeSolver>(o);
 }
 
@@ -203,15 +203,15 @@ void LemkeSolver::DoSolve(const Matrix& M, const Vector& q, const std::vector<bo
     return;
   }
   thread_local LemkeScratch scratch;
-  scratch.reserve(n);
+  scratch.Reserve(n);
   Tableau tab(scratch, n, options_);
-  tab.init(M, q);
+  tab.Init(M, q);
 
   int c = tab.columnOf(tab.z0());
   int r = tab.leavingRow(c, /*initial=*/true);
   LcpStatus status = LcpStatus::kNoConvergence;
   while (result.iterations < options_.max_pivots) {
-    const int left = tab.pivot(r, c);
+    const int left = tab.Pivot(r, c);
     ++result.iterations;
     if (left == tab.z0()) {
       status = LcpStatus::kSolved;
@@ -224,10 +224,10 @@ void LemkeSolver::DoSolve(const Matrix& M, const Vector& q, const std::vector<bo
       break;
     }
   }
-  tab.extract(result.v);
+  tab.Extract(result.v);
   if (status == LcpStatus::kSolved) {
     const double threshold = options_.tolerance * (1.0 + q.lpNorm<Eigen::Infinity>());
-    detail::polishOnSupport(M, q, result.v, threshold, scratch.dense, scratch.w, detail::kDefaultPivotTolerance);
+    detail::PolishOnSupport(M, q, result.v, threshold, scratch.dense, scratch.w, detail::kDefaultPivotTolerance);
   }
   result.status = status;
 }

@@ -12,13 +12,13 @@ namespace abut::contact {
 namespace {
 
 // The tableau is stored as  y + U x = t  with U = -T (the convention of
-// detail::exchangePivot), t in column n: n x (n + 1).
+// detail::ExchangePivot), t in column n: n x (n + 1).
 struct MurtyScratch {
   Matrix U;
   Vector w;
   std::vector<char> v_basic;  // v_i (not w_i) is basic
   detail::DenseScratch dense;
-  void reserve(Eigen::Index n) {
+  void Reserve(Eigen::Index n) {
     if (U.rows() < n) {
       U.resize(n, n + 1);
       v_basic.resize(static_cast<size_t>(n));
@@ -29,11 +29,11 @@ struct MurtyScratch {
 enum class PivotOutcome { kDone, kNegative, kZero };
 
 // Principal pivot on (i, i): T_ii = -U_ii must be positive for a P-matrix.
-PivotOutcome principalPivot(MurtyScratch& s, int n, int i, double zero) {
+PivotOutcome PrincipalPivot(MurtyScratch& s, int n, int i, double zero) {
   const double tii = -s.U(i, i);
   if (std::abs(tii) <= zero || !std::isfinite(tii)) return PivotOutcome::kZero;
   if (tii < 0) return PivotOutcome::kNegative;
-  detail::exchangePivot(s.U.data(), s.U.rows(), n, n + 1, i, i);
+  detail::ExchangePivot(s.U.data(), s.U.rows(), n, n + 1, i, i);
   s.v_basic[static_cast<size_t>(i)] ^= 1;
   return PivotOutcome::kDone;
 }
@@ -45,11 +45,11 @@ MurtyPivotingSolver::MurtyPivotingSolver() : MurtyPivotingSolver(Options()) {}
 std::unique_ptr<LcpSolver> MurtyPivotingSolver::FromParameters(Parameters& p) {
   Options o;
   o.tolerance = p.number("tolerance", o.tolerance);
-  p.check(o.tolerance > 0.0, "tolerance", "a residual tolerance > 0");
+  p.Check(o.tolerance > 0.0, "tolerance", "a residual tolerance > 0");
   o.max_pivots = p.integer("max_pivots", o.max_pivots);
-  p.check(o.max_pivots >= 1, "max_pivots", "a pivot limit >= 1");
+  p.Check(o.max_pivots >= 1, "max_pivots", "a pivot limit >= 1");
   o.pivot_tolerance = p.number("pivot_tolerance", o.pivot_tolerance);
-  p.check(o.pivot_tolerance >= 0.0 && o.pivot_tolerance <= 1e-3, "pivot_tolerance", "a relative pivot threshold in [0, 1e-3]");
+  p.Check(o.pivot_tolerance >= 0.0 && o.pivot_tolerance <= 1e-3, "pivot_tolerance", "a relative pivot threshold in [0, 1e-3]");
   return std::make_unique<MurtyPivotingSolver>(o);
 }
 
@@ -67,7 +67,7 @@ void MurtyPivotingSolver::DoSolve(const Matrix& M, const Vector& q, const std::v
                                   LcpResult& result) const {
   const int n = static_cast<int>(q.size());
   thread_local MurtyScratch s;
-  s.reserve(n);
+  s.Reserve(n);
   auto U = s.U.topLeftCorner(n, n);
   auto t = s.U.col(n).head(n);
   const double zero = options_.pivot_tolerance * std::max(M.cwiseAbs().maxCoeff(), 1e-300);
@@ -86,7 +86,7 @@ void MurtyPivotingSolver::DoSolve(const Matrix& M, const Vector& q, const std::v
     for (int i = 0; i < n; ++i) {
       if (!warm_start[static_cast<size_t>(i)]) continue;
       ++result.iterations;
-      if (principalPivot(s, n, i, zero) != PivotOutcome::kDone) {
+      if (PrincipalPivot(s, n, i, zero) != PivotOutcome::kDone) {
         coldStart();
         break;
       }
@@ -107,7 +107,7 @@ void MurtyPivotingSolver::DoSolve(const Matrix& M, const Vector& q, const std::v
     }
     if (result.iterations >= options_.max_pivots) break;
     ++result.iterations;
-    const PivotOutcome o = principalPivot(s, n, i, zero);
+    const PivotOutcome o = PrincipalPivot(s, n, i, zero);
     if (o == PivotOutcome::kNegative) {
       status = LcpStatus::kNotPMatrix;
       break;
@@ -119,7 +119,7 @@ void MurtyPivotingSolver::DoSolve(const Matrix& M, const Vector& q, const std::v
   }
   for (int i = 0; i < n; ++i) result.v[i] = s.v_basic[static_cast<size_t>(i)] ? std::max(0.0, t[i]) : 0.0;
   if (status == LcpStatus::kSolved)
-    detail::polishOnSupport(M, q, result.v, threshold, s.dense, s.w, detail::kDefaultPivotTolerance);
+    detail::PolishOnSupport(M, q, result.v, threshold, s.dense, s.w, detail::kDefaultPivotTolerance);
   result.status = status;
 }
 

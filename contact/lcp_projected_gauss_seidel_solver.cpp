@@ -13,8 +13,8 @@ namespace {
 struct PgsScratch {
   detail::DenseScratch dense;
   Vector w, inv_diag;
-  void reserve(Eigen::Index n) {
-    dense.reserve(n);
+  void Reserve(Eigen::Index n) {
+    dense.Reserve(n);
     if (w.size() < n) {
       w.resize(n);
       inv_diag.resize(n);
@@ -30,11 +30,11 @@ ProjectedGaussSeidelSolver::ProjectedGaussSeidelSolver() : ProjectedGaussSeidelS
 std::unique_ptr<LcpSolver> ProjectedGaussSeidelSolver::FromParameters(Parameters& p) {
   Options o;
   o.relaxation = p.number("relaxation", o.relaxation);
-  p.check(o.relaxation > 0.0 && o.relaxation < 2.0, "relaxation", "a relaxation factor in (0, 2)");
+  p.Check(o.relaxation > 0.0 && o.relaxation < 2.0, "relaxation", "a relaxation factor in (0, 2)");
   o.tolerance = p.number("tolerance", o.tolerance);
-  p.check(o.tolerance > 0.0, "tolerance", "a residual tolerance > 0");
+  p.Check(o.tolerance > 0.0, "tolerance", "a residual tolerance > 0");
   o.max_sweeps = p.integer("max_sweeps", o.max_sweeps);
-  p.check(o.max_sweeps >= 1, "max_sweeps", "a sweep limit >= 1");
+  p.Check(o.max_sweeps >= 1, "max_sweeps", "a sweep limit >= 1");
   return std::make_unique<ProjectedGaussSeidelSolver>(o);
 }
 
@@ -52,7 +52,7 @@ void ProjectedGaussSeidelSolver::DoSolve(const Matrix& M, const Vector& q, const
                                          LcpResult& result) const {
   const int n = static_cast<int>(q.size());
   thread_local PgsScratch s;
-  s.reserve(n);
+  s.Reserve(n);
   result.iterations = 0;
   Vector& v = result.v;
   auto w = s.w.head(n);
@@ -70,7 +70,7 @@ void ProjectedGaussSeidelSolver::DoSolve(const Matrix& M, const Vector& q, const
   int k = 0;
   for (int i = 0; i < static_cast<int>(warm_start.size()); ++i)
     if (warm_start[static_cast<size_t>(i)]) s.dense.index[k++] = i;
-  if (k > 0 && !detail::solvePrincipal(M, q, s.dense, k, detail::kDefaultPivotTolerance).singular)
+  if (k > 0 && !detail::SolvePrincipal(M, q, s.dense, k, detail::kDefaultPivotTolerance).singular)
     for (int r = 0; r < k; ++r) v[s.dense.index[r]] = std::max(0.0, s.dense.b[r]);
   if (!v.allFinite()) v.setZero();
 

@@ -45,7 +45,7 @@ double complementarityResidual(const Matrix& M, const Vector& q, const Vector& v
 
 namespace {
 // The message is only formatted on failure: this runs on every solve.
-void checkInputs(const Matrix& M, const Vector& q, const std::vector<bool>& warm_start, const LcpSolver& solver) {
+void CheckInputs(const Matrix& M, const Vector& q, const std::vector<bool>& warm_start, const LcpSolver& solver) {
   if (M.rows() == M.cols() && q.size() == M.rows() &&
       (warm_start.empty() || static_cast<Eigen::Index>(warm_start.size()) == q.size()) && M.allFinite() &&
       q.allFinite())
@@ -71,7 +71,7 @@ void checkInputs(const Matrix& M, const Vector& q, const std::vector<bool>& warm
 }
 }  // namespace
 
-void validateLcpSolution(const Matrix& M, const Vector& q, double tolerance, LcpResult& result) {
+void ValidateLcpSolution(const Matrix& M, const Vector& q, double tolerance, LcpResult& result) {
   const Eigen::Index n = q.size();
   ABUT_ASSERT(M.rows() == n && M.cols() == n && result.v.size() == n, "M {}x{}, q {}, v {}", M.rows(), M.cols(), n,
               result.v.size());
@@ -79,7 +79,7 @@ void validateLcpSolution(const Matrix& M, const Vector& q, double tolerance, Lcp
   result.active.resize(static_cast<size_t>(n));
   const bool finite = result.v.allFinite();
   if (finite) {
-    detail::affine(M, q, result.v, result.w);
+    detail::Affine(M, q, result.v, result.w);
   } else {
     result.w.noalias() = M * result.v;  // propagates the non-finite entries
     result.w += q;
@@ -100,7 +100,7 @@ LcpResult LcpSolver::Solve(const Matrix& M, const Vector& q, const std::vector<b
 
 void LcpSolver::Solve(const Matrix& M, const Vector& q, const std::vector<bool>& warm_start,
                       LcpResult& result) const {
-  checkInputs(M, q, warm_start, *this);
+  CheckInputs(M, q, warm_start, *this);
   const Eigen::Index n = q.size();
   result.v.resize(n);
   result.w.resize(n);
@@ -114,7 +114,7 @@ void LcpSolver::Solve(const Matrix& M, const Vector& q, const std::vector<bool>&
   }
   DoSolve(M, q, warm_start, result);
   ABUT_ASSERT(result.v.size() == n, "{} returned v of size {} for n = {}", name(), result.v.size(), n);
-  validateLcpSolution(M, q, tolerance(), result);
+  ValidateLcpSolution(M, q, tolerance(), result);
 }
 
 }  // namespace abut::contact

@@ -73,7 +73,7 @@ double complementarityResidual(const Vector& v, const Vector& w);
 // keeps a claimed kSolved only if v is finite and
 //     residual <= tolerance * (1 + ||q||_inf),
 // else it becomes kInaccurate. Sizes must match (internal invariant).
-void validateLcpSolution(const Matrix& M, const Vector& q, double tolerance, LcpResult& result);
+void ValidateLcpSolution(const Matrix& M, const Vector& q, double tolerance, LcpResult& result);
 
 class LcpSolver {
  public:

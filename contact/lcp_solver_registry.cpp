@@ -6,13 +6,13 @@ namespace {
 
 LcpSolverRegistry makeRegistry() {
   LcpSolverRegistry r("LCP solver");
-  r.add("lemke", "Lemke's complementary pivoting, lexicographic anti-cycling",
+  r.Add("lemke", "Lemke's complementary pivoting, lexicographic anti-cycling",
         LemkeSolver::FromParameters);
-  r.add("murty", "Murty's least-index principal pivoting (P-matrices)", MurtyPivotingSolver::FromParameters);
-  r.add("bpp", "block principal pivoting (Judice-Pires), Murty fallback", BlockPrincipalPivotingSolver::FromParameters);
-  r.add("pgs", "projected Gauss-Seidel (iterative, symmetric positive definite M)",
+  r.Add("murty", "Murty's least-index principal pivoting (P-matrices)", MurtyPivotingSolver::FromParameters);
+  r.Add("bpp", "block principal pivoting (Judice-Pires), Murty fallback", BlockPrincipalPivotingSolver::FromParameters);
+  r.Add("pgs", "projected Gauss-Seidel (iterative, symmetric positive definite M)",
         ProjectedGaussSeidelSolver::FromParameters);
-  r.add("enum", "complete enumeration of the 2^n bases (small n; the reference)", EnumerationSolver::FromParameters);
+  r.Add("enum", "complete enumeration of the 2^n bases (small n; the reference)", EnumerationSolver::FromParameters);
   return r;
 }
 
@@ -30,7 +30,7 @@ std::unique_ptr<LcpSolver> makeLcpSolver(std::string_view name, const std::strin
 }
 
 std::unique_ptr<LcpSolver> makeLcpSolver(std::string_view name, const ParameterSet& options, const std::string& field) {
-  return lcpSolverRegistry().create(std::string(name), options, field);
+  return lcpSolverRegistry().Create(std::string(name), options, field);
 }
 
 }  // namespace abut::contact

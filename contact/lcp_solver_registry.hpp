@@ -5,7 +5,7 @@
 //   "pgs" ProjectedGaussSeidelSolver, "enum" EnumerationSolver; each takes the
 //   fields of its Options as named options (e.g. {"tolerance": 1e-12, "max_pivots": 500}).
 // Adding a solver: its class (an LcpSolver with a static FromParameters) and one
-// line in lcp_solver_registry.cpp, or lcpSolverRegistry().add(...) from a model script.
+// line in lcp_solver_registry.cpp, or lcpSolverRegistry().Add(...) from a model script.
 #include <memory>
 #include <string>
 #include <string_view>

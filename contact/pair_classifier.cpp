@@ -6,7 +6,7 @@ bool frictional(const ContactPair& pair) {
   return pair.tangentialLaw() != nullptr && pair.tangentialLaw()->coefficient() > 0.0;
 }
 
-void setPairTrialState(ContactPair& pair, double penetration, const Vector& slip) {
+void SetPairTrialState(ContactPair& pair, double penetration, const Vector& slip) {
   auto& law = pair.normalLaw();
   if (!law.broken()) law.SetTrialPenetration(penetration);
   if (auto* tl = pair.tangentialLaw()) tl->SetTrialSlip(slip);

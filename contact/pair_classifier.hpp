@@ -25,11 +25,11 @@ namespace abut::contact {
 
 // Records the end-of-step penetration d [m] in the normal law (unless it is
 // already broken) and the slip s [m] (size n_t) in the tangential law, if any.
-void setPairTrialState(ContactPair& pair, double penetration, const Vector& slip);
+void SetPairTrialState(ContactPair& pair, double penetration, const Vector& slip);
 
 // The status of `pair` with end-of-step penetration d, normal force p and slip s
 // (compared with the committed slip s_n of its tangential law). Reads the laws'
-// committed and trial fracture state: call it after setPairTrialState().
+// committed and trial fracture state: call it after SetPairTrialState().
 [[nodiscard]] PairStatus classifyPair(const ContactPair& pair, double penetration, double p, const Vector& slip,
                                       double status_tolerance);
 

@@ -52,7 +52,7 @@ NormalBlockCheck checkNormalBlock(const LcpBuilder& lcp, int p_exact_max) {
 namespace {
 
 // How many distinct force vectors solve this step's LCP (up to 2 matter).
-void enumerateCase(LcpBuilder& lcp, const Interface& interface, NotPMatrixInfo& info) {
+void EnumerateCase(LcpBuilder& lcp, const Interface& interface, NotPMatrixInfo& info) {
   EnumerationSolver::Options eo;
   eo.max_size = std::max(lcp.order(), 1);
   const LcpEnumeration all = enumerateLcpSolutions(lcp.M(), lcp.q(), eo);
@@ -80,7 +80,7 @@ void enumerateCase(LcpBuilder& lcp, const Interface& interface, NotPMatrixInfo& 
 
 }  // namespace
 
-NotPMatrixInfo diagnoseNotP(const Interface& interface, LcpBuilder& lcp, const Matrix& W,
+NotPMatrixInfo DiagnoseNotP(const Interface& interface, LcpBuilder& lcp, const Matrix& W,
                             const NormalBlockCheck& check, int enumeration_max) {
   NotPMatrixInfo info;
   double worst = std::numeric_limits<double>::infinity();
@@ -109,7 +109,7 @@ NotPMatrixInfo diagnoseNotP(const Interface& interface, LcpBuilder& lcp, const M
   info.softening_slope = -blamed.normalLaw().piecewise().minSlope();
   info.criterion = 1.0 - info.compliance * info.softening_slope;
   info.block_order = static_cast<int>(lcp.normalVariables().size());
-  if (lcp.order() <= enumeration_max) enumerateCase(lcp, interface, info);
+  if (lcp.order() <= enumeration_max) EnumerateCase(lcp, interface, info);
   return info;
 }
 

@@ -5,7 +5,7 @@
 // 1 + w S_r (S_r the segment slopes), so it is P iff 1 + w S_r > 0 on every
 // softening segment, i.e. the paper's stability criterion 1 - w k_s > 0.
 //
-// When the block is not P, diagnoseNotP() blames the pair of the failing
+// When the block is not P, DiagnoseNotP() blames the pair of the failing
 // principal minor with the smallest margin and, for an LCP of order at most
 // `enumeration_max`, enumerates every complementary basis to say which case
 // this step is in (no solution, several distinct force vectors, or one). The
@@ -45,7 +45,7 @@ NormalBlockCheck checkNormalBlock(const LcpBuilder& lcp, int p_exact_max);
 
 // The diagnosis of a non-P block (check.verdict == kNotP). Enumeration (when
 // lcp.order() <= enumeration_max) changes the builder's scratch only.
-NotPMatrixInfo diagnoseNotP(const Interface& interface, LcpBuilder& lcp, const Matrix& W,
+NotPMatrixInfo DiagnoseNotP(const Interface& interface, LcpBuilder& lcp, const Matrix& W,
                             const NormalBlockCheck& check, int enumeration_max);
 
 }  // namespace abut::contact

@@ -19,14 +19,14 @@ Element::Element(std::vector<NodeId> nodes, int dofs_per_node, std::string name)
 
 Matrix Element::stiffness(const ElementGeometry& geometry) const {
   CheckGeometry(geometry);
-  Matrix k = DoStiffness(geometry);
+  Matrix k = doStiffness(geometry);
   CheckSize(k, "stiffness");
   return k;
 }
 
 Matrix Element::mass(const ElementGeometry& geometry) const {
   CheckGeometry(geometry);
-  Matrix m = DoMass(geometry);
+  Matrix m = doMass(geometry);
   CheckSize(m, "mass");
   return m;
 }
@@ -35,7 +35,7 @@ Matrix Element::geometricStiffness(const ElementGeometry& geometry, double axial
   CheckGeometry(geometry);
   if (!std::isfinite(axial_force))
     throw InputError("<api>", name_ + ".axial_force", fmt::format("{}", axial_force), "a finite force [kN]");
-  Matrix g = DoGeometricStiffness(geometry, axial_force);
+  Matrix g = doGeometricStiffness(geometry, axial_force);
   CheckSize(g, "geometric stiffness");
   return g;
 }
@@ -52,16 +52,16 @@ double Element::axialForce(const ElementGeometry& geometry, const Vector& u) con
   CheckGeometry(geometry);
   if (u.size() != numDofs())
     throw InputError("<api>", name_ + ".u", fmt::format("size {}", u.size()), fmt::format("size {}", numDofs()));
-  return DoAxialForce(geometry, u);
+  return doAxialForce(geometry, u);
 }
 
-Matrix Element::DoMass(const ElementGeometry&) const { return Matrix::Zero(numDofs(), numDofs()); }
+Matrix Element::doMass(const ElementGeometry&) const { return Matrix::Zero(numDofs(), numDofs()); }
 
-Matrix Element::DoGeometricStiffness(const ElementGeometry&, double) const {
+Matrix Element::doGeometricStiffness(const ElementGeometry&, double) const {
   return Matrix::Zero(numDofs(), numDofs());
 }
 
-double Element::DoAxialForce(const ElementGeometry&, const Vector&) const { return 0.0; }
+double Element::doAxialForce(const ElementGeometry&, const Vector&) const { return 0.0; }
 
 void Element::CheckGeometry(const ElementGeometry& geometry) const {
   if (geometry.coordinates.size() != nodes_.size())

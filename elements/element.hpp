@@ -23,8 +23,8 @@
 //
 // Units: kN, m, s, tonne, rad.
 //
-// Extending: derive from Element, implement DoStiffness() (and DoMass(),
-// DoGeometricStiffness(), DoAxialForce() where they are not zero), mark the class
+// Extending: derive from Element, implement doStiffness() (and doMass(),
+// doGeometricStiffness(), doAxialForce() where they are not zero), mark the class
 // final, add it with Domain::AddElement(std::make_unique<MyElement>(...)).
 // The public functions are non-virtual: they check the geometry and the sizes of
 // what the implementation returns (NVI).
@@ -72,10 +72,10 @@ class Element {
   Element(std::vector<NodeId> nodes, int dofs_per_node, std::string name);
 
  private:
-  virtual Matrix DoStiffness(const ElementGeometry& geometry) const = 0;
-  virtual Matrix DoMass(const ElementGeometry& geometry) const;
-  virtual Matrix DoGeometricStiffness(const ElementGeometry& geometry, double axial_force) const;
-  virtual double DoAxialForce(const ElementGeometry& geometry, const Vector& u) const;
+  virtual Matrix doStiffness(const ElementGeometry& geometry) const = 0;
+  virtual Matrix doMass(const ElementGeometry& geometry) const;
+  virtual Matrix doGeometricStiffness(const ElementGeometry& geometry, double axial_force) const;
+  virtual double doAxialForce(const ElementGeometry& geometry, const Vector& u) const;
 
   void CheckGeometry(const ElementGeometry& geometry) const;
   void CheckSize(const Matrix& m, const char* what) const;

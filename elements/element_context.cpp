@@ -6,7 +6,7 @@ std::array<ElementNode, 2> twoNodes(Parameters& params, const ElementContext& co
   const std::vector<std::string> ids = params.strings("nodes", 2, "two node ids [\"i\", \"j\"]");
   const ElementNode a = context.node(ids[0], params.field("nodes") + "/0");
   const ElementNode b = context.node(ids[1], params.field("nodes") + "/1");
-  params.check(a.id != b.id, "nodes", "two different nodes");
+  params.Check(a.id != b.id, "nodes", "two different nodes");
   return {a, b};
 }
 

@@ -11,9 +11,9 @@ namespace {
 ElementRegistry makeRegistry() {
   ElementRegistry r("element kind");
   // Registration order is the order a structure's elements are added in.
-  r.add("frames", "3D or planar elastic frame members between two nodes", FrameElement::FromParameters);
-  r.add("springs", "zero-length springs, one stiffness per DOF, between two nodes", ZeroLengthSpring::FromParameters);
-  r.add("masses", "lumped masses at a node, one per DOF", LumpedMass::FromParameters);
+  r.Add("frames", "3D or planar elastic frame members between two nodes", FrameElement::FromParameters);
+  r.Add("springs", "zero-length springs, one stiffness per DOF, between two nodes", ZeroLengthSpring::FromParameters);
+  r.Add("masses", "lumped masses at a node, one per DOF", LumpedMass::FromParameters);
   return r;
 }
 

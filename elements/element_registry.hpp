@@ -8,7 +8,7 @@
 //   "masses"   LumpedMass (elements/lumped_mass.hpp)
 // An entry's "id" is read by the scene file, not by the factory. Adding a kind:
 // its class (an Element with a static FromParameters(Parameters&, ElementContext&))
-// and one line in element_registry.cpp, or elementRegistry().add(name, description,
+// and one line in element_registry.cpp, or elementRegistry().Add(name, description,
 // factory) from a model script before the scene file is read.
 #include "elements/element.hpp"
 #include "elements/element_context.hpp"

@@ -27,7 +27,7 @@ void AddBar(Matrix& k, int a, int b, double s) {
 }
 // Mirror of an x-y bending block for the x-z plane: theta_y = -dw/dx flips the
 // sign of every translation-rotation coupling.
-Eigen::Matrix4d Mirror(const Eigen::Matrix4d& b) {
+Eigen::Matrix4d mirror(const Eigen::Matrix4d& b) {
   Eigen::Matrix4d s = Eigen::Vector4d(1, -1, 1, -1).asDiagonal();
   return s * b * s;
 }
@@ -48,14 +48,14 @@ FrameElement::FrameElement(NodeId i, NodeId j, const materials::ElasticSection& 
   if (i == j) throw InputError("<api>", "FrameElement.nodes", fmt::format("{}, {}", i.value, j.value), "two distinct nodes");
 }
 
-std::unique_ptr<FrameElement> FrameElement::Planar(NodeId i, NodeId j, const materials::ElasticSection& section,
+std::unique_ptr<FrameElement> FrameElement::planar(NodeId i, NodeId j, const materials::ElasticSection& section,
                                                    Options options) {
   options.planar = true;
   return std::make_unique<FrameElement>(i, j, section, Vec3::UnitY(), options);
 }
 
-std::unique_ptr<FrameElement> FrameElement::Planar(NodeId i, NodeId j, const materials::ElasticSection& section) {
-  return Planar(i, j, section, Options{});
+std::unique_ptr<FrameElement> FrameElement::planar(NodeId i, NodeId j, const materials::ElasticSection& section) {
+  return planar(i, j, section, Options{});
 }
 
 std::unique_ptr<Element> FrameElement::FromParameters(Parameters& p, ElementContext& context) {
@@ -64,29 +64,29 @@ std::unique_ptr<Element> FrameElement::FromParameters(Parameters& p, ElementCont
   Options o;
   o.planar = p.boolean("planar", false);
   o.mass_per_length = p.number("mass_per_length", 0.0);
-  p.check(o.mass_per_length >= 0.0, "mass_per_length", "a mass per unit length >= 0 [t/m]");
+  p.Check(o.mass_per_length >= 0.0, "mass_per_length", "a mass per unit length >= 0 [t/m]");
   o.mass = p.choice("mass", {"consistent", "lumped"}, "consistent") == "consistent" ? FrameMass::kConsistent
                                                                                   : FrameMass::kLumped;
   o.geometric = p.choice("geometric", {"string", "consistent"}, "string") == "string"
                     ? FrameGeometricStiffness::kString
                     : FrameGeometricStiffness::kConsistent;
   const int ndof = o.planar ? 3 : 6;
-  p.check(i.ndof == ndof && j.ndof == ndof, "nodes",
+  p.Check(i.ndof == ndof && j.ndof == ndof, "nodes",
           o.planar ? "two 3-DOF nodes (a planar frame)" : "two 6-DOF nodes (a 3D frame; \"planar\": true for 3-DOF)");
   const Vec3 xi = i.coordinates, xj = j.coordinates;
-  p.check((xj - xi).norm() > 0.0, "nodes", "two nodes at different points (a member of length > 0)");
+  p.Check((xj - xi).norm() > 0.0, "nodes", "two nodes at different points (a member of length > 0)");
   std::unique_ptr<FrameElement> e;
   if (o.planar) {
-    p.check(!p.has("vy"), "vy", "no \"vy\" for a planar member (its local y is Z x e_x)");
-    e = Planar(i.id, j.id, section, o);
+    p.Check(!p.has("vy"), "vy", "no \"vy\" for a planar member (its local y is Z x e_x)");
+    e = planar(i.id, j.id, section, o);
   } else {
-    Vec3 vy = FrameTransformation::DefaultVy(xi, xj);
+    Vec3 vy = FrameTransformation::defaultVy(xi, xj);
     if (p.has("vy")) {
       const std::vector<double> v = p.numbers("vy", 3);
       vy = Vec3(v[0], v[1], v[2]);
     }
     const double parallel = (xj - xi).normalized().cross(vy).norm();
-    p.check(parallel >= 1e-8 * vy.norm() && vy.norm() != 0.0, "vy",
+    p.Check(parallel >= 1e-8 * vy.norm() && vy.norm() != 0.0, "vy",
             "a non-zero local-y orientation vector not parallel to the member");
     e = std::make_unique<FrameElement>(i.id, j.id, section, vy, o);
   }
@@ -109,7 +109,7 @@ Matrix FrameElement::localStiffness(double L) const {
     return Eigen::Matrix4d(b * (EI / (L2 * L)));
   };
   AddBlock(k, kXY, bending(s.E * s.Iz));
-  AddBlock(k, kXZ, Mirror(bending(s.E * s.Iy)));
+  AddBlock(k, kXZ, mirror(bending(s.E * s.Iy)));
   return k;
 }
 
@@ -128,7 +128,7 @@ Matrix FrameElement::localGeometricStiffness(double L, double N) const {
       3 * L, -L2, -3 * L, 4 * L2;
   b *= N / (30.0 * L);
   AddBlock(g, kXY, b);
-  AddBlock(g, kXZ, Mirror(b));
+  AddBlock(g, kXZ, mirror(b));
   return g;
 }
 
@@ -157,15 +157,15 @@ Matrix FrameElement::localMass(double L) const {
       -13 * L, -3 * L2, -22 * L, 4 * L2;
   b *= mb * L / 420.0;
   AddBlock(m, kXY, b);
-  AddBlock(m, kXZ, Mirror(b));
+  AddBlock(m, kXZ, mirror(b));
   return m;
 }
 
-FrameTransformation FrameElement::TransformationFor(const ElementGeometry& geometry) const {
+FrameTransformation FrameElement::transformationFor(const ElementGeometry& geometry) const {
   if (!options_.planar) return transformation_;
   const Vec3& xi = geometry.coordinates[0];
   const Vec3& xj = geometry.coordinates[1];
-  const double L = FrameTransformation::Length(xi, xj);
+  const double L = FrameTransformation::length(xi, xj);
   // A planar member must lie in a plane z = const (relative tolerance 1e-12 of L).
   if (std::abs(xj.z() - xi.z()) > 1e-12 * L)
     throw InputError("<api>", name() + ".geometry", fmt::format("z_i = {}, z_j = {}", xi.z(), xj.z()),
@@ -173,10 +173,10 @@ FrameTransformation FrameElement::TransformationFor(const ElementGeometry& geome
   return FrameTransformation(Vec3::UnitZ().cross((xj - xi) / L));
 }
 
-Matrix FrameElement::ToGlobal(const Matrix& a_local, const ElementGeometry& geometry) const {
+Matrix FrameElement::toGlobal(const Matrix& a_local, const ElementGeometry& geometry) const {
   const Vec3& xi = geometry.coordinates[0];
   const Vec3& xj = geometry.coordinates[1];
-  Matrix a = TransformationFor(geometry).ToGlobal(a_local, xi, xj);
+  Matrix a = transformationFor(geometry).toGlobal(a_local, xi, xj);
   if (!options_.planar) return a;
   Matrix p(6, 6);
   for (int r = 0; r < 6; ++r)
@@ -184,26 +184,26 @@ Matrix FrameElement::ToGlobal(const Matrix& a_local, const ElementGeometry& geom
   return p;
 }
 
-Vector FrameElement::Expand(const Vector& u) const {
+Vector FrameElement::expand(const Vector& u) const {
   if (!options_.planar) return u;
   Vector full = Vector::Zero(12);
   for (int r = 0; r < 6; ++r) full(kPlanarDofs[r]) = u(r);
   return full;
 }
 
-Matrix FrameElement::DoStiffness(const ElementGeometry& geometry) const {
-  const double L = FrameTransformation::Length(geometry.coordinates[0], geometry.coordinates[1]);
-  return ToGlobal(localStiffness(L), geometry);
+Matrix FrameElement::doStiffness(const ElementGeometry& geometry) const {
+  const double L = FrameTransformation::length(geometry.coordinates[0], geometry.coordinates[1]);
+  return toGlobal(localStiffness(L), geometry);
 }
 
-Matrix FrameElement::DoMass(const ElementGeometry& geometry) const {
-  const double L = FrameTransformation::Length(geometry.coordinates[0], geometry.coordinates[1]);
-  return ToGlobal(localMass(L), geometry);
+Matrix FrameElement::doMass(const ElementGeometry& geometry) const {
+  const double L = FrameTransformation::length(geometry.coordinates[0], geometry.coordinates[1]);
+  return toGlobal(localMass(L), geometry);
 }
 
-Matrix FrameElement::DoGeometricStiffness(const ElementGeometry& geometry, double axial_force) const {
-  const double L = FrameTransformation::Length(geometry.coordinates[0], geometry.coordinates[1]);
-  return ToGlobal(localGeometricStiffness(L, axial_force), geometry);
+Matrix FrameElement::doGeometricStiffness(const ElementGeometry& geometry, double axial_force) const {
+  const double L = FrameTransformation::length(geometry.coordinates[0], geometry.coordinates[1]);
+  return toGlobal(localGeometricStiffness(L, axial_force), geometry);
 }
 
 Vector FrameElement::localEndForces(const ElementGeometry& geometry, const Vector& u, double axial_force) const {
@@ -213,14 +213,14 @@ Vector FrameElement::localEndForces(const ElementGeometry& geometry, const Vecto
     throw InputError("<api>", name() + ".u", fmt::format("size {}", u.size()), fmt::format("size {}", numDofs()));
   const Vec3& xi = geometry.coordinates[0];
   const Vec3& xj = geometry.coordinates[1];
-  const double L = FrameTransformation::Length(xi, xj);
-  const Vector u_local = TransformationFor(geometry).transformation12(xi, xj) * Expand(u);
+  const double L = FrameTransformation::length(xi, xj);
+  const Vector u_local = transformationFor(geometry).transformation12(xi, xj) * expand(u);
   Matrix k = localStiffness(L);
   if (axial_force != 0.0) k += localGeometricStiffness(L, axial_force);
   return k * u_local;
 }
 
-double FrameElement::DoAxialForce(const ElementGeometry& geometry, const Vector& u) const {
+double FrameElement::doAxialForce(const ElementGeometry& geometry, const Vector& u) const {
   // Tension positive: the axial end force at node j (local x).
   return localEndForces(geometry, u)(6);
 }

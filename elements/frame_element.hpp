@@ -57,9 +57,9 @@ class FrameElement final : public Element {
   FrameElement(NodeId i, NodeId j, const materials::ElasticSection& section, const Vec3& vy)
       : FrameElement(i, j, section, vy, Options{}) {}
   // Planar member (Options::planar forced on).
-  static std::unique_ptr<FrameElement> Planar(NodeId i, NodeId j, const materials::ElasticSection& section,
+  static std::unique_ptr<FrameElement> planar(NodeId i, NodeId j, const materials::ElasticSection& section,
                                               Options options);
-  static std::unique_ptr<FrameElement> Planar(NodeId i, NodeId j, const materials::ElasticSection& section);
+  static std::unique_ptr<FrameElement> planar(NodeId i, NodeId j, const materials::ElasticSection& section);
   // The "frames" kind of elements/element_registry.hpp: "nodes" [i, j], "section",
   // "planar", "mass_per_length", "mass", "geometric", "vy", "axial_force"
   // (docs/scene-format.md, section 4).
@@ -80,16 +80,16 @@ class FrameElement final : public Element {
   Vector localEndForces(const ElementGeometry& geometry, const Vector& u, double axial_force = 0.0) const;
 
  private:
-  Matrix DoStiffness(const ElementGeometry& geometry) const override;
-  Matrix DoMass(const ElementGeometry& geometry) const override;
-  Matrix DoGeometricStiffness(const ElementGeometry& geometry, double axial_force) const override;
-  double DoAxialForce(const ElementGeometry& geometry, const Vector& u) const override;
+  Matrix doStiffness(const ElementGeometry& geometry) const override;
+  Matrix doMass(const ElementGeometry& geometry) const override;
+  Matrix doGeometricStiffness(const ElementGeometry& geometry, double axial_force) const override;
+  double doAxialForce(const ElementGeometry& geometry, const Vector& u) const override;
 
-  FrameTransformation TransformationFor(const ElementGeometry& geometry) const;
+  FrameTransformation transformationFor(const ElementGeometry& geometry) const;
   // Local 12x12 -> global numDofs() x numDofs().
-  Matrix ToGlobal(const Matrix& a_local, const ElementGeometry& geometry) const;
+  Matrix toGlobal(const Matrix& a_local, const ElementGeometry& geometry) const;
   // Global element displacements -> 12 global 3D displacements.
-  Vector Expand(const Vector& u) const;
+  Vector expand(const Vector& u) const;
 
   materials::ElasticSection section_;
   FrameTransformation transformation_;

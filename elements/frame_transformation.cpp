@@ -14,7 +14,7 @@ FrameTransformation::FrameTransformation(const Vec3& vy) : vy_(vy) {
                      "a finite non-zero orientation vector");
 }
 
-double FrameTransformation::Length(const Vec3& xi, const Vec3& xj) {
+double FrameTransformation::length(const Vec3& xi, const Vec3& xj) {
   const double L = (xj - xi).norm();
   if (!(L > 0.0) || !std::isfinite(L))
     throw InputError("<api>", "FrameTransformation.length", fmt::format("{}", L),
@@ -22,8 +22,8 @@ double FrameTransformation::Length(const Vec3& xi, const Vec3& xj) {
   return L;
 }
 
-Vec3 FrameTransformation::DefaultVy(const Vec3& xi, const Vec3& xj) {
-  const Vec3 ex = (xj - xi) / Length(xi, xj);
+Vec3 FrameTransformation::defaultVy(const Vec3& xi, const Vec3& xj) {
+  const Vec3 ex = (xj - xi) / length(xi, xj);
   const Vec3 vy = Vec3::UnitZ().cross(ex);
   // Vertical within 1e-8 rad: the Z x e_x construction degenerates.
   if (vy.norm() < 1e-8) return Vec3::UnitX();
@@ -31,7 +31,7 @@ Vec3 FrameTransformation::DefaultVy(const Vec3& xi, const Vec3& xj) {
 }
 
 Mat3 FrameTransformation::rotation(const Vec3& xi, const Vec3& xj) const {
-  const Vec3 ex = (xj - xi) / Length(xi, xj);
+  const Vec3 ex = (xj - xi) / length(xi, xj);
   Vec3 ey = vy_ - vy_.dot(ex) * ex;
   if (ey.norm() < 1e-8 * vy_.norm())
     throw InputError("<api>", "FrameTransformation.vy", fmt::format("({}, {}, {})", vy_.x(), vy_.y(), vy_.z()),
@@ -53,7 +53,7 @@ Matrix FrameTransformation::transformation12(const Vec3& xi, const Vec3& xj) con
   return T;
 }
 
-Matrix FrameTransformation::ToGlobal(const Matrix& a_local, const Vec3& xi, const Vec3& xj) const {
+Matrix FrameTransformation::toGlobal(const Matrix& a_local, const Vec3& xi, const Vec3& xj) const {
   const Matrix T = transformation12(xi, xj);
   return T.transpose() * a_local * T;
 }

@@ -12,7 +12,7 @@
 // A 2D member (x-y plane, 3 DOFs per node ux, uy, rz) uses v_y = Z x e_x, so
 // e_z = +Z and the in-plane DOFs are the subset (0, 1, 5, 6, 7, 11) of the 3D ones.
 //
-// Default orientation (DefaultVy): horizontal members v_y = Z x e_x (local y
+// Default orientation (defaultVy): horizontal members v_y = Z x e_x (local y
 // horizontal, local z up); vertical members v_y = +X.
 //
 // Reference: W. McGuire, R. Gallagher, R. Ziemian, Matrix Structural Analysis,
@@ -32,10 +32,10 @@ class FrameTransformation final {
   const Vec3& vy() const { return vy_; }
 
   // Member length L = |x_j - x_i| (> 0 required).
-  static double Length(const Vec3& xi, const Vec3& xj);
+  static double length(const Vec3& xi, const Vec3& xj);
   // v_y giving local y horizontal and local z up for a non-vertical member,
   // local y = +X for a vertical one.
-  static Vec3 DefaultVy(const Vec3& xi, const Vec3& xj);
+  static Vec3 defaultVy(const Vec3& xi, const Vec3& xj);
 
   // R (rows e_x, e_y, e_z). Throws InputError if L = 0 or v_y is (nearly)
   // parallel to the member (|e_x x v_y| < 1e-8 |v_y|).
@@ -43,7 +43,7 @@ class FrameTransformation final {
   // T = blockdiag(R, R, R, R), 12 x 12.
   Matrix transformation12(const Vec3& xi, const Vec3& xj) const;
   // T^T a_local T, a_local 12 x 12 in local axes.
-  Matrix ToGlobal(const Matrix& a_local, const Vec3& xi, const Vec3& xj) const;
+  Matrix toGlobal(const Matrix& a_local, const Vec3& xi, const Vec3& xj) const;
 
  private:
   Vec3 vy_;

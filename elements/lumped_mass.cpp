@@ -11,7 +11,7 @@ namespace abut::elements {
 std::unique_ptr<Element> LumpedMass::FromParameters(Parameters& p, ElementContext& context) {
   const ElementNode n = context.node(p.string("node"), p.field("node"));
   const std::vector<double> m = p.numbers("m", n.ndof);
-  for (double x : m) p.check(x >= 0.0, "m", "masses >= 0 ([t] on translations, [t m^2] on rotations)");
+  for (double x : m) p.Check(x >= 0.0, "m", "masses >= 0 ([t] on translations, [t m^2] on rotations)");
   return std::make_unique<LumpedMass>(n.id, Eigen::Map<const Vector>(m.data(), n.ndof));
 }
 
@@ -23,8 +23,8 @@ LumpedMass::LumpedMass(NodeId node, const Vector& masses)
                        "a finite mass >= 0");
 }
 
-Matrix LumpedMass::DoStiffness(const ElementGeometry&) const { return Matrix::Zero(numDofs(), numDofs()); }
+Matrix LumpedMass::doStiffness(const ElementGeometry&) const { return Matrix::Zero(numDofs(), numDofs()); }
 
-Matrix LumpedMass::DoMass(const ElementGeometry&) const { return m_.asDiagonal(); }
+Matrix LumpedMass::doMass(const ElementGeometry&) const { return m_.asDiagonal(); }
 
 }  // namespace abut::elements

@@ -20,8 +20,8 @@ class LumpedMass final : public Element {
   const Vector& masses() const { return m_; }
 
  private:
-  Matrix DoStiffness(const ElementGeometry& geometry) const override;
-  Matrix DoMass(const ElementGeometry& geometry) const override;
+  Matrix doStiffness(const ElementGeometry& geometry) const override;
+  Matrix doMass(const ElementGeometry& geometry) const override;
 
   Vector m_;
 };

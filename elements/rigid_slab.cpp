@@ -34,7 +34,7 @@ Mat3 RigidSlab::constraintMatrix(const Vec3& p) const {
   return S;
 }
 
-std::array<int, 3> RigidSlab::SlavedDofs(int ndof) {
+std::array<int, 3> RigidSlab::slavedDofs(int ndof) {
   if (ndof == 3) return {0, 1, 2};
   if (ndof == 6) return {0, 1, 5};
   throw InputError("<api>", "RigidSlab.ndof", std::to_string(ndof), "3 or 6");

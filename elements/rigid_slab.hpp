@@ -42,7 +42,7 @@ class RigidSlab final {
   Mat3 constraintMatrix(const Vec3& p) const;
   // Local indices of the slaved DOFs (ux, uy, rz) in a node with `ndof` DOFs
   // (3: {0, 1, 2}; 6: {0, 1, 5}).
-  static std::array<int, 3> SlavedDofs(int ndof);
+  static std::array<int, 3> slavedDofs(int ndof);
 
  private:
   NodeId master_;

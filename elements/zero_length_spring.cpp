@@ -10,9 +10,9 @@ namespace abut::elements {
 
 std::unique_ptr<Element> ZeroLengthSpring::FromParameters(Parameters& p, ElementContext& context) {
   const auto [i, j] = twoNodes(p, context);
-  p.check(i.ndof == j.ndof, "nodes", "two nodes with the same number of DOFs");
+  p.Check(i.ndof == j.ndof, "nodes", "two nodes with the same number of DOFs");
   const std::vector<double> k = p.numbers("k", i.ndof);
-  for (double x : k) p.check(x >= 0.0, "k", "stiffnesses >= 0 ([kN/m] on translations, [kNm/rad] on rotations)");
+  for (double x : k) p.Check(x >= 0.0, "k", "stiffnesses >= 0 ([kN/m] on translations, [kNm/rad] on rotations)");
   return std::make_unique<ZeroLengthSpring>(i.id, j.id, Eigen::Map<const Vector>(k.data(), i.ndof));
 }
 
@@ -25,7 +25,7 @@ ZeroLengthSpring::ZeroLengthSpring(NodeId i, NodeId j, const Vector& k)
                        "a finite stiffness >= 0");
 }
 
-Matrix ZeroLengthSpring::DoStiffness(const ElementGeometry&) const {
+Matrix ZeroLengthSpring::doStiffness(const ElementGeometry&) const {
   const int n = static_cast<int>(k_.size());
   Matrix K = Matrix::Zero(2 * n, 2 * n);
   K.topLeftCorner(n, n) = k_.asDiagonal();

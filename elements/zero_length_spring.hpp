@@ -28,7 +28,7 @@ class ZeroLengthSpring final : public Element {
   const Vector& springStiffness() const { return k_; }
 
  private:
-  Matrix DoStiffness(const ElementGeometry& geometry) const override;
+  Matrix doStiffness(const ElementGeometry& geometry) const override;
 
   Vector k_;
 };

@@ -33,9 +33,9 @@ Matrix amplificationMatrix(const IntegratorMaker& make, double dt_over_T, double
     Matrix h = Matrix::Zero(1, m);
     h(0, j) = 1.0;
     integrator->SetHistory(h, dt);
-    const EffectiveCoefficients c = integrator->Coefficients(dt);
+    const EffectiveCoefficients c = integrator->coefficients(dt);
     const double k_hat = c.a0 * M.coeff(0, 0) + c.a1 * C.coeff(0, 0) + K.coeff(0, 0);
-    const Vector f_hat = integrator->EffectiveLoad(dt, zero);
+    const Vector f_hat = integrator->effectiveLoad(dt, zero);
     integrator->Commit(dt, f_hat / k_hat, zero);
     A.col(j) = integrator->history().row(0).transpose();
   }

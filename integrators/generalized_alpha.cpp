@@ -9,7 +9,7 @@ namespace abut::integrators {
 std::unique_ptr<TransientIntegrator> GeneralizedAlpha::FromParameters(Parameters& p) {
   Options o;
   o.rho_inf = p.number("rho_inf", o.rho_inf);
-  p.check(o.rho_inf >= 0.0 && o.rho_inf <= 1.0, "rho_inf", "a spectral radius at infinity in [0, 1]");
+  p.Check(o.rho_inf >= 0.0 && o.rho_inf <= 1.0, "rho_inf", "a spectral radius at infinity in [0, 1]");
   return std::make_unique<GeneralizedAlpha>(o);
 }
 
@@ -25,12 +25,12 @@ GeneralizedAlpha::GeneralizedAlpha(const Options& options) : options_(options) {
 
 void GeneralizedAlpha::DoStart(const Vector& f0) { f_prev_ = f0; }
 
-EffectiveCoefficients GeneralizedAlpha::DoCoefficients(double dt) const {
+EffectiveCoefficients GeneralizedAlpha::doCoefficients(double dt) const {
   const double rm = (1.0 - am_) / (1.0 - af_);
   return {rm / (beta_ * dt * dt), gamma_ / (beta_ * dt)};
 }
 
-Vector GeneralizedAlpha::DoEffectiveLoad(double dt, const Vector& f_next) const {
+Vector GeneralizedAlpha::doEffectiveLoad(double dt, const Vector& f_next) const {
   const double b = beta_, g = gamma_;
   const double rm = (1.0 - am_) / (1.0 - af_);
   const double r = af_ / (1.0 - af_);
@@ -41,7 +41,7 @@ Vector GeneralizedAlpha::DoEffectiveLoad(double dt, const Vector& f_next) const 
   const SparseMatrix& M = *system().M;
   const SparseMatrix& K = *system().K;
   Vector rhs = f_next;
-  if (r != 0.0) rhs += r * (f_prev_ - K * u - DampingTimes(v));
+  if (r != 0.0) rhs += r * (f_prev_ - K * u - dampingTimes(v));
   work_ = rm * (c0 * u + v / (b * dt) + (0.5 / b - 1.0) * a) - (am_ / (1.0 - af_)) * a;
   rhs.noalias() += M * work_;
   if (system().C && system().C->nonZeros() > 0) {
@@ -60,13 +60,13 @@ void GeneralizedAlpha::DoCommit(double dt, const Vector& u_next, const Vector& f
   f_prev_ = f_next_total;
 }
 
-Vector GeneralizedAlpha::DoVelocityAt(double dt, const Vector& u_next) const {
+Vector GeneralizedAlpha::doVelocityAt(double dt, const Vector& u_next) const {
   const double b = beta_, g = gamma_;
   const Vector a_next = (u_next - state_.u) / (b * dt * dt) - state_.v / (b * dt) - (0.5 / b - 1.0) * state_.a;
   return state_.v + dt * ((1.0 - g) * state_.a + g * a_next);
 }
 
-Matrix GeneralizedAlpha::DoHistory() const {
+Matrix GeneralizedAlpha::doHistory() const {
   Matrix h(state_.u.size(), 3);
   h << state_.u, state_.v, state_.a;
   return h;

@@ -57,12 +57,12 @@ class GeneralizedAlpha final : public TransientIntegrator {
 
  private:
   void DoStart(const Vector& f0) override;
-  EffectiveCoefficients DoCoefficients(double dt) const override;
-  Vector DoEffectiveLoad(double dt, const Vector& f_next) const override;
+  EffectiveCoefficients doCoefficients(double dt) const override;
+  Vector doEffectiveLoad(double dt, const Vector& f_next) const override;
   void DoCommit(double dt, const Vector& u_next, const Vector& f_next_total) override;
-  Vector DoVelocityAt(double dt, const Vector& u_next) const override;
-  int DoHistorySize() const override { return 3; }
-  Matrix DoHistory() const override;
+  Vector doVelocityAt(double dt, const Vector& u_next) const override;
+  int doHistorySize() const override { return 3; }
+  Matrix doHistory() const override;
   void DoSetHistory(const Matrix& h, double dt_past) override;
 
   Options options_;

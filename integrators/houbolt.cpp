@@ -25,7 +25,7 @@ double monomialDerivative(int m, int order, double s) {
 // A_jm = L_j(s^m); p'(t_{n+1}) = c_1/dt and p''(t_{n+1}) = 2 c_2/dt^2, so the
 // weights are the rows e_1^T A^-1 and 2 e_2^T A^-1, rescaled by the datum's
 // derivative order (datum x of order k appears in d as dt^k x).
-Houbolt::Weights Houbolt::WeightsFor(double dt) const {
+Houbolt::Weights Houbolt::weightsFor(double dt) const {
   Weights w;
   const int phase = steps_ >= 2 ? 2 : steps_;
   if (steps_ == 0) {
@@ -76,13 +76,13 @@ void Houbolt::DoStart(const Vector&) {
   u_ = {state_.u, state_.u, state_.u};
 }
 
-EffectiveCoefficients Houbolt::DoCoefficients(double dt) const {
-  const Weights w = WeightsFor(dt);
+EffectiveCoefficients Houbolt::doCoefficients(double dt) const {
+  const Weights w = weightsFor(dt);
   return {w.a0, w.a1};
 }
 
-Vector Houbolt::DoEffectiveLoad(double dt, const Vector& f_next) const {
-  const Weights w = WeightsFor(dt);
+Vector Houbolt::doEffectiveLoad(double dt, const Vector& f_next) const {
+  const Weights w = weightsFor(dt);
   mass_part_.setZero(f_next.size());
   damp_part_.setZero(f_next.size());
   for (std::size_t j = 0; j < w.known.size(); ++j) {
@@ -91,12 +91,12 @@ Vector Houbolt::DoEffectiveLoad(double dt, const Vector& f_next) const {
   }
   Vector rhs = f_next;
   rhs.noalias() -= (*system().M) * mass_part_;
-  rhs -= DampingTimes(damp_part_);
+  rhs -= dampingTimes(damp_part_);
   return rhs;
 }
 
 void Houbolt::DoCommit(double dt, const Vector& u_next, const Vector&) {
-  const Weights w = WeightsFor(dt);
+  const Weights w = weightsFor(dt);
   // v and a are formed in place (same size every step: no allocation); the
   // history they read (u_, v0_, a0_) is distinct from state_.
   state_.v = w.a1 * u_next;
@@ -115,14 +115,14 @@ void Houbolt::DoCommit(double dt, const Vector& u_next, const Vector&) {
   ++steps_;
 }
 
-Vector Houbolt::DoVelocityAt(double dt, const Vector& u_next) const {
-  const Weights w = WeightsFor(dt);
+Vector Houbolt::doVelocityAt(double dt, const Vector& u_next) const {
+  const Weights w = weightsFor(dt);
   Vector v = w.a1 * u_next;
   for (std::size_t j = 0; j < w.known.size(); ++j) v += w.w1[j] * (*w.known[j].x);
   return v;
 }
 
-Matrix Houbolt::DoHistory() const {
+Matrix Houbolt::doHistory() const {
   Matrix h(state_.u.size(), 3);
   if (steps_ >= 2) {
     h << u_[0], u_[1], u_[2];

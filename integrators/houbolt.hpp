@@ -18,7 +18,7 @@
 // the Lagrange cubic through the actual times t_{n-2}, t_{n-1}, t_n, t_{n+1}; its
 // differentiation weights w1, w2 at t_{n+1} are found by solving the 4x4 confluent
 // Vandermonde system in the scaled variable s = (t - t_{n+1})/dt (exact for every
-// cubic). Coefficients(dt) returns a0 = w2_{n+1}, a1 = w1_{n+1} of the actual
+// cubic). coefficients(dt) returns a0 = w2_{n+1}, a1 = w1_{n+1} of the actual
 // spacing, so a new step size means a new K_hat.
 //
 // Start-up (the first two steps have no u_{-1}, u_{-2}). The initial state gives
@@ -78,7 +78,7 @@ class Houbolt final : public TransientIntegrator {
     std::array<double, 3> w2{};  // weights of p''(t_{n+1})
     double a1 = 0.0, a0 = 0.0;   // weights on u_{n+1}
   };
-  Weights WeightsFor(double dt) const;
+  Weights weightsFor(double dt) const;
   // The weights depend only on the phase (steps_ 0, 1, >= 2), dt and the past step
   // sizes; with a constant step they repeat every step. The last ones are kept and
   // reused when the step sizes agree to 1e-9 dt (round-off of the accumulated
@@ -90,15 +90,15 @@ class Houbolt final : public TransientIntegrator {
     Weights weights;
   };
   mutable Memo memo_;
-  mutable Vector mass_part_, damp_part_;  // EffectiveLoad work vectors
+  mutable Vector mass_part_, damp_part_;  // effectiveLoad work vectors
 
   void DoStart(const Vector& f0) override;
-  EffectiveCoefficients DoCoefficients(double dt) const override;
-  Vector DoEffectiveLoad(double dt, const Vector& f_next) const override;
+  EffectiveCoefficients doCoefficients(double dt) const override;
+  Vector doEffectiveLoad(double dt, const Vector& f_next) const override;
   void DoCommit(double dt, const Vector& u_next, const Vector& f_next_total) override;
-  Vector DoVelocityAt(double dt, const Vector& u_next) const override;
-  int DoHistorySize() const override { return 3; }
-  Matrix DoHistory() const override;
+  Vector doVelocityAt(double dt, const Vector& u_next) const override;
+  int doHistorySize() const override { return 3; }
+  Matrix doHistory() const override;
   void DoSetHistory(const Matrix& h, double dt_past) override;
 
   int steps_ = 0;

@@ -8,16 +8,16 @@ namespace abut::integrators {
 
 namespace {
 
-std::unique_ptr<TransientIntegrator> makeLinearAcceleration(Parameters&) {
-  return std::make_unique<Newmark>(Newmark::Options::LinearAcceleration());
+std::unique_ptr<TransientIntegrator> MakeLinearAcceleration(Parameters&) {
+  return std::make_unique<Newmark>(Newmark::Options::linearAcceleration());
 }
 
 IntegratorRegistry makeRegistry() {
   IntegratorRegistry r("integrator");
-  r.add("houbolt", "Houbolt, third-order backward differences (the paper's scheme)", Houbolt::FromParameters);
-  r.add("newmark", "Newmark (beta, gamma), default average acceleration", Newmark::FromParameters);
-  r.add("newmark-linear", "Newmark linear acceleration (conditionally stable)", makeLinearAcceleration);
-  r.add("generalized-alpha", "Chung-Hulbert generalized-alpha (rho_inf)", GeneralizedAlpha::FromParameters);
+  r.Add("houbolt", "Houbolt, third-order backward differences (the paper's scheme)", Houbolt::FromParameters);
+  r.Add("newmark", "Newmark (beta, gamma), default average acceleration", Newmark::FromParameters);
+  r.Add("newmark-linear", "Newmark linear acceleration (conditionally stable)", MakeLinearAcceleration);
+  r.Add("generalized-alpha", "Chung-Hulbert generalized-alpha (rho_inf)", GeneralizedAlpha::FromParameters);
   return r;
 }
 
@@ -29,7 +29,7 @@ IntegratorRegistry& integratorRegistry() {
 }
 
 std::unique_ptr<TransientIntegrator> makeIntegrator(const std::string& name, const ParameterSet& options) {
-  return integratorRegistry().create(name, options, options.prefix().empty() ? "integrator" : "");
+  return integratorRegistry().Create(name, options, options.prefix().empty() ? "integrator" : "");
 }
 
 std::vector<std::string> integratorNames() { return integratorRegistry().names(); }

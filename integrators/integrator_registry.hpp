@@ -7,7 +7,7 @@
 //   "generalized-alpha"  Chung-Hulbert, option rho_inf (0.9)
 // Adding an integrator: its class (a TransientIntegrator with a static
 // FromParameters) and one line in integrator_registry.cpp, or at run time
-// integratorRegistry().add(name, description, factory) from a model script.
+// integratorRegistry().Add(name, description, factory) from a model script.
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,7 +22,7 @@ using IntegratorRegistry = Registry<TransientIntegrator>;
 // The process-wide registry, with the built-in integrators registered.
 IntegratorRegistry& integratorRegistry();
 
-// integratorRegistry().create(name, options): unknown name or option -> InputError.
+// integratorRegistry().Create(name, options): unknown name or option -> InputError.
 [[nodiscard]] std::unique_ptr<TransientIntegrator> makeIntegrator(const std::string& name,
                                                                   const ParameterSet& options = ParameterSet());
 

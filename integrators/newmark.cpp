@@ -10,9 +10,9 @@ namespace abut::integrators {
 std::unique_ptr<TransientIntegrator> Newmark::FromParameters(Parameters& p) {
   Options o;
   o.beta = p.number("beta", o.beta);
-  p.check(o.beta > 0.0 && o.beta <= 0.5, "beta", "a Newmark beta in (0, 0.5]");
+  p.Check(o.beta > 0.0 && o.beta <= 0.5, "beta", "a Newmark beta in (0, 0.5]");
   o.gamma = p.number("gamma", o.gamma);
-  p.check(o.gamma >= 0.5 && o.gamma <= 1.0, "gamma", "a Newmark gamma in [0.5, 1]");
+  p.Check(o.gamma >= 0.5 && o.gamma <= 1.0, "gamma", "a Newmark gamma in [0.5, 1]");
   return std::make_unique<Newmark>(o);
 }
 
@@ -31,14 +31,14 @@ std::string Newmark::name() const {
 
 void Newmark::DoStart(const Vector&) {}
 
-EffectiveCoefficients Newmark::DoCoefficients(double dt) const {
+EffectiveCoefficients Newmark::doCoefficients(double dt) const {
   const double b = options_.beta, g = options_.gamma;
   return {1.0 / (b * dt * dt), g / (b * dt)};
 }
 
-Vector Newmark::DoEffectiveLoad(double dt, const Vector& f_next) const {
+Vector Newmark::doEffectiveLoad(double dt, const Vector& f_next) const {
   const double b = options_.beta, g = options_.gamma;
-  const auto& [a0, a1] = DoCoefficients(dt);
+  const auto& [a0, a1] = doCoefficients(dt);
   const Vector& u = state_.u;
   const Vector& v = state_.v;
   const Vector& a = state_.a;
@@ -60,13 +60,13 @@ void Newmark::DoCommit(double dt, const Vector& u_next, const Vector&) {
   state_.u = u_next;
 }
 
-Vector Newmark::DoVelocityAt(double dt, const Vector& u_next) const {
+Vector Newmark::doVelocityAt(double dt, const Vector& u_next) const {
   const double b = options_.beta, g = options_.gamma;
   const Vector a_next = (u_next - state_.u) / (b * dt * dt) - state_.v / (b * dt) - (0.5 / b - 1.0) * state_.a;
   return state_.v + dt * ((1.0 - g) * state_.a + g * a_next);
 }
 
-Matrix Newmark::DoHistory() const {
+Matrix Newmark::doHistory() const {
   Matrix h(state_.u.size(), 3);
   h << state_.u, state_.v, state_.a;
   return h;

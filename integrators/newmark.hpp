@@ -31,8 +31,8 @@ class Newmark final : public TransientIntegrator {
   struct Options {
     double beta = 0.25;   // (0, 1/2]; 1/4 average acceleration, 1/6 linear acceleration
     double gamma = 0.5;   // [1/2, 1]; > 1/2 damps numerically (first order)
-    static Options AverageAcceleration() { return {0.25, 0.5}; }
-    static Options LinearAcceleration() { return {1.0 / 6.0, 0.5}; }
+    static Options averageAcceleration() { return {0.25, 0.5}; }
+    static Options linearAcceleration() { return {1.0 / 6.0, 0.5}; }
   };
 
   Newmark() : Newmark(Options{}) {}
@@ -45,12 +45,12 @@ class Newmark final : public TransientIntegrator {
 
  private:
   void DoStart(const Vector& f0) override;
-  EffectiveCoefficients DoCoefficients(double dt) const override;
-  Vector DoEffectiveLoad(double dt, const Vector& f_next) const override;
+  EffectiveCoefficients doCoefficients(double dt) const override;
+  Vector doEffectiveLoad(double dt, const Vector& f_next) const override;
   void DoCommit(double dt, const Vector& u_next, const Vector& f_next_total) override;
-  Vector DoVelocityAt(double dt, const Vector& u_next) const override;
-  int DoHistorySize() const override { return 3; }
-  Matrix DoHistory() const override;
+  Vector doVelocityAt(double dt, const Vector& u_next) const override;
+  int doHistorySize() const override { return 3; }
+  Matrix doHistory() const override;
   void DoSetHistory(const Matrix& h, double dt_past) override;
 
   Options options_;

@@ -56,7 +56,7 @@ void TransientIntegrator::Start(const SecondOrderSystem& system, double t0, cons
 
   // Consistent initial acceleration M a0 = f0 - C v0 - K u0 (done once per run;
   // sparse LU accepts any non-singular M, lumped or consistent).
-  const Vector rhs = f0 - DampingTimes(v0) - (*system.K) * u0;
+  const Vector rhs = f0 - dampingTimes(v0) - (*system.K) * u0;
   Eigen::SparseLU<SparseMatrix> lu;
   lu.compute(*system.M);
   if (lu.info() != Eigen::Success)
@@ -74,17 +74,17 @@ void TransientIntegrator::Start(const SecondOrderSystem& system, double t0, cons
   DoStart(f0);
 }
 
-EffectiveCoefficients TransientIntegrator::Coefficients(double dt) const {
-  RequireStarted("Coefficients");
-  CheckStep("Coefficients", dt);
-  return DoCoefficients(dt);
+EffectiveCoefficients TransientIntegrator::coefficients(double dt) const {
+  RequireStarted("coefficients");
+  CheckStep("coefficients", dt);
+  return doCoefficients(dt);
 }
 
-Vector TransientIntegrator::EffectiveLoad(double dt, const Vector& f_next) const {
-  RequireStarted("EffectiveLoad");
-  CheckStep("EffectiveLoad", dt);
-  CheckVector("EffectiveLoad", "f_next", f_next);
-  return DoEffectiveLoad(dt, f_next);
+Vector TransientIntegrator::effectiveLoad(double dt, const Vector& f_next) const {
+  RequireStarted("effectiveLoad");
+  CheckStep("effectiveLoad", dt);
+  CheckVector("effectiveLoad", "f_next", f_next);
+  return doEffectiveLoad(dt, f_next);
 }
 
 void TransientIntegrator::Commit(double dt, const Vector& u_next, const Vector& f_next_total) {
@@ -100,30 +100,30 @@ void TransientIntegrator::Commit(double dt, const Vector& u_next, const Vector& 
   state_.t += dt;
 }
 
-Vector TransientIntegrator::VelocityAt(double dt, const Vector& u_next) const {
-  RequireStarted("VelocityAt");
-  CheckStep("VelocityAt", dt);
-  CheckVector("VelocityAt", "u_next", u_next);
-  return DoVelocityAt(dt, u_next);
+Vector TransientIntegrator::velocityAt(double dt, const Vector& u_next) const {
+  RequireStarted("velocityAt");
+  CheckStep("velocityAt", dt);
+  CheckVector("velocityAt", "u_next", u_next);
+  return doVelocityAt(dt, u_next);
 }
 
 Matrix TransientIntegrator::history() const {
   RequireStarted("history");
-  return DoHistory();
+  return doHistory();
 }
 
 void TransientIntegrator::SetHistory(const Matrix& h, double dt_past) {
   RequireStarted("SetHistory");
   CheckStep("SetHistory", dt_past);
-  if (h.rows() != state_.u.size() || h.cols() != DoHistorySize())
+  if (h.rows() != state_.u.size() || h.cols() != doHistorySize())
     throw InputError("<api>", where(*this, "SetHistory") + ".h", fmt::format("{}x{}", h.rows(), h.cols()),
-                     fmt::format("{}x{}", state_.u.size(), DoHistorySize()));
+                     fmt::format("{}x{}", state_.u.size(), doHistorySize()));
   if (!h.allFinite())
     throw InputError("<api>", where(*this, "SetHistory") + ".h", "non-finite entries", "finite values");
   DoSetHistory(h, dt_past);
 }
 
-Vector TransientIntegrator::DampingTimes(const Vector& x) const {
+Vector TransientIntegrator::dampingTimes(const Vector& x) const {
   if (!has_damping_) return Vector::Zero(x.size());
   if (c_symmetric_) return system_.C->transpose() * x;
   return c_rows_ * x;

@@ -19,7 +19,7 @@
 // The analysis never knows which integrator it drives. Integrators see only the
 // abstract system (M, C, K), never the Domain.
 //
-// Call order: Start() once, then per step Coefficients(dt), EffectiveLoad(dt, f),
+// Call order: Start() once, then per step coefficients(dt), effectiveLoad(dt, f),
 // Commit(dt, u, f_total). The public functions are non-virtual and check their
 // inputs (sizes, dt > 0 and finite, Start() called, u_next finite) before calling
 // the private virtual Do...() of the scheme (NVI).
@@ -71,19 +71,19 @@ class TransientIntegrator {
 
   // Coefficients of K_hat for the next step of size dt (they may depend on the
   // step history, e.g. Houbolt's start-up and unequal steps).
-  EffectiveCoefficients Coefficients(double dt) const;
+  EffectiveCoefficients coefficients(double dt) const;
 
   // F_hat of (2) for the next step of size dt, given the known load f(t_n + dt).
-  Vector EffectiveLoad(double dt, const Vector& f_next) const;
+  Vector effectiveLoad(double dt, const Vector& f_next) const;
 
   // Accepts u_{n+1} at t_n + dt with the total load f_next_total = f(t_{n+1}) + f_x.
   void Commit(double dt, const Vector& u_next, const Vector& f_next_total);
 
   // The velocity u'_{n+1} the scheme would commit for u_{n+1} = u_next after a
-  // step of size dt. It is affine in u_next with slope a1 of Coefficients(dt):
-  // u'_{n+1} = a1 u_next + VelocityAt(dt, 0). The contact layer uses it as the
-  // rate map of viscous contact damping (zdot = a1 z + B^T VelocityAt(dt, 0)).
-  Vector VelocityAt(double dt, const Vector& u_next) const;
+  // step of size dt. It is affine in u_next with slope a1 of coefficients(dt):
+  // u'_{n+1} = a1 u_next + velocityAt(dt, 0). The contact layer uses it as the
+  // rate map of viscous contact damping (zdot = a1 z + B^T velocityAt(dt, 0)).
+  Vector velocityAt(double dt, const Vector& u_next) const;
 
   const State& state() const { return state_; }
   bool started() const { return started_; }
@@ -91,7 +91,7 @@ class TransientIntegrator {
 
   // The scheme's own state (see the file comment) as a size() x historySize()
   // matrix whose columns are the state vectors [h_0 h_1 ...].
-  int historySize() const { return DoHistorySize(); }
+  int historySize() const { return doHistorySize(); }
   Matrix history() const;
   // Replaces the state by `h` (size() x historySize()); dt_past > 0 is the step
   // size of the past steps (used by Houbolt for the times of u_{n-1}, u_{n-2};
@@ -101,17 +101,17 @@ class TransientIntegrator {
  protected:
   const SecondOrderSystem& system() const { return system_; }
   // C x, or zero when C is empty (0 x 0 or without entries).
-  Vector DampingTimes(const Vector& x) const;
+  Vector dampingTimes(const Vector& x) const;
   State state_;
 
  private:
   virtual void DoStart(const Vector& f0) = 0;
-  virtual EffectiveCoefficients DoCoefficients(double dt) const = 0;
-  virtual Vector DoEffectiveLoad(double dt, const Vector& f_next) const = 0;
+  virtual EffectiveCoefficients doCoefficients(double dt) const = 0;
+  virtual Vector doEffectiveLoad(double dt, const Vector& f_next) const = 0;
   virtual void DoCommit(double dt, const Vector& u_next, const Vector& f_next_total) = 0;
-  virtual Vector DoVelocityAt(double dt, const Vector& u_next) const = 0;
-  virtual int DoHistorySize() const = 0;
-  virtual Matrix DoHistory() const = 0;
+  virtual Vector doVelocityAt(double dt, const Vector& u_next) const = 0;
+  virtual int doHistorySize() const = 0;
+  virtual Matrix doHistory() const = 0;
   virtual void DoSetHistory(const Matrix& h, double dt_past) = 0;
 
   void RequireStarted(const char* where) const;

@@ -25,26 +25,26 @@ void ElasticSection::Validate(const std::string& where) const {
   RequirePositive(where, "J", J);
 }
 
-double RectangleTorsionConstant(double s1, double s2) {
-  RequirePositive("RectangleTorsionConstant", "s1", s1);
-  RequirePositive("RectangleTorsionConstant", "s2", s2);
+double rectangleTorsionConstant(double s1, double s2) {
+  RequirePositive("rectangleTorsionConstant", "s1", s1);
+  RequirePositive("rectangleTorsionConstant", "s2", s2);
   const double a = std::max(s1, s2);
   const double b = std::min(s1, s2);
   const double r = b / a;
   return a * b * b * b * (1.0 / 3.0 - 0.21 * r * (1.0 - r * r * r * r / 12.0));
 }
 
-ElasticSection RectangularSection(double dy, double dz, double E, double G) {
-  RequirePositive("RectangularSection", "dy", dy);
-  RequirePositive("RectangularSection", "dz", dz);
+ElasticSection rectangularSection(double dy, double dz, double E, double G) {
+  RequirePositive("rectangularSection", "dy", dy);
+  RequirePositive("rectangularSection", "dz", dz);
   ElasticSection s;
   s.E = E;
   s.G = G;
   s.A = dy * dz;
   s.Iz = dz * dy * dy * dy / 12.0;
   s.Iy = dy * dz * dz * dz / 12.0;
-  s.J = RectangleTorsionConstant(dy, dz);
-  s.Validate("RectangularSection");
+  s.J = rectangleTorsionConstant(dy, dz);
+  s.Validate("rectangularSection");
   return s;
 }
 

@@ -12,7 +12,7 @@
 //     Iy second moment about local y [m^4]: bending in the local x-z plane
 //     J  Saint-Venant torsion constant [m^4]
 //
-// RectangularSection(dy, dz, E, G) for a solid rectangle with side dy along local
+// rectangularSection(dy, dz, E, G) for a solid rectangle with side dy along local
 // y and dz along local z:
 //
 //     A = dy dz,  Iz = dz dy^3 / 12,  Iy = dy dz^3 / 12,
@@ -40,9 +40,9 @@ struct ElasticSection {
 
 // Saint-Venant torsion constant of a solid rectangle with sides s1, s2 > 0 (any
 // order), Roark's formula above.
-[[nodiscard]] double RectangleTorsionConstant(double s1, double s2);
+[[nodiscard]] double rectangleTorsionConstant(double s1, double s2);
 
 // Solid rectangle dy (along local y) by dz (along local z) of an elastic material.
-[[nodiscard]] ElasticSection RectangularSection(double dy, double dz, double E, double G);
+[[nodiscard]] ElasticSection rectangularSection(double dy, double dz, double E, double G);
 
 }  // namespace abut::materials

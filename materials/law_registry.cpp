@@ -15,7 +15,7 @@ namespace abut::materials {
 
 namespace {
 
-std::unique_ptr<NormalLaw> makePiecewiseLinear(LawParameters& p) {
+std::unique_ptr<NormalLaw> MakePiecewiseLinear(LawParameters& p) {
   std::vector<PiecewiseLinearLaw::Point> points;
   for (const auto& [d, f] : p.pairs("points", "an array of [penetration m, force kN] pairs starting at [0, 0]"))
     points.push_back({d, f});
@@ -27,14 +27,14 @@ std::unique_ptr<NormalLaw> makePiecewiseLinear(LawParameters& p) {
   return std::make_unique<PiecewiseLinearLaw>(std::move(points), o, p.source(), p.prefix());
 }
 
-std::unique_ptr<NormalLaw> makeLinear(LawParameters& p) {
+std::unique_ptr<NormalLaw> MakeLinear(LawParameters& p) {
   const double kc = p.number("kc");
   LinearElasticLaw::Options o;
   o.damping = p.number("damping", 0.0);
   return std::make_unique<LinearElasticLaw>(kc, o, p.source(), p.prefix());
 }
 
-std::unique_ptr<NormalLaw> makeHertz(LawParameters& p) {
+std::unique_ptr<NormalLaw> MakeHertz(LawParameters& p) {
   const double kh = p.number("kh");
   const double d_max = p.number("d_max");
   HertzLaw::Options o;
@@ -43,7 +43,7 @@ std::unique_ptr<NormalLaw> makeHertz(LawParameters& p) {
   return std::make_unique<HertzLaw>(kh, d_max, o, p.source(), p.prefix());
 }
 
-std::unique_ptr<TangentialLaw> makeCoulomb(LawParameters& p) {
+std::unique_ptr<TangentialLaw> MakeCoulomb(LawParameters& p) {
   CoulombFriction::Options o;
   o.f = p.number("f");
   o.stick = p.choice("stick", {"elastic", "rigid"}, "elastic") == "elastic" ? CoulombFriction::Stick::kElastic
@@ -54,13 +54,13 @@ std::unique_ptr<TangentialLaw> makeCoulomb(LawParameters& p) {
   return std::make_unique<CoulombFriction>(o, p.source(), p.prefix());
 }
 
-void registerBuiltins(Registry<NormalLaw>& r) {
-  r.add("piecewise_linear", "points [[d, p], ...] from [0, 0], beyond the last: hold or extend", makePiecewiseLinear);
-  r.add("linear", "linear elastic spring kc [kN/m]", makeLinear);
-  r.add("hertz", "Hertz kh d^1.5 in secant segments up to d_max", makeHertz);
+void RegisterBuiltins(Registry<NormalLaw>& r) {
+  r.Add("piecewise_linear", "points [[d, p], ...] from [0, 0], beyond the last: hold or extend", MakePiecewiseLinear);
+  r.Add("linear", "linear elastic spring kc [kN/m]", MakeLinear);
+  r.Add("hertz", "Hertz kh d^1.5 in secant segments up to d_max", MakeHertz);
 }
-void registerBuiltins(Registry<TangentialLaw>& r) {
-  r.add("coulomb", "Coulomb friction f with elastic (kt) or rigid stick", makeCoulomb);
+void RegisterBuiltins(Registry<TangentialLaw>& r) {
+  r.Add("coulomb", "Coulomb friction f with elastic (kt) or rigid stick", MakeCoulomb);
 }
 
 }  // namespace
@@ -69,7 +69,7 @@ void registerBuiltins(Registry<TangentialLaw>& r) {
 
 template <class Law>
 LawRegistry<Law>::LawRegistry() : Registry<Law>("law") {
-  registerBuiltins(*this);
+  RegisterBuiltins(*this);
 }
 
 template <class Law>

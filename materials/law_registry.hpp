@@ -9,7 +9,7 @@
 //
 // Adding a law = one class deriving NormalLaw (or TangentialLaw) plus ONE call:
 //
-//   NormalLawRegistry::instance().add("hertzdamp", [](LawParameters& p) {
+//   NormalLawRegistry::instance().Add("hertzdamp", [](LawParameters& p) {
 //     return std::make_unique<HertzDampLaw>(p.number("kh"), p.number("d_max"), ...);
 //   });
 //

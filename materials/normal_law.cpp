@@ -66,7 +66,7 @@ double PiecewiseLinearForm::maxAbsSlope() const {
 
 const PiecewiseLinearForm& NormalLaw::piecewise() const {
   static const PiecewiseLinearForm kBroken{};
-  return broken() ? kBroken : DoPiecewise();
+  return broken() ? kBroken : doPiecewise();
 }
 
 double NormalLaw::force(double d) const {

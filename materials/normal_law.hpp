@@ -73,11 +73,11 @@ class NormalLaw {
   // p(d) from the committed state [kN]; 0 when broken. Throws InputError if d is not finite.
   [[nodiscard]] double force(double d) const;
   // Fracture memory: the pair has broken (committed) and never carries force again.
-  [[nodiscard]] bool broken() const { return DoBroken(false); }
+  [[nodiscard]] bool broken() const { return doBroken(false); }
   // Would the trial state be broken after Commit()?
-  [[nodiscard]] bool trialBroken() const { return DoBroken(true); }
+  [[nodiscard]] bool trialBroken() const { return doBroken(true); }
   // Viscous contact damping coefficient c_n [kN s/m] (0: none).
-  [[nodiscard]] double dampingCoefficient() const { return DoDampingCoefficient(); }
+  [[nodiscard]] double dampingCoefficient() const { return doDampingCoefficient(); }
 
   // Records the end-of-step penetration d [m] as the trial state. Throws InputError if not finite.
   void SetTrialPenetration(double d);
@@ -85,9 +85,9 @@ class NormalLaw {
   void Revert() { DoRevert(); }
 
  private:
-  [[nodiscard]] virtual const PiecewiseLinearForm& DoPiecewise() const = 0;
-  [[nodiscard]] virtual bool DoBroken(bool /*trial*/) const { return false; }
-  [[nodiscard]] virtual double DoDampingCoefficient() const { return 0.0; }
+  [[nodiscard]] virtual const PiecewiseLinearForm& doPiecewise() const = 0;
+  [[nodiscard]] virtual bool doBroken(bool /*trial*/) const { return false; }
+  [[nodiscard]] virtual double doDampingCoefficient() const { return 0.0; }
   virtual void DoSetTrialPenetration(double /*d*/) {}
   virtual void DoCommit() {}
   virtual void DoRevert() {}

@@ -36,8 +36,8 @@ class HertzLaw final : public NormalLaw {
   [[nodiscard]] double maxPenetration() const { return d_max_; }
 
  private:
-  [[nodiscard]] const PiecewiseLinearForm& DoPiecewise() const override { return form_; }
-  [[nodiscard]] double DoDampingCoefficient() const override { return options_.damping; }
+  [[nodiscard]] const PiecewiseLinearForm& doPiecewise() const override { return form_; }
+  [[nodiscard]] double doDampingCoefficient() const override { return options_.damping; }
 
   double kh_, d_max_;
   Options options_;

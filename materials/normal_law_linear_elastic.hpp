@@ -28,8 +28,8 @@ class LinearElasticLaw final : public NormalLaw {
   [[nodiscard]] double stiffness() const { return kc_; }
 
  private:
-  [[nodiscard]] const PiecewiseLinearForm& DoPiecewise() const override { return form_; }
-  [[nodiscard]] double DoDampingCoefficient() const override { return options_.damping; }
+  [[nodiscard]] const PiecewiseLinearForm& doPiecewise() const override { return form_; }
+  [[nodiscard]] double doDampingCoefficient() const override { return options_.damping; }
 
   double kc_;
   Options options_;

@@ -63,9 +63,9 @@ class PiecewiseLinearLaw final : public NormalLaw {
   [[nodiscard]] double breakPenetration() const { return d_break_; }
 
  private:
-  [[nodiscard]] const PiecewiseLinearForm& DoPiecewise() const override { return form_; }
-  [[nodiscard]] bool DoBroken(bool trial) const override { return trial ? trial_broken_ : broken_; }
-  [[nodiscard]] double DoDampingCoefficient() const override { return options_.damping; }
+  [[nodiscard]] const PiecewiseLinearForm& doPiecewise() const override { return form_; }
+  [[nodiscard]] bool doBroken(bool trial) const override { return trial ? trial_broken_ : broken_; }
+  [[nodiscard]] double doDampingCoefficient() const override { return options_.damping; }
   void DoSetTrialPenetration(double d) override { trial_broken_ = broken_ || d > d_break_; }
   void DoCommit() override { broken_ = trial_broken_; }
   void DoRevert() override { trial_broken_ = broken_; }

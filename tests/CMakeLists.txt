@@ -22,4 +22,7 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME sort-includes
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/sort-includes.py --check ${PROJECT_SOURCE_DIR})
+  # The naming rule of docs/conventions.md ("Names"), as far as a declaration shows it;
+  # the checker first runs its self-test (snippets it must pass and fail).
+  add_test(NAME naming COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-naming.py ${PROJECT_SOURCE_DIR})
 endif()

@@ -60,10 +60,10 @@
 namespace {
 
 using namespace abut;
-using models::BuildCityBlock;
+using models::buildCityBlock;
 using models::CityBlockSpec;
 using models::CityBlockStatistics;
-using models::CityBlockStatisticsOf;
+using models::cityBlockStatisticsOf;
 using json = nlohmann::json;
 
 constexpr double kPi = 3.14159265358979323846;
@@ -89,7 +89,7 @@ double relErr(double value, double ref) { return std::abs(value - ref) / std::ma
 
 // Repeats `run` (which returns the seconds of the part to time) until `budget`
 // seconds are spent or 7 repetitions, and returns the minimum.
-double minTime(const std::function<double()>& run, double budget) {
+double MinTime(const std::function<double()>& run, double budget) {
   double best = run(), spent = best;
   for (int k = 1; k < 7 && spent < budget; ++k) {
     const double t = run();
@@ -135,10 +135,10 @@ struct RunStats {
   TransientStatistics stats;
 };
 
-RunStats runOscillators(const Oscillators& o, const materials::NormalLaw& law, const std::string& integrator,
+RunStats RunOscillators(const Oscillators& o, const materials::NormalLaw& law, const std::string& integrator,
                         double dt, StepControl control, double duration = 5.0) {
   contact::Interface iface("AB", 2);
-  iface.addPair("p", o.bN, o.gap, law.clone());
+  iface.AddPair("p", o.bN, o.gap, law.clone());
   static const auto solver = contact::makeLcpSolver("lemke");
   ContactCoupling coupling(iface, *solver);
   const SparseMatrix B = iface.B();
@@ -155,12 +155,12 @@ RunStats runOscillators(const Oscillators& o, const materials::NormalLaw& law, c
   return out;
 }
 
-RunStats timedOscillators(const Oscillators& o, const materials::NormalLaw& law, const std::string& integrator,
+RunStats TimedOscillators(const Oscillators& o, const materials::NormalLaw& law, const std::string& integrator,
                           double dt, StepControl control, double budget) {
   RunStats best;
-  best.cpu = minTime(
+  best.cpu = MinTime(
       [&] {
-        best = runOscillators(o, law, integrator, dt, control);
+        best = RunOscillators(o, law, integrator, dt, control);
         return best.cpu;
       },
       budget);
@@ -187,7 +187,7 @@ struct FrictionPair3D {
   }
 };
 
-RunStats runFriction3D(int directions, const contact::LcpSolver& solver, double dt, double duration = 2.0) {
+RunStats RunFriction3D(int directions, const contact::LcpSolver& solver, double dt, double duration = 2.0) {
   const FrictionPair3D s;
   contact::Interface iface("AB", 6);
   materials::CoulombFriction::Options fo;
@@ -195,7 +195,7 @@ RunStats runFriction3D(int directions, const contact::LcpSolver& solver, double 
   fo.k_t = 1e6;
   fo.tangents = 2;
   fo.directions = directions;
-  iface.addPair("p", s.bN, s.bT, 0.0, std::make_unique<materials::LinearElasticLaw>(1e6),
+  iface.AddPair("p", s.bN, s.bT, 0.0, std::make_unique<materials::LinearElasticLaw>(1e6),
                 std::make_unique<materials::CoulombFriction>(fo));
   ContactCoupling coupling(iface, solver);
   const SparseMatrix B = iface.B();
@@ -222,18 +222,18 @@ struct PaperPeaks {
 };
 const char* kTable1Names[] = {"HxA", "HyA", "MzA", "HxB", "HyB", "MzB"};
 
-PaperPeaks runPaper(const std::string& integrator, double dt, StepControl control, double budget,
+PaperPeaks RunPaper(const std::string& integrator, double dt, StepControl control, double budget,
                     const std::string& lcp = "lemke") {
   models::LioliosSettings settings;
   settings.integrator = integrator;
   settings.dt = dt;
   settings.step_control = control;
   settings.lcp_solver = lcp;
-  Scene scene = models::BuildLioliosScene(models::LioliosCaseById("C-H-0"), settings);
+  Scene scene = models::buildLioliosScene(models::lioliosCaseById("C-H-0"), settings);
   scene.output.record_history = false;
   const PreparedScene prepared(scene);
   PaperPeaks out;
-  out.cpu = minTime(
+  out.cpu = MinTime(
       [&] {
         const SceneResult r = prepared.Run(true);
         const auto& A = r.structure("A");
@@ -278,7 +278,7 @@ std::vector<GridPoint> paretoFront(std::vector<GridPoint> pts) {
   return front;
 }
 
-json recommend(const std::vector<GridPoint>& pts, std::ostream& os) {
+json Recommend(const std::vector<GridPoint>& pts, std::ostream& os) {
   json out = json::array();
   for (double target : {1e-2, 1e-3, 1e-4}) {
     const GridPoint* best = nullptr;
@@ -296,7 +296,7 @@ json recommend(const std::vector<GridPoint>& pts, std::ostream& os) {
   return out;
 }
 
-void printGrid(const std::vector<GridPoint>& pts, const std::vector<std::string>& cols, std::ostream& os) {
+void PrintGrid(const std::vector<GridPoint>& pts, const std::vector<std::string>& cols, std::ostream& os) {
   os << fmt::format("  {:<18} {:<6} {:>9} {:>8} {:>6} {:>9} {:>10}", "integrator", "ctrl", "dt [s]", "steps", "fact",
                     "cpu [s]", "us/step");
   for (const auto& c : cols) os << fmt::format(" {:>9}", c);
@@ -311,7 +311,7 @@ void printGrid(const std::vector<GridPoint>& pts, const std::vector<std::string>
 
 // Error against CPU time, log-log, one curve per integrator x control, through
 // the library's plotter (lib/io/gnuplot.hpp) into `png` (its folder is created).
-void plot(const std::vector<GridPoint>& pts, const std::string& title, const std::string& png) {
+void Plot(const std::vector<GridPoint>& pts, const std::string& title, const std::string& png) {
   std::map<std::string, std::vector<const GridPoint*>> curves;
   for (const auto& p : pts) curves[p.integrator + " " + p.control].push_back(&p);
   PlotPanel panel;
@@ -365,10 +365,10 @@ const std::vector<std::string> kIntegrators = [] {
   return names;
 }();
 
-json sectionOscillators(const Config& cfg, std::ostream& os) {
+json SectionOscillators(const Config& cfg, std::ostream& os) {
   json out;
   const Oscillators o;
-  const auto exact = ExactPoundingSolver::DecayingSine(o.Md, o.Cd, o.Kd, Vector::Ones(2), {{o.bN, o.gap, o.kc}})
+  const auto exact = ExactPoundingSolver::decayingSine(o.Md, o.Cd, o.Kd, Vector::Ones(2), {{o.bN, o.gap, o.kc}})
                          .Solve({});
   const materials::LinearElasticLaw law(o.kc);
   os << "\n(a) Two oscillators, variant D, 5 s: error against the exact event-driven solution\n";
@@ -381,7 +381,7 @@ json sectionOscillators(const Config& cfg, std::ostream& os) {
   for (const auto& integ : kIntegrators)
     for (auto control : {StepControl::kAccept, StepControl::kLocate})
       for (double dt : gridDts(cfg.quick)) {
-        const RunStats r = timedOscillators(o, law, integ, dt, control, cfg.quick ? 0.02 : 0.1);
+        const RunStats r = TimedOscillators(o, law, integ, dt, control, cfg.quick ? 0.02 : 0.1);
         GridPoint p;
         p.integrator = integ, p.control = controlName(control), p.dt = dt, p.cpu = r.cpu;
         p.us_per_step = 1e6 * r.cpu / double(r.stats.steps);
@@ -393,7 +393,7 @@ json sectionOscillators(const Config& cfg, std::ostream& os) {
         p.factorizations = r.stats.factorizations;
         pts.push_back(p);
       }
-  printGrid(pts, {"N", "uA", "uB"}, os);
+  PrintGrid(pts, {"N", "uA", "uB"}, os);
   for (const auto& p : pts) out["grid"].push_back(p.toJson());
 
   os << "\n(d) Pareto front, two oscillators (max error of N, |uA|, |uB|):\n";
@@ -402,7 +402,7 @@ json sectionOscillators(const Config& cfg, std::ostream& os) {
   out["pareto"] = json::array();
   for (const auto& p : paretoFront(pts)) out["pareto"].push_back(p.toJson());
   os << " cheapest setting for a target error:\n";
-  out["recommendation"] = recommend(pts, os);
+  out["recommendation"] = Recommend(pts, os);
 
   // (e) against OpenSees 3.8.
   os << "\n(e) Two oscillators against OpenSees 3.8 (5.3 us/step; 0.029 s at 1 ms, 0.27 s at 0.1 ms)\n";
@@ -424,19 +424,19 @@ json sectionOscillators(const Config& cfg, std::ostream& os) {
       out["time_to_0.1pct_force"][control] = {{"setting", best->toJson()}, {"speedup_vs_opensees", 0.27 / best->cpu}};
     }
   }
-  plot(pts, "Two pounding oscillators (variant D): error vs CPU time",
+  Plot(pts, "Two pounding oscillators (variant D): error vs CPU time",
        cfg.plot_dir + "/bench-two-oscillators.png");
   return out;
 }
 
-json sectionPaper(const Config& cfg, std::ostream& os) {
+json SectionPaper(const Config& cfg, std::ostream& os) {
   json out;
   // Reference: Newmark with fixed steps at dt_ref, checked against 2 dt_ref (fixed
   // steps: the reference must not depend on the event location it is used to rate;
   // the located runs converge to it, see the grid).
   const double dt_ref = cfg.quick ? 5e-5 : 1.25e-5;
-  const PaperPeaks ref = runPaper("newmark", dt_ref, StepControl::kAccept, 0.0);
-  const PaperPeaks ref2 = runPaper("newmark", 2 * dt_ref, StepControl::kAccept, 0.0);
+  const PaperPeaks ref = RunPaper("newmark", dt_ref, StepControl::kAccept, 0.0);
+  const PaperPeaks ref2 = RunPaper("newmark", 2 * dt_ref, StepControl::kAccept, 0.0);
   os << fmt::format("\n(b) Paper scene C-H-0, 5 s: reference Newmark fixed steps dt = {:g} s ({} steps, {:.2f} s)\n",
                     dt_ref, ref.stats.steps, ref.cpu);
   double ref_change = 0;
@@ -464,7 +464,7 @@ json sectionPaper(const Config& cfg, std::ostream& os) {
       for (double dt : gridDts(cfg.quick)) {
         PaperPeaks r;
         try {
-          r = runPaper(integ, dt, control, cfg.quick ? 0.02 : 0.1);
+          r = RunPaper(integ, dt, control, cfg.quick ? 0.02 : 0.1);
         } catch (const std::exception& e) {
           os << fmt::format("  {:<18} {:<6} {:>9.3g} failed: {}\n", integ, controlName(control), dt, e.what());
           out["failed"].push_back({{"integrator", integ}, {"control", controlName(control)}, {"dt", dt},
@@ -482,7 +482,7 @@ json sectionPaper(const Config& cfg, std::ostream& os) {
         p.factorizations = r.stats.factorizations;
         pts.push_back(p);
       }
-  printGrid(pts, {"HxA", "HyA", "MzA", "HxB", "HyB", "MzB", "N"}, os);
+  PrintGrid(pts, {"HxA", "HyA", "MzA", "HxB", "HyB", "MzB", "N"}, os);
   for (const auto& p : pts) out["grid"].push_back(p.toJson());
   os << "\n(d) Pareto front, paper scene (max error of the six peaks and N):\n";
   out["pareto"] = json::array();
@@ -491,16 +491,16 @@ json sectionPaper(const Config& cfg, std::ostream& os) {
     out["pareto"].push_back(p.toJson());
   }
   os << " cheapest setting for a target error:\n";
-  out["recommendation"] = recommend(pts, os);
+  out["recommendation"] = Recommend(pts, os);
   os << "\n(f) Paper scene per step (target < 1 us/step):\n";
   for (const auto& p : pts)
     if (p.dt == 1e-3)
       os << fmt::format("  {:<18} {:<6} dt 1e-3: {:.3f} us/step\n", p.integrator, p.control, p.us_per_step);
-  plot(pts, "Paper scene C-H-0: error vs CPU time", cfg.plot_dir + "/bench-paper-scene.png");
+  Plot(pts, "Paper scene C-H-0: error vs CPU time", cfg.plot_dir + "/bench-paper-scene.png");
   return out;
 }
 
-json sectionKnobs(const Config& cfg, std::ostream& os) {
+json SectionKnobs(const Config& cfg, std::ostream& os) {
   json out;
   const Oscillators o;
   // Hertz: k_h chosen so that the secant stiffness at d = 1 mm is the variant's k_c.
@@ -509,13 +509,13 @@ json sectionKnobs(const Config& cfg, std::ostream& os) {
   const auto hertz = [&](int n) { return materials::HertzLaw(kh, d_max, {.segments = n}); };
   // Every segment is a kink, i.e. one LCP variable and one event function: fixed
   // steps (event location would split the step at every kink), reference N = 256.
-  const RunStats ref = runOscillators(o, hertz(256), "newmark", dt, StepControl::kAccept);
+  const RunStats ref = RunOscillators(o, hertz(256), "newmark", dt, StepControl::kAccept);
   os << fmt::format("\n(c) Law knobs\n  Hertz, N segments (k_h = {:.3g} kN/m^1.5, d_max = {:g} m; Newmark fixed dt = "
                     "{:g}; reference N = 256: peak force {:.4f} kN)\n",
                     kh, d_max, dt, ref.N);
   os << fmt::format("  {:>6} {:>12} {:>10} {:>10} {:>10}\n", "N", "peak N [kN]", "err N", "err uA", "us/step");
   for (int n : {1, 2, 4, 8, 16, 32, 64}) {
-    const RunStats r = runOscillators(o, hertz(n), "newmark", dt, StepControl::kAccept);
+    const RunStats r = RunOscillators(o, hertz(n), "newmark", dt, StepControl::kAccept);
     const double eN = relErr(r.N, ref.N), eA = relErr(r.uA, ref.uA);
     os << fmt::format("  {:>6} {:>12.4f} {:>10.2e} {:>10.2e} {:>10.3f}\n", n, r.N, eN, eA,
                       1e6 * r.cpu / double(r.stats.steps));
@@ -526,14 +526,14 @@ json sectionKnobs(const Config& cfg, std::ostream& os) {
   // Friction polygon directions on a 3D pair.
   const auto lemke = contact::makeLcpSolver("lemke");
   const double dtf = cfg.quick ? 5e-4 : 2e-4;
-  const RunStats fref = runFriction3D(720, *lemke, dtf);
+  const RunStats fref = RunFriction3D(720, *lemke, dtf);
   os << fmt::format("  Friction polygon, n_d directions (3D pair, f = 0.4, Newmark dt = {:g}, 2 s; reference n_d = "
                     "720: peak |T| {:.4f} kN, peak N {:.4f} kN)\n",
                     dtf, fref.T, fref.N);
   os << fmt::format("  {:>6} {:>12} {:>10} {:>10} {:>10} {:>10}\n", "n_d", "peak |T|", "err |T|", "err N", "err uA",
                     "us/step");
   for (int nd : {3, 4, 6, 8, 16, 32, 64}) {
-    const RunStats r = runFriction3D(nd, *lemke, dtf);
+    const RunStats r = RunFriction3D(nd, *lemke, dtf);
     const double eT = relErr(r.T, fref.T), eN = relErr(r.N, fref.N), eA = relErr(r.uA, fref.uA);
     os << fmt::format("  {:>6} {:>12.4f} {:>10.2e} {:>10.2e} {:>10.2e} {:>10.3f}\n", nd, r.T, eT, eN, eA,
                       1e6 * r.cpu / double(r.stats.steps));
@@ -542,14 +542,14 @@ json sectionKnobs(const Config& cfg, std::ostream& os) {
   }
 
   // PGS tolerance on the same 3D pair (n_d = 8) against Lemke.
-  const RunStats pref = runFriction3D(8, *lemke, dtf);
+  const RunStats pref = RunFriction3D(8, *lemke, dtf);
   os << fmt::format("  PGS tolerance (3D pair, n_d = 8, against Lemke: {:.3f} us/step)\n",
                     1e6 * pref.cpu / double(pref.stats.steps));
   os << fmt::format("  {:>8} {:>10} {:>10} {:>12} {:>10}\n", "tol", "err |T|", "err N", "sweeps/LCP", "us/step");
   for (double tol : {1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12}) {
     const contact::ProjectedGaussSeidelSolver pgs({.relaxation = 1.0, .tolerance = tol, .max_sweeps = 100000});
     try {
-      const RunStats r = runFriction3D(8, pgs, dtf);
+      const RunStats r = RunFriction3D(8, pgs, dtf);
       const double eT = relErr(r.T, pref.T), eN = relErr(r.N, pref.N);
       const double sweeps = r.stats.lcp_solves ? double(r.stats.lcp_iterations) / double(r.stats.lcp_solves) : 0.0;
       os << fmt::format("  {:>8.0e} {:>10.2e} {:>10.2e} {:>12.1f} {:>10.3f}\n", tol, eT, eN, sweeps,
@@ -587,7 +587,7 @@ long peakRssKb() {
 // >= 4.0: "5" > /proc/self/clear_refs resets VmHWM to the current RSS), so that
 // VmHWM after a measurement is the peak of that measurement (plus the little the
 // process holds anyway). False if the kernel refuses (then VmHWM stays monotone).
-bool resetPeakRss() {
+bool ResetPeakRss() {
   malloc_trim(0);
   std::ofstream f("/proc/self/clear_refs");
   f << "5";
@@ -602,12 +602,12 @@ struct BlockRun {
   int largest_component = 0;
   long steps = 0;
 };
-BlockRun runBlockAnalysis(const PreparedScene& prepared) {
+BlockRun RunBlockAnalysis(const PreparedScene& prepared) {
   const auto& m = prepared.model();
   const int n = m.size();
   contact::Interface iface("block", n);
   for (const auto& r : prepared.pairRows())
-    iface.addPair(r.name, r.bN, r.bT, r.spec->gap, r.spec->normal_law->clone(), r.spec->tangential_law->clone());
+    iface.AddPair(r.name, r.bN, r.bT, r.spec->gap, r.spec->normal_law->clone(), r.spec->tangential_law->clone());
   const auto solver = contact::makeLcpSolver(prepared.scene().analysis.lcp_solver);
   ContactCoupling coupling(iface, *solver, prepared.scene().analysis.contact);
   std::vector<DofBlock> blocks;
@@ -640,7 +640,7 @@ BlockRun runBlockAnalysis(const PreparedScene& prepared) {
   return out;
 }
 
-json sectionScaling(const Config& cfg, std::ostream& os) {
+json SectionScaling(const Config& cfg, std::ostream& os) {
   json out;
   const double duration = cfg.quick ? 0.5 : 1.0;
   os << fmt::format("\n(scaling) City blocks: N buildings x S storeys, Houbolt dt = 1 ms, fixed steps, {} s\n",
@@ -657,30 +657,30 @@ json sectionScaling(const Config& cfg, std::ostream& os) {
                     "run us/st", "run s",
                     "piv/st", "comp", "peak kN", "rows MB", "factor MB", "RSS MB");
   const auto measure = [&](int N, int S, int row_length) {
-    const bool reset = resetPeakRss();
+    const bool reset = ResetPeakRss();
     CityBlockSpec spec;
     spec.buildings = N;
     spec.storeys = S;
     spec.row_length = row_length;
     spec.duration = duration;
-    Scene scene = BuildCityBlock(spec);
+    Scene scene = buildCityBlock(spec);
     const double t_prep = cpuNow();
     const PreparedScene prepared(scene);
     const double prep_s = cpuNow() - t_prep;
     // The machine is shared: the minimum of up to 3 runs (within ~3 s) is kept.
-    BlockRun b = runBlockAnalysis(prepared);
+    BlockRun b = RunBlockAnalysis(prepared);
     for (int rep = 1; rep < 3 && b.us_per_step * double(b.steps) < 1e6; ++rep) {
-      const BlockRun again = runBlockAnalysis(prepared);
+      const BlockRun again = RunBlockAnalysis(prepared);
       if (again.step_us_per_step < b.step_us_per_step) b = again;
     }
     const double t_run = cpuNow();
     const SceneResult r = prepared.Run(true);
     const double run_s = cpuNow() - t_run;
     const double run_us = 1e6 * r.cpu_seconds / double(r.stats.steps);
-    const CityBlockStatistics st = CityBlockStatisticsOf(prepared);
+    const CityBlockStatistics st = cityBlockStatisticsOf(prepared);
     contact::Interface rows("rows", prepared.model().size());
     for (const auto& pr : prepared.pairRows())
-      rows.addPair(pr.name, pr.bN, pr.bT, pr.spec->gap, pr.spec->normal_law->clone(), pr.spec->tangential_law->clone());
+      rows.AddPair(pr.name, pr.bN, pr.bT, pr.spec->gap, pr.spec->normal_law->clone(), pr.spec->tangential_law->clone());
     const double rss = double(peakRssKb()) / 1024.0;
     os << fmt::format("  {:>4} {:>4} {:>6} {:>6} {:>7} {:>7.3f} {:>10.1f} {:>6.3f} {:>10.1f} {:>9.2f} {:>10.1f} {:>7.2f} "
                       "{:>7.1f} {:>5} {:>8.1f} {:>8.3f} {:>9.2f} {:>7.1f}{}\n",
@@ -739,12 +739,12 @@ json sectionScaling(const Config& cfg, std::ostream& os) {
 // One city-block stepping loop (0.5 s of motion), for an instruction count under
 // callgrind: the deterministic measure of the per-step work that the shared
 // machine's timings scatter (apps/bench/scaling_instructions.sh).
-int runOneCityBlock(const std::string& arg) {
+int RunOneCityBlock(const std::string& arg) {
   std::vector<int> v;
   std::stringstream ss(arg);
   std::string item;
   try {
-    while (std::getline(ss, item, ',')) v.push_back(abut::cli::ParseInteger("--city", item, 0));
+    while (std::getline(ss, item, ',')) v.push_back(abut::cli::parseInteger("--city", item, 0));
   } catch (const std::exception& e) {
     std::cerr << "abut_bench: " << e.what() << "\n";
     return 2;
@@ -759,9 +759,9 @@ int runOneCityBlock(const std::string& arg) {
   spec.row_length = v.size() == 3 ? v[2] : 0;
   spec.duration = 0.5;
   try {
-    const Scene scene = BuildCityBlock(spec);
+    const Scene scene = buildCityBlock(spec);
     const PreparedScene prepared(scene);
-    const BlockRun b = runBlockAnalysis(prepared);
+    const BlockRun b = RunBlockAnalysis(prepared);
     fmt::print("city N={} S={} row_length={} steps={} loop_us_per_step={:.1f} factorization_s={:.4f} "
                "lcp_pivots_per_step={:.2f}\n",
                spec.buildings, spec.storeys, spec.row_length, b.steps, b.us_per_step, b.factor_s, b.lcp_per_step);
@@ -808,7 +808,7 @@ int main(int argc, char** argv) {
     }
   }
   abut::log().set_level(spdlog::level::warn);
-  if (!cfg.city.empty()) return runOneCityBlock(cfg.city);
+  if (!cfg.city.empty()) return RunOneCityBlock(cfg.city);
   std::cout << std::unitbuf;  // tables appear as they are measured
   std::ostringstream text;
   std::ostream& os = cfg.json ? static_cast<std::ostream&>(text) : std::cout;
@@ -817,10 +817,10 @@ int main(int argc, char** argv) {
   out["quick"] = cfg.quick;
   os << "abut_bench on " << machine() << (cfg.quick ? " (quick)" : "") << "\n";
   try {
-    if (cfg.want("osc")) out["two_oscillators"] = sectionOscillators(cfg, os);
-    if (cfg.want("paper")) out["paper_scene"] = sectionPaper(cfg, os);
-    if (cfg.want("knobs")) out["law_knobs"] = sectionKnobs(cfg, os);
-    if (cfg.want("scaling")) out["scaling"] = sectionScaling(cfg, os);
+    if (cfg.want("osc")) out["two_oscillators"] = SectionOscillators(cfg, os);
+    if (cfg.want("paper")) out["paper_scene"] = SectionPaper(cfg, os);
+    if (cfg.want("knobs")) out["law_knobs"] = SectionKnobs(cfg, os);
+    if (cfg.want("scaling")) out["scaling"] = SectionScaling(cfg, os);
   } catch (const std::exception& e) {
     std::cerr << "abut_bench: " << e.what() << "\n";
     return 1;

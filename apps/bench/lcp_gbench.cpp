@@ -66,7 +66,7 @@ Vector normalVector(int n, std::mt19937& rng) {
 //   q_T     = c - A W_TN K lambda - A s+ + A s-
 //   w_lambda = lambda - (z_hat_N - g) + W_NN p + W_NT q_T
 //   w_plus   = f p - q_T,   w_minus = f p + q_T.
-void frictionProblem(int pairs, std::mt19937& rng, Matrix& M, Vector& q) {
+void FrictionProblem(int pairs, std::mt19937& rng, Matrix& M, Vector& q) {
   const int P = pairs;
   const Matrix R = normalMatrix(2 * P, 2 * P, rng);
   const Matrix W = R * R.transpose() / (2.0 * P) + 0.5 * Matrix::Identity(2 * P, 2 * P);  // [N; T] blocks
@@ -104,9 +104,9 @@ void frictionProblem(int pairs, std::mt19937& rng, Matrix& M, Vector& q) {
   }
 }
 
-void makeMatrix(const std::string& kind, int n, std::mt19937& rng, Matrix& M, Vector& q) {
+void MakeMatrix(const std::string& kind, int n, std::mt19937& rng, Matrix& M, Vector& q) {
   if (kind == "friction") {
-    frictionProblem(std::max(1, static_cast<int>(std::lround(n / 3.0))), rng, M, q);
+    FrictionProblem(std::max(1, static_cast<int>(std::lround(n / 3.0))), rng, M, q);
     return;
   }
   const Matrix A = normalMatrix(n, n, rng);
@@ -126,7 +126,7 @@ const std::vector<Problem>& problems(const std::string& kind, int n) {
   const LemkeSolver reference;
   for (int k = 0; k < kProblems; ++k) {
     Problem p;
-    makeMatrix(kind, n, rng, p.M, p.q);
+    MakeMatrix(kind, n, rng, p.M, p.q);
     Vector dq = normalVector(static_cast<int>(p.q.size()), rng);
     const Vector perturbed = p.q + 1e-3 * p.q.cwiseAbs().cwiseProduct(dq);
     const LcpResult r = reference.Solve(p.M, perturbed);
@@ -136,7 +136,7 @@ const std::vector<Problem>& problems(const std::string& kind, int n) {
   return list;
 }
 
-void solveBenchmark(benchmark::State& state, const std::string& kind, const std::string& solver_name, bool warm) {
+void SolveBenchmark(benchmark::State& state, const std::string& kind, const std::string& solver_name, bool warm) {
   const int n = static_cast<int>(state.range(0));
   const auto& list = problems(kind, n);
   const auto solver = makeLcpSolver(solver_name);
@@ -158,7 +158,7 @@ void solveBenchmark(benchmark::State& state, const std::string& kind, const std:
   state.counters["solved"] = solved / count;
 }
 
-void registerAll() {
+void RegisterAll() {
   const std::vector<int> sizes = {2, 4, 8, 16, 32, 64, 128, 256};
   for (const std::string kind : {"spd", "nonsym_p", "friction"})
     for (const std::string& solver : contact::lcpSolverNames())
@@ -166,7 +166,7 @@ void registerAll() {
         if (warm && (solver == "lemke" || solver == "enum")) continue;  // they ignore warm starts
         auto* b = benchmark::RegisterBenchmark(
             (kind + "/" + solver + (warm ? "/warm" : "/cold")).c_str(),
-            [=](benchmark::State& s) { solveBenchmark(s, kind, solver, warm); });
+            [=](benchmark::State& s) { SolveBenchmark(s, kind, solver, warm); });
         for (int n : sizes)
           if (solver != "enum" || n <= 8) b->Arg(n);
         b->Unit(benchmark::kMicrosecond);
@@ -178,7 +178,7 @@ void registerAll() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  registerAll();
+  RegisterAll();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

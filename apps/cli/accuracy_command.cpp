@@ -26,7 +26,7 @@ namespace abut::cli {
 
 namespace {
 
-void printHelp(std::ostream& out) {
+void PrintHelp(std::ostream& out) {
   out << "usage: abut accuracy --integrator NAME [--dt-over-T X[,X...]]... [--rho-inf R] [--json]\n"
          "       abut accuracy --integrator NAME --scene SCENE.json [--dt S] [--json]\n\n"
          "Period elongation (T_num - T)/T, amplitude decay per cycle (fraction of the\n"
@@ -51,7 +51,7 @@ std::string cell(double x, const char* fmt_spec) {
 
 }  // namespace
 
-int runAccuracy(const Args& args, std::ostream& out, std::ostream&) {
+int RunAccuracy(const Args& args, std::ostream& out, std::ostream&) {
   std::string name;
   std::vector<double> ratios;
   bool json = false, have_rho = false;
@@ -61,19 +61,19 @@ int runAccuracy(const Args& args, std::ostream& out, std::ostream&) {
   for (Arguments cursor(args); cursor.Next();) {
     const std::string& a = cursor.current();
     if (a == "--help" || a == "-h") {
-      printHelp(out);
+      PrintHelp(out);
       return 0;
     } else if (a == "--integrator") {
       name = cursor.Value();
     } else if (a == "--dt-over-T") {
-      for (double x : ParseNumberList(a, cursor.Value(), kPositive)) ratios.push_back(x);
+      for (double x : parseNumberList(a, cursor.Value(), kPositive)) ratios.push_back(x);
     } else if (a == "--rho-inf") {
-      rho_inf = ParseNumber(a, cursor.Value(), {.min = 0.0, .max = 1.0});
+      rho_inf = parseNumber(a, cursor.Value(), {.min = 0.0, .max = 1.0});
       have_rho = true;
     } else if (a == "--scene") {
       scene_path = cursor.Value();
     } else if (a == "--dt") {
-      scene_dt = ParsePositive(a, cursor.Value(), "s");
+      scene_dt = parsePositive(a, cursor.Value(), "s");
     } else if (a == "--json") {
       json = true;
     } else {
@@ -87,7 +87,7 @@ int runAccuracy(const Args& args, std::ostream& out, std::ostream&) {
   if (have_rho && name != "generalized-alpha")
     throw InputError(kCommandLine, "--rho-inf", fmt::format("{}", rho_inf), "only with --integrator generalized-alpha");
   ParameterSet options(kCommandLine, "--integrator options: ");
-  if (have_rho) options.set("rho_inf", rho_inf);
+  if (have_rho) options.Set("rho_inf", rho_inf);
   const auto integrator = integrators::makeIntegrator(name, options);
   // Per mode of a scene: dt / T_i for every structure's modes.
   struct ModeLabel {

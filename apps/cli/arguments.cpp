@@ -27,13 +27,13 @@ const std::string& Arguments::Value() {
   return args_[current_];
 }
 
-bool Range::Contains(double x) const {
+bool Range::contains(double x) const {
   const bool above = min_open ? x > min : x >= min;
   const bool below = max_open ? x < max : x <= max;
   return above && below;
 }
 
-std::string Range::Expectation(const std::string& unit) const {
+std::string Range::expectation(const std::string& unit) const {
   const bool lower = std::isfinite(min), upper = std::isfinite(max);
   std::string s = "a number";
   if (lower && upper)
@@ -46,7 +46,7 @@ std::string Range::Expectation(const std::string& unit) const {
   return s;
 }
 
-double ParseNumber(const std::string& option, const std::string& text, const Range& range, const std::string& unit) {
+double parseNumber(const std::string& option, const std::string& text, const Range& range, const std::string& unit) {
   std::size_t used = 0;
   double x = 0.0;
   try {
@@ -54,16 +54,16 @@ double ParseNumber(const std::string& option, const std::string& text, const Ran
   } catch (const std::exception&) {  // no number at all, or out of double's range
     used = 0;
   }
-  if (text.empty() || used != text.size() || !std::isfinite(x) || !range.Contains(x))
-    throw InputError(kCommandLine, option, text, range.Expectation(unit));
+  if (text.empty() || used != text.size() || !std::isfinite(x) || !range.contains(x))
+    throw InputError(kCommandLine, option, text, range.expectation(unit));
   return x;
 }
 
-double ParsePositive(const std::string& option, const std::string& text, const std::string& unit) {
-  return ParseNumber(option, text, kPositive, unit);
+double parsePositive(const std::string& option, const std::string& text, const std::string& unit) {
+  return parseNumber(option, text, kPositive, unit);
 }
 
-int ParseInteger(const std::string& option, const std::string& text, int min) {
+int parseInteger(const std::string& option, const std::string& text, int min) {
   int n = 0;
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, n);
@@ -72,20 +72,20 @@ int ParseInteger(const std::string& option, const std::string& text, int min) {
   return n;
 }
 
-std::vector<double> ParseNumberList(const std::string& option, const std::string& text, const Range& range,
+std::vector<double> parseNumberList(const std::string& option, const std::string& text, const Range& range,
                                     const std::string& unit) {
   if (text.empty())
     throw InputError(kCommandLine, option, text, "a comma-separated list of numbers X,X,...");
   std::vector<double> values;
   for (std::size_t begin = 0;;) {
     const std::size_t comma = text.find(',', begin);
-    values.push_back(ParseNumber(option, text.substr(begin, comma - begin), range, unit));
+    values.push_back(parseNumber(option, text.substr(begin, comma - begin), range, unit));
     if (comma == std::string::npos) return values;
     begin = comma + 1;
   }
 }
 
-std::string ParseChoice(const std::string& option, const std::string& text, const std::vector<std::string>& choices) {
+std::string parseChoice(const std::string& option, const std::string& text, const std::vector<std::string>& choices) {
   for (const auto& c : choices)
     if (text == c) return text;
   throw InputError(kCommandLine, option, text, fmt::format("one of {}", fmt::join(choices, ", ")));

@@ -11,7 +11,7 @@
 // Typical use (apps/cli/run_command.cpp):
 //
 //   for (Arguments a(args); a.Next();) {
-//     if (a.current() == "--dt") dt = ParsePositive(a.current(), a.Value(), "s");
+//     if (a.current() == "--dt") dt = parsePositive(a.current(), a.Value(), "s");
 //     ...
 //   }
 #include <limits>
@@ -52,27 +52,27 @@ struct Range {
   bool min_open = false;
   bool max_open = false;
 
-  bool Contains(double x) const;
+  bool contains(double x) const;
   // "a number > 0", "a number in [0, 1]", "a number"; then " [unit]" if a unit is given.
-  std::string Expectation(const std::string& unit = "") const;
+  std::string expectation(const std::string& unit = "") const;
 };
 
 // (0, inf): steps, durations, ratios.
 inline constexpr Range kPositive{.min = 0.0, .min_open = true};
 
 // A number in `range`; `unit` (e.g. "s") is named in the expectation.
-double ParseNumber(const std::string& option, const std::string& text, const Range& range = {},
+double parseNumber(const std::string& option, const std::string& text, const Range& range = {},
                    const std::string& unit = "");
 // A number > 0.
-double ParsePositive(const std::string& option, const std::string& text, const std::string& unit = "");
+double parsePositive(const std::string& option, const std::string& text, const std::string& unit = "");
 // A decimal integer >= min.
-int ParseInteger(const std::string& option, const std::string& text, int min);
+int parseInteger(const std::string& option, const std::string& text, int min);
 // A comma-separated list "X,X,..." of at least one number, each in `range`; a bad item
 // is the value named in the error.
-std::vector<double> ParseNumberList(const std::string& option, const std::string& text, const Range& range = {},
+std::vector<double> parseNumberList(const std::string& option, const std::string& text, const Range& range = {},
                                     const std::string& unit = "");
 // `text` if it is one of `choices` (expectation "one of a, b, c").
-std::string ParseChoice(const std::string& option, const std::string& text,
+std::string parseChoice(const std::string& option, const std::string& text,
                                const std::vector<std::string>& choices);
 
 }  // namespace abut::cli

@@ -21,6 +21,6 @@ struct Command {
 const std::vector<Command>& commands();
 
 // Runs `abut ARGS...` in-process (used by main and by the tests).
-int runMain(const Args& args, std::ostream& out, std::ostream& err);
+int RunMain(const Args& args, std::ostream& out, std::ostream& err);
 
 }  // namespace abut::cli

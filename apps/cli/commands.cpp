@@ -9,49 +9,49 @@
 namespace abut::cli {
 
 // Each command is defined in apps/cli/<name>_command.cpp.
-int runExample(const Args&, std::ostream&, std::ostream&);
-int runSweep(const Args&, std::ostream&, std::ostream&);
-int runAccuracy(const Args&, std::ostream&, std::ostream&);
-int runRun(const Args&, std::ostream&, std::ostream&);
-int runLcp(const Args&, std::ostream&, std::ostream&);
-int runStudy(const Args&, std::ostream&, std::ostream&);
+int RunExample(const Args&, std::ostream&, std::ostream&);
+int RunSweep(const Args&, std::ostream&, std::ostream&);
+int RunAccuracy(const Args&, std::ostream&, std::ostream&);
+int RunRun(const Args&, std::ostream&, std::ostream&);
+int RunLcp(const Args&, std::ostream&, std::ostream&);
+int RunStudyCommand(const Args&, std::ostream&, std::ostream&);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
-      {"example", "the paper's two-building example: Table 1, all cases, plots, gap study", &runExample},
-      {"sweep", "gap study of a scene file: peaks per gap, no-contact gap vs code separation rules", &runSweep},
-      {"accuracy", "period elongation, amplitude decay, spectral radius of an integrator", &runAccuracy},
-      {"run", "run a scene file (JSON): summary.json with the peaks, history.csv", &runRun},
-      {"study", "a parameter study: every run of a study file (records x scales x gaps ...) into SQLite", &runStudy},
-      {"lcp", "solve a linear complementarity problem from a file (Siconos .dat or plain)", &runLcp},
+      {"example", "the paper's two-building example: Table 1, all cases, plots, gap study", &RunExample},
+      {"sweep", "gap study of a scene file: peaks per gap, no-contact gap vs code separation rules", &RunSweep},
+      {"accuracy", "period elongation, amplitude decay, spectral radius of an integrator", &RunAccuracy},
+      {"run", "run a scene file (JSON): summary.json with the peaks, history.csv", &RunRun},
+      {"study", "a parameter study: every run of a study file (records x scales x gaps ...) into SQLite", &RunStudyCommand},
+      {"lcp", "solve a linear complementarity problem from a file (Siconos .dat or plain)", &RunLcp},
   };
   return list;
 }
 
 namespace {
-void printUsage(std::ostream& out) {
+void PrintUsage(std::ostream& out) {
   out << "usage: abut [--log-level LEVEL] COMMAND [ARGS...]\n\ncommands:\n";
   for (const auto& c : commands()) out << "  " << c.name << std::string(12 - std::min<size_t>(11, std::string(c.name).size()), ' ') << c.summary << "\n";
   out << "\nUnits: kN, m, s, tonne. `abut COMMAND --help` describes a command.\n";
 }
 }  // namespace
 
-int runMain(const Args& args_in, std::ostream& out, std::ostream& err) {
+int RunMain(const Args& args_in, std::ostream& out, std::ostream& err) {
   Args args = args_in;
   try {
     while (!args.empty() && args.front() == "--log-level") {
       if (args.size() < 2) throw InputError("<command line>", "--log-level", "", "a level after --log-level");
-      setLogLevel(args[1]);
+      SetLogLevel(args[1]);
       args.erase(args.begin(), args.begin() + 2);
     }
     if (args.empty() || args.front() == "--help" || args.front() == "-h") {
-      printUsage(args.empty() ? err : out);
+      PrintUsage(args.empty() ? err : out);
       return args.empty() ? 2 : 0;
     }
     for (const auto& c : commands())
       if (args.front() == c.name) return c.run(Args(args.begin() + 1, args.end()), out, err);
     err << "abut: unknown command '" << args.front() << "'\n";
-    printUsage(err);
+    PrintUsage(err);
     return 2;
   } catch (const InputError& e) {
     err << "abut: error: " << e.what() << "\n";

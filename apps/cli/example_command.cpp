@@ -43,7 +43,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void printHelp(std::ostream& out) {
+void PrintHelp(std::ostream& out) {
   out << "usage: abut example liolios --out DIR [--integrator NAME] [--dt S]\n"
          "                            [--step-control accept|locate] [--sweep-gap FROM:TO:STEP]\n\n"
          "The seed paper's example: two adjacent one-storey RC buildings A (symmetric) and B\n"
@@ -89,9 +89,9 @@ class Progress {
   int total_, done_ = 0;
 };
 
-SceneResult runCase(const models::LioliosCase& c, models::LioliosSettings s, bool history, double interval) {
+SceneResult RunCase(const models::LioliosCase& c, models::LioliosSettings s, bool history, double interval) {
   s.history_interval = interval;
-  Scene scene = models::BuildLioliosScene(c, s);
+  Scene scene = models::buildLioliosScene(c, s);
   scene.output.record_history = history;
   return RunScene(scene);
 }
@@ -152,7 +152,7 @@ Figure responseFigure(const std::string& title, const HistoryRecorder& c, const 
   return f;
 }
 
-// pairs: the names of the two pairs (their history columns, lib/scene/scene_runner.hpp PairColumnName).
+// pairs: the names of the two pairs (their history columns, lib/scene/scene_runner.hpp pairColumnName).
 Figure pairForceFigure(const HistoryRecorder& h, const std::vector<std::string>& pairs, double friction) {
   Figure f;
   f.title = "Contact forces at the two pairs of the common facade, main case C-H-0 (gap 0, holonomic crushing law, "
@@ -165,15 +165,15 @@ Figure pairForceFigure(const HistoryRecorder& h, const std::vector<std::string>&
   for (int k = 1; k <= 2; ++k) {
     PlotPanel p{fmt::format("{}: normal force", where[k - 1]), "time t [s]", "N [kN]", {}, {}, true, "top right",
                 {}, {}, {}, {}};
-    const std::string n = PairColumnName("N", pairs.at(k - 1));
+    const std::string n = pairColumnName("N", pairs.at(k - 1));
     p.series.push_back(series(n, h.times(), h.column(n), 1.0, "#b2182b"));
     f.panels.push_back(p);
   }
   for (int k = 1; k <= 2; ++k) {
     PlotPanel p{fmt::format("{}: tangential (friction) force", where[k - 1]), "time t [s]", "T [kN]", {}, {}, true,
                 "top right", {}, {}, {}, {}};
-    const auto N = h.column(PairColumnName("N", pairs.at(k - 1)));
-    const std::string t = PairColumnName("T", pairs.at(k - 1));
+    const auto N = h.column(pairColumnName("N", pairs.at(k - 1)));
+    const std::string t = pairColumnName("T", pairs.at(k - 1));
     p.series.push_back(series("+f N", h.times(), N, friction, "#888888", 2, 1.0));
     p.series.push_back(series("-f N", h.times(), N, -friction, "#888888", 2, 1.0));
     p.series.push_back(series(t, h.times(), h.column(t), 1.0, "#2166ac"));
@@ -196,7 +196,7 @@ Figure loopFigure(const HistoryRecorder& h, const std::vector<std::string>& pair
       dt * 1e3);
   double dmax = 0.0;
   for (int k = 1; k <= 2; ++k)
-    for (double d : h.column(PairColumnName("pen", pairs.at(k - 1)))) dmax = std::max(dmax, d);
+    for (double d : h.column(pairColumnName("pen", pairs.at(k - 1)))) dmax = std::max(dmax, d);
   // Where the law's force ends (fracture), sampled up to 1 m.
   double d_end = 0.0, n_max = 0.0;
   for (int i = 1; i <= 100000; ++i) n_max = std::max(n_max, law.force(1e-5 * i));
@@ -219,8 +219,8 @@ Figure loopFigure(const HistoryRecorder& h, const std::vector<std::string>& pair
     for (int k = 1; k <= 2; ++k) {
       PlotPanel p{fmt::format("{}{}", where[k - 1], zoom ? ": zoom on the law" : ": whole run"), "penetration d [mm]",
                   "normal force N [kN]", {backbone}, {}, true, "top right", xmin, xmax, -0.05 * n_max, 1.1 * n_max};
-      PlotSeries path = series("C-H-0 path", h.column(PairColumnName("pen", pairs.at(k - 1))),
-                               h.column(PairColumnName("N", pairs.at(k - 1))), 1.0, "#b2182b", 1, 1.0);
+      PlotSeries path = series("C-H-0 path", h.column(pairColumnName("pen", pairs.at(k - 1))),
+                               h.column(pairColumnName("N", pairs.at(k - 1))), 1.0, "#b2182b", 1, 1.0);
       for (double& x : path.x) x *= 1e3;
       path.style = "linespoints";
       path.point_size = 0.6;
@@ -231,7 +231,7 @@ Figure loopFigure(const HistoryRecorder& h, const std::vector<std::string>& pair
   return f;
 }
 
-void plot(GnuplotPlotter& plotter, const Figure& figure, const std::string& name, AtomicOutput* output,
+void Plot(GnuplotPlotter& plotter, const Figure& figure, const std::string& name, AtomicOutput* output,
           std::vector<std::string>* written) {
   if (auto png = plotter.Render(figure)) {
     output->Add(name, std::move(*png));
@@ -244,7 +244,7 @@ ExampleOptions parseArgs(const Args& args, std::ostream& out, bool* help) {
   *help = false;
   if (args.empty()) throw InputError(kCommandLine, "example", "", "an example name: liolios");
   if (args[0] == "--help" || args[0] == "-h") {
-    printHelp(out);
+    PrintHelp(out);
     *help = true;
     return o;
   }
@@ -252,21 +252,21 @@ ExampleOptions parseArgs(const Args& args, std::ostream& out, bool* help) {
   for (Arguments cursor(args, 1); cursor.Next();) {
     const std::string& a = cursor.current();
     if (a == "--help" || a == "-h") {
-      printHelp(out);
+      PrintHelp(out);
       *help = true;
       return o;
     } else if (a == "--out") {
       o.out = cursor.Value();
       if (o.out.empty()) throw InputError(kCommandLine, a, "", "an output folder");
     } else if (a == "--integrator") {
-      o.settings.integrator = ParseChoice(a, cursor.Value(), integrators::integratorNames());
+      o.settings.integrator = parseChoice(a, cursor.Value(), integrators::integratorNames());
     } else if (a == "--dt") {
-      o.settings.dt = ParseNumber(a, cursor.Value(), {.min = 0.0, .max = 0.01, .min_open = true}, "s");
+      o.settings.dt = parseNumber(a, cursor.Value(), {.min = 0.0, .max = 0.01, .min_open = true}, "s");
     } else if (a == "--step-control") {
       o.settings.step_control =
-          ParseChoice(a, cursor.Value(), {"accept", "locate"}) == "locate" ? StepControl::kLocate : StepControl::kAccept;
+          parseChoice(a, cursor.Value(), {"accept", "locate"}) == "locate" ? StepControl::kLocate : StepControl::kAccept;
     } else if (a == "--sweep-gap") {
-      o.gaps = ParseGapRange(cursor.Value(), kCommandLine, a);
+      o.gaps = parseGapRange(cursor.Value(), kCommandLine, a);
     } else {
       throw InputError(kCommandLine, "argument", a, "--out, --integrator, --dt, --step-control, --sweep-gap or --help");
     }
@@ -277,7 +277,7 @@ ExampleOptions parseArgs(const Args& args, std::ostream& out, bool* help) {
 
 }  // namespace
 
-int runExample(const Args& args, std::ostream& out, std::ostream& err) {
+int RunExample(const Args& args, std::ostream& out, std::ostream& err) {
   bool help = false;
   const ExampleOptions opt = parseArgs(args, out, &help);
   if (help) return 0;
@@ -285,7 +285,7 @@ int runExample(const Args& args, std::ostream& out, std::ostream& err) {
   const auto& settings = opt.settings;
   const std::vector<double> dts = {settings.dt, settings.dt / 2, settings.dt / 4};
   const std::string other = settings.integrator == "newmark" ? "houbolt" : "newmark";
-  const auto& cases = models::LioliosCases();
+  const auto& cases = models::lioliosCases();
   Progress progress(err, static_cast<int>(cases.size()) + 1 + 2 * 2 + 3 + static_cast<int>(!opt.gaps.empty()));
 
   // --- 1. every case of the spec's section 9 --------------------------------------
@@ -294,9 +294,9 @@ int runExample(const Args& args, std::ostream& out, std::ostream& err) {
   for (const auto& c : cases) {
     progress.Step(c.id);
     const bool history = c.id == "U1" || c.id == "C-H-0";
-    results.emplace(c.id, runCase(c, settings, history, 0.002));
+    results.emplace(c.id, RunCase(c, settings, history, 0.002));
     const SceneResult& r = results.at(c.id);
-    CaseRow row{c, Table1RowOf(r), {}, {}};
+    CaseRow row{c, table1RowOf(r), {}, {}};
     for (const auto& p : r.pairs) row.impacts.push_back(p.impacts), row.peak_normal.push_back(p.N.peak);
     rows.push_back(row);
   }
@@ -311,17 +311,17 @@ int runExample(const Args& args, std::ostream& out, std::ostream& err) {
   const SceneResult& main = results.at("C-H-0");
   // The main case once more with every step recorded: the force-penetration path.
   progress.Step("C-H-0 (every step)");
-  const SceneResult main_fine = runCase(models::LioliosCaseById("C-H-0"), settings, true, 0.0);
+  const SceneResult main_fine = RunCase(models::lioliosCaseById("C-H-0"), settings, true, 0.0);
 
   // --- 2. convergence: dt/2, dt/4; the second integrator ---------------------------
   std::map<std::string, std::vector<Table1Row>> conv;
   for (const char* id : {"U0", "C-H-0"}) {
-    conv[id].push_back(Table1RowOf(results.at(id)));
+    conv[id].push_back(table1RowOf(results.at(id)));
     for (std::size_t k = 1; k < dts.size(); ++k) {
       progress.Step(fmt::format("{} dt = {:g} ms", id, dts[k] * 1e3));
       models::LioliosSettings s = settings;
       s.dt = dts[k];
-      conv[id].push_back(Table1RowOf(runCase(models::LioliosCaseById(id), s, false, 0.002)));
+      conv[id].push_back(table1RowOf(RunCase(models::lioliosCaseById(id), s, false, 0.002)));
     }
   }
   std::vector<Table1Row> other_rows;
@@ -330,7 +330,7 @@ int runExample(const Args& args, std::ostream& out, std::ostream& err) {
     models::LioliosSettings s = settings;
     s.dt = dt;
     s.integrator = other;
-    other_rows.push_back(Table1RowOf(runCase(models::LioliosCaseById("C-H-0"), s, false, 0.002)));
+    other_rows.push_back(table1RowOf(RunCase(models::lioliosCaseById("C-H-0"), s, false, 0.002)));
   }
 
   // --- 3. gap study ------------------------------------------------------------------
@@ -338,7 +338,7 @@ int runExample(const Args& args, std::ostream& out, std::ostream& err) {
   const std::string reference = "U1 (each building alone, with P-Delta)";
   if (!opt.gaps.empty()) {
     progress.Step(fmt::format("gap study, {} gaps", opt.gaps.size()));
-    Scene scene = models::BuildLioliosScene(models::LioliosCaseById("C-H-0"), settings);
+    Scene scene = models::buildLioliosScene(models::lioliosCaseById("C-H-0"), settings);
     sweep = RunGapSweep(scene, opt.gaps);
   }
 
@@ -359,16 +359,16 @@ int runExample(const Args& args, std::ostream& out, std::ostream& err) {
   text += "\nTable 1: peak base shears Hx, Hy and base torque Mz about each building's own mass centre\n"
           "(peaks of |.| over 0-5 s). Uncoupled: U0 (no contact, no P-Delta). Coupled: C-H-0 (two pairs, gap 0,\n"
           "holonomic crushing law, Coulomb friction f = 0.4, P-Delta).\n\n";
-  text += FormatTable1(models::kPaperUncoupled, Table1RowOf(u0), models::kPaperCoupled, Table1RowOf(main));
+  text += formatTable1(models::kPaperUncoupled, table1RowOf(u0), models::kPaperCoupled, table1RowOf(main));
   text += "(The paper's coupled row depends on its unknown contact layout and parameters: not expected to match.)\n";
-  text += "\nAll cases (spec section 9):\n" + FormatCaseTable(rows);
+  text += "\nAll cases (spec section 9):\n" + formatCaseTable(rows);
   text += fmt::format("\nConvergence ({}): peaks at dt, dt/2, dt/4 and the change per halving (% of the dt/4 value)\n",
                       settings.integrator);
-  text += FormatConvergence("U0", dts, conv["U0"]);
-  text += FormatConvergence("C-H-0", dts, conv["C-H-0"]);
+  text += formatConvergence("U0", dts, conv["U0"]);
+  text += formatConvergence("C-H-0", dts, conv["C-H-0"]);
   text += fmt::format("\nC-H-0 with {} against {} at the same steps:\n", other, settings.integrator);
-  text += FormatIntegratorComparison(settings.integrator, other, dts, conv["C-H-0"], other_rows);
-  if (sweep) text += "\nGap study (coupled holonomic case C-H-g for each gap g):\n" + FormatGapSweep(*sweep, reference);
+  text += formatIntegratorComparison(settings.integrator, other, dts, conv["C-H-0"], other_rows);
+  if (sweep) text += "\nGap study (coupled holonomic case C-H-g for each gap g):\n" + formatGapSweep(*sweep, reference);
   out << text;
 
   // --- 5. files: kept in memory, written all at once (lib/io/atomic_output.hpp) -------
@@ -397,8 +397,8 @@ int runExample(const Args& args, std::ostream& out, std::ostream& err) {
   }
   summary["pairs"] = pairs;
   summary["paper"] = {{"uncoupled", rowJson(models::kPaperUncoupled)}, {"coupled", rowJson(models::kPaperCoupled)}};
-  summary["influence"] = {{"paper", coefficientsJson(Influence(models::kPaperCoupled, models::kPaperUncoupled))},
-                          {"abut", coefficientsJson(Influence(Table1RowOf(main), Table1RowOf(u0)))},
+  summary["influence"] = {{"paper", coefficientsJson(influenceOf(models::kPaperCoupled, models::kPaperUncoupled))},
+                          {"abut", coefficientsJson(influenceOf(table1RowOf(main), table1RowOf(u0)))},
                           {"uncoupled_case", "U0"},
                           {"coupled_case", "C-H-0"}};
   nlohmann::json conv_json;
@@ -410,7 +410,7 @@ int runExample(const Args& args, std::ostream& out, std::ostream& err) {
   conv_json[other]["C-H-0"] = nlohmann::json::array();
   for (const auto& r : other_rows) conv_json[other]["C-H-0"].push_back(rowJson(r));
   summary["convergence"] = conv_json;
-  if (sweep) summary["gap_sweep"] = GapSweepJson(*sweep, reference);
+  if (sweep) summary["gap_sweep"] = gapSweepJson(*sweep, reference);
   output.Add("summary.json", summary.dump(2) + "\n");
   {
     std::ostringstream csv;
@@ -428,29 +428,29 @@ int runExample(const Args& args, std::ostream& out, std::ostream& err) {
   std::vector<std::string> pngs;
   const HistoryRecorder& hc = *main.history;
   const HistoryRecorder& hu = *u1.history;
-  plot(plotter,
+  Plot(plotter,
        responseFigure("Roof displacements at each building's mass centre (relative to the ground): coupled C-H-0 "
                       "(pounding + friction + P-Delta, gap 0)\nvs uncoupled U1 (each building alone, with P-Delta)",
                       hc, hu, {"Ux", "Uy", "Rz"}, {"Ux [mm]", "Uy [mm]", "Rz [mrad]"}, {1e3, 1e3, 1e3}),
        "roof-displacements.png", &output, &pngs);
-  plot(plotter,
+  Plot(plotter,
        responseFigure("Base shears Hx, Hy and base torque Mz about each building's mass centre: coupled C-H-0 "
                       "(pounding + friction + P-Delta, gap 0)\nvs uncoupled U1 (each building alone, with P-Delta)",
                       hc, hu, {"Hx", "Hy", "Mz"}, {"Hx [kN]", "Hy [kN]", "Mz [kNm]"}, {1.0, 1.0, 1.0}),
        "base-forces.png", &output, &pngs);
   {
-    Scene scene = models::BuildLioliosScene(models::LioliosCaseById("C-H-0"), settings);
+    Scene scene = models::buildLioliosScene(models::lioliosCaseById("C-H-0"), settings);
     const auto& pair = scene.interfaces.at(0).pairs.at(0);
     const auto* coulomb = dynamic_cast<const materials::CoulombFriction*>(pair.tangential_law.get());
     std::vector<std::string> pair_names;
     for (const auto& p : main.pairs) pair_names.push_back(p.name);
-    plot(plotter, pairForceFigure(hc, pair_names, coulomb ? coulomb->options().f : 0.0), "pair-forces.png", &output,
+    Plot(plotter, pairForceFigure(hc, pair_names, coulomb ? coulomb->options().f : 0.0), "pair-forces.png", &output,
          &pngs);
-    plot(plotter, loopFigure(*main_fine.history, pair_names, *pair.normal_law, settings.dt),
+    Plot(plotter, loopFigure(*main_fine.history, pair_names, *pair.normal_law, settings.dt),
          "normal-force-penetration.png", &output, &pngs);
   }
   if (sweep)
-    plot(plotter, GapSweepFigure(*sweep, "Liolios two buildings, holonomic law", reference), "gap-sweep.png",
+    Plot(plotter, gapSweepFigure(*sweep, "Liolios two buildings, holonomic law", reference), "gap-sweep.png",
          &output, &pngs);
   // A rerun into the same folder replaces the earlier set as a whole: what it wrote
   // and this run does not (no --sweep-gap now, no gnuplot now) goes with it.

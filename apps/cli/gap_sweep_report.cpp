@@ -28,7 +28,7 @@ const char* kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", 
 
 }  // namespace
 
-std::string FormatGapSweep(const GapSweepResult& r, const std::string& reference) {
+std::string formatGapSweep(const GapSweepResult& r, const std::string& reference) {
   std::string s = fmt::format("Coupled runs per gap; influence coefficients c = (Qc - Qu)/Qu against the uncoupled {}\n",
                               reference);
   s += fmt::format("{:>8}", "gap[mm]");
@@ -103,7 +103,7 @@ void WriteGapSweepCsv(const GapSweepResult& r, std::ostream& out) {
   }
 }
 
-nlohmann::json GapSweepJson(const GapSweepResult& r, const std::string& reference) {
+nlohmann::json gapSweepJson(const GapSweepResult& r, const std::string& reference) {
   nlohmann::json j;
   j["reference"] = reference;
   for (const auto& u : r.uncoupled) j["uncoupled"][u.structure] = {{"Hx", u.Hx}, {"Hy", u.Hy}, {"Mz", u.Mz}};
@@ -144,7 +144,7 @@ nlohmann::json GapSweepJson(const GapSweepResult& r, const std::string& referenc
   return j;
 }
 
-Figure GapSweepFigure(const GapSweepResult& r, const std::string& scene_title, const std::string& reference) {
+Figure gapSweepFigure(const GapSweepResult& r, const std::string& scene_title, const std::string& reference) {
   Figure f;
   f.title = fmt::format("Gap study: {} - how the clearance between the buildings changes the pounding\n"
                         "coupled run per gap vs the uncoupled {}",

@@ -23,7 +23,7 @@ namespace abut::cli {
 
 namespace {
 
-void printHelp(std::ostream& out) {
+void PrintHelp(std::ostream& out) {
   const auto& solvers = contact::lcpSolverRegistry();
   std::string names, list;
   for (const auto& e : solvers.entries()) {
@@ -61,7 +61,7 @@ std::string vectorText(const Vector& x) {
 
 }  // namespace
 
-int runLcp(const Args& args, std::ostream& out, std::ostream&) {
+int RunLcp(const Args& args, std::ostream& out, std::ostream&) {
   std::string file, solver_name = "lemke";
   std::optional<io::LcpFileFormat> format;
   bool json = false;
@@ -69,16 +69,16 @@ int runLcp(const Args& args, std::ostream& out, std::ostream&) {
   for (Arguments cursor(args); cursor.Next();) {
     const std::string& a = cursor.current();
     if (a == "--help" || a == "-h") {
-      printHelp(out);
+      PrintHelp(out);
       return 0;
     } else if (a == "--solver") {
       solver_name = cursor.Value();
     } else if (a == "--format") {
       format = io::parseLcpFormat(cursor.Value(), kCommandLine, "--format");
     } else if (a == "--max-order") {
-      limits.max_order = ParseInteger(a, cursor.Value(), 1);
+      limits.max_order = parseInteger(a, cursor.Value(), 1);
     } else if (a == "--max-file-mb") {
-      const double mb = ParseNumber(a, cursor.Value(), {.min = 0.0, .max = 1e6, .min_open = true}, "MiB");
+      const double mb = parseNumber(a, cursor.Value(), {.min = 0.0, .max = 1e6, .min_open = true}, "MiB");
       limits.max_bytes = static_cast<std::uintmax_t>(mb * (1 << 20));
     } else if (a == "--json") {
       json = true;
@@ -93,7 +93,7 @@ int runLcp(const Args& args, std::ostream& out, std::ostream&) {
   if (file.empty()) throw InputError(kCommandLine, "FILE", "", "the problem file to solve");
   const auto solver = contact::makeLcpSolver(solver_name, kCommandLine, "--solver");
   const io::LcpFileFormat fmt_used = format ? *format : io::lcpFormatFromExtension(file);
-  const io::LcpProblem problem = io::readLcpFile(file, fmt_used, limits);
+  const io::LcpProblem problem = io::ReadLcpFile(file, fmt_used, limits);
   const contact::LcpResult r = solver->Solve(problem.M, problem.q);
 
   if (json) {

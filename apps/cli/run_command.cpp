@@ -14,7 +14,7 @@
 // With --tolerance the step is chosen by step doubling (lib/studies/step_doubling.hpp):
 // runs at dt0, dt0/2, dt0/4, ... until the estimated relative error of every peak
 // (Hx, Hy, Mz per structure, N per pair) is within the tolerance, relative to the
-// scale of the peak's kind (lib/studies/step_doubling.hpp ErrorScales); the outputs are
+// scale of the peak's kind (lib/studies/step_doubling.hpp errorScales); the outputs are
 // those of that finest run (its own SceneResult, history included), and the
 // estimates go with them (printed, and "step_doubling" in summary.json). Not
 // reaching the tolerance within --max-halvings is a numerical failure: nothing is
@@ -85,15 +85,15 @@ void PrintHelp(std::ostream& out) {
 
 // Peaks whose scale is this small are reported but not part of the step-doubling
 // criterion (StepDoublingOptions::absolute_floor).
-bool BelowFloor(double scale, const StepDoublingOptions& options) { return scale <= options.absolute_floor; }
+bool belowFloor(double scale, const StepDoublingOptions& options) { return scale <= options.absolute_floor; }
 
-nlohmann::json StepDoublingJson(const StepDoublingResult& d, const StepDoublingOptions& options) {
+nlohmann::json stepDoublingJson(const StepDoublingResult& d, const StepDoublingOptions& options) {
   nlohmann::json peaks = nlohmann::json::array();
   for (std::size_t i = 0; i < d.names.size(); ++i)
     peaks.push_back({{"name", d.names[i]},
                      {"peak", d.peaks[i]},
                      {"scale", d.scales[i]},
-                     {"estimated_error", BelowFloor(d.scales[i], options) ? nlohmann::json(nullptr)
+                     {"estimated_error", belowFloor(d.scales[i], options) ? nlohmann::json(nullptr)
                                                                           : nlohmann::json(d.estimated_error[i])}});
   return {{"tolerance", options.tolerance},
           {"order", options.order},
@@ -111,7 +111,7 @@ void PrintStepDoubling(std::ostream& out, const StepDoublingResult& d, const Ste
   out << fmt::format("{:<16}{:>16}{:>16}{:>18}\n", "peak", "value", "scale", "estimated error");
   for (std::size_t i = 0; i < d.names.size(); ++i)
     out << fmt::format("{:<16}{:>16.6g}{:>16.6g}{:>18}\n", d.names[i], d.peaks[i], d.scales[i],
-                       BelowFloor(d.scales[i], options) ? std::string("(not checked)")
+                       belowFloor(d.scales[i], options) ? std::string("(not checked)")
                                                         : fmt::format("{:.3e}", d.estimated_error[i]));
 }
 
@@ -140,7 +140,7 @@ void PrintSummary(std::ostream& out, const SceneResult& r) {
 // be a step or two, and their equal peaks an estimated error of 0) or when the
 // history of a halving would be unevenly spaced; capped where one more halving
 // would pass the step or history limit (at least the two that three runs need).
-int StepDoublingHalvings(const Scene& scene, const StepDoublingOptions& options, bool dt0_from_cli) {
+int stepDoublingHalvings(const Scene& scene, const StepDoublingOptions& options, bool dt0_from_cli) {
   const double dt0 = options.initial_dt;
   const auto refuse = [&](const std::string& expected) -> void {
     if (dt0_from_cli) throw InputError(kCommandLine, "--initial-dt", fmt::format("{:g}", dt0), expected);
@@ -161,10 +161,10 @@ int StepDoublingHalvings(const Scene& scene, const StepDoublingOptions& options,
   int runs = 0;  // the runs dt0, dt0/2, ... within the limits
   for (double dt = dt0; runs <= options.max_halvings; dt /= 2.0) {
     t.dt = dt;
-    if (NominalSteps(t) > static_cast<double>(t.max_steps) ||
-        HistoryValues(scene, dt) > scene.output.max_history_values)
+    if (nominalSteps(t) > static_cast<double>(t.max_steps) ||
+        historyValues(scene, dt) > scene.output.max_history_values)
       break;
-    if (scene.output.record_history && !EvenHistoryInterval(scene.output.history_interval, dt))
+    if (scene.output.record_history && !evenHistoryInterval(scene.output.history_interval, dt))
       refuse(fmt::format("a step whose halvings divide the history_interval {:g} s evenly ({:g} s does not)",
                          scene.output.history_interval, dt));
     ++runs;
@@ -179,7 +179,7 @@ int StepDoublingHalvings(const Scene& scene, const StepDoublingOptions& options,
 
 }  // namespace
 
-int runRun(const Args& args, std::ostream& out, std::ostream& err) {
+int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
   std::optional<std::string> scene_path, out_dir, integrator, step_control, tolerance_text;
   std::optional<double> dt, duration, tolerance, initial_dt;
   std::optional<int> max_halvings, max_steps, max_law_segments;
@@ -193,26 +193,26 @@ int runRun(const Args& args, std::ostream& out, std::ostream& err) {
     } else if (a == "--out") {
       out_dir = cursor.Value();
     } else if (a == "--dt") {
-      dt = ParsePositive(a, cursor.Value(), "s");
+      dt = parsePositive(a, cursor.Value(), "s");
     } else if (a == "--duration") {
-      duration = ParsePositive(a, cursor.Value(), "s");
+      duration = parsePositive(a, cursor.Value(), "s");
     } else if (a == "--tolerance") {
       tolerance_text = cursor.Value();
-      tolerance = ParseNumber(a, *tolerance_text, {.min = 0.0, .max = 1.0, .min_open = true, .max_open = true});
+      tolerance = parseNumber(a, *tolerance_text, {.min = 0.0, .max = 1.0, .min_open = true, .max_open = true});
     } else if (a == "--initial-dt") {
-      initial_dt = ParsePositive(a, cursor.Value(), "s");
+      initial_dt = parsePositive(a, cursor.Value(), "s");
     } else if (a == "--max-halvings") {
-      max_halvings = ParseInteger(a, cursor.Value(), 1);
+      max_halvings = parseInteger(a, cursor.Value(), 1);
     } else if (a == "--max-steps") {
-      max_steps = ParseInteger(a, cursor.Value(), 1);
+      max_steps = parseInteger(a, cursor.Value(), 1);
     } else if (a == "--max-law-segments") {
-      max_law_segments = ParseInteger(a, cursor.Value(), 1);
+      max_law_segments = parseInteger(a, cursor.Value(), 1);
     } else if (a == "--max-history-values") {
-      max_history_values = ParseNumber(a, cursor.Value(), {.min = 1.0});
+      max_history_values = parseNumber(a, cursor.Value(), {.min = 1.0});
     } else if (a == "--integrator") {
-      integrator = ParseChoice(a, cursor.Value(), integrators::integratorNames());
+      integrator = parseChoice(a, cursor.Value(), integrators::integratorNames());
     } else if (a == "--step-control") {
-      step_control = ParseChoice(a, cursor.Value(), {"accept", "locate"});
+      step_control = parseChoice(a, cursor.Value(), {"accept", "locate"});
     } else if (a == "--uncoupled") {
       uncoupled = true;
     } else if (a == "--no-pdelta") {
@@ -272,7 +272,7 @@ int runRun(const Args& args, std::ostream& out, std::ostream& err) {
     if (max_halvings) doubling_options.max_halvings = *max_halvings;
     const int requested_halvings = doubling_options.max_halvings;
     doubling_options.max_halvings = GuardSceneFile(
-        *scene_path, [&] { return StepDoublingHalvings(scene, doubling_options, initial_dt.has_value()); });
+        *scene_path, [&] { return stepDoublingHalvings(scene, doubling_options, initial_dt.has_value()); });
     // `result` is the SceneResult of the finest run, the one reported (its own history).
     doubling = GuardSceneFile(*scene_path, [&] { return RunSceneToTolerance(scene, doubling_options, &result); });
     if (!doubling->converged) {
@@ -295,7 +295,7 @@ int runRun(const Args& args, std::ostream& out, std::ostream& err) {
     // Errors the model finds (a structure without mass) name the file, not "<api>".
     const auto prepared = GuardSceneFile(*scene_path, [&] { return std::make_unique<const PreparedScene>(scene); });
     std::optional<ProgressRecorder> bar;
-    if (progress && ShowProgressOnStderr())
+    if (progress && showProgressOnStderr())
       bar.emplace(err, ProgressRecorder::Options{scene.analysis.transient.duration, 30, scene.name});
     result = GuardSceneFile(*scene_path, [&] { return prepared->Run(scene.coupled, bar ? &*bar : nullptr); });
   }
@@ -303,9 +303,9 @@ int runRun(const Args& args, std::ostream& out, std::ostream& err) {
   // A step coarse against the contacts or the shortest mode (lib/scene/step_size_check.hpp):
   // said on stderr and in summary.json ("warnings"), never silently.
   for (const auto& w : result.warnings) log().warn("{}", w);
-  nlohmann::json summary = SummaryJson(result);
+  nlohmann::json summary = summaryJson(result);
   summary["scene_file"] = *scene_path;
-  if (doubling) summary["step_doubling"] = StepDoublingJson(*doubling, doubling_options);
+  if (doubling) summary["step_doubling"] = stepDoublingJson(*doubling, doubling_options);
   output.Add("summary.json", summary.dump(2) + "\n");
   if (result.history) {
     std::ostringstream csv;

@@ -67,7 +67,7 @@ int RunShow(const Args& args, std::ostream& out) {
   std::optional<std::string> file;
   std::optional<int> task;
   for (Arguments a(args); a.Next();) {
-    if (a.current() == "--task") task = ParseInteger("--task", a.Value(), 0);
+    if (a.current() == "--task") task = parseInteger("--task", a.Value(), 0);
     else if (!a.current().empty() && a.current()[0] == '-') throw InputError(kCommandLine, a.current(), "", "an option of `abut study show`");
     else if (!file) file = a.current();
     else throw InputError(kCommandLine, "STUDY.json", a.current(), "one study file");
@@ -122,7 +122,7 @@ void PrintOutcome(std::ostream& out, const std::string& file, const batch::Study
                      s.database.string());
 }
 
-int RunStudyCommand(const Args& args, std::ostream& out, std::ostream& err) {
+int RunStudyRuns(const Args& args, std::ostream& out, std::ostream& err) {
   std::optional<std::string> file, dir;
   std::optional<int> jobs, task, of;
   bool progress = true;
@@ -134,11 +134,11 @@ int RunStudyCommand(const Args& args, std::ostream& out, std::ostream& err) {
     } else if (o == "--out") {
       dir = a.Value();
     } else if (o == "--jobs") {
-      jobs = ParseInteger(o, a.Value(), 1);
+      jobs = parseInteger(o, a.Value(), 1);
     } else if (o == "--task") {
-      task = ParseInteger(o, a.Value(), 0);
+      task = parseInteger(o, a.Value(), 0);
     } else if (o == "--of") {
-      of = ParseInteger(o, a.Value(), 1);
+      of = parseInteger(o, a.Value(), 1);
     } else if (o == "--no-progress") {
       progress = false;
     } else if (!o.empty() && o[0] == '-') {
@@ -174,11 +174,11 @@ int RunStudyCommand(const Args& args, std::ostream& out, std::ostream& err) {
 
 }  // namespace
 
-int runStudy(const Args& args, std::ostream& out, std::ostream& err) {
+int RunStudyCommand(const Args& args, std::ostream& out, std::ostream& err) {
   if (!args.empty() && args.front() == "merge") return RunMerge(Args(args.begin() + 1, args.end()), out);
   if (!args.empty() && args.front() == "show") return RunShow(Args(args.begin() + 1, args.end()), out);
   if (!args.empty() && args.front() == "plot") return RunStudyPlot(Args(args.begin() + 1, args.end()), out, err);
-  return RunStudyCommand(args, out, err);
+  return RunStudyRuns(args, out, err);
 }
 
 }  // namespace abut::cli

@@ -14,7 +14,7 @@ namespace abut::cli {
 
 namespace {
 
-std::size_t ColumnIndex(const StudyDatabase& db, const std::string& name, const std::string& option) {
+std::size_t columnIndex(const StudyDatabase& db, const std::string& name, const std::string& option) {
   const auto& columns = db.columns();
   for (std::size_t c = 0; c < columns.size(); ++c)
     if (columns[c].name == name) return c;
@@ -23,7 +23,7 @@ std::size_t ColumnIndex(const StudyDatabase& db, const std::string& name, const 
   throw InputError(kCommandLine, option, name, "a column of the study's runs table: " + names);
 }
 
-std::string CellText(const StudyValue& v) {
+std::string cellText(const StudyValue& v) {
   if (const auto* d = std::get_if<double>(&v)) return fmt::format("{:g}", *d);
   if (const auto* i = std::get_if<long long>(&v)) return std::to_string(*i);
   if (const auto* s = std::get_if<std::string>(&v)) return *s;
@@ -31,15 +31,15 @@ std::string CellText(const StudyValue& v) {
 }
 
 // A file name as its last part, in legends (records are given by path).
-std::string LegendText(const StudyValue& v) {
-  std::string text = CellText(v);
+std::string legendText(const StudyValue& v) {
+  std::string text = cellText(v);
   if (std::holds_alternative<std::string>(v) && text.find('/') != std::string::npos && text.front() != '{')
     text = std::filesystem::path(text).filename().string();
   return text;
 }
 
 // The unit of a peak column of lib/studies/run_peaks.hpp, by its quantity suffix.
-std::string PeakUnit(const std::string& column) {
+std::string peakUnit(const std::string& column) {
   const std::string q = column.substr(column.rfind('.') + 1);
   if (q == "Hx" || q == "Hy" || q == "N" || q == "T") return " [kN]";
   if (q == "Mz") return " [kNm]";
@@ -49,7 +49,7 @@ std::string PeakUnit(const std::string& column) {
   return "";
 }
 
-double CellNumber(const StudyValue& v) {
+double cellNumber(const StudyValue& v) {
   if (const auto* d = std::get_if<double>(&v)) return *d;
   if (const auto* i = std::get_if<long long>(&v)) return static_cast<double>(*i);
   return std::nan("");
@@ -58,8 +58,8 @@ double CellNumber(const StudyValue& v) {
 }  // namespace
 
 Figure studyFigure(const StudyDatabase& db, const std::vector<std::string>& y, const std::string& x) {
-  const std::size_t status = ColumnIndex(db, "status", "status");
-  const std::size_t xi = ColumnIndex(db, x, "--x");
+  const std::size_t status = columnIndex(db, "status", "status");
+  const std::size_t xi = columnIndex(db, x, "--x");
   if (xi >= status || db.columns()[xi].kind != StudyColumn::Kind::kReal)
     throw InputError(kCommandLine, "--x", x, "a numeric axis of the study (a column before \"status\")");
   std::vector<std::size_t> others;  // the other axes: one line per combination of their values
@@ -71,19 +71,19 @@ Figure studyFigure(const StudyDatabase& db, const std::vector<std::string>& y, c
   figure.height = 450 * figure.rows + 100;
   const auto rows = db.rows();
   for (const std::string& name : y) {
-    const std::size_t yi = ColumnIndex(db, name, "--y");
+    const std::size_t yi = columnIndex(db, name, "--y");
     std::map<std::string, std::vector<std::pair<double, double>>> lines;
     for (const auto& row : rows) {
-      if (CellText(row.values[status]) != "ok") continue;
+      if (cellText(row.values[status]) != "ok") continue;
       std::string label;
       for (const std::size_t c : others)
-        label += fmt::format("{}{} = {}", label.empty() ? "" : ", ", db.columns()[c].name, LegendText(row.values[c]));
-      lines[label].emplace_back(CellNumber(row.values[xi]), CellNumber(row.values[yi]));
+        label += fmt::format("{}{} = {}", label.empty() ? "" : ", ", db.columns()[c].name, legendText(row.values[c]));
+      lines[label].emplace_back(cellNumber(row.values[xi]), cellNumber(row.values[yi]));
     }
     PlotPanel panel;
     panel.title = name;
     panel.xlabel = x;
-    panel.ylabel = name + PeakUnit(name);
+    panel.ylabel = name + peakUnit(name);
     // One legend, in the first panel: the lines are the same in every panel.
     panel.key = lines.size() > 1 && figure.panels.empty() ? "top left" : "off";
     for (auto& [label, points] : lines) {

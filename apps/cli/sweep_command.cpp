@@ -32,7 +32,7 @@ namespace abut::cli {
 
 namespace {
 
-void printHelp(std::ostream& out) {
+void PrintHelp(std::ostream& out) {
   out << "usage: abut sweep SCENE.json --gap FROM:TO:STEP [--out DIR] [--dt S]\n\n"
          "Gap study of a scene file: runs it once uncoupled (interfaces ignored, everything else as in\n"
          "the file, e.g. P-Delta) and coupled once per gap FROM, FROM+STEP, ..., TO [m] (every pair of\n"
@@ -48,21 +48,21 @@ void printHelp(std::ostream& out) {
 
 }  // namespace
 
-int runSweep(const Args& args, std::ostream& out, std::ostream& err) {
+int RunSweep(const Args& args, std::ostream& out, std::ostream& err) {
   std::string scene_path, gap_text;
   std::optional<std::filesystem::path> out_dir;
   std::optional<double> dt;
   for (Arguments cursor(args); cursor.Next();) {
     const std::string& a = cursor.current();
     if (a == "--help" || a == "-h") {
-      printHelp(out);
+      PrintHelp(out);
       return 0;
     } else if (a == "--gap") {
       gap_text = cursor.Value();
     } else if (a == "--out") {
       out_dir = cursor.Value();
     } else if (a == "--dt") {
-      dt = ParsePositive(a, cursor.Value(), "s");
+      dt = parsePositive(a, cursor.Value(), "s");
     } else if (!a.empty() && a[0] == '-') {
       throw InputError(kCommandLine, "argument", a, "--gap, --out, --dt or --help");
     } else if (scene_path.empty()) {
@@ -73,7 +73,7 @@ int runSweep(const Args& args, std::ostream& out, std::ostream& err) {
   }
   if (scene_path.empty()) throw InputError(kCommandLine, "SCENE.json", "", "a scene file (abut sweep SCENE.json --gap F:T:S)");
   if (gap_text.empty()) throw InputError(kCommandLine, "--gap", "", "a gap range FROM:TO:STEP [m]");
-  const std::vector<double> gaps = ParseGapRange(gap_text, kCommandLine, "--gap");
+  const std::vector<double> gaps = parseGapRange(gap_text, kCommandLine, "--gap");
   std::optional<AtomicOutput> output;  // the target is checked now, before the long part
   if (out_dir) output.emplace(*out_dir);
 
@@ -86,7 +86,7 @@ int runSweep(const Args& args, std::ostream& out, std::ostream& err) {
   std::string text = fmt::format("abut sweep {}: {} gaps from {:g} to {:g} mm; {} dt = {:g} ms\n", scene_path,
                                  gaps.size(), gaps.front() * 1e3, gaps.back() * 1e3, scene.analysis.integrator,
                                  scene.analysis.transient.dt * 1e3);
-  text += FormatGapSweep(r, reference);
+  text += formatGapSweep(r, reference);
   out << text;
   if (!out_dir) return 0;
 
@@ -96,7 +96,7 @@ int runSweep(const Args& args, std::ostream& out, std::ostream& err) {
   summary["integrator"] = scene.analysis.integrator;
   summary["dt"] = scene.analysis.transient.dt;
   summary["units"] = {{"Hx", "kN"}, {"Hy", "kN"}, {"Mz", "kNm"}, {"gap", "m"}, {"N", "kN"}};
-  summary["gap_sweep"] = GapSweepJson(r, reference);
+  summary["gap_sweep"] = gapSweepJson(r, reference);
   summary["warnings"] = r.warnings;
   output->Add("summary.json", summary.dump(2) + "\n");
   std::ostringstream csv;
@@ -105,7 +105,7 @@ int runSweep(const Args& args, std::ostream& out, std::ostream& err) {
   output->Add("gap-sweep.txt", text);
   GnuplotPlotter plotter(&err);
   const bool png = [&] {
-    auto bytes = plotter.Render(GapSweepFigure(r, scene.name, reference));
+    auto bytes = plotter.Render(gapSweepFigure(r, scene.name, reference));
     if (bytes) output->Add("gap-sweep.png", std::move(*bytes));
     return bytes.has_value();
   }();

@@ -18,35 +18,35 @@ double scaleOf(const std::array<double, 6>& v, int i) { return std::max(v[i < 3 
 
 // Relative change (b - a)/|ref| in %, n/a when ref is zero to round-off.
 std::string relChange(double a, double b, double ref, double scale) {
-  const auto c = InfluenceCoefficient(ref + (b - a), ref, scale);
+  const auto c = influenceCoefficient(ref + (b - a), ref, scale);
   return c ? fmt::format("{:+.3f} %", 100.0 * *c) : std::string("n/a");
 }
 
 }  // namespace
 
-std::array<double, 6> Values(const Table1Row& r) { return {r.HxA, r.HyA, r.MzA, r.HxB, r.HyB, r.MzB}; }
+std::array<double, 6> valuesOf(const Table1Row& r) { return {r.HxA, r.HyA, r.MzA, r.HxB, r.HyB, r.MzB}; }
 
-Table1Row Table1RowOf(const SceneResult& result) {
+Table1Row table1RowOf(const SceneResult& result) {
   const auto& a = result.structure("A");
   const auto& b = result.structure("B");
   return {a.Hx.peak, a.Hy.peak, a.Mz.peak, b.Hx.peak, b.Hy.peak, b.Mz.peak};
 }
 
-std::array<std::optional<double>, 6> Influence(const Table1Row& coupled, const Table1Row& uncoupled) {
-  const auto c = Values(coupled), u = Values(uncoupled);
+std::array<std::optional<double>, 6> influenceOf(const Table1Row& coupled, const Table1Row& uncoupled) {
+  const auto c = valuesOf(coupled), u = valuesOf(uncoupled);
   std::array<std::optional<double>, 6> r;
-  for (int i = 0; i < 6; ++i) r[i] = InfluenceCoefficient(c[i], u[i], scaleOf(u, i));
+  for (int i = 0; i < 6; ++i) r[i] = influenceCoefficient(c[i], u[i], scaleOf(u, i));
   return r;
 }
 
-std::string FormatCoefficient(const std::optional<double>& c) {
+std::string formatCoefficient(const std::optional<double>& c) {
   return c ? fmt::format("{:+.3f}", *c) : std::string("n/a");
 }
 
-std::string FormatTable1(const Table1Row& pu, const Table1Row& ou, const Table1Row& pc, const Table1Row& oc,
+std::string formatTable1(const Table1Row& pu, const Table1Row& ou, const Table1Row& pc, const Table1Row& oc,
                          const std::string& uid, const std::string& cid) {
-  const auto vpu = Values(pu), vou = Values(ou), vpc = Values(pc), voc = Values(oc);
-  const auto cp = Influence(pc, pu), co = Influence(oc, ou);
+  const auto vpu = valuesOf(pu), vou = valuesOf(ou), vpc = valuesOf(pc), voc = valuesOf(oc);
+  const auto cp = influenceOf(pc, pu), co = influenceOf(oc, ou);
   std::string s;
   s += fmt::format("{:<12}|{:^23}|{:^23}|{:^21}\n", "", "uncoupled", "coupled", "c = (Qc - Qu)/Qu");
   s += fmt::format("{:<12}|{:>11}{:>12}|{:>11}{:>12}|{:>10}{:>11}\n", "quantity", "paper", "abut " + uid, "paper",
@@ -57,8 +57,8 @@ std::string FormatTable1(const Table1Row& pu, const Table1Row& ou, const Table1R
   for (int i = 0; i < 6; ++i) {
     any_na = any_na || !cp[i] || !co[i];
     s += fmt::format("{:<12}|{:>11.1f}{:>12.1f}|{:>11.1f}{:>12.1f}|{:>10}{:>11}\n", kTable1Labels[i], vpu[i],
-                     std::abs(vou[i]) < 0.05 ? 0.0 : vou[i], vpc[i], voc[i], FormatCoefficient(cp[i]),
-                     FormatCoefficient(co[i]));
+                     std::abs(vou[i]) < 0.05 ? 0.0 : vou[i], vpc[i], voc[i], formatCoefficient(cp[i]),
+                     formatCoefficient(co[i]));
   }
   if (any_na)
     s += "n/a: the uncoupled value is zero (A is symmetric and the ground moves along X, so alone A neither\n"
@@ -66,12 +66,12 @@ std::string FormatTable1(const Table1Row& pu, const Table1Row& ou, const Table1R
   return s;
 }
 
-std::string FormatCaseTable(const std::vector<CaseRow>& rows) {
+std::string formatCaseTable(const std::vector<CaseRow>& rows) {
   std::string s = fmt::format("{:<7} {:<7} {:>7} {:<9}", "case", "P-Delta", "gap[mm]", "law");
   for (const char* l : kTable1Labels) s += fmt::format("{:>11}", std::string(l).substr(0, 4));
   s += fmt::format("  {:>9}  {:>15}\n", "impacts", "max N1/N2 [kN]");
   for (const auto& r : rows) {
-    const auto v = Values(r.peaks);
+    const auto v = valuesOf(r.peaks);
     s += fmt::format("{:<7} {:<7} {:>7} {:<9}", r.c.id, r.c.pdelta ? "yes" : "no",
                      r.c.contact ? fmt::format("{:g}", r.c.gap * 1e3) : "-",
                      r.c.contact ? (r.c.fracture_memory ? "fracture" : "holonomic") : "none");
@@ -92,27 +92,27 @@ std::string FormatCaseTable(const std::vector<CaseRow>& rows) {
   return s;
 }
 
-std::string FormatConvergence(const std::string& label, const std::vector<double>& dts,
+std::string formatConvergence(const std::string& label, const std::vector<double>& dts,
                               const std::vector<Table1Row>& rows) {
   std::string s = fmt::format("{:<12}", label);
   for (double dt : dts) s += fmt::format("{:>12}", "dt=" + dtText(dt));
   for (std::size_t k = 1; k < dts.size(); ++k) s += fmt::format("{:>18}", dtText(dts[k - 1]) + "->" + dtText(dts[k]));
   s += "\n";
-  const auto finest = Values(rows.back());
+  const auto finest = valuesOf(rows.back());
   for (int i = 0; i < 6; ++i) {
     s += fmt::format("{:<12}", kTable1Labels[i]);
     for (const auto& r : rows) {
-      const double x = Values(r)[i];
+      const double x = valuesOf(r)[i];
       s += fmt::format("{:>12.2f}", std::abs(x) < 0.005 ? 0.0 : x);
     }
     for (std::size_t k = 1; k < rows.size(); ++k)
-      s += fmt::format("{:>18}", relChange(Values(rows[k - 1])[i], Values(rows[k])[i], finest[i], scaleOf(finest, i)));
+      s += fmt::format("{:>18}", relChange(valuesOf(rows[k - 1])[i], valuesOf(rows[k])[i], finest[i], scaleOf(finest, i)));
     s += "\n";
   }
   return s;
 }
 
-std::string FormatIntegratorComparison(const std::string& name_a, const std::string& name_b,
+std::string formatIntegratorComparison(const std::string& name_a, const std::string& name_b,
                                        const std::vector<double>& dts, const std::vector<Table1Row>& a,
                                        const std::vector<Table1Row>& b) {
   std::string s = fmt::format("({} - {}) / {}\n{:<12}", name_b, name_a, name_a, "quantity");
@@ -121,7 +121,7 @@ std::string FormatIntegratorComparison(const std::string& name_a, const std::str
   for (int i = 0; i < 6; ++i) {
     s += fmt::format("{:<12}", kTable1Labels[i]);
     for (std::size_t k = 0; k < dts.size(); ++k) {
-      const auto va = Values(a[k]), vb = Values(b[k]);
+      const auto va = valuesOf(a[k]), vb = valuesOf(b[k]);
       s += fmt::format("{:>14}", relChange(va[i], vb[i], va[i], scaleOf(va, i)));
     }
     s += "\n";

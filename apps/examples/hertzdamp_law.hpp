@@ -42,8 +42,8 @@ class HertzdampLaw final : public NormalLaw {
   double damping() const { return c_n_; }
 
  private:
-  const PiecewiseLinearForm& DoPiecewise() const override { return form_; }
-  double DoDampingCoefficient() const override { return c_n_; }
+  const PiecewiseLinearForm& doPiecewise() const override { return form_; }
+  double doDampingCoefficient() const override { return c_n_; }
 
   Parameters p_;
   PiecewiseLinearForm form_;

@@ -55,10 +55,10 @@ struct RestitutionProbe final : abut::Recorder {
 int main() {
   using namespace abut;
   // --- 1. Register the law: one call, nothing else in the library changes -----
-  materials::NormalLawRegistry::instance().add("hertzdamp", [](materials::LawParameters& p) {
+  materials::NormalLawRegistry::instance().Add("hertzdamp", [](materials::LawParameters& p) {
     HertzdampLaw::Parameters q{p.number("kh"), p.number("d_max"), p.integer("segments", 20), p.number("e"),
                                p.number("m_eff"), p.number("d_design")};
-    if (!(q.e > 0.0 && q.e <= 1.0)) p.fail("e", fmt::format("{}", q.e), "a restitution coefficient in (0, 1]");
+    if (!(q.e > 0.0 && q.e <= 1.0)) p.Fail("e", fmt::format("{}", q.e), "a restitution coefficient in (0, 1]");
     return std::make_unique<HertzdampLaw>(q);
   });
 
@@ -76,7 +76,7 @@ int main() {
   auto law = io::createLaw(materials::NormalLawRegistry::instance(), "hertzdamp", {{"kh", 3.16e7}, {"d_max", 0.005}, {"segments", 40}, {"e", e}, {"m_eff", m_eff}, {"d_design", 1e-3}},
       "hertzdamp_pounding", "/law/");
   const double c_n = dynamic_cast<const HertzdampLaw&>(*law).damping();
-  iface.addPair("p", bN, 0.005, std::move(law));
+  iface.AddPair("p", bN, 0.005, std::move(law));
 
   // --- 4. Analysis: Newmark, event location so each contact phase is one status --
   const auto solver = contact::makeLcpSolver("lemke");

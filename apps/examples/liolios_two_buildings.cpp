@@ -26,8 +26,8 @@ int main(int argc, char** argv) {
 
     // 2. The two scenes: each building alone without P-Delta (U0), and the two
     //    buildings pounding with friction, crushing and P-Delta at gap 0 (C-H-0).
-    const Scene uncoupled = models::BuildLioliosScene(models::LioliosCaseById("U0"), settings);
-    const Scene coupled = models::BuildLioliosScene(models::LioliosCaseById("C-H-0"), settings);
+    const Scene uncoupled = models::buildLioliosScene(models::lioliosCaseById("U0"), settings);
+    const Scene coupled = models::buildLioliosScene(models::lioliosCaseById("C-H-0"), settings);
 
     // 3. Run them.
     const SceneResult u = RunScene(uncoupled);
@@ -36,8 +36,8 @@ int main(int argc, char** argv) {
     // 4. Report: Table 1, paper and ours side by side.
     std::cout << fmt::format("Table 1 ({}, dt = {:g} ms): peak |Hx|, |Hy| [kN], |Mz| [kNm] of A and B\n\n",
                              settings.integrator, settings.dt * 1e3);
-    std::cout << cli::FormatTable1(models::kPaperUncoupled, cli::Table1RowOf(u), models::kPaperCoupled,
-                                   cli::Table1RowOf(c));
+    std::cout << cli::formatTable1(models::kPaperUncoupled, cli::table1RowOf(u), models::kPaperCoupled,
+                                   cli::table1RowOf(c));
     for (const auto& p : c.pairs)
       std::cout << fmt::format("pair {}: peak N = {:.1f} kN, {} impacts, {:.3f} s in contact\n", p.name, p.N.peak,
                                p.impacts, p.contact_time);

@@ -20,29 +20,29 @@ constexpr double kE = 3.0e7;       // concrete [kN/m^2]
 constexpr double kG = kE / 2.4;    // [kN/m^2]
 constexpr double kGravity = 9.81;  // [m/s^2]
 
-void require(bool ok, const std::string& field, double value, const std::string& expected) {
+void Require(bool ok, const std::string& field, double value, const std::string& expected) {
   if (!ok) throw InputError("<api> CityBlockSpec", field, fmt::format("{}", value), expected);
 }
 
 }  // namespace
 
-Scene BuildCityBlock(const CityBlockSpec& spec) {
-  require(spec.buildings >= 1 && spec.buildings <= 100, "buildings", spec.buildings, "1 ... 100");
-  require(spec.storeys >= 1 && spec.storeys <= 20, "storeys", spec.storeys, "1 ... 20");
-  require(spec.pairs_per_storey == 2 || spec.pairs_per_storey == 3, "pairs_per_storey", spec.pairs_per_storey,
+Scene buildCityBlock(const CityBlockSpec& spec) {
+  Require(spec.buildings >= 1 && spec.buildings <= 100, "buildings", spec.buildings, "1 ... 100");
+  Require(spec.storeys >= 1 && spec.storeys <= 20, "storeys", spec.storeys, "1 ... 20");
+  Require(spec.pairs_per_storey == 2 || spec.pairs_per_storey == 3, "pairs_per_storey", spec.pairs_per_storey,
           "2 or 3");
-  require(spec.row_length >= 0 && (spec.row_length == 0 || spec.buildings % spec.row_length == 0), "row_length",
+  Require(spec.row_length >= 0 && (spec.row_length == 0 || spec.buildings % spec.row_length == 0), "row_length",
           spec.row_length, fmt::format("0 or a divisor of buildings = {}", spec.buildings));
-  require(spec.storey_height > 0, "storey_height", spec.storey_height, "> 0 [m]");
-  require(spec.bay_x > 0, "bay_x", spec.bay_x, "> 0 [m]");
-  require(spec.bay_y > 0, "bay_y", spec.bay_y, "> 0 [m]");
-  require(spec.column_side > 0, "column_side", spec.column_side, "> 0 [m]");
-  require(spec.floor_mass > 0, "floor_mass", spec.floor_mass, "> 0 [t]");
-  require(spec.gap >= 0, "gap", spec.gap, ">= 0 [m]");
-  require(spec.contact_stiffness > 0, "contact_stiffness", spec.contact_stiffness, "> 0 [kN/m]");
-  require(spec.friction >= 0, "friction", spec.friction, ">= 0");
-  require(spec.dt > 0, "dt", spec.dt, "> 0 [s]");
-  require(spec.duration > 0, "duration", spec.duration, "> 0 [s]");
+  Require(spec.storey_height > 0, "storey_height", spec.storey_height, "> 0 [m]");
+  Require(spec.bay_x > 0, "bay_x", spec.bay_x, "> 0 [m]");
+  Require(spec.bay_y > 0, "bay_y", spec.bay_y, "> 0 [m]");
+  Require(spec.column_side > 0, "column_side", spec.column_side, "> 0 [m]");
+  Require(spec.floor_mass > 0, "floor_mass", spec.floor_mass, "> 0 [t]");
+  Require(spec.gap >= 0, "gap", spec.gap, ">= 0 [m]");
+  Require(spec.contact_stiffness > 0, "contact_stiffness", spec.contact_stiffness, "> 0 [kN/m]");
+  Require(spec.friction >= 0, "friction", spec.friction, ">= 0");
+  Require(spec.dt > 0, "dt", spec.dt, "> 0 [s]");
+  Require(spec.duration > 0, "duration", spec.duration, "> 0 [s]");
 
   Scene scene;
   scene.name = fmt::format("city-block/{}x{}", spec.buildings, spec.storeys);
@@ -58,8 +58,8 @@ Scene BuildCityBlock(const CityBlockSpec& spec) {
     const int li = i % row;
     const double a = spec.column_side * (1.0 + 0.25 * ((li % 3) - 1));
     const double ms = spec.floor_mass * (1.0 + 0.2 * ((li % 2) ? 1.0 : -1.0));
-    const auto column = materials::RectangularSection(a, a, kE, kG);
-    const auto beam = materials::RectangularSection(0.3, 0.6, kE, kG);
+    const auto column = materials::rectangularSection(a, a, kE, kG);
+    const auto beam = materials::rectangularSection(0.3, 0.6, kE, kG);
     const double x0 = i * Lx, x1 = (i + 1) * Lx;
     // Perimeter order of the 6 grid points (counter-clockwise).
     const std::vector<std::pair<double, double>> grid = {{x0, 0},  {x1, 0},  {x1, Ly / 2},
@@ -111,8 +111,8 @@ Scene BuildCityBlock(const CityBlockSpec& spec) {
         const double y = Ly * (j + 0.5) / spec.pairs_per_storey;
         PairSpec p;
         p.name = fmt::format("B{}|B{} s{} y={:g}", i + 1, i + 2, k, y);
-        p.a = AttachPoint::OnSlab(slabs[static_cast<std::size_t>(i)][static_cast<std::size_t>(k - 1)], {x, y, k * h});
-        p.b = AttachPoint::OnSlab(slabs[static_cast<std::size_t>(i + 1)][static_cast<std::size_t>(k - 1)],
+        p.a = AttachPoint::onSlab(slabs[static_cast<std::size_t>(i)][static_cast<std::size_t>(k - 1)], {x, y, k * h});
+        p.b = AttachPoint::onSlab(slabs[static_cast<std::size_t>(i + 1)][static_cast<std::size_t>(k - 1)],
                                   {x, y, k * h});
         p.normal = Vec3::UnitX();
         p.tangents = {Vec3::UnitY()};
@@ -138,7 +138,7 @@ Scene BuildCityBlock(const CityBlockSpec& spec) {
   return scene;
 }
 
-CityBlockStatistics CityBlockStatisticsOf(const PreparedScene& prepared) {
+CityBlockStatistics cityBlockStatisticsOf(const PreparedScene& prepared) {
   CityBlockStatistics st;
   const auto& m = prepared.model();
   st.dof = m.size();

@@ -58,7 +58,7 @@ struct CityBlockSpec {
 
 // Throws InputError for N outside 1..100, S outside 1..20, pairs_per_storey not 2
 // or 3, row_length < 0 or not dividing N, non-positive sizes, masses, stiffnesses or dt.
-Scene BuildCityBlock(const CityBlockSpec& spec);
+Scene buildCityBlock(const CityBlockSpec& spec);
 
 // What the per-step work holds in memory for a prepared city block (exact counts
 // of what lib/analysis/effective_stiffness.hpp stores): the dense Cholesky factors of the
@@ -69,6 +69,6 @@ struct CityBlockStatistics {
   int dof = 0;
   long factor_bytes = 0;  // factors + Phi + W
 };
-CityBlockStatistics CityBlockStatisticsOf(const PreparedScene& prepared);
+CityBlockStatistics cityBlockStatisticsOf(const PreparedScene& prepared);
 
 }  // namespace abut::models

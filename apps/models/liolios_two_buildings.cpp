@@ -51,7 +51,7 @@ Building BuildPerimeterBuilding(Domain& domain, const std::string& name, const s
                                 double x0, double x1, double y0, double y1) {
   Building b;
   b.id = domain.AddStructure(name);
-  const auto beam_section = materials::RectangularSection(0.30, 0.80, kE, kG);
+  const auto beam_section = materials::rectangularSection(0.30, 0.80, kE, kG);
 
   // Columns: base fixed, top free; local x = +Z.
   std::vector<NodeId> tops;
@@ -60,7 +60,7 @@ Building BuildPerimeterBuilding(Domain& domain, const std::string& name, const s
     domain.FixAll(base);
     const NodeId top = domain.AddNode(b.id, {c.x, c.y, kStorey});
     b.columns.push_back(domain.Emplace<elements::FrameElement>(
-        base, top, materials::RectangularSection(c.dy, c.dz, kE, kG), c.vy));
+        base, top, materials::rectangularSection(c.dy, c.dz, kE, kG), c.vy));
     tops.push_back(top);
   }
   // Perimeter beams, local y horizontal (= Z x x), local z vertical: 30/80 with
@@ -109,7 +109,7 @@ Building BuildPerimeterBuilding(Domain& domain, const std::string& name, const s
 
 // 30/30 columns of A at every perimeter grid point, numbered counter-clockwise
 // from the south-west corner: 3 bays of 5 m along X, 5 of 4.5 m along Y.
-std::vector<ColumnSpec> ColumnsOfA() {
+std::vector<ColumnSpec> columnsOfA() {
   std::vector<ColumnSpec> c;
   const Vec3 vy = Vec3::UnitX();
   auto add = [&](double x, double y) { c.push_back({fmt::format("A{}", c.size() + 1), x, y, 0.3, 0.3, vy}); };
@@ -123,7 +123,7 @@ std::vector<ColumnSpec> ColumnsOfA() {
 // 40/60 columns of B, the 60 cm side (local y) in the plane of its facade; the
 // corners with the 60 cm side along Y. South 6 bays of 4.25, east 8 of 6.375,
 // north 3 of 8.5, west (facing A) 4 of 12.75.
-std::vector<ColumnSpec> ColumnsOfB() {
+std::vector<ColumnSpec> columnsOfB() {
   std::vector<ColumnSpec> c;
   auto add = [&](double x, double y, const Vec3& vy) {
     c.push_back({fmt::format("B{}", c.size() + 1), x, y, 0.6, 0.4, vy});
@@ -138,7 +138,7 @@ std::vector<ColumnSpec> ColumnsOfB() {
 
 }  // namespace
 
-const std::vector<LioliosCase>& LioliosCases() {
+const std::vector<LioliosCase>& lioliosCases() {
   static const std::vector<LioliosCase> cases = [] {
     std::vector<LioliosCase> v{{"U0", false, false, 0.0, false}, {"U1", false, true, 0.0, false}};
     for (bool fracture : {false, true})
@@ -149,19 +149,19 @@ const std::vector<LioliosCase>& LioliosCases() {
   return cases;
 }
 
-LioliosCase LioliosCaseById(const std::string& id) {
-  for (const auto& c : LioliosCases())
+LioliosCase lioliosCaseById(const std::string& id) {
+  for (const auto& c : lioliosCases())
     if (c.id == id) return c;
   throw InputError("<command line>", "case", id, "one of U0, U1, C-H-0/2/5/10/20, C-F-0/2/5/10/20");
 }
 
-Scene BuildLioliosScene(const LioliosCase& c, const LioliosSettings& settings) {
+Scene buildLioliosScene(const LioliosCase& c, const LioliosSettings& settings) {
   Scene scene;
   scene.name = "liolios-two-buildings/" + c.id;
 
   // --- 2. The two buildings ------------------------------------------------------
-  const Building A = BuildPerimeterBuilding(scene.domain, "A", ColumnsOfA(), -15.0, 0.0, 14.25, 36.75);
-  const Building B = BuildPerimeterBuilding(scene.domain, "B", ColumnsOfB(), 0.0, 25.5, 0.0, 51.0);
+  const Building A = BuildPerimeterBuilding(scene.domain, "A", columnsOfA(), -15.0, 0.0, 14.25, 36.75);
+  const Building B = BuildPerimeterBuilding(scene.domain, "B", columnsOfB(), 0.0, 25.5, 0.0, 51.0);
 
   // --- 3. P-Delta, condensation, damping ------------------------------------------
   // Static condensation of every massless DOF leaves (Ux, Uy, Rz) per building.
@@ -186,8 +186,8 @@ Scene BuildLioliosScene(const LioliosCase& c, const LioliosSettings& settings) {
     for (double y : {14.25, 36.75}) {
       PairSpec p;
       p.name = fmt::format("J-J y={:g}", y);
-      p.a = AttachPoint::OnSlab(A.roof, {0.0, y, kStorey});
-      p.b = AttachPoint::OnSlab(B.roof, {0.0, y, kStorey});
+      p.a = AttachPoint::onSlab(A.roof, {0.0, y, kStorey});
+      p.b = AttachPoint::onSlab(B.roof, {0.0, y, kStorey});
       p.normal = Vec3::UnitX();
       p.tangents = {Vec3::UnitY()};
       p.gap = c.gap;

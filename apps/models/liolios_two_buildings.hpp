@@ -22,9 +22,9 @@ struct LioliosCase {
 };
 
 // U0, U1, C-H-{0,2,5,10,20}, C-F-{0,2,5,10,20}.
-const std::vector<LioliosCase>& LioliosCases();
+const std::vector<LioliosCase>& lioliosCases();
 // Throws InputError for an unknown id.
-LioliosCase LioliosCaseById(const std::string& id);
+LioliosCase lioliosCaseById(const std::string& id);
 
 struct LioliosSettings {
   std::string integrator = "houbolt";
@@ -42,6 +42,6 @@ struct Table1Row {
 constexpr Table1Row kPaperUncoupled{902.0, 0.0, 0.0, 3071.9, 588.3, 12161.0};
 constexpr Table1Row kPaperCoupled{784.8, 87.3, 438.7, 3302.5, 403.1, 11543.4};
 
-Scene BuildLioliosScene(const LioliosCase& c, const LioliosSettings& settings = {});
+Scene buildLioliosScene(const LioliosCase& c, const LioliosSettings& settings = {});
 
 }  // namespace abut::models

@@ -32,7 +32,7 @@ NodeId AddOscillator(Domain& domain, const std::string& name, double x, double m
 
 }  // namespace
 
-Scene BuildTwoOscillatorsScene(const TwoOscillatorsSettings& settings) {
+Scene buildTwoOscillatorsScene(const TwoOscillatorsSettings& settings) {
   using P = TwoOscillators;
   Scene scene;
   scene.name = settings.variant == OscillatorVariant::kDamped ? "two-oscillators/D" : "two-oscillators/U";
@@ -54,8 +54,8 @@ Scene BuildTwoOscillatorsScene(const TwoOscillatorsSettings& settings) {
   InterfaceSpec contact{"AB", {}};
   PairSpec pair;
   pair.name = "AB";
-  pair.a = AttachPoint::AtNode(roof_a);
-  pair.b = AttachPoint::AtNode(roof_b);
+  pair.a = AttachPoint::atNode(roof_a);
+  pair.b = AttachPoint::atNode(roof_b);
   pair.normal = Vec3::UnitX();
   pair.gap = P::kGap;
   pair.normal_law = std::make_unique<materials::LinearElasticLaw>(settings.kc);

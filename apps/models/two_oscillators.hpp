@@ -42,6 +42,6 @@ struct TwoOscillatorsSettings {
   double history_interval = 0.002;  // [s]
 };
 
-Scene BuildTwoOscillatorsScene(const TwoOscillatorsSettings& settings = {});
+Scene buildTwoOscillatorsScene(const TwoOscillatorsSettings& settings = {});
 
 }  // namespace abut::models

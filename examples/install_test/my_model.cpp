@@ -23,7 +23,7 @@ int main() {
   domain.Fix(top, {Dof::kUz, Dof::kRx, Dof::kRy});  // the spring has no stiffness there
   domain.AddElement(std::make_unique<my::StoreyShearSpring>(base, top, kx, ky, kt));
   domain.AddRigidSlab(s, {0, 0, 3}, {top}, m, J);
-  const ReducedModel model = Assemble(domain);
+  const ReducedModel model = assemble(domain);
   const ModalResult modes = ModalAnalysis(model);
   const double pi = 3.14159265358979323846;
   const double expected[3] = {2 * pi * std::sqrt(m / kx), 2 * pi * std::sqrt(m / ky), 2 * pi * std::sqrt(J / kt)};

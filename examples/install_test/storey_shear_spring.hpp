@@ -14,7 +14,7 @@ class StoreyShearSpring final : public abut::elements::Element {
       : Element({base, top}, 6, "StoreyShearSpring"), k_{kx, ky, kt} {}
 
  private:
-  abut::Matrix DoStiffness(const abut::elements::ElementGeometry&) const override {
+  abut::Matrix doStiffness(const abut::elements::ElementGeometry&) const override {
     abut::Matrix K = abut::Matrix::Zero(12, 12);
     const int dofs[3] = {0, 1, 5};  // ux, uy, rz
     for (int i = 0; i < 3; ++i) {

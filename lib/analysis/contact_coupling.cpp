@@ -50,10 +50,10 @@ struct ContactCoupling::Component {
       const int c = full.column(PairId(j));
       for (int t = 0; t <= nt; ++t) columns.push_back(c + t);
       if (nt > 0)
-        iface.addPair(pair.name(), Vector::Ones(1), Matrix::Zero(1, nt), pair.gap(), pair.normalLaw().clone(),
+        iface.AddPair(pair.name(), Vector::Ones(1), Matrix::Zero(1, nt), pair.gap(), pair.normalLaw().clone(),
                       pair.tangentialLaw()->clone());
       else
-        iface.addPair(pair.name(), Vector::Ones(1), pair.gap(), pair.normalLaw().clone());
+        iface.AddPair(pair.name(), Vector::Ones(1), pair.gap(), pair.normalLaw().clone());
     }
     auto sub = options;
     sub.screen_pairs = false;  // the coupling chose the candidates (and screens them itself)
@@ -183,7 +183,7 @@ void ContactCoupling::EventFunctions(const contact::ContactProblem::Result& res,
   }
 }
 
-bool ContactCoupling::AllOpen(const Vector& z_hat) const {
+bool ContactCoupling::allOpen(const Vector& z_hat) const {
   if (!problem_options_.screen_pairs) return false;
   for (int j = 0; j < interface_.numPairs(); ++j) {
     if (committed_status_[static_cast<std::size_t>(j)].normal == contact::NormalState::kContact) return false;
@@ -212,7 +212,7 @@ void ContactCoupling::SetOpenPair(int j, const Vector& z, const SparseMatrix& W)
   // column) only then.
   const auto& form = pair.normalLaw().piecewise();
   pr.stability_margin = contact::stabilityMargin(form, 1.0) < 1.0 ? contact::stabilityMargin(form, W.coeff(c, c)) : 1.0;
-  contact::setPairTrialState(pair, pr.penetration, pr.slip);
+  contact::SetPairTrialState(pair, pr.penetration, pr.slip);
   // p = 0: no tangential state; contact only for a law without kinks (zero force).
   const contact::PairStatus st = contact::classifyPair(pair, pr.penetration, 0.0, pr.slip, problem_options_.status_tolerance);
   pr.status = st;
@@ -386,7 +386,7 @@ void ContactCoupling::FinishComponents(const SparseMatrix& W) {
       const int j = comp->pairs[a];
       auto& pr = d.pairs[static_cast<std::size_t>(j)];
       pr = comp->result.pairs[a];
-      contact::setPairTrialState(interface_.pair(PairId(j)), pr.penetration, pr.slip);
+      contact::SetPairTrialState(interface_.pair(PairId(j)), pr.penetration, pr.slip);
       d.status[static_cast<std::size_t>(j)] = pr.status;
       touched_.push_back(j);
       stale_[static_cast<std::size_t>(j)] = 0;
@@ -462,7 +462,7 @@ void ContactCoupling::FinishTrial() {
 }
 
 const StepContactResult& ContactCoupling::Solve(const Vector& z_hat, const SparseMatrix& W, double t) {
-  if (z_hat.size() == interface_.numColumns() && AllOpen(z_hat)) {
+  if (z_hat.size() == interface_.numColumns() && allOpen(z_hat)) {
     SolveAllOpen(z_hat, W);
     trial_components_.clear();
     trial_direct_ = true;

@@ -124,7 +124,7 @@ class ContactCoupling final : public StepContact {
   struct Component;  // one sub-interface with its ContactProblem (contact_coupling.cpp)
 
   void EventFunctions(const contact::ContactProblem::Result& res, Vector& phi) const;
-  bool AllOpen(const Vector& z_hat) const;
+  bool allOpen(const Vector& z_hat) const;
   // The all-open answer (r = 0, z = z_hat) into trial_detail_; sets the laws' trial states.
   void SolveAllOpen(const Vector& z_hat, const SparseMatrix& W);
   void SolveByComponents(const Vector& z_hat, const SparseMatrix& W, double t);

@@ -81,14 +81,14 @@ const EffectiveStiffness::Factor& EffectiveStiffness::factor(const integrators::
   // event location factorizes for every new sub-step (1131 times in 5000 steps of
   // the paper scene), which made such runs 16 % slower.
   const auto t0 = std::chrono::steady_clock::now();
-  cache_.push_front(Build(c));
+  cache_.push_front(build(c));
   factorization_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++factorizations_;
   while (static_cast<int>(cache_.size()) > options_.cache_capacity) cache_.pop_back();
   return *cache_.front();
 }
 
-std::unique_ptr<EffectiveStiffness::Factor> EffectiveStiffness::Build(
+std::unique_ptr<EffectiveStiffness::Factor> EffectiveStiffness::build(
     const integrators::EffectiveCoefficients& c) const {
   static std::atomic<long> next_id{1};
   auto f = std::make_unique<Factor>();

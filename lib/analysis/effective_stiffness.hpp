@@ -77,7 +77,7 @@ class EffectiveStiffness final {
   int interfaceColumns() const { return static_cast<int>(B_.cols()); }
 
  private:
-  std::unique_ptr<Factor> Build(const integrators::EffectiveCoefficients& c) const;
+  std::unique_ptr<Factor> build(const integrators::EffectiveCoefficients& c) const;
 
   const SparseMatrix& M_;
   const SparseMatrix& C_;

@@ -35,8 +35,8 @@ TransientAnalysis::TransientAnalysis(const integrators::SecondOrderSystem& syste
     throw InputError("<api>", "duration", std::to_string(options_.duration), "a duration > 0 [s]");
   if (options_.max_steps < 1)
     throw InputError("<api>", "max_steps", std::to_string(options_.max_steps), "a step limit >= 1");
-  if (!(NominalSteps(options_) <= static_cast<double>(options_.max_steps)))
-    throw InputError("<api>", "duration / dt", fmt::format("{:g} steps", NominalSteps(options_)),
+  if (!(nominalSteps(options_) <= static_cast<double>(options_.max_steps)))
+    throw InputError("<api>", "duration / dt", fmt::format("{:g} steps", nominalSteps(options_)),
                      fmt::format("at most max_steps = {} steps (TransientOptions::max_steps)", options_.max_steps));
   if (!(options_.event_tolerance > 0.0))
     throw InputError("<api>", "event_tolerance", std::to_string(options_.event_tolerance), "> 0 [s]");
@@ -74,13 +74,13 @@ void TransientAnalysis::Load(double t, Vector& f, Vector& ag) const {
 
 void TransientAnalysis::TrialStep(double h, Trial& trial) {
   ++stats_.trial_steps;
-  const auto& factor = stiffness_.factor(integrator_.Coefficients(h));
+  const auto& factor = stiffness_.factor(integrator_.coefficients(h));
   Load(t_ + h, trial.f, trial.ag);
-  stiffness_.Solve(factor, integrator_.EffectiveLoad(h, trial.f), trial.u_hat);
+  stiffness_.Solve(factor, integrator_.effectiveLoad(h, trial.f), trial.u_hat);
   if (contact_) {
     if (contact_->needsRate()) {
       // zdot_{n+1} = a1 z_{n+1} + B^T u'_{n+1}(u = 0): the integrator's affine velocity map.
-      trial.zdot_offset.noalias() = Bt_ * integrator_.VelocityAt(h, Vector::Zero(system_.size()));
+      trial.zdot_offset.noalias() = Bt_ * integrator_.velocityAt(h, Vector::Zero(system_.size()));
       contact_->SetRate(factor.coefficients.a1, trial.zdot_offset);
     }
     trial.z.noalias() = Bt_ * trial.u_hat;
@@ -134,19 +134,19 @@ void TransientAnalysis::CommitStep(double h, Trial& trial, Recorder& recorder, b
   recorder.Record(sample);
 }
 
-bool TransientAnalysis::Crosses(double phi_a, double phi_b) const {
+bool TransientAnalysis::crosses(double phi_a, double phi_b) const {
   const double band = options_.event_dead_band;
   return (phi_a > 0.0) != (phi_b > 0.0) && std::abs(phi_a) > band && std::abs(phi_b) > band;
 }
 
-// The first time in (0, h] at which an event function crosses (Crosses()), given
+// The first time in (0, h] at which an event function crosses (crosses()), given
 // its values phi0 at 0 (committed) and phi1 at h. Returns the right end of the
 // final bracket, so that a step of that size has the new status. Trial steps
 // are never shorter than `shortest` (> 0): an event before it returns `shortest`
 // (the integrators' variable-step formulas need distinct times, and the caller
 // does not split off shorter sub-steps anyway).
 double TransientAnalysis::LocateEvent(double h, double shortest, const Vector& phi0, const Vector& phi1) {
-  auto changed = [&](double a, double b) { return Crosses(a, b); };
+  auto changed = [&](double a, double b) { return crosses(a, b); };
   auto flipped = [](double a, double b) { return (a > 0.0) != (b > 0.0); };
   double hi = h;
   Vector phi_hi = phi1;
@@ -192,7 +192,7 @@ double TransientAnalysis::LocateEvent(double h, double shortest, const Vector& p
   return hi;
 }
 
-bool TransientAnalysis::NeedsLocation(double h, const Trial& trial) const {
+bool TransientAnalysis::needsLocation(double h, const Trial& trial) const {
   const double min_sub = options_.min_substep_fraction * options_.dt;
   if (options_.step_control != StepControl::kLocate || !contact_ || trial.contact->status == status_committed_ ||
       !(h > 2.0 * min_sub))
@@ -202,7 +202,7 @@ bool TransientAnalysis::NeedsLocation(double h, const Trial& trial) const {
   const Vector& phi0 = contact_->committedEventFunctions();
   const Vector& phi1 = trial.contact->event_functions;
   for (int i = 0; i < phi0.size(); ++i)
-    if (Crosses(phi0(i), phi1(i))) return true;
+    if (crosses(phi0(i), phi1(i))) return true;
   return false;
 }
 
@@ -215,7 +215,7 @@ bool TransientAnalysis::Advance(double h, bool to_grid, double t_grid, Trial& tr
     return to_grid;
   };
   TrialStep(h, trial);
-  if (!NeedsLocation(h, trial)) return commitWhole();
+  if (!needsLocation(h, trial)) return commitWhole();
   const Vector phi0 = contact_->committedEventFunctions();
   const Vector phi1 = trial.contact->event_functions;
   double tau = LocateEvent(h, min_sub, phi0, phi1);

@@ -84,7 +84,7 @@ struct TransientOptions {
 
 // The number of nominal steps duration / dt, as a double (no overflow for any
 // dt, duration > 0); the run makes ceil of it (less the remainder rule).
-inline double NominalSteps(const TransientOptions& o) { return o.duration / o.dt; }
+inline double nominalSteps(const TransientOptions& o) { return o.duration / o.dt; }
 
 struct TransientStatistics {
   long steps = 0;              // committed nominal steps
@@ -124,12 +124,12 @@ class TransientAnalysis final {
   // trial, event location, commit. True when t_grid was reached.
   bool Advance(double h, bool to_grid, double t_grid, Trial& trial, Recorder& recorder, int& events);
   // Whether the trial's status change is a transversal crossing (an event to locate).
-  bool NeedsLocation(double h, const Trial& trial) const;
+  bool needsLocation(double h, const Trial& trial) const;
   void Load(double t, Vector& f, Vector& ag) const;
   double LocateEvent(double h, double shortest, const Vector& phi0, const Vector& phi1);
   // Row i crosses transversally between phi_a and phi_b (opposite signs, both
   // beyond the dead band).
-  bool Crosses(double phi_a, double phi_b) const;
+  bool crosses(double phi_a, double phi_b) const;
 
   integrators::SecondOrderSystem system_;
   std::vector<GroundInput> ground_;

@@ -222,7 +222,7 @@ StudyRunSummary Dispatcher(const Study& study, const std::filesystem::path& dir,
     if (options.progress) progress.Done(r.ok);
   };
   std::size_t next = 0;
-  const auto more = [&] { return next < pending.size() && InterruptSignal() == 0; };
+  const auto more = [&] { return next < pending.size() && interruptSignal() == 0; };
   // Every worker (the ranks and the local thread) holds up to kInFlight tasks, so
   // that none waits for the dispatcher between two runs.
   constexpr int kInFlight = 2;

@@ -26,7 +26,7 @@ WorkerStatistics RunOnThreads(const Study& study, const std::vector<std::int64_t
   const auto work = [&] {
     StudyTaskRunner runner(study);
     try {
-      for (std::size_t k; InterruptSignal() == 0 && (k = next.fetch_add(1)) < n;) {
+      for (std::size_t k; interruptSignal() == 0 && (k = next.fetch_add(1)) < n;) {
         StudyTaskResult r = runner.Run(tasks[k]);
         const std::lock_guard lock(mutex);
         finished.push_back(std::move(r));

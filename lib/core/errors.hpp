@@ -32,7 +32,7 @@ class InputError : public Error {
         value_(std::move(value)),
         expected_(std::move(expected)) {}
   // For errors at a position in a text file (line numbers from 1).
-  static InputError AtLine(const std::string& file, int line, const std::string& what) {
+  static InputError atLine(const std::string& file, int line, const std::string& what) {
     return InputError(file, fmt::format("line {}", line), what, "a well-formed line");
   }
   const std::string& source() const { return source_; }

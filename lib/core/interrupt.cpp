@@ -15,7 +15,7 @@ static_assert(std::atomic<int>::is_always_lock_free);
 
 Interrupted::Interrupted(int signal)
     : Error(fmt::format("interrupted by {}: the analysis stopped at a step boundary, nothing was written",
-                        SignalName(signal))),
+                        signalName(signal))),
       signal_(signal) {}
 
 void RequestInterrupt(int signal) noexcept {
@@ -23,15 +23,15 @@ void RequestInterrupt(int signal) noexcept {
   g_signal.compare_exchange_strong(none, signal, std::memory_order_relaxed);
 }
 
-int InterruptSignal() noexcept { return g_signal.load(std::memory_order_relaxed); }
+int interruptSignal() noexcept { return g_signal.load(std::memory_order_relaxed); }
 
 void ClearInterrupt() noexcept { g_signal.store(0, std::memory_order_relaxed); }
 
 void ThrowIfInterrupted() {
-  if (const int s = InterruptSignal()) throw Interrupted(s);
+  if (const int s = interruptSignal()) throw Interrupted(s);
 }
 
-std::string SignalName(int signal) {
+std::string signalName(int signal) {
   if (signal == SIGINT) return "SIGINT";
   if (signal == SIGTERM) return "SIGTERM";
   return fmt::format("signal {}", signal);

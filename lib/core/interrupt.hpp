@@ -24,13 +24,13 @@ class Interrupted : public Error {
 // Async-signal-safe: stores the signal number (the first one wins).
 void RequestInterrupt(int signal) noexcept;
 // The recorded signal, 0 if none.
-[[nodiscard]] int InterruptSignal() noexcept;
+[[nodiscard]] int interruptSignal() noexcept;
 // Forgets the request (tests; a program that handled it and goes on).
 void ClearInterrupt() noexcept;
 // Throws Interrupted if a signal was recorded.
 void ThrowIfInterrupted();
 
 // "SIGINT", "SIGTERM", else "signal N".
-[[nodiscard]] std::string SignalName(int signal);
+[[nodiscard]] std::string signalName(int signal);
 
 }  // namespace abut

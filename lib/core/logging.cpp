@@ -16,7 +16,7 @@ spdlog::logger& log() {
   return *logger;
 }
 
-void setLogLevel(const std::string& level) {
+void SetLogLevel(const std::string& level) {
   const auto parsed = spdlog::level::from_str(level);
   if (parsed == spdlog::level::off && level != "off")
     throw InputError("<command line>", "--log-level", level, "one of trace, debug, info, warn, error, off");

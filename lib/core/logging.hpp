@@ -11,6 +11,6 @@ namespace abut {
 spdlog::logger& log();
 
 // Parses "trace", "debug", "info", "warn", "error", "off"; throws InputError otherwise.
-void setLogLevel(const std::string& level);
+void SetLogLevel(const std::string& level);
 
 }  // namespace abut

@@ -7,12 +7,12 @@ namespace abut {
 ParameterSet::ParameterSet(std::string source, std::string prefix, std::string owner)
     : Parameters(std::move(source), std::move(prefix), std::move(owner)) {}
 
-ParameterSet& ParameterSet::set(const std::string& key, Value value) {
+ParameterSet& ParameterSet::Set(const std::string& key, Value value) {
   values_[key] = std::move(value);
   return *this;
 }
 
-ParameterSet ParameterSet::For(const std::string& owner) const {
+ParameterSet ParameterSet::forOwner(const std::string& owner) const {
   ParameterSet p(source(), prefix(), owner);
   p.values_ = values_;
   return p;

@@ -4,9 +4,9 @@
 // (e.g. a scene's integrator, created once per run).
 //
 //   ParameterSet p("my_model", "/analysis/integrator_options/", "integrator 'newmark'");
-//   p.set("beta", 0.25).set("gamma", 0.5);
+//   p.Set("beta", 0.25).Set("gamma", 0.5);
 //
-// A registry creates from a copy (For), so a stored set is never marked read.
+// A registry creates from a copy (forOwner), so a stored set is never marked read.
 #include <map>
 #include <string>
 #include <variant>
@@ -22,9 +22,9 @@ class ParameterSet final : public Parameters {
 
   explicit ParameterSet(std::string source = "<api>", std::string prefix = "", std::string owner = "the factory");
 
-  ParameterSet& set(const std::string& key, Value value);
+  ParameterSet& Set(const std::string& key, Value value);
   // The same values for another owner (a registry sets the name of what it creates).
-  [[nodiscard]] ParameterSet For(const std::string& owner) const;
+  [[nodiscard]] ParameterSet forOwner(const std::string& owner) const;
   [[nodiscard]] bool empty() const { return values_.empty(); }
   [[nodiscard]] const std::map<std::string, Value>& values() const { return values_; }
 

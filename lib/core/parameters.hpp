@@ -41,10 +41,10 @@ class Parameters {
   std::vector<std::string> strings(const std::string& key, int size, const std::string& expected);
 
   // InputError on `key` (with its value) unless `ok`.
-  void check(bool ok, const std::string& key, const std::string& expected) const;
+  void Check(bool ok, const std::string& key, const std::string& expected) const;
   // Throws InputError naming the first key that was not read.
   void RejectUnread() const;
-  [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& expected) const;
+  [[noreturn]] void Fail(const std::string& key, const std::string& value, const std::string& expected) const;
 
   [[nodiscard]] const std::string& source() const { return source_; }
   [[nodiscard]] const std::string& prefix() const { return prefix_; }
@@ -67,7 +67,7 @@ class Parameters {
   [[nodiscard]] virtual bool toStrings(const std::string& key, std::vector<std::string>& out) const = 0;
 
  private:
-  void markRead(const std::string& key);
+  void MarkRead(const std::string& key);
   std::string source_, prefix_, owner_;
   std::set<std::string> read_;
 };

@@ -3,8 +3,8 @@
 // Each entry is a name, a one-line description (for help texts and choice lists)
 // and a factory that reads its options from Parameters (lib/core/parameters.hpp):
 //
-//   registry.add("newmark", "Newmark average acceleration", [](Parameters& p) { ... });
-//   auto x = registry.create("newmark", parameters);
+//   registry.Add("newmark", "Newmark average acceleration", [](Parameters& p) { ... });
+//   auto x = registry.Create("newmark", parameters);
 //
 // Scene files, the command line, benchmarks and tests read the names from the
 // registry, so a new implementation is usable everywhere once registered.
@@ -12,7 +12,7 @@
 //
 // Registry<Product, Context...>: factories that need more than their parameters
 // (an element resolves the node ids it names) take the Context objects as well,
-// passed through create() (elements/element_registry.hpp).
+// passed through Create() (elements/element_registry.hpp).
 #include <functional>
 #include <memory>
 #include <string>
@@ -36,13 +36,13 @@ class Registry {
   explicit Registry(std::string kind) : kind_(std::move(kind)) {}
 
   // Registers `factory` under `name` (non-empty, not yet registered; else InputError).
-  void add(const std::string& name, const std::string& description, Factory factory) {
+  void Add(const std::string& name, const std::string& description, Factory factory) {
     if (name.empty()) throw InputError("<api>", kind_ + " name", "\"\"", "a non-empty name");
     if (!factory) throw InputError("<api>", kind_ + " factory", name, "a callable factory");
     if (contains(name)) throw InputError("<api>", kind_ + " name", name, "a name not registered yet");
     entries_.push_back({name, description, std::move(factory)});
   }
-  void add(const std::string& name, Factory factory) { add(name, "", std::move(factory)); }
+  void Add(const std::string& name, Factory factory) { Add(name, "", std::move(factory)); }
 
   [[nodiscard]] bool contains(const std::string& name) const { return find(name) != nullptr; }
   [[nodiscard]] std::vector<std::string> names() const {
@@ -62,22 +62,22 @@ class Registry {
   // Creates `name` from `params`: an unknown name is InputError on field `name_field`
   // (default params.prefix() + "type"); parameters the factory did not read are
   // InputError on their field.
-  [[nodiscard]] std::unique_ptr<Product> create(const std::string& name, Parameters& params,
+  [[nodiscard]] std::unique_ptr<Product> Create(const std::string& name, Parameters& params,
                                                 const std::string& name_field = "") const
     requires(sizeof...(Context) == 0)
   {
     return make(name, params, name_field);
   }
   // The same from stored parameters (read through a copy, which names the product).
-  [[nodiscard]] std::unique_ptr<Product> create(const std::string& name, const ParameterSet& params = ParameterSet(),
+  [[nodiscard]] std::unique_ptr<Product> Create(const std::string& name, const ParameterSet& params = ParameterSet(),
                                                 const std::string& name_field = "") const
     requires(sizeof...(Context) == 0)
   {
-    ParameterSet p = params.For(kind_ + " '" + name + "'");
+    ParameterSet p = params.forOwner(kind_ + " '" + name + "'");
     return make(name, p, name_field);
   }
   // With the factories' context.
-  [[nodiscard]] std::unique_ptr<Product> create(const std::string& name, Parameters& params,
+  [[nodiscard]] std::unique_ptr<Product> Create(const std::string& name, Parameters& params,
                                                 Context&... context) const
     requires(sizeof...(Context) > 0)
   {

@@ -15,17 +15,17 @@ void GroundMotion::CheckTime(const char* what, double t) const {
 
 double GroundMotion::acceleration(double t) const {
   CheckTime("acceleration", t);
-  return DoAcceleration(t);
+  return doAcceleration(t);
 }
 
 std::optional<double> GroundMotion::displacement(double t) const {
   CheckTime("displacement", t);
-  return DoDisplacement(t);
+  return doDisplacement(t);
 }
 
 std::optional<double> GroundMotion::velocity(double t) const {
   CheckTime("velocity", t);
-  return DoVelocity(t);
+  return doVelocity(t);
 }
 
 Vec3 groundDirection(const std::string& name, const std::string& source, const std::string& field) {

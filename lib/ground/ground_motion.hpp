@@ -34,17 +34,17 @@ class GroundMotion {
   std::optional<double> displacement(double t) const;
   std::optional<double> velocity(double t) const;
   // Length of the record [s] (an analytic motion reports its nominal duration).
-  double duration() const { return DoDuration(); }
+  double duration() const { return doDuration(); }
   const std::string& name() const { return name_; }
 
  protected:
   explicit GroundMotion(std::string name) : name_(std::move(name)) {}
 
  private:
-  virtual double DoAcceleration(double t) const = 0;
-  virtual std::optional<double> DoDisplacement(double) const { return std::nullopt; }
-  virtual std::optional<double> DoVelocity(double) const { return std::nullopt; }
-  virtual double DoDuration() const = 0;
+  virtual double doAcceleration(double t) const = 0;
+  virtual std::optional<double> doDisplacement(double) const { return std::nullopt; }
+  virtual std::optional<double> doVelocity(double) const { return std::nullopt; }
+  virtual double doDuration() const = 0;
   void CheckTime(const char* what, double t) const;
 
   std::string name_;

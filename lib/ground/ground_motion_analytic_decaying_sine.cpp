@@ -17,18 +17,18 @@ AnalyticDecayingSine::AnalyticDecayingSine(const Options& o) : GroundMotion(o.na
     throw InputError("<api>", "AnalyticDecayingSine.duration", fmt::format("{}", o.duration), "a finite duration > 0 [s]");
 }
 
-double AnalyticDecayingSine::DoAcceleration(double t) const {
+double AnalyticDecayingSine::doAcceleration(double t) const {
   if (t < 0.0) return 0.0;
   const double b = options_.decay, w = options_.omega;
   return options_.u0 * std::exp(-b * t) * ((b * b - w * w) * std::sin(w * t) - 2.0 * b * w * std::cos(w * t));
 }
 
-std::optional<double> AnalyticDecayingSine::DoDisplacement(double t) const {
+std::optional<double> AnalyticDecayingSine::doDisplacement(double t) const {
   if (t < 0.0) return 0.0;
   return options_.u0 * std::exp(-options_.decay * t) * std::sin(options_.omega * t);
 }
 
-std::optional<double> AnalyticDecayingSine::DoVelocity(double t) const {
+std::optional<double> AnalyticDecayingSine::doVelocity(double t) const {
   if (t < 0.0) return 0.0;
   const double b = options_.decay, w = options_.omega;
   return options_.u0 * std::exp(-b * t) * (w * std::cos(w * t) - b * std::sin(w * t));

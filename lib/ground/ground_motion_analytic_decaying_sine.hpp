@@ -30,10 +30,10 @@ class AnalyticDecayingSine final : public GroundMotion {
   const Options& options() const { return options_; }
 
  private:
-  double DoAcceleration(double t) const override;
-  std::optional<double> DoDisplacement(double t) const override;
-  std::optional<double> DoVelocity(double t) const override;
-  double DoDuration() const override { return options_.duration; }
+  double doAcceleration(double t) const override;
+  std::optional<double> doDisplacement(double t) const override;
+  std::optional<double> doVelocity(double t) const override;
+  double doDuration() const override { return options_.duration; }
 
   Options options_;
 };

@@ -52,7 +52,7 @@ void TabulatedAcceleration::Validate() const {
   }
 }
 
-double TabulatedAcceleration::DoAcceleration(double t) const {
+double TabulatedAcceleration::doAcceleration(double t) const {
   if (t < times_.front() || t > times_.back()) return 0.0;
   std::size_t i;
   if (dt_ > 0.0) {

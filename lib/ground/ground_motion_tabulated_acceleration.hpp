@@ -44,8 +44,8 @@ class TabulatedAcceleration final : public GroundMotion {
   double dt() const { return dt_; }
 
  private:
-  double DoAcceleration(double t) const override;
-  double DoDuration() const override { return times_.back(); }
+  double doAcceleration(double t) const override;
+  double doDuration() const override { return times_.back(); }
   void Validate() const;
 
   Options options_;

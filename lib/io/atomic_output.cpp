@@ -49,15 +49,15 @@ void RemoveQuietly(const fs::path& p) {
   fs::remove_all(p, ec);
 }
 
-fs::path Normalised(fs::path folder) {
+fs::path normalised(fs::path folder) {
   folder = folder.lexically_normal();
   if (folder.filename().empty() && folder.has_parent_path()) folder = folder.parent_path();
   return folder;
 }
 
-fs::path ParentOf(const fs::path& folder) { return folder.has_parent_path() ? folder.parent_path() : fs::path("."); }
+fs::path parentOf(const fs::path& folder) { return folder.has_parent_path() ? folder.parent_path() : fs::path("."); }
 
-std::string Errno() { return std::strerror(errno); }
+std::string errnoText() { return std::strerror(errno); }
 
 // The files of the set abut last wrote into `folder` (its manifest), if any.
 std::set<std::string> ReadManifest(const fs::path& folder) {
@@ -69,7 +69,7 @@ std::set<std::string> ReadManifest(const fs::path& folder) {
 }
 
 // "<pid>-<n>", both decimal; the pid, else 0.
-long StagingPid(const std::string& rest) {
+long stagingPid(const std::string& rest) {
   const std::size_t dash = rest.find('-');
   if (dash == 0 || dash == std::string::npos || dash + 1 == rest.size()) return 0;
   const auto digits = [](const std::string& s) { return std::all_of(s.begin(), s.end(), ::isdigit); };
@@ -81,7 +81,7 @@ long StagingPid(const std::string& rest) {
   }
 }
 
-bool ProcessAlive(long pid) { return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM; }
+bool processAlive(long pid) { return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM; }
 
 }  // namespace
 
@@ -99,7 +99,7 @@ void WriteFileAtomically(const fs::path& path, std::string_view content) {
   }
 }
 
-AtomicOutput::AtomicOutput(fs::path folder) : folder_(Normalised(std::move(folder))) {
+AtomicOutput::AtomicOutput(fs::path folder) : folder_(normalised(std::move(folder))) {
   if (folder_.empty()) throw InputError("<output>", "folder", "\"\"", "an output folder name");
   CheckTarget();
   RemoveStaleStaging();
@@ -109,20 +109,20 @@ void AtomicOutput::CheckTarget() const {
   const std::string where = folder_.string();
   std::error_code ec;
   // The folder is swapped as a whole: never the working directory or one above it.
-  const fs::path absolute = Normalised(fs::absolute(folder_, ec));
+  const fs::path absolute = normalised(fs::absolute(folder_, ec));
   const fs::path cwd = fs::current_path(ec);
   if (std::mismatch(absolute.begin(), absolute.end(), cwd.begin(), cwd.end()).first == absolute.end())
     throw InputError(where, "(output)", absolute.string(),
                      "an output folder that is neither the working directory nor a folder above it");
   const auto writable = [&](const fs::path& p, const std::string& what) {
     if (::access(p.c_str(), W_OK | X_OK) != 0)
-      throw InputError(where, "(output)", fmt::format("{}: {}", p.string(), Errno()), what);
+      throw InputError(where, "(output)", fmt::format("{}: {}", p.string(), errnoText()), what);
   };
   if (fs::exists(folder_, ec)) {
     if (!fs::is_directory(folder_, ec))
       throw InputError(where, "(output)", "a file", "an output folder (a file of that name exists)");
     writable(folder_, "an output folder abut may write in (it is not writable)");
-    writable(ParentOf(folder_), "a parent folder abut may write in (the new set is staged beside the folder)");
+    writable(parentOf(folder_), "a parent folder abut may write in (the new set is staged beside the folder)");
     const std::set<std::string> ours = ReadManifest(folder_);
     for (const auto& e : fs::directory_iterator(folder_, ec)) {
       const std::string name = e.path().filename().string();
@@ -132,7 +132,7 @@ void AtomicOutput::CheckTarget() const {
     }
     return;
   }
-  fs::path ancestor = ParentOf(absolute);
+  fs::path ancestor = parentOf(absolute);
   while (!fs::exists(ancestor, ec) && ancestor.has_parent_path() && ancestor != ancestor.parent_path())
     ancestor = ancestor.parent_path();
   if (!fs::is_directory(ancestor, ec))
@@ -144,12 +144,12 @@ void AtomicOutput::CheckTarget() const {
 void AtomicOutput::RemoveStaleStaging() const {
   const std::string prefix = std::string(kStagingPrefix) + folder_.filename().string() + "-";
   std::error_code ec;
-  for (const auto& e : fs::directory_iterator(ParentOf(folder_), ec)) {
+  for (const auto& e : fs::directory_iterator(parentOf(folder_), ec)) {
     const std::string name = e.path().filename().string();
     if (name.rfind(prefix, 0) != 0) continue;
-    const long pid = StagingPid(name.substr(prefix.size()));
+    const long pid = stagingPid(name.substr(prefix.size()));
     // Only what a dead process left: a live one (another run) may be writing it.
-    if (pid > 0 && pid != static_cast<long>(::getpid()) && !ProcessAlive(pid)) RemoveQuietly(e.path());
+    if (pid > 0 && pid != static_cast<long>(::getpid()) && !processAlive(pid)) RemoveQuietly(e.path());
   }
 }
 
@@ -165,7 +165,7 @@ void AtomicOutput::Commit() {
   ABUT_ASSERT(!committed_, "AtomicOutput::Commit() called twice for {}", folder_.string());
   CheckTarget();  // again: the folder may have changed during the run
   std::error_code ec;
-  const fs::path parent = ParentOf(folder_);
+  const fs::path parent = parentOf(folder_);
   fs::create_directories(parent, ec);
   if (ec) throw InputError(folder_.string(), "(output)", ec.message(), "a parent folder that can be created");
   const fs::path staging = parent / StagingName(folder_.filename().string());
@@ -199,7 +199,7 @@ void AtomicOutput::Commit() {
     ThrowIfInterrupted();
     if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, folder_.c_str(), RENAME_EXCHANGE) != 0) {
       if (errno != EINVAL && errno != ENOSYS && errno != ENOTSUP)
-        throw InputError(folder_.string(), "(output)", Errno(), "an output folder that can be replaced");
+        throw InputError(folder_.string(), "(output)", errnoText(), "an output folder that can be replaced");
       // No RENAME_EXCHANGE here: two renames, DIR briefly absent (see the header).
       const fs::path retired = parent / StagingName(folder_.filename().string());
       fs::rename(folder_, retired, ec);

@@ -36,7 +36,7 @@ std::string shellQuoted(const std::string& s) {
   return r + "'";
 }
 
-int runShell(const std::string& command) {
+int RunShell(const std::string& command) {
   const int status = std::system(command.c_str());
   if (status == -1) return -1;
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
@@ -62,7 +62,7 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-std::string readAll(const std::filesystem::path& p) {
+std::string ReadAll(const std::filesystem::path& p) {
   std::ifstream in(p);
   std::stringstream s;
   s << in.rdbuf();
@@ -75,7 +75,7 @@ std::string range(const std::optional<double>& lo, const std::optional<double>& 
 
 }  // namespace
 
-std::string GnuplotScript(const Figure& figure, const std::string& terminal, const std::string& font,
+std::string gnuplotScript(const Figure& figure, const std::string& terminal, const std::string& font,
                           const std::vector<std::string>& data, const std::string& output) {
   std::ostringstream s;
   s << fmt::format("set terminal {} size {},{} font {} noenhanced\n", terminal, figure.width, figure.height,
@@ -135,7 +135,7 @@ bool GnuplotPlotter::available() {
   if (probed_) return available_;
   probed_ = true;
   const std::string exe = shellQuoted(options_.executable);
-  const int found = runShell(exe + " --version > /dev/null 2>&1");
+  const int found = RunShell(exe + " --version > /dev/null 2>&1");
   if (found != 0) {
     if (warnings_ && !warned_)
       *warnings_ << "abut: gnuplot not found ('" << options_.executable
@@ -144,7 +144,7 @@ bool GnuplotPlotter::available() {
     return available_ = false;
   }
   for (const char* t : {"pngcairo", "png"})
-    if (runShell(exe + " -e " + shellQuoted(std::string("set terminal ") + t) + " > /dev/null 2>&1") == 0) {
+    if (RunShell(exe + " -e " + shellQuoted(std::string("set terminal ") + t) + " > /dev/null 2>&1") == 0) {
       terminal_ = t;
       return available_ = true;
     }
@@ -198,15 +198,15 @@ std::optional<std::string> GnuplotPlotter::Render(const Figure& figure) {
     }
   {
     std::ofstream script(tmp.path() / "plot.gp");
-    script << GnuplotScript(figure, terminal_, options_.font, data, "plot.png");
+    script << gnuplotScript(figure, terminal_, options_.font, data, "plot.png");
     if (!script) throw PlotError("cannot write the gnuplot script in " + tmp.path().string());
   }
-  const int rc = runShell("cd " + shellQuoted(tmp.path().string()) + " && " + shellQuoted(options_.executable) +
+  const int rc = RunShell("cd " + shellQuoted(tmp.path().string()) + " && " + shellQuoted(options_.executable) +
                           " plot.gp > gnuplot.log 2>&1");
   const std::filesystem::path out = tmp.path() / "plot.png";
   if (rc != 0 || !std::filesystem::exists(out) || std::filesystem::file_size(out) == 0)
     throw PlotError(fmt::format("gnuplot failed (exit code {}) plotting '{}': {}", rc, figure.title,
-                                readAll(tmp.path() / "gnuplot.log")));
+                                ReadAll(tmp.path() / "gnuplot.log")));
   std::ifstream in(out, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (!in && !in.eof()) throw PlotError("cannot read the PNG gnuplot wrote in " + tmp.path().string());

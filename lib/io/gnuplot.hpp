@@ -100,7 +100,7 @@ class GnuplotPlotter {
 
 // The gnuplot script for a figure whose series data are in files `data[k]` (one
 // per series, in panel order) — exposed for tests.
-std::string GnuplotScript(const Figure& figure, const std::string& terminal, const std::string& font,
+std::string gnuplotScript(const Figure& figure, const std::string& terminal, const std::string& font,
                           const std::vector<std::string>& data, const std::string& output);
 
 }  // namespace abut::io

@@ -17,7 +17,7 @@ namespace abut::inline io {
 
 namespace {
 
-std::vector<std::string> readLines(const std::string& path) {
+std::vector<std::string> ReadLines(const std::string& path) {
   std::string text = ReadInputFile(path);
   std::erase(text, '\r');
   std::vector<std::string> lines;
@@ -75,17 +75,17 @@ TabulatedAcceleration::Options motionOptions(const std::string& path, const Acce
 
 }  // namespace
 
-std::shared_ptr<TabulatedAcceleration> readAt2(const std::string& path, const AccelerationFileOptions& options,
+std::shared_ptr<TabulatedAcceleration> ReadAt2(const std::string& path, const AccelerationFileOptions& options,
                                                RecordCache* cache) {
   const auto motion_options = motionOptions(path, options);
   RecordSamples parsed;
   const RecordSamples& samples =
-      cache != nullptr ? cache->Samples(path, [&] { return parseAt2File(path); }) : (parsed = parseAt2File(path));
+      cache != nullptr ? cache->Samples(path, [&] { return ParseAt2File(path); }) : (parsed = ParseAt2File(path));
   return std::make_shared<TabulatedAcceleration>(samples.dt, samples.values, motion_options);
 }
 
-RecordSamples parseAt2File(const std::string& path) {
-  const std::vector<std::string> lines = readLines(path);
+RecordSamples ParseAt2File(const std::string& path) {
+  const std::vector<std::string> lines = ReadLines(path);
   static const std::regex header(R"(NPTS\s*=\s*(\d+)\s*,\s*DT\s*=\s*([0-9.Ee+-]+))", std::regex::icase);
   std::size_t header_line = lines.size();
   long npts = 0;
@@ -98,10 +98,10 @@ RecordSamples parseAt2File(const std::string& path) {
       npts = std::strtol(m[1].str().c_str(), nullptr, 10);
       if (errno == ERANGE) npts = 0;
       if (!parseDouble(m[2].str(), dt) || !isSampleStep(dt))
-        throw InputError::AtLine(path, static_cast<int>(i + 1),
+        throw InputError::atLine(path, static_cast<int>(i + 1),
                                  fmt::format("DT = '{}' is not {}", m[2].str(), kSampleStepExpected));
       if (npts <= 0)
-        throw InputError::AtLine(path, static_cast<int>(i + 1), fmt::format("NPTS = {} is not a count > 0", m[1].str()));
+        throw InputError::atLine(path, static_cast<int>(i + 1), fmt::format("NPTS = {} is not a count > 0", m[1].str()));
       break;
     }
   }
@@ -122,25 +122,25 @@ RecordSamples parseAt2File(const std::string& path) {
     for (const auto& tok : toks) {
       double x;
       if (!parseDouble(tok, x))
-        throw InputError::AtLine(path, static_cast<int>(i + 1), fmt::format("non-numeric value '{}'", tok));
+        throw InputError::atLine(path, static_cast<int>(i + 1), fmt::format("non-numeric value '{}'", tok));
       if (static_cast<long>(values.size()) == npts)
-        throw InputError::AtLine(path, static_cast<int>(i + 1),
+        throw InputError::atLine(path, static_cast<int>(i + 1),
                                  fmt::format("more values than NPTS = {} (header line {})", npts, header_line + 1));
       values.push_back(x);
     }
   }
   if (static_cast<long>(values.size()) < npts)
-    throw InputError::AtLine(path, static_cast<int>(last_data_line + 1),
+    throw InputError::atLine(path, static_cast<int>(last_data_line + 1),
                              fmt::format("truncated: {} values read, NPTS = {} (header line {})", values.size(), npts,
                                          header_line + 1));
   return {dt, std::move(values)};
 }
 
-std::shared_ptr<TabulatedAcceleration> readPlainMotion(const std::string& path, const PlainFileOptions& options) {
+std::shared_ptr<TabulatedAcceleration> ReadPlainMotion(const std::string& path, const PlainFileOptions& options) {
   const auto motion_options = motionOptions(path, options);
   if (options.dt && !isSampleStep(*options.dt))
     throw InputError(path, "dt", fmt::format("{}", *options.dt), kSampleStepExpected);
-  const std::vector<std::string> lines = readLines(path);
+  const std::vector<std::string> lines = ReadLines(path);
   std::vector<double> times, values;
   std::size_t data_rows = 0, two_column_rows = 0;
   bool increasing_first = true;
@@ -150,11 +150,11 @@ std::shared_ptr<TabulatedAcceleration> readPlainMotion(const std::string& path, 
     const int line = static_cast<int>(i + 1);
     const auto toks = tokens(lines[i]);
     if (!options.dt && toks.size() != 2)
-      throw InputError::AtLine(path, line, fmt::format("{} columns where two (t a) were expected", toks.size()));
+      throw InputError::atLine(path, line, fmt::format("{} columns where two (t a) were expected", toks.size()));
     std::vector<double> row;
     for (const auto& tok : toks) {
       double x;
-      if (!parseDouble(tok, x)) throw InputError::AtLine(path, line, fmt::format("non-numeric value '{}'", tok));
+      if (!parseDouble(tok, x)) throw InputError::atLine(path, line, fmt::format("non-numeric value '{}'", tok));
       row.push_back(x);
     }
     if (options.dt) {
@@ -167,7 +167,7 @@ std::shared_ptr<TabulatedAcceleration> readPlainMotion(const std::string& path, 
       values.insert(values.end(), row.begin(), row.end());
     } else {
       if ((!times.empty() && !(row[0] >= times.back() + kMinSampleStep)) || row[0] < 0.0 || row[0] > kMaxRecordTime)
-        throw InputError::AtLine(path, line,
+        throw InputError::atLine(path, line,
                                  fmt::format("time {} is not in [0, {:g}] s and at least {:g} s after the previous one",
                                              row[0], kMaxRecordTime, kMinSampleStep));
       times.push_back(row[0]);

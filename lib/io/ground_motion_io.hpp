@@ -45,10 +45,10 @@ struct AccelerationFileOptions {
 };
 
 // `cache` (optional) keeps the file's samples for the next read of the same file.
-std::shared_ptr<TabulatedAcceleration> readAt2(const std::string& path, const AccelerationFileOptions& options = {},
+std::shared_ptr<TabulatedAcceleration> ReadAt2(const std::string& path, const AccelerationFileOptions& options = {},
                                                RecordCache* cache = nullptr);
-// The samples of an AT2 file as written (in g), checked as readAt2 checks them.
-RecordSamples parseAt2File(const std::string& path);
+// The samples of an AT2 file as written (in g), checked as ReadAt2 checks them.
+RecordSamples ParseAt2File(const std::string& path);
 
 struct PlainFileOptions : AccelerationFileOptions {
   // Sampling step [s] of a one-column file; std::nullopt: two columns "t a".
@@ -56,6 +56,6 @@ struct PlainFileOptions : AccelerationFileOptions {
   PlainFileOptions() { in_g = false; }
 };
 
-std::shared_ptr<TabulatedAcceleration> readPlainMotion(const std::string& path, const PlainFileOptions& options);
+std::shared_ptr<TabulatedAcceleration> ReadPlainMotion(const std::string& path, const PlainFileOptions& options);
 
 }  // namespace abut::io

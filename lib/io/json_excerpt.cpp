@@ -8,7 +8,7 @@ constexpr int kMaxDepth = 8;
 
 // Appends `value` to `out` until `out` reaches `limit` characters; recursion is
 // bounded by kMaxDepth, so any nesting depth is safe.
-void append(const nlohmann::json& value, std::string& out, std::size_t limit, int depth) {
+void Append(const nlohmann::json& value, std::string& out, std::size_t limit, int depth) {
   if (out.size() >= limit) return;
   if (!value.is_structured()) {
     out += value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
@@ -25,7 +25,7 @@ void append(const nlohmann::json& value, std::string& out, std::size_t limit, in
       if (!first) out += ',';
       first = false;
       if (object) out += nlohmann::json(it.key()).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + ':';
-      append(*it, out, limit, depth + 1);
+      Append(*it, out, limit, depth + 1);
     }
   }
   out += object ? '}' : ']';
@@ -35,7 +35,7 @@ void append(const nlohmann::json& value, std::string& out, std::size_t limit, in
 
 std::string jsonExcerpt(const nlohmann::json& value, std::size_t limit) {
   std::string out;
-  append(value, out, limit, 0);
+  Append(value, out, limit, 0);
   if (out.size() > limit) {
     out.resize(limit);
     out += "...";

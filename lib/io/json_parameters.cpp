@@ -67,13 +67,13 @@ ParameterSet toParameterSet(const json& params, const std::string& source, const
   JsonParameters reader(params, source, prefix, "these options");
   for (const auto& [key, value] : params.items()) {
     if (value.is_number()) {
-      set.set(key, reader.number(key));
+      set.Set(key, reader.number(key));
     } else if (value.is_boolean()) {
-      set.set(key, value.get<bool>());
+      set.Set(key, value.get<bool>());
     } else if (value.is_string()) {
-      set.set(key, value.get<std::string>());
+      set.Set(key, value.get<std::string>());
     } else {
-      set.set(key, reader.pairs(key, "a number, true or false, a string, or a list of [x, y] number pairs"));
+      set.Set(key, reader.pairs(key, "a number, true or false, a string, or a list of [x, y] number pairs"));
     }
   }
   return set;

@@ -12,7 +12,7 @@ using json = nlohmann::json;
 using Pointer = json::json_pointer;
 
 // RFC 6901 tokens of a pointer ("" is the whole document), unescaped.
-std::vector<std::string> Tokens(const std::string& pattern, const std::string& source, const std::string& field) {
+std::vector<std::string> patternTokens(const std::string& pattern, const std::string& source, const std::string& field) {
   if (pattern.empty()) return {};
   if (pattern.front() != '/')
     throw InputError(source, field, pattern, "a JSON pointer (RFC 6901) starting with '/', e.g. \"/analysis/dt\"");
@@ -38,7 +38,7 @@ std::vector<std::string> Tokens(const std::string& pattern, const std::string& s
   return tokens;
 }
 
-bool IsIndex(const std::string& token) {
+bool isIndex(const std::string& token) {
   return !token.empty() && token.size() <= 9 && token.find_first_not_of("0123456789") == std::string::npos &&
          (token == "0" || token.front() != '0');
 }
@@ -63,7 +63,7 @@ void Expand(const json& node, const Pointer& at, const std::vector<std::string>&
     for (std::size_t i = 0; i < node.size(); ++i)
       Expand(node[i], at / i, tokens, k + 1, out, pattern, source, field);
   } else if (node.is_array()) {
-    if (!IsIndex(token)) missing(fmt::format("an array, indexed by a number or '*', not '{}'", token));
+    if (!isIndex(token)) missing(fmt::format("an array, indexed by a number or '*', not '{}'", token));
     const std::size_t i = std::stoul(token);
     if (i >= node.size()) missing(fmt::format("an array of {} items, no item {}", node.size(), i));
     Expand(node[i], at / i, tokens, k + 1, out, pattern, source, field);
@@ -86,7 +86,7 @@ void Expand(const json& node, const Pointer& at, const std::vector<std::string>&
 
 std::vector<Pointer> expandPointerPattern(const json& document, const std::string& pattern, const std::string& source,
                                           const std::string& field) {
-  const std::vector<std::string> tokens = Tokens(pattern, source, field);
+  const std::vector<std::string> tokens = patternTokens(pattern, source, field);
   std::vector<Pointer> out;
   Expand(document, Pointer(), tokens, 0, out, pattern, source, field);
   return out;

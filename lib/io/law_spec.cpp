@@ -12,7 +12,7 @@ template <class Law>
 std::unique_ptr<Law> createLaw(const materials::LawRegistry<Law>& registry, const std::string& name,
                                const json& params, const std::string& source, const std::string& prefix) {
   JsonParameters p(params, source, prefix, "law '" + name + "'");
-  return registry.create(name, p);
+  return registry.Create(name, p);
 }
 
 template <class Law>

@@ -107,7 +107,7 @@ std::string orderExpected(const LcpReadLimits& limits) {
   return fmt::format("an integer in [1, {}] (the order limit; raise it with abut lcp --max-order)", limits.max_order);
 }
 
-void readSbm(TokenReader& r, long n, Matrix& M) {
+void ReadSbm(TokenReader& r, long n, Matrix& M) {
   const long nbblocks = r.integer("nbblocks", 0, n * n);
   const long bn0 = r.integer("blocknumber0", 1, n);
   const long bn1 = r.integer("blocknumber1", 1, n);
@@ -151,7 +151,7 @@ void readSbm(TokenReader& r, long n, Matrix& M) {
 
 // The whole stream, refused past limits.max_bytes (read in chunks: an endless
 // stream stops there).
-std::string slurp(std::istream& in, const std::string& source, const LcpReadLimits& limits) {
+std::string Slurp(std::istream& in, const std::string& source, const LcpReadLimits& limits) {
   std::string text;
   char buffer[1 << 16];
   while (in) {
@@ -181,8 +181,8 @@ LcpFileFormat parseLcpFormat(const std::string& text, const std::string& source,
   throw InputError(source, field, text, "siconos or plain");
 }
 
-LcpProblem parseSiconosLcp(std::istream& in, const std::string& source, const LcpReadLimits& limits) {
-  const std::string text = slurp(in, source, limits);
+LcpProblem ParseSiconosLcp(std::istream& in, const std::string& source, const LcpReadLimits& limits) {
+  const std::string text = Slurp(in, source, limits);
   TokenReader r(text, source);
   LcpProblem p;
   const long n = r.integer("n (problem size)", 1, limits.max_order, orderExpected(limits));
@@ -196,7 +196,7 @@ LcpProblem parseSiconosLcp(std::istream& in, const std::string& source, const Lc
     p.M.resize(n, n);
     for (long k = 0; k < n * n; ++k) p.M(k % n, k / n) = r.real(fmt::format("M({},{}) (value {}, column-major)", k % n, k / n, k));
   } else {
-    readSbm(r, n, p.M);
+    ReadSbm(r, n, p.M);
   }
   p.q.resize(n);
   for (long i = 0; i < n; ++i) p.q[i] = r.real(fmt::format("q({})", i));
@@ -204,8 +204,8 @@ LcpProblem parseSiconosLcp(std::istream& in, const std::string& source, const Lc
   return p;
 }
 
-LcpProblem parsePlainLcp(std::istream& in, const std::string& source, const LcpReadLimits& limits) {
-  std::istringstream text(slurp(in, source, limits));
+LcpProblem ParsePlainLcp(std::istream& in, const std::string& source, const LcpReadLimits& limits) {
+  std::istringstream text(Slurp(in, source, limits));
   std::vector<std::pair<int, std::vector<std::string>>> lines;  // (line number, fields)
   std::string line;
   for (int number = 1; std::getline(text, line); ++number) {
@@ -249,14 +249,14 @@ LcpProblem parsePlainLcp(std::istream& in, const std::string& source, const LcpR
   return p;
 }
 
-LcpProblem readLcpFile(const std::string& path, std::optional<LcpFileFormat> format, const LcpReadLimits& limits) {
+LcpProblem ReadLcpFile(const std::string& path, std::optional<LcpFileFormat> format, const LcpReadLimits& limits) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "file", path, "a readable file");
   const LcpFileFormat f = format ? *format : lcpFormatFromExtension(path);
-  return f == LcpFileFormat::kSiconos ? parseSiconosLcp(in, path, limits) : parsePlainLcp(in, path, limits);
+  return f == LcpFileFormat::kSiconos ? ParseSiconosLcp(in, path, limits) : ParsePlainLcp(in, path, limits);
 }
 
-void writePlainLcp(std::ostream& out, const Matrix& M, const Vector& q) {
+void WritePlainLcp(std::ostream& out, const Matrix& M, const Vector& q) {
   out << q.size() << "\n";
   for (Eigen::Index i = 0; i < M.rows(); ++i) {
     for (Eigen::Index j = 0; j < M.cols(); ++j) out << (j ? " " : "") << fmt::format("{:.17g}", M(i, j));

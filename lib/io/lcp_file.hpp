@@ -52,14 +52,14 @@ LcpFileFormat lcpFormatFromExtension(const std::string& path);
 LcpFileFormat parseLcpFormat(const std::string& text, const std::string& source, const std::string& field);
 
 // Reads a file; without `format`, it is taken from the extension.
-LcpProblem readLcpFile(const std::string& path, std::optional<LcpFileFormat> format = std::nullopt,
+LcpProblem ReadLcpFile(const std::string& path, std::optional<LcpFileFormat> format = std::nullopt,
                        const LcpReadLimits& limits = {});
 
 // The parsers; `source` names the input in errors.
-LcpProblem parseSiconosLcp(std::istream& in, const std::string& source, const LcpReadLimits& limits = {});
-LcpProblem parsePlainLcp(std::istream& in, const std::string& source, const LcpReadLimits& limits = {});
+LcpProblem ParseSiconosLcp(std::istream& in, const std::string& source, const LcpReadLimits& limits = {});
+LcpProblem ParsePlainLcp(std::istream& in, const std::string& source, const LcpReadLimits& limits = {});
 
 // Writes the plain format (17 significant digits: reads back exactly).
-void writePlainLcp(std::ostream& out, const Matrix& M, const Vector& q);
+void WritePlainLcp(std::ostream& out, const Matrix& M, const Vector& q);
 
 }  // namespace abut::io

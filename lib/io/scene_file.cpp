@@ -35,7 +35,7 @@ void ReadUnits(ObjectReader& root) {
     const std::string expected =
         fmt::format("\"{}\" (abut works in kN, m, s and t = kN s^2/m only; convert the data)", unit);
     const json& j = u.required(key, expected);
-    u.check(j.is_string() && j.get<std::string>() == unit, key, expected);
+    u.Check(j.is_string() && j.get<std::string>() == unit, key, expected);
   }
   u.Finish();
 }
@@ -47,19 +47,19 @@ AttachPoint ReadAttachPoint(ObjectReader& r, const ModelNames& names) {
     FailAt(r.source(), r.pointer(), r.value(), "{\"node\": id} or {\"slab\": id, \"point\": [x, y, z]}");
   AttachPoint p;
   if (r.has("node")) {
-    p = AttachPoint::AtNode(scene_file::NodeAt(r.required("node", "a node id"), names, r.source(), r.pointer("node")));
+    p = AttachPoint::atNode(scene_file::nodeAt(r.required("node", "a node id"), names, r.source(), r.pointer("node")));
   } else {
     const json& s = r.required("slab", "a slab id");
-    const std::string id = StringAt(s, r.source(), r.pointer("slab"));
+    const std::string id = stringAt(s, r.source(), r.pointer("slab"));
     const auto it = names.slabs.find(id);
-    if (it == names.slabs.end()) r.fail("slab", "the id of a slab defined in \"structures\"");
-    p = AttachPoint::OnSlab(it->second, r.point("point"));
+    if (it == names.slabs.end()) r.Fail("slab", "the id of a slab defined in \"structures\"");
+    p = AttachPoint::onSlab(it->second, r.point("point"));
   }
   r.Finish();
   return p;
 }
 
-bool IsUnit(const Vec3& v) { return std::abs(v.norm() - 1.0) <= 1e-9; }
+bool isUnit(const Vec3& v) { return std::abs(v.norm() - 1.0) <= 1e-9; }
 
 PairSpec ReadPair(ObjectReader& r, const ModelNames& names) {
   PairSpec p;
@@ -71,13 +71,13 @@ PairSpec ReadPair(ObjectReader& r, const ModelNames& names) {
     p.b = ReadAttachPoint(b, names);
   }
   p.normal = r.vec3("normal");
-  r.check(IsUnit(p.normal), "normal", "a unit vector (|n| = 1 within 1e-9), from a towards b");
+  r.Check(isUnit(p.normal), "normal", "a unit vector (|n| = 1 within 1e-9), from a towards b");
   const json& tangents = r.array("tangents", kEmptyArray);
-  if (tangents.size() > 2) r.fail("tangents", "at most 2 tangent vectors");
+  if (tangents.size() > 2) r.Fail("tangents", "at most 2 tangent vectors");
   for (std::size_t k = 0; k < tangents.size(); ++k) {
-    const std::string ptr = Pointer(r.pointer("tangents"), k);
-    const Vec3 t = Vec3At(tangents[k], r.source(), ptr);
-    if (!IsUnit(t) || std::abs(t.dot(p.normal)) > 1e-9)
+    const std::string ptr = childPointer(r.pointer("tangents"), k);
+    const Vec3 t = vec3At(tangents[k], r.source(), ptr);
+    if (!isUnit(t) || std::abs(t.dot(p.normal)) > 1e-9)
       FailAt(r.source(), ptr, tangents[k], "a unit vector orthogonal to the normal (within 1e-9)");
     if (k == 1 && std::abs(t.dot(p.tangents[0])) > 1e-9)
       FailAt(r.source(), ptr, tangents[k], "a unit vector orthogonal to the first tangent");
@@ -92,10 +92,10 @@ PairSpec ReadPair(ObjectReader& r, const ModelNames& names) {
     p.tangential_law = createLawFromSpec(materials::TangentialLawRegistry::instance(), law, r.source(),
                                                                                    r.pointer("tangential_law") + "/");
     if (p.tangential_law->numTangents() != static_cast<int>(p.tangents.size()))
-      r.fail("tangential_law", fmt::format("a law for {} tangent(s), as many as \"tangents\" (coulomb: \"tangents\": {})",
+      r.Fail("tangential_law", fmt::format("a law for {} tangent(s), as many as \"tangents\" (coulomb: \"tangents\": {})",
                                            p.tangents.size(), p.tangents.size()));
   } else if (r.has("tangential_law")) {
-    r.fail("tangential_law", "no tangential law: the pair has no \"tangents\" (frictionless)");
+    r.Fail("tangential_law", "no tangential law: the pair has no \"tangents\" (frictionless)");
   }
   r.Finish();
   return p;
@@ -104,17 +104,17 @@ PairSpec ReadPair(ObjectReader& r, const ModelNames& names) {
 void ReadInterfaces(ObjectReader& root, ModelNames& names, Scene& scene) {
   const json& interfaces = root.array("interfaces", kEmptyArray);
   for (std::size_t i = 0; i < interfaces.size(); ++i) {
-    ObjectReader r(interfaces[i], root.source(), Pointer(root.pointer("interfaces"), i));
+    ObjectReader r(interfaces[i], root.source(), childPointer(root.pointer("interfaces"), i));
     InterfaceSpec spec;
     spec.name = r.string("name", fmt::format("interface{}", i + 1));
     const json& pairs = r.array("pairs");
-    if (pairs.empty()) r.fail("pairs", "at least one pair");
+    if (pairs.empty()) r.Fail("pairs", "at least one pair");
     for (std::size_t j = 0; j < pairs.size(); ++j) {
-      ObjectReader pr(pairs[j], root.source(), Pointer(r.pointer("pairs"), j));
+      ObjectReader pr(pairs[j], root.source(), childPointer(r.pointer("pairs"), j));
       PairSpec p = ReadPair(pr, names);
       // The runner's default name for an unnamed pair.
       const std::string name = p.name.empty() ? fmt::format("{}/{}", spec.name, j + 1) : p.name;
-      names.Claim(name, root.source(), Pointer(pr.pointer(), "name"));
+      names.Claim(name, root.source(), childPointer(pr.pointer(), "name"));
       spec.pairs.push_back(std::move(p));
     }
     r.Finish();
@@ -135,7 +135,7 @@ Vec3 ReadDirection(ObjectReader& r) {
     const Vec3 v = r.vec3("direction");
     if (v.norm() > 0.0) return v;
   }
-  r.fail("direction", "\"x\", \"y\", \"xy\" or a non-zero vector [dx, dy, dz] (not normalised)");
+  r.Fail("direction", "\"x\", \"y\", \"xy\" or a non-zero vector [dx, dy, dz] (not normalised)");
 }
 
 std::filesystem::path ResolveFile(ObjectReader& r, const std::filesystem::path& folder) {
@@ -144,7 +144,7 @@ std::filesystem::path ResolveFile(ObjectReader& r, const std::filesystem::path& 
   if (p.is_relative()) p = folder / p;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(p, ec))
-    r.fail("file", fmt::format("an existing record file (relative names resolve against the scene's folder; "
+    r.Fail("file", fmt::format("an existing record file (relative names resolve against the scene's folder; "
                                "looked for {})",
                                p.lexically_normal().string()));
   return p;
@@ -152,7 +152,7 @@ std::filesystem::path ResolveFile(ObjectReader& r, const std::filesystem::path& 
 
 void ReadFileOptions(ObjectReader& r, AccelerationFileOptions& o, const std::string& default_name) {
   o.g = r.number("g", o.g);
-  r.check(o.g > 0.0, "g", "the acceleration of gravity per g > 0 [m/s^2]");
+  r.Check(o.g > 0.0, "g", "the acceleration of gravity per g > 0 [m/s^2]");
   o.scale = r.number("scale", o.scale);
   o.leading_zero = r.boolean("leading_zero", o.leading_zero);
   o.name = r.string("name", default_name);
@@ -165,11 +165,11 @@ GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& 
     AnalyticDecayingSine::Options o;
     o.u0 = r.number("u0", o.u0);
     o.decay = r.number("decay", o.decay);
-    r.check(o.decay >= 0.0, "decay", "a decay rate >= 0 [1/s]");
+    r.Check(o.decay >= 0.0, "decay", "a decay rate >= 0 [1/s]");
     o.omega = r.number("omega", o.omega);
-    r.check(o.omega > 0.0, "omega", "a circular frequency > 0 [rad/s]");
+    r.Check(o.omega > 0.0, "omega", "a circular frequency > 0 [rad/s]");
     o.duration = r.number("duration", o.duration);
-    r.check(o.duration > 0.0, "duration", "a nominal duration > 0 [s]");
+    r.Check(o.duration > 0.0, "duration", "a nominal duration > 0 [s]");
     o.name = r.string("name", o.name);
     motion = std::make_shared<AnalyticDecayingSine>(o);
   } else if (type == "at2" || type == "plain") {
@@ -179,18 +179,18 @@ GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& 
     if (type == "at2") {
       AccelerationFileOptions o;
       ReadFileOptions(r, o, path.filename().string());
-      motion = GuardInput(r.source(), file_field, file_value, [&] { return readAt2(path.string(), o, records); });
+      motion = GuardInput(r.source(), file_field, file_value, [&] { return ReadAt2(path.string(), o, records); });
     } else {
       PlainFileOptions o;
       o.in_g = r.boolean("in_g", false);
       if (r.has("dt")) {
         o.dt = r.number("dt");
-        r.check(*o.dt >= kMinSampleStep && *o.dt <= kMaxSampleStep, "dt",
+        r.Check(*o.dt >= kMinSampleStep && *o.dt <= kMaxSampleStep, "dt",
                 fmt::format("the sampling step in [{:g}, {:g}] s of a one-column file", kMinSampleStep,
                             kMaxSampleStep));
       }
       ReadFileOptions(r, o, path.filename().string());
-      motion = GuardInput(r.source(), file_field, file_value, [&] { return readPlainMotion(path.string(), o); });
+      motion = GuardInput(r.source(), file_field, file_value, [&] { return ReadPlainMotion(path.string(), o); });
     }
   } else {  // table
     TabulatedAcceleration::Options o;
@@ -198,11 +198,11 @@ GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& 
     o.leading_zero = r.boolean("leading_zero", false);
     o.name = r.string("name", "table");
     const std::vector<double> values = r.numbers("values");
-    r.check(!values.empty(), "values", "at least one acceleration sample [m/s^2 before scaling]");
-    if (r.has("dt") == r.has("times")) r.fail("dt", "either \"dt\" (equally spaced samples) or \"times\"");
+    r.Check(!values.empty(), "values", "at least one acceleration sample [m/s^2 before scaling]");
+    if (r.has("dt") == r.has("times")) r.Fail("dt", "either \"dt\" (equally spaced samples) or \"times\"");
     if (r.has("dt")) {
       const double dt = r.number("dt");
-      r.check(dt >= kMinSampleStep && dt <= kMaxSampleStep, "dt",
+      r.Check(dt >= kMinSampleStep && dt <= kMaxSampleStep, "dt",
               fmt::format("a sampling step in [{:g}, {:g}] s", kMinSampleStep, kMaxSampleStep));
       motion = GuardInput(r.source(), r.pointer("values"), r.value().at("values"),
                           [&] { return std::make_shared<TabulatedAcceleration>(dt, values, o); });
@@ -210,7 +210,7 @@ GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& 
       const std::vector<double> times = r.numbers("times", static_cast<int>(values.size()));
       for (std::size_t i = 0; i < times.size(); ++i)
         if (times[i] < 0.0 || times[i] > kMaxRecordTime || (i > 0 && !(times[i] >= times[i - 1] + kMinSampleStep)))
-          FailAt(r.source(), Pointer(r.pointer("times"), i), r.value().at("times")[i],
+          FailAt(r.source(), childPointer(r.pointer("times"), i), r.value().at("times")[i],
                  fmt::format("a time in [0, {:g}] s at least {:g} s after the previous one", kMaxRecordTime,
                              kMinSampleStep));
       motion = GuardInput(r.source(), r.pointer("times"), r.value().at("times"),
@@ -239,14 +239,14 @@ void ReadContactOptions(ObjectReader& r, contact::ContactProblem::Options& o) {
   o.check_p_matrix = r.boolean("check_p_matrix", o.check_p_matrix);
   o.continue_on_non_p = r.boolean("continue_on_non_p", o.continue_on_non_p);
   o.p_exact_max = r.integer("p_exact_max", o.p_exact_max);
-  r.check(o.p_exact_max >= 0 && o.p_exact_max <= 20, "p_exact_max", "an integer in [0, 20]");
+  r.Check(o.p_exact_max >= 0 && o.p_exact_max <= 20, "p_exact_max", "an integer in [0, 20]");
   o.status_tolerance = r.number("status_tolerance", o.status_tolerance);
-  r.check(o.status_tolerance >= 0.0, "status_tolerance", "a slip tolerance >= 0 [m]");
+  r.Check(o.status_tolerance >= 0.0, "status_tolerance", "a slip tolerance >= 0 [m]");
   o.warm_start = r.boolean("warm_start", o.warm_start);
   o.reuse_active_set = r.boolean("reuse_active_set", o.reuse_active_set);
   o.fallback.enabled = r.boolean("lcp_fallback", o.fallback.enabled);
   o.fallback.enumeration_max_order = r.integer("enumeration_max_order", o.fallback.enumeration_max_order);
-  r.check(o.fallback.enumeration_max_order >= 0 && o.fallback.enumeration_max_order <= 20, "enumeration_max_order",
+  r.Check(o.fallback.enumeration_max_order >= 0 && o.fallback.enumeration_max_order <= 20, "enumeration_max_order",
           "an integer in [0, 20]");
   r.Finish();
 }
@@ -258,34 +258,34 @@ void ReadAnalysis(ObjectReader& a, AnalysisSpec& spec) {
         a, "integrator_options", [&](const ParameterSet& o) { return integrators::makeIntegrator(spec.integrator, o); });
   TransientOptions& t = spec.transient;
   t.dt = a.number("dt");
-  a.check(t.dt > 0.0, "dt", "a time step > 0 [s]");
+  a.Check(t.dt > 0.0, "dt", "a time step > 0 [s]");
   t.duration = a.number("duration");
-  a.check(t.duration > 0.0, "duration", "a duration > 0 [s]");
-  a.check(t.dt <= t.duration, "dt", "a time step no longer than the duration");
+  a.Check(t.duration > 0.0, "duration", "a duration > 0 [s]");
+  a.Check(t.dt <= t.duration, "dt", "a time step no longer than the duration");
   t.step_control = a.choice("step_control", {"accept", "locate"}, "accept") == "accept" ? StepControl::kAccept
                                                                                          : StepControl::kLocate;
   t.event_tolerance = a.number("event_tolerance", t.event_tolerance);
-  a.check(t.event_tolerance > 0.0, "event_tolerance", "an event-time tolerance > 0 [s]");
+  a.Check(t.event_tolerance > 0.0, "event_tolerance", "an event-time tolerance > 0 [s]");
   t.event_dead_band = a.number("event_dead_band", t.event_dead_band);
-  a.check(t.event_dead_band >= 0.0, "event_dead_band", "a length >= 0 [m]");
+  a.Check(t.event_dead_band >= 0.0, "event_dead_band", "a length >= 0 [m]");
   t.min_substep_fraction = a.number("min_substep_fraction", t.min_substep_fraction);
-  a.check(t.min_substep_fraction >= 0.0 && t.min_substep_fraction < 0.5, "min_substep_fraction",
+  a.Check(t.min_substep_fraction >= 0.0 && t.min_substep_fraction < 0.5, "min_substep_fraction",
           "a fraction of dt in [0, 0.5)");
   t.max_events_per_step = a.integer("max_events_per_step", t.max_events_per_step);
-  a.check(t.max_events_per_step >= 1, "max_events_per_step", "an integer >= 1");
+  a.Check(t.max_events_per_step >= 1, "max_events_per_step", "an integer >= 1");
   t.max_steps = a.integer("max_steps", static_cast<int>(t.max_steps));
-  a.check(t.max_steps >= 1, "max_steps", "a step limit >= 1 (at most 1e9)");
+  a.Check(t.max_steps >= 1, "max_steps", "a step limit >= 1 (at most 1e9)");
   t.divergence_limit = a.number("divergence_limit", t.divergence_limit);
-  a.check(t.divergence_limit > 0.0, "divergence_limit", "a displacement limit > 0 [m, rad]");
+  a.Check(t.divergence_limit > 0.0, "divergence_limit", "a displacement limit > 0 [m, rad]");
   t.split_on_lcp_failure = a.boolean("split_on_lcp_failure", t.split_on_lcp_failure);
   t.max_lcp_step_splits = a.integer("max_lcp_step_splits", t.max_lcp_step_splits);
-  a.check(t.max_lcp_step_splits >= 0, "max_lcp_step_splits", "an integer >= 0");
+  a.Check(t.max_lcp_step_splits >= 0, "max_lcp_step_splits", "an integer >= 0");
   spec.lcp_solver = a.choice("lcp_solver", contact::lcpSolverNames(), spec.lcp_solver);
   if (a.has("lcp_solver_options"))
     spec.lcp_solver_options = ReadFactoryOptions(
         a, "lcp_solver_options", [&](const ParameterSet& o) { return contact::makeLcpSolver(spec.lcp_solver, o); });
   spec.max_law_segments = a.integer("max_law_segments", spec.max_law_segments);
-  a.check(spec.max_law_segments >= 1, "max_law_segments", "a limit >= 1 on the segments of a normal law");
+  a.Check(spec.max_law_segments >= 1, "max_law_segments", "a limit >= 1 on the segments of a normal law");
   if (a.has("contact")) {
     ObjectReader c = a.object("contact");
     ReadContactOptions(c, spec.contact);
@@ -297,9 +297,9 @@ void ReadOutput(ObjectReader& o, OutputSpec& spec) {
   spec.record_history = o.boolean("history", spec.record_history);
   spec.storey_peaks = o.boolean("storeys", spec.storey_peaks);
   spec.history_interval = o.number("history_interval", spec.history_interval);
-  o.check(spec.history_interval >= 0.0, "history_interval", "a sampling interval >= 0 [s] (0 = every step)");
+  o.Check(spec.history_interval >= 0.0, "history_interval", "a sampling interval >= 0 [s] (0 = every step)");
   spec.max_history_values = o.number("max_history_values", spec.max_history_values);
-  o.check(spec.max_history_values >= 1.0, "max_history_values", "a limit >= 1 on history rows x columns");
+  o.Check(spec.max_history_values >= 1.0, "max_history_values", "a limit >= 1 on history rows x columns");
   o.Finish();
 }
 
@@ -311,13 +311,13 @@ void CheckRunSize(const json& document, const std::string& source, const Scene& 
     const json::json_pointer p(pointer);
     return document.contains(p) ? document.at(p) : json(fallback);
   };
-  if (!(NominalSteps(t) <= static_cast<double>(t.max_steps))) {
+  if (!(nominalSteps(t) <= static_cast<double>(t.max_steps))) {
     // Name the field that is out of all proportion: a duration beyond an hour, else dt.
     const std::string field = t.duration > 3600.0 ? "/analysis/duration" : "/analysis/dt";
     FailAt(source, field, at(field, 0.0),
            fmt::format("at most {} steps of dt over the duration (dt = {:g} s, duration = {:g} s give {:.3g}); "
                        "raise the limit with \"max_steps\" in \"analysis\" or abut run --max-steps",
-                       t.max_steps, t.dt, t.duration, NominalSteps(t)));
+                       t.max_steps, t.dt, t.duration, nominalSteps(t)));
   }
   for (std::size_t i = 0; i < scene.interfaces.size(); ++i)
     for (std::size_t j = 0; j < scene.interfaces[i].pairs.size(); ++j) {
@@ -332,15 +332,15 @@ void CheckRunSize(const json& document, const std::string& source, const Scene& 
       }
     }
   const OutputSpec& o = scene.output;
-  if (o.record_history && !EvenHistoryInterval(o.history_interval, t.dt))
+  if (o.record_history && !evenHistoryInterval(o.history_interval, t.dt))
     FailAt(source, "/output/history_interval", at("/output/history_interval", o.history_interval),
            fmt::format("0, at most dt or a whole multiple of dt = {:g} s (else the rows are unevenly spaced)", t.dt));
-  if (!(HistoryValues(scene, t.dt, structures) <= o.max_history_values))
+  if (!(historyValues(scene, t.dt, structures) <= o.max_history_values))
     FailAt(source, "/output/history_interval", at("/output/history_interval", o.history_interval),
            fmt::format("a history of at most {:g} values (this one has {:g} rows x {:g} columns); sample less "
                        "often, set \"history\": false, or raise \"max_history_values\" in \"output\" or abut run "
                        "--max-history-values",
-                       o.max_history_values, HistoryRows(scene, t.dt), HistoryColumns(scene, structures)));
+                       o.max_history_values, historyRows(scene, t.dt), historyColumns(scene, structures)));
 }
 
 void ReadAssembly(ObjectReader& r, const ModelNames& names, AssemblyOptions& o) {
@@ -349,12 +349,12 @@ void ReadAssembly(ObjectReader& r, const ModelNames& names, AssemblyOptions& o) 
   o.compute_critical_load_factor = r.boolean("compute_critical_load_factor", o.compute_critical_load_factor);
   const json& retain = r.array("retain", kEmptyArray);
   for (std::size_t k = 0; k < retain.size(); ++k) {
-    ObjectReader d(retain[k], r.source(), Pointer(r.pointer("retain"), k));
-    const NodeId node = scene_file::NodeAt(d.required("node", "a node id"), names, d.source(), d.pointer("node"));
+    ObjectReader d(retain[k], r.source(), childPointer(r.pointer("retain"), k));
+    const NodeId node = scene_file::nodeAt(d.required("node", "a node id"), names, d.source(), d.pointer("node"));
     const std::string dof = d.choice("dof", {"ux", "uy", "uz", "rx", "ry", "rz"});
     Dof which = Dof::kUx;
     for (int i = 0; i < 6; ++i)
-      if (DofName(DofAt(6, i)) == dof) which = DofAt(6, i);
+      if (dofName(dofAt(6, i)) == dof) which = dofAt(6, i);
     o.retain.emplace_back(node, which);
     d.Finish();
   }
@@ -371,20 +371,20 @@ void ApplySceneOverrides(json& document, const SceneOverrides& overrides, const 
     try {
       ptr = json::json_pointer(o.pointer);
     } catch (const json::exception&) {
-      throw InputError(source, o.pointer, ShortDump(o.value), "an override at a valid JSON pointer (\"/a/0/b\")");
+      throw InputError(source, o.pointer, shortDump(o.value), "an override at a valid JSON pointer (\"/a/0/b\")");
     }
-    if (ptr.empty()) throw InputError(source, o.pointer, ShortDump(o.value), "an override below the document root");
+    if (ptr.empty()) throw InputError(source, o.pointer, shortDump(o.value), "an override below the document root");
     const json::json_pointer parent = ptr.parent_pointer();
     if (!document.contains(parent))
-      throw InputError(source, o.pointer, ShortDump(o.value), "an override whose parent exists in the document");
+      throw InputError(source, o.pointer, shortDump(o.value), "an override whose parent exists in the document");
     const json& p = document.at(parent);
     if (p.is_array()) {
       const std::string last = ptr.back();
       const bool index = !last.empty() && last.find_first_not_of("0123456789") == std::string::npos;
       if (!index || std::stoul(last) >= p.size())
-        throw InputError(source, o.pointer, ShortDump(o.value), "an override of an existing array item");
+        throw InputError(source, o.pointer, shortDump(o.value), "an override of an existing array item");
     } else if (!p.is_object()) {
-      throw InputError(source, o.pointer, ShortDump(o.value), "an override inside an object or array");
+      throw InputError(source, o.pointer, shortDump(o.value), "an override inside an object or array");
     }
     document[ptr] = o.value;
   }
@@ -401,13 +401,13 @@ Scene ParseDocument(const json& document, const std::string& source, const std::
   {
     const std::string expected = fmt::format("\"{}\" (the scene-file format identifier)", kSceneFormat);
     const json& f = root.required("format", expected);
-    root.check(f.is_string() && f.get<std::string>() == kSceneFormat, "format", expected);
+    root.Check(f.is_string() && f.get<std::string>() == kSceneFormat, "format", expected);
   }
   ReadUnits(root);
   Scene scene;
   scene.name = root.string("name", std::filesystem::path(source).stem().string());
   if (const json* d = root.optional("description"))
-    if (!d->is_string()) root.fail("description", "a string (free text)");
+    if (!d->is_string()) root.Fail("description", "a string (free text)");
 
   ModelNames names;
   if (model != nullptr) {
@@ -432,9 +432,9 @@ Scene ParseDocument(const json& document, const std::string& source, const std::
   scene.coupled = root.boolean("coupled", true);
 
   const json& ground = root.array("ground_motions");
-  if (ground.empty()) root.fail("ground_motions", "at least one ground motion");
+  if (ground.empty()) root.Fail("ground_motions", "at least one ground motion");
   for (std::size_t k = 0; k < ground.size(); ++k) {
-    ObjectReader g(ground[k], source, Pointer(root.pointer("ground_motions"), k));
+    ObjectReader g(ground[k], source, childPointer(root.pointer("ground_motions"), k));
     scene.ground.push_back(ReadGroundMotion(g, folder, records));
   }
   {
@@ -480,7 +480,7 @@ Scene ReadSceneFile(const std::string& path, const SceneOverrides& overrides) {
 
 namespace abut::inline io {
 
-InputError SceneFileError(const InputError& error, const std::string& path) {
+InputError sceneFileError(const InputError& error, const std::string& path) {
   std::string pointer = "/";
   const std::string& field = error.field();
   std::smatch m;
@@ -490,7 +490,7 @@ InputError SceneFileError(const InputError& error, const std::string& path) {
       const json document = LoadJsonFile(path);
       const json& all = document.at("structures");
       for (std::size_t k = 0; k < all.size(); ++k)
-        if (all[k].is_object() && all[k].value("name", std::string()) == m[1].str()) pointer = Pointer("/structures", k);
+        if (all[k].is_object() && all[k].value("name", std::string()) == m[1].str()) pointer = childPointer("/structures", k);
     } catch (const std::exception&) {
     }
   } else if (field.rfind("interfaces[", 0) == 0 || field.rfind("analysis.", 0) == 0) {

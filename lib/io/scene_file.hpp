@@ -81,17 +81,17 @@ Scene ReadSceneFile(const std::string& path, const SceneOverrides& overrides = {
 // running a scene read from the file `path`, as one naming that file and the
 // field of the document: "structure 'B'" -> /structures/<k of B>,
 // "interfaces[0].pairs[1].a" -> /interfaces/0/pairs/1/a, anything else -> "/".
-InputError SceneFileError(const InputError& error, const std::string& path);
+InputError sceneFileError(const InputError& error, const std::string& path);
 
 // Runs f() (preparing or running the scene of file `path`), translating its
-// "<api>" InputErrors by SceneFileError().
+// "<api>" InputErrors by sceneFileError().
 template <class F>
 auto GuardSceneFile(const std::string& path, F&& f) -> decltype(f()) {
   try {
     return f();
   } catch (const InputError& e) {
     if (e.source() != "<api>") throw;
-    throw SceneFileError(e, path);
+    throw sceneFileError(e, path);
   }
 }
 

@@ -26,7 +26,7 @@ materials::ElasticSection ReadSection(ObjectReader& r) {
   const std::string type = r.choice("type", {"rectangular", "elastic"});
   auto positive = [&r](const char* key, const char* what) {
     const double x = r.number(key);
-    r.check(x > 0.0, key, fmt::format("{} > 0", what));
+    r.Check(x > 0.0, key, fmt::format("{} > 0", what));
     return x;
   };
   materials::ElasticSection s;
@@ -35,7 +35,7 @@ materials::ElasticSection ReadSection(ObjectReader& r) {
     const double dz = positive("dz", "the side along local z [m]");
     const double E = positive("E", "Young's modulus [kN/m^2]");
     const double G = positive("G", "the shear modulus [kN/m^2]");
-    s = materials::RectangularSection(dy, dz, E, G);
+    s = materials::rectangularSection(dy, dz, E, G);
   } else {
     s.E = positive("E", "Young's modulus [kN/m^2]");
     s.G = positive("G", "the shear modulus [kN/m^2]");
@@ -52,9 +52,9 @@ std::map<std::string, materials::ElasticSection> ReadSections(ObjectReader& root
   std::map<std::string, materials::ElasticSection> sections;
   const json* all = root.optional("sections");
   if (all == nullptr) return sections;
-  if (!all->is_object()) root.fail("sections", "an object {\"name\": {section}, ...}");
+  if (!all->is_object()) root.Fail("sections", "an object {\"name\": {section}, ...}");
   for (const auto& [name, value] : all->items()) {
-    ObjectReader r(value, root.source(), Pointer(root.pointer("sections"), name));
+    ObjectReader r(value, root.source(), childPointer(root.pointer("sections"), name));
     sections.emplace(name, ReadSection(r));
   }
   return sections;
@@ -78,15 +78,15 @@ class StructureReader final : public elements::ElementContext {
   void Read(ObjectReader& s) {
     source_ = s.source();
     const std::string name = s.string("name");
-    if (names_.structures.count(name) > 0) s.fail("name", "a structure name not used by another structure");
+    if (names_.structures.count(name) > 0) s.Fail("name", "a structure name not used by another structure");
     structure_ = domain_.AddStructure(name);
     names_.structures.emplace(name, structure_);
     if (s.has("reference_point")) domain_.SetReferencePoint(structure_, s.point("reference_point"));
 
     const json& nodes = s.array("nodes");
-    if (nodes.empty()) s.fail("nodes", "at least one node");
+    if (nodes.empty()) s.Fail("nodes", "at least one node");
     for (std::size_t i = 0; i < nodes.size(); ++i) {
-      ObjectReader n(nodes[i], source_, Pointer(s.pointer("nodes"), i));
+      ObjectReader n(nodes[i], source_, childPointer(s.pointer("nodes"), i));
       ReadNode(n);
     }
     const auto& kinds = elements::elementRegistry();
@@ -110,7 +110,7 @@ class StructureReader final : public elements::ElementContext {
 
   // ElementContext: this structure's nodes and the top-level sections.
   elements::ElementNode node(const std::string& id, const std::string& field) const override {
-    const NodeInfo& n = NodeOf(json(id), field);
+    const NodeInfo& n = nodeOf(json(id), field);
     return {n.id, n.ndof, domain_.node(n.id).coordinates};
   }
   const materials::ElasticSection& section(const std::string& name, const std::string& field) const override {
@@ -126,7 +126,7 @@ class StructureReader final : public elements::ElementContext {
   void ForEach(ObjectReader& s, const std::string& key, F&& f) {
     const json& items = s.array(key, kEmptyArray);
     for (std::size_t i = 0; i < items.size(); ++i) {
-      ObjectReader r(items[i], source_, Pointer(s.pointer(key), i));
+      ObjectReader r(items[i], source_, childPointer(s.pointer(key), i));
       f(r);
     }
   }
@@ -136,7 +136,7 @@ class StructureReader final : public elements::ElementContext {
     names_.Claim(id, source_, n.pointer("id"));
     const Vec3 xyz = n.point("xyz");
     const int ndof = n.integer("ndof", 6);
-    n.check(ndof == 3 || ndof == 6, "ndof", "3 (2D frame in the x-y plane: ux, uy, rz) or 6 (3D)");
+    n.Check(ndof == 3 || ndof == 6, "ndof", "3 (2D frame in the x-y plane: ux, uy, rz) or 6 (3D)");
     const NodeId node = domain_.AddNode(structure_, xyz, ndof);
     node_info_.emplace(id, NodeInfo{node, structure_, ndof});
     names_.nodes.emplace(id, node);
@@ -149,12 +149,12 @@ class StructureReader final : public elements::ElementContext {
         domain_.FixAll(node);
       } else if (fix->is_array()) {
         for (std::size_t k = 0; k < fix->size(); ++k) {
-          const std::string p = Pointer(n.pointer("fix"), k);
+          const std::string p = childPointer(n.pointer("fix"), k);
           const json& item = (*fix)[k];
           bool found = false;
           for (int i = 0; i < ndof && item.is_string(); ++i) {
-            const Dof d = DofAt(ndof, i);
-            if (DofName(d) == item.get<std::string>()) {
+            const Dof d = dofAt(ndof, i);
+            if (dofName(d) == item.get<std::string>()) {
               domain_.Fix(node, {d});
               found = true;
             }
@@ -162,20 +162,20 @@ class StructureReader final : public elements::ElementContext {
           if (!found) FailAt(source_, p, item, expected);
         }
       } else {
-        n.fail("fix", expected);
+        n.Fail("fix", expected);
       }
     }
     if (n.has("mass")) {
       const std::vector<double> m = n.numbers("mass", ndof);
-      for (double x : m) n.check(x >= 0.0, "mass", "masses >= 0 ([t] on translations, [t m^2] on rotations)");
+      for (double x : m) n.Check(x >= 0.0, "mass", "masses >= 0 ([t] on translations, [t m^2] on rotations)");
       domain_.SetNodalMass(node, Eigen::Map<const Vector>(m.data(), ndof));
     }
     n.Finish();
   }
 
   // A node of this structure named at value (pointer for messages).
-  const NodeInfo& NodeOf(const json& value, const std::string& pointer) const {
-    const std::string id = StringAt(value, source_, pointer);
+  const NodeInfo& nodeOf(const json& value, const std::string& pointer) const {
+    const std::string id = stringAt(value, source_, pointer);
     const auto it = node_info_.find(id);
     if (it == node_info_.end() || it->second.structure != structure_)
       FailAt(source_, pointer, value, "the id of a node of this structure (defined in its \"nodes\")");
@@ -187,7 +187,7 @@ class StructureReader final : public elements::ElementContext {
     JsonParameters p(r.value(), source_, r.pointer() + "/", "element '" + kind + "'");
     const std::string id = p.has("id") ? p.string("id") : std::string();
     axial_force_ = 0.0;
-    std::unique_ptr<elements::Element> e = elements::elementRegistry().create(kind, p, *this);
+    std::unique_ptr<elements::Element> e = elements::elementRegistry().Create(kind, p, *this);
     if (!id.empty()) {
       names_.Claim(id, source_, p.field("id"));
       e->SetName(id);
@@ -201,11 +201,11 @@ class StructureReader final : public elements::ElementContext {
     const std::string id = r.string("id");
     names_.Claim(id, source_, r.pointer("id"));
     const json& slaves_json = r.array("slaves");
-    if (slaves_json.empty()) r.fail("slaves", "at least one slave node id");
+    if (slaves_json.empty()) r.Fail("slaves", "at least one slave node id");
     std::vector<NodeId> slaves;
     Vec3 centroid = Vec3::Zero();
     for (std::size_t k = 0; k < slaves_json.size(); ++k) {
-      const NodeInfo& n = NodeOf(slaves_json[k], Pointer(r.pointer("slaves"), k));
+      const NodeInfo& n = nodeOf(slaves_json[k], childPointer(r.pointer("slaves"), k));
       slaves.push_back(n.id);
       centroid += domain_.node(n.id).coordinates;
     }
@@ -217,11 +217,11 @@ class StructureReader final : public elements::ElementContext {
     else if (m.is_array())
       master = r.point("master");
     else
-      r.fail("master", "the master point [x, y, z] or \"centroid\" (of the slave nodes)");
+      r.Fail("master", "the master point [x, y, z] or \"centroid\" (of the slave nodes)");
     const double mass = r.number("mass", 0.0);
-    r.check(mass >= 0.0, "mass", "a slab mass >= 0 [t]");
+    r.Check(mass >= 0.0, "mass", "a slab mass >= 0 [t]");
     const double J = r.number("polar_inertia", 0.0);
-    r.check(J >= 0.0, "polar_inertia", "a polar moment of inertia >= 0 [t m^2] about the master point");
+    r.Check(J >= 0.0, "polar_inertia", "a polar moment of inertia >= 0 [t m^2] about the master point");
     const SlabId slab = GuardInput(source_, r.pointer(), r.value(),
                                    [&] { return domain_.AddRigidSlab(structure_, master, slaves, mass, J); });
     names_.slabs.emplace(id, slab);
@@ -253,10 +253,10 @@ ModelNames ReadModel(ObjectReader& root, Scene& scene) {
   ModelNames names;
   const auto sections = ReadSections(root);
   const json& structures = root.array("structures");
-  if (structures.empty()) root.fail("structures", "at least one structure");
+  if (structures.empty()) root.Fail("structures", "at least one structure");
   StructureReader reader(scene, names, sections);
   for (std::size_t i = 0; i < structures.size(); ++i) {
-    ObjectReader s(structures[i], root.source(), Pointer(root.pointer("structures"), i));
+    ObjectReader s(structures[i], root.source(), childPointer(root.pointer("structures"), i));
     reader.Read(s);
   }
   return names;
@@ -272,31 +272,31 @@ DampingModel ReadDamping(ObjectReader& r) {
       modal.ratios = {r.number("ratios")};
     else
       modal.ratios = r.numbers("ratios");
-    r.check(!modal.ratios.empty(), "ratios", "at least one damping ratio");
-    for (double z : modal.ratios) r.check(z >= 0.0 && z < 1.0, "ratios", "damping ratios in [0, 1)");
+    r.Check(!modal.ratios.empty(), "ratios", "at least one damping ratio");
+    for (double z : modal.ratios) r.Check(z >= 0.0 && z < 1.0, "ratios", "damping ratios in [0, 1)");
     model = modal;
   } else if (type == "rayleigh") {
     if (r.has("targets")) {
-      if (r.has("alpha") || r.has("beta")) r.fail("targets", "either \"targets\" or \"alpha\"/\"beta\", not both");
+      if (r.has("alpha") || r.has("beta")) r.Fail("targets", "either \"targets\" or \"alpha\"/\"beta\", not both");
       const json& t = r.array("targets");
-      if (t.size() != 2) r.fail("targets", "two targets [{\"omega\": rad/s, \"zeta\": ratio}, {...}]");
+      if (t.size() != 2) r.Fail("targets", "two targets [{\"omega\": rad/s, \"zeta\": ratio}, {...}]");
       double w[2], z[2];
       for (std::size_t k = 0; k < 2; ++k) {
-        ObjectReader q(t[k], r.source(), Pointer(r.pointer("targets"), k));
+        ObjectReader q(t[k], r.source(), childPointer(r.pointer("targets"), k));
         w[k] = q.number("omega");
-        q.check(w[k] > 0.0, "omega", "a circular frequency > 0 [rad/s]");
+        q.Check(w[k] > 0.0, "omega", "a circular frequency > 0 [rad/s]");
         z[k] = q.number("zeta");
-        q.check(z[k] >= 0.0 && z[k] < 1.0, "zeta", "a damping ratio in [0, 1)");
+        q.Check(z[k] >= 0.0 && z[k] < 1.0, "zeta", "a damping ratio in [0, 1)");
         q.Finish();
       }
       model = GuardInput(r.source(), r.pointer("targets"), r.value().at("targets"),
-                         [&] { return RayleighDamping::FromRatios(w[0], z[0], w[1], z[1]); });
+                         [&] { return RayleighDamping::fromRatios(w[0], z[0], w[1], z[1]); });
     } else {
       RayleighDamping d;
       d.alpha = r.number("alpha", 0.0);
-      r.check(d.alpha >= 0.0, "alpha", "a mass-proportional coefficient >= 0 [1/s]");
+      r.Check(d.alpha >= 0.0, "alpha", "a mass-proportional coefficient >= 0 [1/s]");
       d.beta = r.number("beta", 0.0);
-      r.check(d.beta >= 0.0, "beta", "a stiffness-proportional coefficient >= 0 [s]");
+      r.Check(d.beta >= 0.0, "beta", "a stiffness-proportional coefficient >= 0 [s]");
       model = d;
     }
   } else {
@@ -306,8 +306,8 @@ DampingModel ReadDamping(ObjectReader& r) {
   return model;
 }
 
-NodeId NodeAt(const json& value, const ModelNames& names, const std::string& source, const std::string& pointer) {
-  const std::string id = StringAt(value, source, pointer);
+NodeId nodeAt(const json& value, const ModelNames& names, const std::string& source, const std::string& pointer) {
+  const std::string id = stringAt(value, source, pointer);
   const auto it = names.nodes.find(id);
   if (it == names.nodes.end()) FailAt(source, pointer, value, "the id of a node defined in \"structures\"");
   return it->second;

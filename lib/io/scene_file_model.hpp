@@ -35,7 +35,7 @@ ModelNames ReadModel(ObjectReader& root, Scene& scene);
 DampingModel ReadDamping(ObjectReader& damping);
 
 // A node name of `names` at `pointer` (the value there must be a string).
-NodeId NodeAt(const nlohmann::json& value, const ModelNames& names, const std::string& source,
+NodeId nodeAt(const nlohmann::json& value, const ModelNames& names, const std::string& source,
               const std::string& pointer);
 
 }  // namespace abut::io::scene_file

@@ -13,7 +13,7 @@ namespace abut::inline io {
 
 using nlohmann::json;
 
-std::string Pointer(const std::string& pointer, const std::string& key) {
+std::string childPointer(const std::string& pointer, const std::string& key) {
   std::string escaped;
   for (char c : key) {
     if (c == '~')
@@ -26,12 +26,12 @@ std::string Pointer(const std::string& pointer, const std::string& key) {
   return pointer + "/" + escaped;
 }
 
-std::string Pointer(const std::string& pointer, std::size_t index) { return fmt::format("{}/{}", pointer, index); }
+std::string childPointer(const std::string& pointer, std::size_t index) { return fmt::format("{}/{}", pointer, index); }
 
-std::string ShortDump(const json& value, std::size_t max_chars) { return jsonExcerpt(value, max_chars); }
+std::string shortDump(const json& value, std::size_t max_chars) { return jsonExcerpt(value, max_chars); }
 
 void FailAt(const std::string& source, const std::string& pointer, const json& value, const std::string& expected) {
-  throw InputError(source, pointer.empty() ? "/" : pointer, ShortDump(value), expected);
+  throw InputError(source, pointer.empty() ? "/" : pointer, shortDump(value), expected);
 }
 
 // ------------------------------------------------------------------ parsing
@@ -48,26 +48,26 @@ struct Frame {
   std::set<std::string> keys;
 };
 
-std::string PointerOf(const std::vector<Frame>& stack, std::size_t depth) {
+std::string pointerOf(const std::vector<Frame>& stack, std::size_t depth) {
   std::string p;
   for (std::size_t i = 0; i < depth; ++i)
-    p = stack[i].is_array ? Pointer(p, static_cast<std::size_t>(stack[i].index)) : Pointer(p, stack[i].key);
+    p = stack[i].is_array ? childPointer(p, static_cast<std::size_t>(stack[i].index)) : childPointer(p, stack[i].key);
   return p;
 }
 
 // The pointer of the item the parser is reading (the next item of an array, the
 // value of the last key of an object).
-std::string CurrentPointer(const std::vector<Frame>& stack) {
+std::string currentPointer(const std::vector<Frame>& stack) {
   if (stack.empty()) return "";
-  const std::string p = PointerOf(stack, stack.size() - 1);
+  const std::string p = pointerOf(stack, stack.size() - 1);
   const Frame& top = stack.back();
-  if (top.is_array) return Pointer(p, static_cast<std::size_t>(top.index + 1));
-  return top.key.empty() ? p : Pointer(p, top.key);
+  if (top.is_array) return childPointer(p, static_cast<std::size_t>(top.index + 1));
+  return top.key.empty() ? p : childPointer(p, top.key);
 }
 
 }  // namespace
 
-json ParseJsonText(const std::string& text, const std::string& source) {
+json parseJsonText(const std::string& text, const std::string& source) {
   std::vector<Frame> stack;
   auto item = [&stack]() {
     if (!stack.empty() && stack.back().is_array) ++stack.back().index;
@@ -76,7 +76,7 @@ json ParseJsonText(const std::string& text, const std::string& source) {
   // message) can recurse on a value nested deeper than any scene needs.
   auto open = [&](bool is_array) {
     if (stack.size() >= kMaxJsonDepth)
-      throw InputError(source, CurrentPointer(stack), fmt::format("nesting deeper than {}", kMaxJsonDepth),
+      throw InputError(source, currentPointer(stack), fmt::format("nesting deeper than {}", kMaxJsonDepth),
                        fmt::format("JSON nested at most {} levels deep (a scene needs fewer than 10)", kMaxJsonDepth));
     item();
     stack.push_back(Frame{is_array, -1, {}, {}});
@@ -97,7 +97,7 @@ json ParseJsonText(const std::string& text, const std::string& source) {
         Frame& f = stack.back();
         f.key = parsed.get<std::string>();
         if (!f.keys.insert(f.key).second)
-          throw InputError(source, Pointer(PointerOf(stack, stack.size() - 1), f.key), jsonExcerpt(json(f.key)),
+          throw InputError(source, childPointer(pointerOf(stack, stack.size() - 1), f.key), jsonExcerpt(json(f.key)),
                            "each key at most once in an object (this one is repeated)");
         break;
       }
@@ -116,7 +116,7 @@ json ParseJsonText(const std::string& text, const std::string& source) {
     std::string what = e.what();
     const auto pos = what.find("] ");
     if (pos != std::string::npos) what = what.substr(pos + 2);
-    const std::string pointer = CurrentPointer(stack);
+    const std::string pointer = currentPointer(stack);
     const auto* parse = dynamic_cast<const json::parse_error*>(&e);
     std::string value = parse != nullptr ? fmt::format("byte {}", parse->byte) : std::string("a number");
     // out_of_range 406 reads "number overflow parsing '1e400'": the token is the value.
@@ -132,7 +132,7 @@ json LoadJsonFile(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(path, "(file)", path, "an existing, readable JSON file");
-  return ParseJsonText(ReadInputFile(path), path);
+  return parseJsonText(ReadInputFile(path), path);
 }
 
 // ------------------------------------------------------------------ ObjectReader
@@ -142,13 +142,13 @@ ObjectReader::ObjectReader(const json& value, std::string source, std::string po
   if (!value_.is_object()) FailAt(source_, pointer_, value_, "a JSON object {...}");
 }
 
-void ObjectReader::fail(const std::string& key, const std::string& expected) const {
+void ObjectReader::Fail(const std::string& key, const std::string& expected) const {
   if (!has(key)) throw InputError(source_, pointer(key), "(missing)", expected);
   FailAt(source_, pointer(key), value_.at(key), expected);
 }
 
 const json& ObjectReader::required(const std::string& key, const std::string& expected) {
-  if (!has(key)) fail(key, expected + " (the field is required)");
+  if (!has(key)) Fail(key, expected + " (the field is required)");
   used_.insert(key);
   return value_.at(key);
 }
@@ -161,9 +161,9 @@ const json* ObjectReader::optional(const std::string& key) {
 
 double ObjectReader::number(const std::string& key) {
   const json& j = required(key, "a number");
-  if (!j.is_number()) fail(key, "a number");
+  if (!j.is_number()) Fail(key, "a number");
   const double x = j.get<double>();
-  if (!std::isfinite(x)) fail(key, "a finite number");
+  if (!std::isfinite(x)) Fail(key, "a finite number");
   return x;
 }
 
@@ -171,9 +171,9 @@ double ObjectReader::number(const std::string& key, double fallback) { return ha
 
 int ObjectReader::integer(const std::string& key) {
   const json& j = required(key, "an integer");
-  if (!j.is_number()) fail(key, "an integer");
+  if (!j.is_number()) Fail(key, "an integer");
   const double x = j.get<double>();
-  if (!(std::abs(x) <= 1e9) || x != std::floor(x)) fail(key, "an integer");
+  if (!(std::abs(x) <= 1e9) || x != std::floor(x)) Fail(key, "an integer");
   return static_cast<int>(x);
 }
 
@@ -181,7 +181,7 @@ int ObjectReader::integer(const std::string& key, int fallback) { return has(key
 
 bool ObjectReader::boolean(const std::string& key) {
   const json& j = required(key, "true or false");
-  if (!j.is_boolean()) fail(key, "true or false");
+  if (!j.is_boolean()) Fail(key, "true or false");
   return j.get<bool>();
 }
 
@@ -189,7 +189,7 @@ bool ObjectReader::boolean(const std::string& key, bool fallback) { return has(k
 
 std::string ObjectReader::string(const std::string& key) {
   const json& j = required(key, "a non-empty string");
-  if (!j.is_string() || j.get<std::string>().empty()) fail(key, "a non-empty string");
+  if (!j.is_string() || j.get<std::string>().empty()) Fail(key, "a non-empty string");
   return j.get<std::string>();
 }
 
@@ -198,7 +198,7 @@ std::string ObjectReader::string(const std::string& key, const std::string& fall
 }
 
 namespace {
-std::string ChoiceList(const std::vector<std::string>& choices) {
+std::string choiceList(const std::vector<std::string>& choices) {
   std::string list;
   for (std::size_t i = 0; i < choices.size(); ++i)
     list += (i == 0 ? "" : (i + 1 == choices.size() ? " or " : ", ")) + ("\"" + choices[i] + "\"");
@@ -207,12 +207,12 @@ std::string ChoiceList(const std::vector<std::string>& choices) {
 }  // namespace
 
 std::string ObjectReader::choice(const std::string& key, const std::vector<std::string>& choices) {
-  const std::string expected = "one of " + ChoiceList(choices);
+  const std::string expected = "one of " + choiceList(choices);
   const json& j = required(key, expected);
   if (j.is_string())
     for (const auto& c : choices)
       if (j.get<std::string>() == c) return c;
-  fail(key, expected);
+  Fail(key, expected);
 }
 
 std::string ObjectReader::choice(const std::string& key, const std::vector<std::string>& choices,
@@ -222,14 +222,14 @@ std::string ObjectReader::choice(const std::string& key, const std::vector<std::
 
 Vec3 ObjectReader::vec3(const std::string& key) {
   const json& j = required(key, "a vector [x, y, z] of 3 finite numbers");
-  return Vec3At(j, source_, pointer(key));
+  return vec3At(j, source_, pointer(key));
 }
 
 Vec3 ObjectReader::point(const std::string& key) {
   const Vec3 p = vec3(key);
   for (int i = 0; i < 3; ++i)
     if (std::abs(p(i)) > kMaxCoordinate)
-      FailAt(source_, Pointer(pointer(key), static_cast<std::size_t>(i)), value_.at(key)[static_cast<std::size_t>(i)],
+      FailAt(source_, childPointer(pointer(key), static_cast<std::size_t>(i)), value_.at(key)[static_cast<std::size_t>(i)],
              fmt::format("a coordinate within +-{:g} m", kMaxCoordinate));
   return p;
 }
@@ -238,15 +238,15 @@ std::vector<double> ObjectReader::numbers(const std::string& key, int size) {
   const std::string expected =
       size >= 0 ? fmt::format("an array of {} finite numbers", size) : std::string("an array of finite numbers");
   const json& j = required(key, expected);
-  if (!j.is_array() || (size >= 0 && static_cast<int>(j.size()) != size)) fail(key, expected);
+  if (!j.is_array() || (size >= 0 && static_cast<int>(j.size()) != size)) Fail(key, expected);
   std::vector<double> out;
-  for (std::size_t i = 0; i < j.size(); ++i) out.push_back(NumberAt(j[i], source_, Pointer(pointer(key), i)));
+  for (std::size_t i = 0; i < j.size(); ++i) out.push_back(numberAt(j[i], source_, childPointer(pointer(key), i)));
   return out;
 }
 
 const json& ObjectReader::array(const std::string& key) {
   const json& j = required(key, "an array [...]");
-  if (!j.is_array()) fail(key, "an array [...]");
+  if (!j.is_array()) Fail(key, "an array [...]");
   return j;
 }
 
@@ -266,20 +266,20 @@ void ObjectReader::Finish(const std::string& expected) const {
 
 // ------------------------------------------------------------------ array items
 
-double NumberAt(const json& value, const std::string& source, const std::string& pointer) {
+double numberAt(const json& value, const std::string& source, const std::string& pointer) {
   if (!value.is_number() || !std::isfinite(value.get<double>())) FailAt(source, pointer, value, "a finite number");
   return value.get<double>();
 }
 
-std::string StringAt(const json& value, const std::string& source, const std::string& pointer) {
+std::string stringAt(const json& value, const std::string& source, const std::string& pointer) {
   if (!value.is_string() || value.get<std::string>().empty()) FailAt(source, pointer, value, "a non-empty string");
   return value.get<std::string>();
 }
 
-Vec3 Vec3At(const json& value, const std::string& source, const std::string& pointer) {
+Vec3 vec3At(const json& value, const std::string& source, const std::string& pointer) {
   if (!value.is_array() || value.size() != 3) FailAt(source, pointer, value, "a vector [x, y, z] of 3 finite numbers");
   Vec3 v;
-  for (int i = 0; i < 3; ++i) v(i) = NumberAt(value[static_cast<std::size_t>(i)], source, Pointer(pointer, i));
+  for (int i = 0; i < 3; ++i) v(i) = numberAt(value[static_cast<std::size_t>(i)], source, childPointer(pointer, i));
   return v;
 }
 

@@ -11,7 +11,7 @@
 // accessors for required and optional fields mark the keys they consume, and
 // Finish() rejects the first key nobody consumed (a typo is an error, never
 // silently ignored). Array items and nested objects get their own pointers:
-// Pointer(Pointer("/structures", 0), "nodes") = "/structures/0/nodes".
+// childPointer(childPointer("/structures", 0), "nodes") = "/structures/0/nodes".
 //
 // Units are not converted here: the scene format fixes kN, m, s, t
 // (docs/scene-format.md).
@@ -31,13 +31,13 @@ namespace abut::inline io {
 inline constexpr double kMaxCoordinate = 1e6;
 
 // pointer + "/" + key with '~' -> "~0" and '/' -> "~1" (RFC 6901).
-std::string Pointer(const std::string& pointer, const std::string& key);
-std::string Pointer(const std::string& pointer, std::size_t index);
+std::string childPointer(const std::string& pointer, const std::string& key);
+std::string childPointer(const std::string& pointer, std::size_t index);
 
 // The value as compact JSON text for a message, shortened past `max_chars`.
-std::string ShortDump(const nlohmann::json& value, std::size_t max_chars = 96);
+std::string shortDump(const nlohmann::json& value, std::size_t max_chars = 96);
 
-// Throws InputError(source, pointer, ShortDump(value), expected).
+// Throws InputError(source, pointer, shortDump(value), expected).
 [[noreturn]] void FailAt(const std::string& source, const std::string& pointer, const nlohmann::json& value,
                          const std::string& expected);
 
@@ -46,7 +46,7 @@ std::string ShortDump(const nlohmann::json& value, std::size_t max_chars = 96);
 // one object (the pointer of the repeated key).
 nlohmann::json LoadJsonFile(const std::string& path);
 // The same for text already in memory; `source` names it in messages.
-nlohmann::json ParseJsonText(const std::string& text, const std::string& source);
+nlohmann::json parseJsonText(const std::string& text, const std::string& source);
 
 class ObjectReader {
  public:
@@ -56,7 +56,7 @@ class ObjectReader {
 
   [[nodiscard]] const std::string& source() const { return source_; }
   [[nodiscard]] const std::string& pointer() const { return pointer_; }
-  [[nodiscard]] std::string pointer(const std::string& key) const { return Pointer(pointer_, key); }
+  [[nodiscard]] std::string pointer(const std::string& key) const { return childPointer(pointer_, key); }
   [[nodiscard]] bool has(const std::string& key) const { return value_.contains(key); }
   [[nodiscard]] const nlohmann::json& value() const { return value_; }
 
@@ -90,10 +90,10 @@ class ObjectReader {
   ObjectReader object(const std::string& key);
 
   // Throws InputError at pointer(key) with the key's value ("(missing)" if absent).
-  [[noreturn]] void fail(const std::string& key, const std::string& expected) const;
-  // fail(key, expected) unless ok.
-  void check(bool ok, const std::string& key, const std::string& expected) const {
-    if (!ok) fail(key, expected);
+  [[noreturn]] void Fail(const std::string& key, const std::string& expected) const;
+  // Fail(key, expected) unless ok.
+  void Check(bool ok, const std::string& key, const std::string& expected) const {
+    if (!ok) Fail(key, expected);
   }
 
   // Throws InputError naming the first key that no accessor consumed; `expected`
@@ -108,16 +108,16 @@ class ObjectReader {
 };
 
 // Helpers for array items (not object members).
-double NumberAt(const nlohmann::json& value, const std::string& source, const std::string& pointer);
-std::string StringAt(const nlohmann::json& value, const std::string& source, const std::string& pointer);
-Vec3 Vec3At(const nlohmann::json& value, const std::string& source, const std::string& pointer);
+double numberAt(const nlohmann::json& value, const std::string& source, const std::string& pointer);
+std::string stringAt(const nlohmann::json& value, const std::string& source, const std::string& pointer);
+Vec3 vec3At(const nlohmann::json& value, const std::string& source, const std::string& pointer);
 
 }  // namespace abut::io
 
 namespace abut::inline io {
 
 // Runs f(); an InputError from a lower layer (source "<api>" or any source but
-// `source`) becomes InputError(source, pointer, ShortDump(value), "<what the
+// `source`) becomes InputError(source, pointer, shortDump(value), "<what the
 // lower layer said>"), so that errors the model classes detect still name the
 // file and the field.
 template <class F>

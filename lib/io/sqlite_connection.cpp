@@ -10,18 +10,18 @@ namespace abut::inline io {
 namespace {
 
 // SQLite's message for `code` on `db` ("out of memory" when there is no handle).
-std::string MessageOf(sqlite3* db, int code) {
+std::string messageOf(sqlite3* db, int code) {
   const char* text = db != nullptr ? sqlite3_errmsg(db) : sqlite3_errstr(code);
   return fmt::format("{} (SQLite code {})", text != nullptr ? text : sqlite3_errstr(code), code);
 }
 
 void ThrowIfError(sqlite3* db, const std::string& path, int code, std::string_view doing) {
   if (code == SQLITE_OK || code == SQLITE_ROW || code == SQLITE_DONE) return;
-  throw SqliteError(path, std::string(doing), MessageOf(db, code), code);
+  throw SqliteError(path, std::string(doing), messageOf(db, code), code);
 }
 
 // Long SQL is cut in the messages (the start says which statement it was).
-std::string Excerpt(std::string_view sql) {
+std::string sqlExcerpt(std::string_view sql) {
   constexpr std::size_t kMax = 120;
   return sql.size() <= kMax ? std::string(sql) : std::string(sql.substr(0, kMax)) + "...";
 }
@@ -49,7 +49,7 @@ SqliteConnection SqliteConnection::Open(const std::filesystem::path& path, Mode 
   sqlite3* db = nullptr;
   const int code = sqlite3_open_v2(path.c_str(), &db, flags, nullptr);
   if (code != SQLITE_OK) {
-    const std::string message = MessageOf(db, code);
+    const std::string message = messageOf(db, code);
     sqlite3_close(db);  // a handle is returned even on failure (NULL only without memory)
     throw SqliteError(path.string(), "open", message, code);
   }
@@ -86,14 +86,14 @@ void SqliteConnection::Check(int code, std::string_view doing) const { ThrowIfEr
 void SqliteConnection::Execute(std::string_view sql) const {
   ABUT_ASSERT(db_ != nullptr, "SQL on a closed connection to {}", path_.string());
   const std::string text(sql);
-  Check(sqlite3_exec(db_, text.c_str(), nullptr, nullptr, nullptr), Excerpt(sql));
+  Check(sqlite3_exec(db_, text.c_str(), nullptr, nullptr, nullptr), sqlExcerpt(sql));
 }
 
 SqliteStatement SqliteConnection::prepare(std::string_view sql) const {
   ABUT_ASSERT(db_ != nullptr, "SQL on a closed connection to {}", path_.string());
   sqlite3_stmt* statement = nullptr;
   const char* tail = nullptr;
-  Check(sqlite3_prepare_v2(db_, sql.data(), static_cast<int>(sql.size()), &statement, &tail), Excerpt(sql));
+  Check(sqlite3_prepare_v2(db_, sql.data(), static_cast<int>(sql.size()), &statement, &tail), sqlExcerpt(sql));
   ABUT_ASSERT(statement != nullptr, "no SQL statement in '{}'", sql);
   return SqliteStatement(db_, path_.string(), statement);
 }
@@ -135,7 +135,7 @@ SqliteStatement::~SqliteStatement() {
 
 void SqliteStatement::Check(int code, std::string_view doing) const {
   if (code == SQLITE_OK || code == SQLITE_ROW || code == SQLITE_DONE) return;
-  ThrowIfError(db_, path_, code, fmt::format("{}: {}", doing, Excerpt(sqlite3_sql(statement_))));
+  ThrowIfError(db_, path_, code, fmt::format("{}: {}", doing, sqlExcerpt(sqlite3_sql(statement_))));
 }
 
 void SqliteStatement::BindNull(int index) {
@@ -175,14 +175,14 @@ bool SqliteStatement::Step() {
   if (code == SQLITE_DONE) return false;
   // The error code of the step is also the one reset would report; reset so the
   // statement can be used again after the caller handled the error.
-  const std::string message = MessageOf(db_, code);
-  const std::string doing = Excerpt(sqlite3_sql(statement_));
+  const std::string message = messageOf(db_, code);
+  const std::string doing = sqlExcerpt(sqlite3_sql(statement_));
   sqlite3_reset(statement_);
   throw SqliteError(path_, doing, message, code);
 }
 
 void SqliteStatement::Run() {
-  if (Step()) throw SqliteError(path_, Excerpt(sqlite3_sql(statement_)), "returned a row", SQLITE_MISUSE);
+  if (Step()) throw SqliteError(path_, sqlExcerpt(sqlite3_sql(statement_)), "returned a row", SQLITE_MISUSE);
 }
 
 void SqliteStatement::Reset() { sqlite3_reset(statement_); }

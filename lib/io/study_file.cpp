@@ -68,9 +68,9 @@ std::vector<std::string> ReadPointers(ObjectReader& r, const std::string& key) {
   if (p.is_string()) {
     out.push_back(p.get<std::string>());
   } else if (p.is_array() && !p.empty()) {
-    for (std::size_t i = 0; i < p.size(); ++i) out.push_back(StringAt(p[i], r.source(), Pointer(r.pointer(key), i)));
+    for (std::size_t i = 0; i < p.size(); ++i) out.push_back(stringAt(p[i], r.source(), childPointer(r.pointer(key), i)));
   } else {
-    r.fail(key, "a JSON pointer into the scene (a string), or a non-empty list of them");
+    r.Fail(key, "a JSON pointer into the scene (a string), or a non-empty list of them");
   }
   return out;
 }
@@ -103,7 +103,7 @@ std::string Study::taskLabel(std::int64_t task) const {
   if (axes.empty()) return label;
   label += " (";
   for (std::size_t a = 0; a < axes.size(); ++a)
-    label += fmt::format("{}{} = {}", a ? ", " : "", axes[a].name, ShortDump(tasks[static_cast<std::size_t>(task)][a], 48));
+    label += fmt::format("{}{} = {}", a ? ", " : "", axes[a].name, shortDump(tasks[static_cast<std::size_t>(task)][a], 48));
   return label + ")";
 }
 
@@ -134,10 +134,10 @@ Study ParseStudy(const std::string& text, const std::string& path) {
   study.file = path;
   study.folder = fs::absolute(fs::path(path)).parent_path();
   study.text = text;
-  study.document = ParseJsonText(text, path);
+  study.document = parseJsonText(text, path);
   ObjectReader r(study.document, path, "");
   const std::string format = r.string("format");
-  if (format != kStudyFormat) r.fail("format", fmt::format("\"{}\"", kStudyFormat));
+  if (format != kStudyFormat) r.Fail("format", fmt::format("\"{}\"", kStudyFormat));
   r.string("name", "");
   r.string("description", "");
   // The base scene.
@@ -145,7 +145,7 @@ Study ParseStudy(const std::string& text, const std::string& path) {
   if (scene_path.is_relative()) scene_path = study.folder / scene_path;
   study.scene_file = scene_path.lexically_normal();
   if (!fs::is_regular_file(study.scene_file))
-    r.fail("scene", fmt::format("an existing scene file (relative names resolve against the study's folder {})",
+    r.Fail("scene", fmt::format("an existing scene file (relative names resolve against the study's folder {})",
                                 study.folder.string()));
   study.scene = GuardInput(path, "/scene", study.document["scene"], [&] { return LoadJsonFile(study.scene_file.string()); });
   if (study.scene.contains("ground_motions") && study.scene["ground_motions"].is_array())
@@ -153,9 +153,9 @@ Study ParseStudy(const std::string& text, const std::string& path) {
   study.scene_digest = fnv1aHex(study.scene.dump());
   // "set" changes the base of every run, in order: the axes expand against its result.
   if (const json* set = r.optional("set")) {
-    if (!set->is_object()) r.fail("set", "an object {\"<pointer>\": value, ...} applied to every run");
+    if (!set->is_object()) r.Fail("set", "an object {\"<pointer>\": value, ...} applied to every run");
     for (const auto& [pattern, value] : set->items()) {
-      const std::string field = Pointer("/set", pattern);
+      const std::string field = childPointer("/set", pattern);
       for (const auto& at : expandPointerPattern(study.scene, pattern, path, field))
         study.scene[at] = Resolved(value, at, study.folder);
     }
@@ -163,34 +163,34 @@ Study ParseStudy(const std::string& text, const std::string& path) {
 
   // The axes.
   const json& axes = r.array("axes");
-  if (axes.empty()) r.fail("axes", "at least one axis {\"name\", \"pointer\", \"values\"}");
+  if (axes.empty()) r.Fail("axes", "at least one axis {\"name\", \"pointer\", \"values\"}");
   const bool has_runs = r.has("runs"), has_sample = r.has("sample");
-  if (has_runs && has_sample) r.fail("sample", "either \"runs\" or \"sample\", not both");
+  if (has_runs && has_sample) r.Fail("sample", "either \"runs\" or \"sample\", not both");
   study.mode = has_runs ? "runs" : has_sample ? "sample" : "product";
   std::set<std::string> names(kStudyReservedColumns.begin(), kStudyReservedColumns.end());
   for (std::size_t a = 0; a < axes.size(); ++a) {
-    ObjectReader ar(axes[a], path, Pointer("/axes", a));
+    ObjectReader ar(axes[a], path, childPointer("/axes", a));
     StudyAxis axis;
     axis.name = ar.string("name");
     if (!IsValidAxisName(axis.name))
-      ar.fail("name", "a column name of letters, digits, '_', '.' and '-' (at most 64)");
+      ar.Fail("name", "a column name of letters, digits, '_', '.' and '-' (at most 64)");
     if (!names.insert(axis.name).second)
-      ar.fail("name", "a name no other axis has and not one of task, status, message, wall_s, analysis_s");
+      ar.Fail("name", "a name no other axis has and not one of task, status, message, wall_s, analysis_s");
     axis.pointers = ReadPointers(ar, "pointer");
     for (std::size_t k = 0; k < axis.pointers.size(); ++k)
       (void)expandPointerPattern(study.scene, axis.pointers[k], path,
-                                 axis.pointers.size() == 1 ? ar.pointer("pointer") : Pointer(ar.pointer("pointer"), k));
+                                 axis.pointers.size() == 1 ? ar.pointer("pointer") : childPointer(ar.pointer("pointer"), k));
     if (study.mode == "runs") {
-      if (ar.has("values")) ar.fail("values", "no values: the study's \"runs\" list gives them");
+      if (ar.has("values")) ar.Fail("values", "no values: the study's \"runs\" list gives them");
     } else if (study.mode == "sample" && ar.has("range")) {
       const std::vector<double> range = ar.numbers("range", 2);
       axis.has_range = true;
       axis.low = range[0], axis.high = range[1];
-      if (!(axis.low < axis.high)) ar.fail("range", "[low, high] with low < high");
-      if (ar.has("values")) ar.fail("values", "either \"range\" or \"values\", not both");
+      if (!(axis.low < axis.high)) ar.Fail("range", "[low, high] with low < high");
+      if (ar.has("values")) ar.Fail("values", "either \"range\" or \"values\", not both");
     } else {
       const json& values = ar.array("values");
-      if (values.empty()) ar.fail("values", "at least one value");
+      if (values.empty()) ar.Fail("values", "at least one value");
       axis.values.assign(values.begin(), values.end());
     }
     ar.Finish();
@@ -217,10 +217,10 @@ Study ParseStudy(const std::string& text, const std::string& path) {
     }
   } else if (study.mode == "runs") {
     const json& runs = r.array("runs");
-    if (runs.empty()) r.fail("runs", "at least one run {\"<axis>\": value, ...}");
-    if (runs.size() > kMaxTasks) r.fail("runs", fmt::format("at most {} runs", kMaxTasks));
+    if (runs.empty()) r.Fail("runs", "at least one run {\"<axis>\": value, ...}");
+    if (runs.size() > kMaxTasks) r.Fail("runs", fmt::format("at most {} runs", kMaxTasks));
     for (std::size_t t = 0; t < runs.size(); ++t) {
-      ObjectReader rr(runs[t], path, Pointer("/runs", t));
+      ObjectReader rr(runs[t], path, childPointer("/runs", t));
       std::vector<json> values;
       for (const auto& axis : study.axes) values.push_back(rr.required(axis.name, "a value for axis " + axis.name));
       rr.Finish();
@@ -231,10 +231,10 @@ Study ParseStudy(const std::string& text, const std::string& path) {
     const std::string method = sr.choice("method", {"latin_hypercube"}, "latin_hypercube");
     (void)method;
     const int count = sr.integer("count");
-    sr.check(count >= 1 && static_cast<std::size_t>(count) <= kMaxTasks, "count",
+    sr.Check(count >= 1 && static_cast<std::size_t>(count) <= kMaxTasks, "count",
              fmt::format("a number of runs in [1, {}]", kMaxTasks));
     const double seed = sr.number("seed", 1.0);
-    sr.check(seed >= 0 && seed < 0x1.0p53 && seed == static_cast<double>(static_cast<std::uint64_t>(seed)), "seed",
+    sr.Check(seed >= 0 && seed < 0x1.0p53 && seed == static_cast<double>(static_cast<std::uint64_t>(seed)), "seed",
              "a non-negative integer");
     sr.Finish();
     // Latin hypercube: each axis' range cut into `count` equal strata, one sample in

@@ -10,21 +10,21 @@ namespace {
 json Number(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 }  // namespace
 
-json EnvelopeJson(const Envelope& e) {
+json envelopeJson(const Envelope& e) {
   return {{"peak", Number(e.peak)}, {"time", Number(e.time)}, {"max", Number(e.max)}, {"min", Number(e.min)}};
 }
 
-json SummaryJson(const SceneResult& r) {
+json summaryJson(const SceneResult& r) {
   json structures = json::object();
   for (const auto& s : r.structures) {
     json periods = json::array();
     for (int i = 0; i < s.periods.size(); ++i) periods.push_back(Number(s.periods(i)));
-    structures[s.name] = {{"Hx", EnvelopeJson(s.Hx)},
-                          {"Hy", EnvelopeJson(s.Hy)},
-                          {"Mz", EnvelopeJson(s.Mz)},
-                          {"Ux", EnvelopeJson(s.Ux)},
-                          {"Uy", EnvelopeJson(s.Uy)},
-                          {"Rz", EnvelopeJson(s.Rz)},
+    structures[s.name] = {{"Hx", envelopeJson(s.Hx)},
+                          {"Hy", envelopeJson(s.Hy)},
+                          {"Mz", envelopeJson(s.Mz)},
+                          {"Ux", envelopeJson(s.Ux)},
+                          {"Uy", envelopeJson(s.Uy)},
+                          {"Rz", envelopeJson(s.Rz)},
                           {"periods", periods},
                           {"centre", {Number(s.centre.x()), Number(s.centre.y()), Number(s.centre.z())}},
                           {"mass", Number(s.mass)}};
@@ -34,18 +34,18 @@ json SummaryJson(const SceneResult& r) {
         storeys.push_back({{"level", st.level},
                            {"z", Number(st.z)},
                            {"height", Number(st.height)},
-                           {"drift_x", EnvelopeJson(st.drift_x)},
-                           {"drift_y", EnvelopeJson(st.drift_y)},
-                           {"acc_x", EnvelopeJson(st.acc_x)},
-                           {"acc_y", EnvelopeJson(st.acc_y)}});
+                           {"drift_x", envelopeJson(st.drift_x)},
+                           {"drift_y", envelopeJson(st.drift_y)},
+                           {"acc_x", envelopeJson(st.acc_x)},
+                           {"acc_y", envelopeJson(st.acc_y)}});
       structures[s.name]["storeys"] = storeys;
     }
   }
   json pairs = json::object();
   for (const auto& p : r.pairs)
-    pairs[p.name] = {{"N", EnvelopeJson(p.N)},
-                     {"T", EnvelopeJson(p.T)},
-                     {"penetration", EnvelopeJson(p.penetration)},
+    pairs[p.name] = {{"N", envelopeJson(p.N)},
+                     {"T", envelopeJson(p.T)},
+                     {"penetration", envelopeJson(p.penetration)},
                      {"impacts", p.impacts},
                      {"contact_time", Number(p.contact_time)}};
   const TransientStatistics& st = r.stats;

@@ -28,7 +28,7 @@
 
 namespace abut::inline io {
 
-nlohmann::json EnvelopeJson(const Envelope& envelope);
-nlohmann::json SummaryJson(const SceneResult& result);
+nlohmann::json envelopeJson(const Envelope& envelope);
+nlohmann::json summaryJson(const SceneResult& result);
 
 }  // namespace abut::io

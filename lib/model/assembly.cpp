@@ -19,13 +19,13 @@ void Scatter(const Matrix& a, const std::vector<int>& idx, std::vector<Triplet>&
       if (a(r, c) != 0.0) out.emplace_back(idx[static_cast<std::size_t>(r)], idx[static_cast<std::size_t>(c)], a(r, c));
 }
 
-SparseMatrix FromTriplets(int n, const std::vector<Triplet>& t) {
+SparseMatrix fromTriplets(int n, const std::vector<Triplet>& t) {
   SparseMatrix m(n, n);
   m.setFromTriplets(t.begin(), t.end());
   return m;
 }
 
-SparseMatrix Symmetrized(const SparseMatrix& a) {
+SparseMatrix symmetrized(const SparseMatrix& a) {
   SparseMatrix at = a.transpose();
   SparseMatrix s = 0.5 * (a + at);
   s.prune(0.0);
@@ -34,19 +34,19 @@ SparseMatrix Symmetrized(const SparseMatrix& a) {
 
 // Index (in `a`) of the first non-positive pivot of a sparse LDL^T, -1 if
 // positive definite.
-int FirstNonPositivePivot(const SparseMatrix& a) {
+int firstNonPositivePivot(const SparseMatrix& a) {
   const Eigen::SimplicialLDLT<SparseMatrix> ldlt(a);
-  return FirstBadPivot(ldlt, static_cast<int>(a.rows()));
+  return firstBadPivot(ldlt, static_cast<int>(a.rows()));
 }
 
-std::string DofText(const Domain& domain, const DofLabel& l) {
+std::string dofText(const Domain& domain, const DofLabel& l) {
   const Vec3& x = domain.node(l.node).coordinates;
-  return fmt::format("node {} {} at ({:.4g}, {:.4g}, {:.4g})", l.node.value, DofName(l.dof), x.x(), x.y(), x.z());
+  return fmt::format("node {} {} at ({:.4g}, {:.4g}, {:.4g})", l.node.value, dofName(l.dof), x.x(), x.y(), x.z());
 }
 
 }  // namespace
 
-FullMatrices AssembleFull(const Domain& domain, const DofMap& dofs, bool include_geometric) {
+FullMatrices assembleFull(const Domain& domain, const DofMap& dofs, bool include_geometric) {
   std::vector<Triplet> tk, tg, tm;
   for (int e = 0; e < domain.numElements(); ++e) {
     const ElementId id(e);
@@ -68,7 +68,7 @@ FullMatrices AssembleFull(const Domain& domain, const DofMap& dofs, bool include
   for (int s = 0; s < domain.numSlabs(); ++s) {
     const elements::RigidSlab& slab = domain.slab(SlabId(s));
     const Node& m = domain.node(slab.masterNode());
-    const auto d = elements::RigidSlab::SlavedDofs(m.ndof);
+    const auto d = elements::RigidSlab::slavedDofs(m.ndof);
     const int o = dofs.nodeOffset(m.id);
     if (slab.mass() != 0.0) {
       tm.emplace_back(o + d[0], o + d[0], slab.mass());
@@ -77,12 +77,12 @@ FullMatrices AssembleFull(const Domain& domain, const DofMap& dofs, bool include
     if (slab.polarInertia() != 0.0) tm.emplace_back(o + d[2], o + d[2], slab.polarInertia());
   }
   const int n = dofs.numFull();
-  return FullMatrices{FromTriplets(n, tk), FromTriplets(n, tg), FromTriplets(n, tm)};
+  return FullMatrices{fromTriplets(n, tk), fromTriplets(n, tg), fromTriplets(n, tm)};
 }
 
-ReducedModel Assemble(const Domain& domain, const AssemblyOptions& options) {
+ReducedModel assemble(const Domain& domain, const AssemblyOptions& options) {
   const DofMap dm(domain);
-  const FullMatrices full = AssembleFull(domain, dm, options.include_geometric);
+  const FullMatrices full = assembleFull(domain, dm, options.include_geometric);
   const SparseMatrix& Tc = dm.constraint();
   const SparseMatrix Tct = Tc.transpose();
   const SparseMatrix Kf = Tct * full.K * Tc;
@@ -101,7 +101,7 @@ ReducedModel Assemble(const Domain& domain, const AssemblyOptions& options) {
     const int f = dm.freeIndex(full_index);
     if (f < 0)
       throw InputError("<api>", fmt::format("AssemblyOptions.retain[{}]", k),
-                       fmt::format("node {} {}", node.value, DofName(dof)),
+                       fmt::format("node {} {}", node.value, dofName(dof)),
                        dm.status(full_index) == DofStatus::kSlaved
                            ? std::string("a free DOF (this one is slaved to a rigid slab: retain nothing, it "
                                          "follows the slab's master, or use ReducedModel::nodeRows)")
@@ -127,27 +127,27 @@ ReducedModel Assemble(const Domain& domain, const AssemblyOptions& options) {
       const bool has_g = options.include_geometric && Gs.nonZeros() > 0;
       auto label = [&](int local) { return dm.freeLabels()[static_cast<std::size_t>(fr.offset + local)]; };
       if (options.check_definiteness) {
-        if (const int bad = FirstNonPositivePivot(Ks); bad >= 0)
+        if (const int bad = firstNonPositivePivot(Ks); bad >= 0)
           throw LossOfDefinitenessError(
               name, 0.0,
               fmt::format("the elastic stiffness is not positive definite near {}: a mechanism (a DOF without "
                           "stiffness, e.g. an unrestrained rotation) or a missing support",
-                          DofText(domain, label(bad))));
-        if (has_g && FirstNonPositivePivot(SparseMatrix(Ks + Gs)) >= 0)
+                          dofText(domain, label(bad))));
+        if (has_g && firstNonPositivePivot(SparseMatrix(Ks + Gs)) >= 0)
           CheckPositiveDefinite(Matrix(Ks), Matrix(Gs), name);  // throws with lambda_cr
       }
-      if (options.compute_critical_load_factor) rs.critical_load_factor = CriticalLoadFactor(Matrix(Ks), Matrix(Gs), name);
+      if (options.compute_critical_load_factor) rs.critical_load_factor = criticalLoadFactor(Matrix(Ks), Matrix(Gs), name);
 
       std::vector<int> retained;
       std::vector<std::string> names;
       for (int i = 0; i < fr.count; ++i) {
         if (keep[static_cast<std::size_t>(fr.offset + i)]) retained.push_back(i);
-        names.push_back(DofText(domain, label(i)));
+        names.push_back(dofText(domain, label(i)));
       }
       if (retained.empty())
         throw InputError("<api>", fmt::format("structure '{}'", name), "no mass and no retained DOF",
                          "a structure with mass (or AssemblyOptions::retain / condense_massless = false)");
-      const CondensationResult cr = StaticCondensation(has_g ? SparseMatrix(Ks + Gs) : Ks, retained, name, names);
+      const CondensationResult cr = staticCondensation(has_g ? SparseMatrix(Ks + Gs) : Ks, retained, name, names);
       for (int k = 0; k < static_cast<int>(cr.retained.size()); ++k) {
         rm.labels.push_back(label(cr.retained[static_cast<std::size_t>(k)]));
         for (int i = 0; i < fr.count; ++i)
@@ -161,9 +161,9 @@ ReducedModel Assemble(const Domain& domain, const AssemblyOptions& options) {
   SparseMatrix Tcond(nf, nred);
   Tcond.setFromTriplets(tt.begin(), tt.end());
   const SparseMatrix Tcondt = Tcond.transpose();
-  rm.K = Symmetrized(Tcondt * Kf * Tcond);
-  rm.G = Symmetrized(Tcondt * Gf * Tcond);
-  rm.M = Symmetrized(Tcondt * Mf * Tcond);
+  rm.K = symmetrized(Tcondt * Kf * Tcond);
+  rm.G = symmetrized(Tcondt * Gf * Tcond);
+  rm.M = symmetrized(Tcondt * Mf * Tcond);
   rm.C = SparseMatrix(nred, nred);
   rm.T = Tc * Tcond;
   rm.T_rows = rm.T;
@@ -194,11 +194,11 @@ ReducedModel Assemble(const Domain& domain, const AssemblyOptions& options) {
       const int la = full_local[static_cast<std::size_t>(it.row())];
       const int lb = full_local[static_cast<std::size_t>(it.col())];
       const auto s = static_cast<std::size_t>(a.structure.value);
-      if (la == DofIndex(a.ndof, Dof::kUx) && lb == DofIndex(b.ndof, Dof::kUx)) {
+      if (la == dofIndex(a.ndof, Dof::kUx) && lb == dofIndex(b.ndof, Dof::kUx)) {
         mx[s] += it.value();
         sx[s] += it.value() * b.coordinates.x();
       }
-      if (la == DofIndex(a.ndof, Dof::kUy) && lb == DofIndex(b.ndof, Dof::kUy)) {
+      if (la == dofIndex(a.ndof, Dof::kUy) && lb == dofIndex(b.ndof, Dof::kUy)) {
         my[s] += it.value();
         sy[s] += it.value() * b.coordinates.y();
       }

@@ -40,9 +40,9 @@ struct AssemblyOptions {
 struct FullMatrices {
   SparseMatrix K, G, M;
 };
-FullMatrices AssembleFull(const Domain& domain, const DofMap& dofs, bool include_geometric);
+FullMatrices assembleFull(const Domain& domain, const DofMap& dofs, bool include_geometric);
 
-ReducedModel Assemble(const Domain& domain, const AssemblyOptions& options);
-inline ReducedModel Assemble(const Domain& domain) { return Assemble(domain, AssemblyOptions{}); }
+ReducedModel assemble(const Domain& domain, const AssemblyOptions& options);
+inline ReducedModel assemble(const Domain& domain) { return assemble(domain, AssemblyOptions{}); }
 
 }  // namespace abut::model

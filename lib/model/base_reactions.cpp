@@ -9,7 +9,7 @@
 
 namespace abut::inline model {
 
-SparseRowMatrix ElementEndForceRows(const Domain& domain, const ReducedModel& model, ElementId element) {
+SparseRowMatrix elementEndForceRows(const Domain& domain, const ReducedModel& model, ElementId element) {
   const elements::Element& el = domain.element(element);
   const elements::ElementGeometry g = domain.geometry(element);
   const int nd = el.dofsPerNode();
@@ -45,14 +45,14 @@ SparseRowMatrix ElementEndForceRows(const Domain& domain, const ReducedModel& mo
   return out;
 }
 
-SparseRowMatrix NodeReactionRows(const Domain& domain, const ReducedModel& model, NodeId node) {
+SparseRowMatrix nodeReactionRows(const Domain& domain, const ReducedModel& model, NodeId node) {
   const Node& n = domain.node(node);
   SparseRowMatrix r(n.ndof, model.size());
   if (!n.hasFixedDof()) return r;
   std::vector<Triplet> t;
   for (const ElementId& e : domain.elementsAt(node)) {
     const elements::Element& el = domain.element(e);
-    const SparseRowMatrix E = ElementEndForceRows(domain, model, e);
+    const SparseRowMatrix E = elementEndForceRows(domain, model, e);
     for (std::size_t k = 0; k < el.nodes().size(); ++k) {
       if (el.nodes()[k] != node) continue;
       for (int d = 0; d < n.ndof; ++d) {
@@ -76,8 +76,8 @@ void AddSupport(const Domain& domain, const ReducedModel& model, const Node& n, 
     for (SparseRowMatrix::InnerIterator it(r, from); it; ++it)
       t.emplace_back(row, static_cast<int>(it.col()), factor * it.value());
   };
-  const SparseRowMatrix r = NodeReactionRows(domain, model, n.id);
-  const int ix = DofIndex(n.ndof, Dof::kUx), iy = DofIndex(n.ndof, Dof::kUy), iz = DofIndex(n.ndof, Dof::kRz);
+  const SparseRowMatrix r = nodeReactionRows(domain, model, n.id);
+  const int ix = dofIndex(n.ndof, Dof::kUx), iy = dofIndex(n.ndof, Dof::kUy), iz = dofIndex(n.ndof, Dof::kRz);
   const double dx = n.coordinates.x() - c.x(), dy = n.coordinates.y() - c.y();
   add(0, r, ix, -1.0);  // Hx = -sum r_x
   add(1, r, iy, -1.0);  // Hy = -sum r_y
@@ -86,7 +86,7 @@ void AddSupport(const Domain& domain, const ReducedModel& model, const Node& n, 
   add(2, r, iz, -1.0);
 }
 
-SparseRowMatrix FromTriplets(const std::vector<Triplet>& t, int n) {
+SparseRowMatrix fromTriplets(const std::vector<Triplet>& t, int n) {
   SparseRowMatrix R(3, n);
   R.setFromTriplets(t.begin(), t.end());
   R.prune(0.0, 0.0);
@@ -95,37 +95,37 @@ SparseRowMatrix FromTriplets(const std::vector<Triplet>& t, int n) {
 
 }  // namespace
 
-SparseRowMatrix BaseReactionRows(const Domain& domain, const ReducedModel& model, StructureId structure) {
+SparseRowMatrix baseReactionRows(const Domain& domain, const ReducedModel& model, StructureId structure) {
   (void)model.structure(structure);
   std::vector<Triplet> t;
   for (int i = 0; i < domain.numNodes(); ++i) {
     const Node& n = domain.node(NodeId(i));
     if (n.structure == structure && n.hasFixedDof()) AddSupport(domain, model, n, t);
   }
-  return FromTriplets(t, model.size());
+  return fromTriplets(t, model.size());
 }
 
-std::vector<SparseRowMatrix> BaseReactionRows(const Domain& domain, const ReducedModel& model) {
+std::vector<SparseRowMatrix> baseReactionRows(const Domain& domain, const ReducedModel& model) {
   std::vector<std::vector<Triplet>> t(model.structures.size());
   for (int i = 0; i < domain.numNodes(); ++i) {
     const Node& n = domain.node(NodeId(i));
     if (n.hasFixedDof()) AddSupport(domain, model, n, t.at(static_cast<std::size_t>(n.structure.value)));
   }
   std::vector<SparseRowMatrix> rows;
-  for (const auto& ts : t) rows.push_back(FromTriplets(ts, model.size()));
+  for (const auto& ts : t) rows.push_back(fromTriplets(ts, model.size()));
   return rows;
 }
 
-Matrix ElementEndForceMatrix(const Domain& domain, const ReducedModel& model, ElementId element) {
-  return Matrix(ElementEndForceRows(domain, model, element));
+Matrix elementEndForceMatrix(const Domain& domain, const ReducedModel& model, ElementId element) {
+  return Matrix(elementEndForceRows(domain, model, element));
 }
 
-Matrix NodeReactionMatrix(const Domain& domain, const ReducedModel& model, NodeId node) {
-  return Matrix(NodeReactionRows(domain, model, node));
+Matrix nodeReactionMatrix(const Domain& domain, const ReducedModel& model, NodeId node) {
+  return Matrix(nodeReactionRows(domain, model, node));
 }
 
-Matrix BaseReactionMatrix(const Domain& domain, const ReducedModel& model, StructureId structure) {
-  return Matrix(BaseReactionRows(domain, model, structure));
+Matrix baseReactionMatrix(const Domain& domain, const ReducedModel& model, StructureId structure) {
+  return Matrix(baseReactionRows(domain, model, structure));
 }
 
 }  // namespace abut::model

@@ -31,23 +31,23 @@
 namespace abut::inline model {
 
 // numDofs(e) x n: global end forces of element e, f_e = E_e u.
-Matrix ElementEndForceMatrix(const Domain& domain, const ReducedModel& model, ElementId element);
+Matrix elementEndForceMatrix(const Domain& domain, const ReducedModel& model, ElementId element);
 
 // ndof x n: reaction at `node` (zero rows on its free DOFs).
-Matrix NodeReactionMatrix(const Domain& domain, const ReducedModel& model, NodeId node);
+Matrix nodeReactionMatrix(const Domain& domain, const ReducedModel& model, NodeId node);
 
 // 3 x n: R_s with (Hx, Hy, Mz) = R_s u for structure s (columns outside the
 // structure's DOF range are zero).
-Matrix BaseReactionMatrix(const Domain& domain, const ReducedModel& model, StructureId structure);
+Matrix baseReactionMatrix(const Domain& domain, const ReducedModel& model, StructureId structure);
 
 // The same maps, sparse: built in O(the nonzeros of the rows involved), never
 // O(n) (the dense forms above convert these). For a row of many structures (a
 // city block) the base rows of all structures then cost O(total DOFs), and a
 // base force per step O(the structure's DOFs).
-SparseRowMatrix ElementEndForceRows(const Domain& domain, const ReducedModel& model, ElementId element);
-SparseRowMatrix NodeReactionRows(const Domain& domain, const ReducedModel& model, NodeId node);
-SparseRowMatrix BaseReactionRows(const Domain& domain, const ReducedModel& model, StructureId structure);
+SparseRowMatrix elementEndForceRows(const Domain& domain, const ReducedModel& model, ElementId element);
+SparseRowMatrix nodeReactionRows(const Domain& domain, const ReducedModel& model, NodeId node);
+SparseRowMatrix baseReactionRows(const Domain& domain, const ReducedModel& model, StructureId structure);
 // The base rows of every structure (by StructureId) in one pass over the nodes.
-std::vector<SparseRowMatrix> BaseReactionRows(const Domain& domain, const ReducedModel& model);
+std::vector<SparseRowMatrix> baseReactionRows(const Domain& domain, const ReducedModel& model);
 
 }  // namespace abut::model

@@ -10,7 +10,7 @@
 
 namespace abut::inline model {
 
-int FirstBadPivot(const Eigen::SimplicialLDLT<SparseMatrix>& ldlt, int n) {
+int firstBadPivot(const Eigen::SimplicialLDLT<SparseMatrix>& ldlt, int n) {
   if (n == 0) return -1;
   // On a zero pivot Eigen stops the factorization there (info NumericalIssue)
   // with D filled up to it: scanning D in order finds it first.
@@ -25,18 +25,18 @@ int FirstBadPivot(const Eigen::SimplicialLDLT<SparseMatrix>& ldlt, int n) {
   return ldlt.info() == Eigen::Success ? -1 : 0;
 }
 
-CondensationResult StaticCondensation(const SparseMatrix& K, std::vector<int> retained, const std::string& structure,
+CondensationResult staticCondensation(const SparseMatrix& K, std::vector<int> retained, const std::string& structure,
                                       const std::vector<std::string>& dof_names) {
   const int n = static_cast<int>(K.rows());
-  if (K.cols() != n) throw InputError("<api>", "StaticCondensation.K", fmt::format("{}x{}", K.rows(), K.cols()), "square");
+  if (K.cols() != n) throw InputError("<api>", "staticCondensation.K", fmt::format("{}x{}", K.rows(), K.cols()), "square");
   std::sort(retained.begin(), retained.end());
   if (std::adjacent_find(retained.begin(), retained.end()) != retained.end())
-    throw InputError("<api>", "StaticCondensation.retained", "a repeated index", "distinct indices");
+    throw InputError("<api>", "staticCondensation.retained", "a repeated index", "distinct indices");
   std::vector<int> pos(static_cast<std::size_t>(n), -1);  // >= 0: position among retained; <= -2: among condensed
   for (std::size_t k = 0; k < retained.size(); ++k) {
     const int i = retained[k];
     if (i < 0 || i >= n)
-      throw InputError("<api>", "StaticCondensation.retained", std::to_string(i), fmt::format("an index in [0, {})", n));
+      throw InputError("<api>", "staticCondensation.retained", std::to_string(i), fmt::format("an index in [0, {})", n));
     pos[static_cast<std::size_t>(i)] = static_cast<int>(k);
   }
   std::vector<int> condensed;
@@ -66,7 +66,7 @@ CondensationResult StaticCondensation(const SparseMatrix& K, std::vector<int> re
   SparseMatrix Kcc(nc, nc);
   Kcc.setFromTriplets(tcc.begin(), tcc.end());
   Eigen::SimplicialLDLT<SparseMatrix> ldlt(Kcc);
-  const int bad = FirstBadPivot(ldlt, nc);
+  const int bad = firstBadPivot(ldlt, nc);
   if (bad >= 0) {
     const int full = condensed[static_cast<std::size_t>(bad)];
     const std::string name = full < static_cast<int>(dof_names.size()) ? dof_names[static_cast<std::size_t>(full)]

@@ -9,7 +9,7 @@
 // (P puts the rows back into the original order). K_cc is factored with a
 // sparse LDL^T (Eigen SimplicialLDLT, AMD ordering); the solve K_cc^{-1} K_cr is
 // dense in r (r is small: 3 per storey for rigid-slab buildings).
-// Used by Assemble (lib/model/assembly.hpp) to condense massless DOFs, which is exact
+// Used by assemble (lib/model/assembly.hpp) to condense massless DOFs, which is exact
 // for the dynamics because a massless DOF has a zero mass row.
 #include <string>
 #include <vector>
@@ -23,7 +23,7 @@ namespace abut::inline model {
 // Index (in the factored matrix) of the first pivot of a sparse LDL^T that is not
 // clearly positive (below n eps times the largest pivot before it), -1 if the
 // matrix is positive definite. n: the matrix size.
-int FirstBadPivot(const Eigen::SimplicialLDLT<SparseMatrix>& ldlt, int n);
+int firstBadPivot(const Eigen::SimplicialLDLT<SparseMatrix>& ldlt, int n);
 
 struct CondensationResult {
   Matrix T;                   // n x r, dense
@@ -34,7 +34,7 @@ struct CondensationResult {
 // what(i): a name of DOF i for messages (e.g. "node 12 uz").
 // Throws NumericalError naming `structure` and the DOF of the first non-positive
 // pivot if K_cc is not positive definite (a mechanism among the condensed DOFs).
-CondensationResult StaticCondensation(const SparseMatrix& K, std::vector<int> retained, const std::string& structure,
+CondensationResult staticCondensation(const SparseMatrix& K, std::vector<int> retained, const std::string& structure,
                                       const std::vector<std::string>& dof_names = {});
 
 }  // namespace abut::model

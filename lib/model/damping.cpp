@@ -11,7 +11,7 @@
 
 namespace abut::inline model {
 
-RayleighDamping RayleighDamping::FromRatios(double w1, double z1, double w2, double z2) {
+RayleighDamping RayleighDamping::fromRatios(double w1, double z1, double w2, double z2) {
   auto check = [](const char* f, double v, bool ok, const char* expected) {
     if (!ok) throw InputError("<api>", fmt::format("RayleighDamping.{}", f), fmt::format("{}", v), expected);
   };
@@ -24,20 +24,20 @@ RayleighDamping RayleighDamping::FromRatios(double w1, double z1, double w2, dou
   r.alpha = 2.0 * w1 * w2 * (z1 * w2 - z2 * w1) / d;
   r.beta = 2.0 * (z2 * w2 - z1 * w1) / d;
   if (r.alpha < 0 || r.beta < 0)
-    throw InputError("<api>", "RayleighDamping.FromRatios",
+    throw InputError("<api>", "RayleighDamping.fromRatios",
                      fmt::format("alpha = {:.6g}, beta = {:.6g} from ({}, {}), ({}, {})", r.alpha, r.beta, w1, z1, w2, z2),
                      "targets giving alpha >= 0 and beta >= 0 (negative damping elsewhere in the spectrum)");
   return r;
 }
 
-Matrix RayleighDampingMatrix(const Matrix& K, const Matrix& M, const RayleighDamping& r) {
+Matrix rayleighDampingMatrix(const Matrix& K, const Matrix& M, const RayleighDamping& r) {
   if (!(std::isfinite(r.alpha) && r.alpha >= 0 && std::isfinite(r.beta) && r.beta >= 0))
     throw InputError("<api>", "RayleighDamping", fmt::format("alpha = {}, beta = {}", r.alpha, r.beta),
                      "finite alpha >= 0 and beta >= 0");
   return r.alpha * M + r.beta * K;
 }
 
-Matrix ModalDampingMatrix(const Matrix& K, const Matrix& M, const ModalDamping& modal) {
+Matrix modalDampingMatrix(const Matrix& K, const Matrix& M, const ModalDamping& modal) {
   const Eigen::Index n = K.rows();
   const auto nr = static_cast<Eigen::Index>(modal.ratios.size());
   if (nr != 1 && nr != n)
@@ -59,13 +59,13 @@ Matrix ModalDampingMatrix(const Matrix& K, const Matrix& M, const ModalDamping& 
 namespace {
 
 // The damping block of one structure from the blocks of K_eff and M (dense, O(block)).
-Matrix StructureDamping(const ReducedModel& model, const SparseMatrix& K_eff, StructureId structure,
+Matrix structureDamping(const ReducedModel& model, const SparseMatrix& K_eff, StructureId structure,
                         const DampingModel& damping) {
   const Matrix K = model.block(K_eff, structure);
   const Matrix M = model.block(model.M, structure);
   return std::holds_alternative<RayleighDamping>(damping)
-             ? RayleighDampingMatrix(K, M, std::get<RayleighDamping>(damping))
-             : ModalDampingMatrix(K, M, std::get<ModalDamping>(damping));
+             ? rayleighDampingMatrix(K, M, std::get<RayleighDamping>(damping))
+             : modalDampingMatrix(K, M, std::get<ModalDamping>(damping));
 }
 
 // Replaces the diagonal blocks of model.C on the given ranges, in one pass over C.
@@ -94,7 +94,7 @@ void ReplaceBlocks(ReducedModel& model, const std::vector<std::pair<DofRange, Ma
 
 void SetDamping(ReducedModel& model, StructureId structure, const DampingModel& damping) {
   const DofRange r = model.range(structure);
-  ReplaceBlocks(model, {{r, StructureDamping(model, model.effectiveStiffness(), structure, damping)}});
+  ReplaceBlocks(model, {{r, structureDamping(model, model.effectiveStiffness(), structure, damping)}});
 }
 
 void SetDamping(ReducedModel& model, const DampingModel& damping) {
@@ -102,7 +102,7 @@ void SetDamping(ReducedModel& model, const DampingModel& damping) {
   const SparseMatrix K_eff = model.effectiveStiffness();
   std::vector<std::pair<DofRange, Matrix>> blocks;
   for (const ReducedStructure& s : model.structures)
-    if (s.range.count > 0) blocks.emplace_back(s.range, StructureDamping(model, K_eff, s.id, damping));
+    if (s.range.count > 0) blocks.emplace_back(s.range, structureDamping(model, K_eff, s.id, damping));
   ReplaceBlocks(model, blocks);
 }
 

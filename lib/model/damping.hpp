@@ -25,7 +25,7 @@ struct RayleighDamping {
   double beta = 0.0;   // stiffness-proportional [s], >= 0
   // Throws InputError unless omegas > 0 and distinct, zetas >= 0, and the
   // resulting alpha, beta >= 0.
-  static RayleighDamping FromRatios(double omega1, double zeta1, double omega2, double zeta2);
+  static RayleighDamping fromRatios(double omega1, double zeta1, double omega2, double zeta2);
   double ratioAt(double omega) const { return alpha / (2.0 * omega) + beta * omega / 2.0; }
 };
 
@@ -38,8 +38,8 @@ struct ModalDamping {
 using DampingModel = std::variant<RayleighDamping, ModalDamping>;
 
 // Dense damping matrices from raw K_t and M (same checks as above).
-Matrix RayleighDampingMatrix(const Matrix& K, const Matrix& M, const RayleighDamping& rayleigh);
-Matrix ModalDampingMatrix(const Matrix& K, const Matrix& M, const ModalDamping& modal);
+Matrix rayleighDampingMatrix(const Matrix& K, const Matrix& M, const RayleighDamping& rayleigh);
+Matrix modalDampingMatrix(const Matrix& K, const Matrix& M, const ModalDamping& modal);
 
 // Replaces structure s's diagonal block of model.C.
 void SetDamping(ReducedModel& model, StructureId structure, const DampingModel& damping);

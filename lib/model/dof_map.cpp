@@ -25,7 +25,7 @@ DofMap::DofMap(const Domain& domain) {
     for (int d = 0; d < n.ndof; ++d)
       if (n.isFixed(d)) status_[static_cast<std::size_t>(o + d)] = DofStatus::kFixed;
     if (domain.slabOf(n.id))
-      for (int d : elements::RigidSlab::SlavedDofs(n.ndof)) {
+      for (int d : elements::RigidSlab::slavedDofs(n.ndof)) {
         ABUT_ASSERT(status_[static_cast<std::size_t>(o + d)] == DofStatus::kFree, "node {} dof {} fixed and slaved",
                     i, d);
         status_[static_cast<std::size_t>(o + d)] = DofStatus::kSlaved;
@@ -44,7 +44,7 @@ DofMap::DofMap(const Domain& domain) {
       for (int d = 0; d < n.ndof; ++d)
         if (status_[static_cast<std::size_t>(o + d)] == DofStatus::kFree) {
           free_index_[static_cast<std::size_t>(o + d)] = numFree();
-          free_labels_.push_back(DofLabel{n.id, DofAt(n.ndof, d), n.structure});
+          free_labels_.push_back(DofLabel{n.id, dofAt(n.ndof, d), n.structure});
         }
     }
     ranges_[s].count = numFree() - ranges_[s].offset;
@@ -56,7 +56,7 @@ DofMap::DofMap(const Domain& domain) {
   for (int s = 0; s < domain.numSlabs(); ++s) {
     const elements::RigidSlab& slab = domain.slab(SlabId(s));
     const Node& master = domain.node(slab.masterNode());
-    const auto mdofs = elements::RigidSlab::SlavedDofs(master.ndof);
+    const auto mdofs = elements::RigidSlab::slavedDofs(master.ndof);
     int mfree[3];
     for (int k = 0; k < 3; ++k) {
       mfree[k] = free_index_[static_cast<std::size_t>(nodeOffset(master.id) + mdofs[static_cast<std::size_t>(k)])];
@@ -65,7 +65,7 @@ DofMap::DofMap(const Domain& domain) {
     for (const NodeId& sid : slab.slaves()) {
       const Node& n = domain.node(sid);
       const Mat3 S = slab.constraintMatrix(n.coordinates);
-      const auto sdofs = elements::RigidSlab::SlavedDofs(n.ndof);
+      const auto sdofs = elements::RigidSlab::slavedDofs(n.ndof);
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c)
           if (S(r, c) != 0.0) t.emplace_back(nodeOffset(sid) + sdofs[static_cast<std::size_t>(r)], mfree[c], S(r, c));
@@ -78,9 +78,9 @@ DofMap::DofMap(const Domain& domain) {
 int DofMap::fullIndex(NodeId node, Dof dof) const {
   if (node.value < 0 || node.value >= static_cast<int>(offsets_.size()))
     throw InputError("<api>", "DofMap.fullIndex.node", std::to_string(node.value), "a node of the model");
-  const int i = DofIndex(ndof_[static_cast<std::size_t>(node.value)], dof);
+  const int i = dofIndex(ndof_[static_cast<std::size_t>(node.value)], dof);
   if (i < 0)
-    throw InputError("<api>", "DofMap.fullIndex.dof", std::string(DofName(dof)),
+    throw InputError("<api>", "DofMap.fullIndex.dof", std::string(dofName(dof)),
                      fmt::format("a DOF of node {} (ndof {})", node.value, ndof_[static_cast<std::size_t>(node.value)]));
   return nodeOffset(node) + i;
 }

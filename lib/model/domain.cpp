@@ -38,7 +38,7 @@ NodeId Domain::AddNode(StructureId structure, const Vec3& coordinates, int ndof)
   return n.id;
 }
 
-Node& Domain::MutableNode(NodeId id, const char* what) {
+Node& Domain::mutableNode(NodeId id, const char* what) {
   if (id.value < 0 || id.value >= numNodes())
     throw InputError("<api>", what, std::to_string(id.value), fmt::format("a NodeId in [0, {})", numNodes()));
   return nodes_[static_cast<std::size_t>(id.value)];
@@ -51,14 +51,14 @@ const Node& Domain::node(NodeId id) const {
 }
 
 void Domain::Fix(NodeId id, std::initializer_list<Dof> dofs) {
-  Node& n = MutableNode(id, "Domain.Fix.node");
+  Node& n = mutableNode(id, "Domain.Fix.node");
   for (Dof d : dofs) {
-    const int i = DofIndex(n.ndof, d);
+    const int i = dofIndex(n.ndof, d);
     if (i < 0)
-      throw InputError("<api>", "Domain.Fix.dof", std::string(DofName(d)),
+      throw InputError("<api>", "Domain.Fix.dof", std::string(dofName(d)),
                        fmt::format("a DOF of node {} (ndof {})", id.value, n.ndof));
     if (node_slab_[static_cast<std::size_t>(id.value)] && (d == Dof::kUx || d == Dof::kUy || d == Dof::kRz))
-      throw InputError("<api>", "Domain.Fix.dof", std::string(DofName(d)),
+      throw InputError("<api>", "Domain.Fix.dof", std::string(dofName(d)),
                        fmt::format("a DOF not slaved to a rigid slab (node {} is on slab {})", id.value,
                                    node_slab_[static_cast<std::size_t>(id.value)]->value));
     n.fixed[static_cast<std::size_t>(i)] = true;
@@ -66,14 +66,14 @@ void Domain::Fix(NodeId id, std::initializer_list<Dof> dofs) {
 }
 
 void Domain::FixAll(NodeId id) {
-  Node& n = MutableNode(id, "Domain.FixAll.node");
+  Node& n = mutableNode(id, "Domain.FixAll.node");
   if (node_slab_[static_cast<std::size_t>(id.value)])
     throw InputError("<api>", "Domain.FixAll.node", std::to_string(id.value), "a node not on a rigid slab");
   for (int i = 0; i < n.ndof; ++i) n.fixed[static_cast<std::size_t>(i)] = true;
 }
 
 void Domain::SetNodalMass(NodeId id, const Vector& mass) {
-  Node& n = MutableNode(id, "Domain.SetNodalMass.node");
+  Node& n = mutableNode(id, "Domain.SetNodalMass.node");
   if (mass.size() != n.ndof)
     throw InputError("<api>", "Domain.SetNodalMass.mass", fmt::format("size {}", mass.size()),
                      fmt::format("size {} (one per DOF)", n.ndof));
@@ -127,10 +127,10 @@ SlabId Domain::AddRigidSlab(StructureId structure_id, const Vec3& master_point, 
       throw InputError("<api>", "Domain.AddRigidSlab.slaves", fmt::format("node {}", sid.value),
                        fmt::format("a node not yet on a slab (it is on slab {})",
                                    node_slab_[static_cast<std::size_t>(sid.value)]->value));
-    for (int i : elements::RigidSlab::SlavedDofs(ndof))
+    for (int i : elements::RigidSlab::slavedDofs(ndof))
       if (n.isFixed(i))
         throw InputError("<api>", "Domain.AddRigidSlab.slaves",
-                         fmt::format("node {} with {} fixed", sid.value, DofName(DofAt(ndof, i))),
+                         fmt::format("node {} with {} fixed", sid.value, dofName(dofAt(ndof, i))),
                          "slave nodes free in ux, uy, rz");
   }
   // The RigidSlab checks the rest (distinct slaves, mass >= 0) before the
@@ -163,10 +163,10 @@ const Structure& Domain::structure(StructureId id) const {
   return structures_[static_cast<std::size_t>(id.value)];
 }
 
-StructureId Domain::FindStructure(std::string_view name) const {
+StructureId Domain::findStructure(std::string_view name) const {
   for (const Structure& s : structures_)
     if (s.name == name) return s.id;
-  throw InputError("<api>", "Domain.FindStructure.name", std::string(name), "the name of a structure of the model");
+  throw InputError("<api>", "Domain.findStructure.name", std::string(name), "the name of a structure of the model");
 }
 
 const elements::Element& Domain::element(ElementId id) const {

@@ -15,12 +15,12 @@
 //   NodeId base = d.AddNode(a, {0, 0, 0});   d.FixAll(base);
 //   NodeId top  = d.AddNode(a, {0, 0, 4});
 //   ElementId col = d.AddElement(std::make_unique<elements::FrameElement>(
-//       base, top, materials::RectangularSection(0.3, 0.3, E, G), Vec3::UnitX()));
+//       base, top, materials::rectangularSection(0.3, 0.3, E, G), Vec3::UnitX()));
 //   ... more columns and beams ...
 //   SlabId roof = d.AddRigidSlab(a, {xc, yc, 4}, {top, ...}, m, J);
 //   d.SetAxialForce(col, -P);                 // compression P (P-Delta), or
 //                                             // RunGravityAnalysis (gravity_analysis.hpp)
-//   ReducedModel rm = Assemble(d, {});        // reduced_model.hpp: 3 DOF per storey
+//   ReducedModel rm = assemble(d, {});        // reduced_model.hpp: 3 DOF per storey
 //
 // Ids are dense positions from 0 in their containers; references returned by
 // the accessors stay valid until the next Add...() of the same kind.
@@ -89,7 +89,7 @@ class Domain {
 
   const Structure& structure(StructureId id) const;
   // Throws InputError if there is no structure of that name.
-  StructureId FindStructure(std::string_view name) const;
+  StructureId findStructure(std::string_view name) const;
   const Node& node(NodeId id) const;
   const elements::Element& element(ElementId id) const;
   const elements::RigidSlab& slab(SlabId id) const;
@@ -104,7 +104,7 @@ class Domain {
   const std::vector<ElementId>& elementsAt(NodeId node) const;
 
  private:
-  Node& MutableNode(NodeId id, const char* what);
+  Node& mutableNode(NodeId id, const char* what);
   void CheckStructure(StructureId id, const char* what) const;
 
   std::vector<Structure> structures_;

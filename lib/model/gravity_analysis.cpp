@@ -14,7 +14,7 @@ namespace abut::inline model {
 
 GravityResult RunGravityAnalysis(Domain& domain, const std::vector<NodalLoad>& loads) {
   const DofMap dm(domain);
-  const FullMatrices full = AssembleFull(domain, dm, false);
+  const FullMatrices full = assembleFull(domain, dm, false);
   Vector F = Vector::Zero(dm.numFull());
   for (std::size_t k = 0; k < loads.size(); ++k) {
     if (!std::isfinite(loads[k].value))
@@ -29,13 +29,13 @@ GravityResult RunGravityAnalysis(Domain& domain, const std::vector<NodalLoad>& l
   r.displacements = Vector::Zero(dm.numFull());
   if (dm.numFree() > 0) {
     Eigen::SimplicialLDLT<SparseMatrix> ldlt(K);
-    const bool ok = FirstBadPivot(ldlt, dm.numFree()) < 0;
+    const bool ok = firstBadPivot(ldlt, dm.numFree()) < 0;
     if (!ok) {
-      // The per-structure check of Assemble names the structure and the DOF.
+      // The per-structure check of assemble names the structure and the DOF.
       AssemblyOptions check;
       check.condense_massless = false;
       check.include_geometric = false;
-      (void)Assemble(domain, check);
+      (void)assemble(domain, check);
       throw LossOfDefinitenessError("<all>", 0.0, "gravity analysis: the elastic stiffness is singular (a mechanism)");
     }
     r.displacements = Tc * ldlt.solve(Vector(Tct * F));

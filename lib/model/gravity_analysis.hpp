@@ -8,7 +8,7 @@
 // stiffness; F_full the given nodal loads (gravity: negative uz). A load on a
 // slaved DOF goes to the slab's master by T_c^T. The resulting N_e (tension
 // positive) replace the Domain's axial forces (Domain::SetAxialForce), so a
-// following Assemble() builds G from them. Sparse LDL^T (Eigen SimplicialLDLT);
+// following assemble() builds G from them. Sparse LDL^T (Eigen SimplicialLDLT);
 // LossOfDefinitenessError (factor 0, naming the structure) if K is singular.
 // Note: a rigid slab carries no vertical load (its master's uz is fixed): put the
 // slab's weight on its nodes.

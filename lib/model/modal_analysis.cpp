@@ -30,7 +30,7 @@ ModalResult ModalAnalysis(const Matrix& K, const Matrix& M, const Matrix& influe
     if (!(lambda(i) > 0.0))
       throw NumericalError(fmt::format(
           "modal analysis: omega^2 = {:.6g} <= 0 in mode {}: the stiffness is not positive definite (a mechanism, or "
-          "K + G past buckling; see CriticalLoadFactor)",
+          "K + G past buckling; see criticalLoadFactor)",
           lambda(i), i + 1));
   ModalResult r;
   r.omega = lambda.cwiseSqrt();
@@ -53,7 +53,7 @@ ModalResult ModalAnalysis(const Matrix& K, const Matrix& M, const Matrix& influe
 
 namespace {
 // The influence vectors (ux, uy, uz, rz) on the DOFs `rows`.
-Matrix Influence(const ReducedModel& model, DofRange rows) {
+Matrix influenceMatrix(const ReducedModel& model, DofRange rows) {
   Matrix iota(rows.count, 4);
   iota.col(0) = model.influenceVector(Dof::kUx, rows);
   iota.col(1) = model.influenceVector(Dof::kUy, rows);
@@ -61,7 +61,7 @@ Matrix Influence(const ReducedModel& model, DofRange rows) {
   iota.col(3) = model.influenceVector(Dof::kRz, rows);
   return iota;
 }
-Matrix Influence(const ReducedModel& model) { return Influence(model, DofRange{0, model.size()}); }
+Matrix influenceMatrix(const ReducedModel& model) { return influenceMatrix(model, DofRange{0, model.size()}); }
 }  // namespace
 
 ModalResult ModalAnalysis(const ReducedModel& model, StructureId structure, const ModalOptions& options) {
@@ -69,12 +69,12 @@ ModalResult ModalAnalysis(const ReducedModel& model, StructureId structure, cons
   const DofRange r = model.range(structure);
   Matrix K = model.block(model.K, structure);
   if (options.include_geometric && model.includes_geometric) K += model.block(model.G, structure);
-  return ModalAnalysis(K, model.block(model.M, structure), Influence(model, r));
+  return ModalAnalysis(K, model.block(model.M, structure), influenceMatrix(model, r));
 }
 
 ModalResult ModalAnalysis(const ReducedModel& model, const ModalOptions& options) {
   const SparseMatrix K = options.include_geometric ? model.effectiveStiffness() : model.K;
-  return ModalAnalysis(Matrix(K), Matrix(model.M), Influence(model));
+  return ModalAnalysis(Matrix(K), Matrix(model.M), influenceMatrix(model));
 }
 
 }  // namespace abut::model

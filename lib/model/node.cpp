@@ -4,7 +4,7 @@
 
 namespace abut::inline model {
 
-std::string_view DofName(Dof dof) {
+std::string_view dofName(Dof dof) {
   switch (dof) {
     case Dof::kUx: return "ux";
     case Dof::kUy: return "uy";
@@ -16,7 +16,7 @@ std::string_view DofName(Dof dof) {
   return "?";
 }
 
-int DofIndex(int ndof, Dof dof) {
+int dofIndex(int ndof, Dof dof) {
   if (ndof == 6) return static_cast<int>(dof);
   if (ndof == 3) {
     switch (dof) {
@@ -29,7 +29,7 @@ int DofIndex(int ndof, Dof dof) {
   throw InputError("<api>", "Node.ndof", std::to_string(ndof), "3 or 6");
 }
 
-Dof DofAt(int ndof, int i) {
+Dof dofAt(int ndof, int i) {
   ABUT_ASSERT((ndof == 3 || ndof == 6) && i >= 0 && i < ndof, "ndof {} index {}", ndof, i);
   if (ndof == 6) return static_cast<Dof>(i);
   constexpr Dof planar[3] = {Dof::kUx, Dof::kUy, Dof::kRz};

@@ -19,12 +19,12 @@ namespace abut::inline model {
 enum class Dof { kUx = 0, kUy = 1, kUz = 2, kRx = 3, kRy = 4, kRz = 5 };
 
 // "ux", "uy", ... for messages and labels.
-std::string_view DofName(Dof dof);
+std::string_view dofName(Dof dof);
 // Local index of `dof` in a node with `ndof` DOFs, -1 if the node has no such DOF
 // (e.g. uz of a 2D node).
-int DofIndex(int ndof, Dof dof);
+int dofIndex(int ndof, Dof dof);
 // The DOF at local index i of a node with ndof DOFs (0 <= i < ndof).
-Dof DofAt(int ndof, int i);
+Dof dofAt(int ndof, int i);
 
 struct Node {
   NodeId id;

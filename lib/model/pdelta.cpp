@@ -10,18 +10,18 @@
 
 namespace abut::inline model {
 
-bool IsPositiveDefinite(const Matrix& a) {
+bool isPositiveDefinite(const Matrix& a) {
   if (a.rows() != a.cols()) return false;
   if (a.rows() == 0) return true;
   Eigen::LLT<Matrix> llt(a);
   return llt.info() == Eigen::Success;
 }
 
-double CriticalLoadFactor(const Matrix& K, const Matrix& G, const std::string& structure) {
+double criticalLoadFactor(const Matrix& K, const Matrix& G, const std::string& structure) {
   if (K.rows() != K.cols() || G.rows() != K.rows() || G.cols() != K.cols())
-    throw InputError("<api>", "CriticalLoadFactor", fmt::format("K {}x{}, G {}x{}", K.rows(), K.cols(), G.rows(), G.cols()),
+    throw InputError("<api>", "criticalLoadFactor", fmt::format("K {}x{}, G {}x{}", K.rows(), K.cols(), G.rows(), G.cols()),
                      "square matrices of one size");
-  if (!IsPositiveDefinite(K))
+  if (!isPositiveDefinite(K))
     throw LossOfDefinitenessError(structure, 0.0,
                                   "the elastic stiffness K itself is not positive definite (a mechanism or a "
                                   "missing support), independent of the gravity load");
@@ -37,8 +37,8 @@ double CriticalLoadFactor(const Matrix& K, const Matrix& G, const std::string& s
 }
 
 void CheckPositiveDefinite(const Matrix& K, const Matrix& G, const std::string& structure) {
-  if (IsPositiveDefinite(K + G)) return;
-  const double lambda = CriticalLoadFactor(K, G, structure);
+  if (isPositiveDefinite(K + G)) return;
+  const double lambda = criticalLoadFactor(K, G, structure);
   throw LossOfDefinitenessError(
       structure, lambda,
       fmt::format("the gravity axial forces reach or exceed the buckling load (K + lambda G becomes singular at "

@@ -22,11 +22,11 @@
 namespace abut::inline model {
 
 // Cholesky (dense LLT) of a symmetric matrix succeeds.
-bool IsPositiveDefinite(const Matrix& a);
+bool isPositiveDefinite(const Matrix& a);
 
 // lambda_cr as above. Throws LossOfDefinitenessError (factor 0, naming
 // `structure`) if K itself is not positive definite (a mechanism).
-double CriticalLoadFactor(const Matrix& K, const Matrix& G, const std::string& structure = "<unnamed>");
+double criticalLoadFactor(const Matrix& K, const Matrix& G, const std::string& structure = "<unnamed>");
 
 // Throws LossOfDefinitenessError naming `structure` and lambda_cr unless K + G is
 // positive definite (also when K alone is not: then the factor is reported as 0).

@@ -42,7 +42,7 @@ SparseRowMatrix ReducedModel::nodeRowsSparse(NodeId node) const {
   const int nd = node_ndof[static_cast<std::size_t>(node.value)];
   if (T_rows.rows() == T.rows() && T_rows.cols() == T.cols() && T_rows.nonZeros() == T.nonZeros())
     return T_rows.middleRows(o, nd);
-  // No row-major copy (a model not made by Assemble): scan the column-major T.
+  // No row-major copy (a model not made by assemble): scan the column-major T.
   std::vector<Triplet> t;
   for (int c = 0; c < T.outerSize(); ++c)
     for (SparseMatrix::InnerIterator it(T, c); it; ++it)
@@ -59,7 +59,7 @@ SparseRowMatrix ReducedModel::slabPointRowsSparse(SlabId slab, const Vec3& p) co
   const NodeId m = slab_masters[static_cast<std::size_t>(slab.value)];
   const SparseRowMatrix mr = nodeRowsSparse(m);
   const int nd = node_ndof[static_cast<std::size_t>(m.value)];
-  const int irz = DofIndex(nd, Dof::kRz);
+  const int irz = dofIndex(nd, Dof::kRz);
   const Vec3& c = node_coordinates[static_cast<std::size_t>(m.value)];
   // ux = Ux - (y - yc) Rz, uy = Uy + (x - xc) Rz, rz = Rz.
   std::vector<Triplet> t;
@@ -86,7 +86,7 @@ Vector ReducedModel::nodeDisplacement(NodeId node, const Vector& u) const {
 
 Vector ReducedModel::influenceVector(Dof direction, DofRange rows) const {
   if (direction != Dof::kUx && direction != Dof::kUy && direction != Dof::kUz && direction != Dof::kRz)
-    throw InputError("<api>", "ReducedModel.influenceVector.direction", std::string(DofName(direction)),
+    throw InputError("<api>", "ReducedModel.influenceVector.direction", std::string(dofName(direction)),
                      "ux, uy, uz (ground translation) or rz (rotation about the structure's centre)");
   if (rows.offset < 0 || rows.count < 0 || rows.offset + rows.count > size())
     throw InputError("<api>", "ReducedModel.influenceVector.rows", fmt::format("[{}, {})", rows.offset, rows.offset + rows.count),

@@ -46,7 +46,7 @@ struct ReducedModel {
   SparseMatrix M;  // mass
   SparseMatrix C;  // damping (zero until set)
   SparseMatrix T;  // u_full = T u
-  // T in row-major storage (set by Assemble), so that the rows of one node are
+  // T in row-major storage (set by assemble), so that the rows of one node are
   // read in O(their nonzeros) rather than by a scan of the whole T.
   SparseRowMatrix T_rows;
   std::vector<DofLabel> labels;           // one per reduced DOF

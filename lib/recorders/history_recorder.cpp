@@ -41,7 +41,7 @@ namespace {
 
 // A header field as RFC 4180 wants it: quoted (quotes doubled) if it holds a
 // comma, a quote or a line break, which a pair name may.
-std::string CsvField(const std::string& text) {
+std::string csvField(const std::string& text) {
   if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
   std::string quoted = "\"";
   for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
@@ -52,7 +52,7 @@ std::string CsvField(const std::string& text) {
 
 void HistoryRecorder::WriteCsv(std::ostream& out) const {
   out << "t [s]";
-  for (const auto& q : quantities_) out << "," << CsvField(q.name + " [" + q.unit + "]");
+  for (const auto& q : quantities_) out << "," << csvField(q.name + " [" + q.unit + "]");
   out << "\n";
   for (std::size_t k = 0; k < rows_.size(); ++k) {
     out << fmt::format("{:.6f}", times_[k]);

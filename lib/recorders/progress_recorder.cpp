@@ -45,7 +45,7 @@ void ProgressRecorder::Draw(double t, int percent) {
   ++draws_;
 }
 
-bool ShowProgressOnStderr() {
+bool showProgressOnStderr() {
   if (::isatty(STDERR_FILENO) == 0) return false;
   for (const char* var : {"CI", "GITHUB_ACTIONS", "GITLAB_CI", "BUILDKITE", "JENKINS_URL", "TF_BUILD"}) {
     const char* v = std::getenv(var);

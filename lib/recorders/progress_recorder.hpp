@@ -5,7 +5,7 @@
 //   [##############----------------]  47%  t = 2.350 / 5.000 s
 //
 // It prints only what it is given (a stream); whether to show it at all is the
-// caller's decision, normally ShowProgressOnStderr(): stderr is a terminal and
+// caller's decision, normally showProgressOnStderr(): stderr is a terminal and
 // no CI variable is set (CI, GITHUB_ACTIONS, GITLAB_CI, BUILDKITE, JENKINS_URL,
 // TF_BUILD), so logs and pipes stay clean. Draws are driven by simulated time
 // only (deterministic): at most 101 per run.
@@ -43,6 +43,6 @@ class ProgressRecorder final : public Recorder {
 };
 
 // True when stderr is a terminal and the environment does not name a CI system.
-[[nodiscard]] bool ShowProgressOnStderr();
+[[nodiscard]] bool showProgressOnStderr();
 
 }  // namespace abut::recorders

@@ -2,11 +2,11 @@
 
 namespace abut::inline recorders {
 
-ResponseQuantity ResponseQuantity::Linear(std::string name, std::string unit, Vector row) {
+ResponseQuantity ResponseQuantity::linear(std::string name, std::string unit, Vector row) {
   return {std::move(name), std::move(unit), [row = std::move(row)](const StepSample& s) { return row.dot(*s.u); }};
 }
 
-ResponseQuantity ResponseQuantity::Linear(std::string name, std::string unit, SparseVector row) {
+ResponseQuantity ResponseQuantity::linear(std::string name, std::string unit, SparseVector row) {
   return {std::move(name), std::move(unit), [row = std::move(row)](const StepSample& s) {
             const Vector& u = *s.u;
             double q = 0.0;
@@ -15,27 +15,27 @@ ResponseQuantity ResponseQuantity::Linear(std::string name, std::string unit, Sp
           }};
 }
 
-ResponseQuantity ResponseQuantity::LinearVelocity(std::string name, std::string unit, Vector row) {
+ResponseQuantity ResponseQuantity::linearVelocity(std::string name, std::string unit, Vector row) {
   return {std::move(name), std::move(unit), [row = std::move(row)](const StepSample& s) { return row.dot(*s.v); }};
 }
 
-ResponseQuantity ResponseQuantity::LinearAcceleration(std::string name, std::string unit, Vector row) {
+ResponseQuantity ResponseQuantity::linearAcceleration(std::string name, std::string unit, Vector row) {
   return {std::move(name), std::move(unit), [row = std::move(row)](const StepSample& s) { return row.dot(*s.a); }};
 }
 
-ResponseQuantity ResponseQuantity::InterfaceForce(std::string name, int column, double sign) {
+ResponseQuantity ResponseQuantity::interfaceForce(std::string name, int column, double sign) {
   return {std::move(name), "kN", [column, sign](const StepSample& s) {
             return s.r && s.r->size() > column ? sign * (*s.r)(column) : 0.0;
           }};
 }
 
-ResponseQuantity ResponseQuantity::InterfaceKinematics(std::string name, int column, double offset) {
+ResponseQuantity ResponseQuantity::interfaceKinematics(std::string name, int column, double offset) {
   return {std::move(name), "m", [column, offset](const StepSample& s) {
             return s.z && s.z->size() > column ? (*s.z)(column) - offset : -offset;
           }};
 }
 
-ResponseQuantity ResponseQuantity::GroundAcceleration(std::string name, int component) {
+ResponseQuantity ResponseQuantity::groundAcceleration(std::string name, int component) {
   return {std::move(name), "m/s^2", [component](const StepSample& s) {
             return s.ground_acceleration && s.ground_acceleration->size() > component
                        ? (*s.ground_acceleration)(component)
@@ -43,7 +43,7 @@ ResponseQuantity ResponseQuantity::GroundAcceleration(std::string name, int comp
           }};
 }
 
-ResponseQuantity ResponseQuantity::Time() {
+ResponseQuantity ResponseQuantity::time() {
   return {"t", "s", [](const StepSample& s) { return s.t; }};
 }
 

@@ -19,19 +19,19 @@ struct ResponseQuantity {
   std::function<double(const StepSample&)> value;
 
   // q = row . u (displacements, drifts as differences of rows, base forces R_s u).
-  static ResponseQuantity Linear(std::string name, std::string unit, Vector row);
+  static ResponseQuantity linear(std::string name, std::string unit, Vector row);
   // The same with a sparse row: O(its nonzeros) per sample (e.g. a base force of
   // one building of a long row touches that building's DOFs only).
-  static ResponseQuantity Linear(std::string name, std::string unit, SparseVector row);
+  static ResponseQuantity linear(std::string name, std::string unit, SparseVector row);
   // q = row . u' and q = row . u'' (node velocities and accelerations relative to the ground).
-  static ResponseQuantity LinearVelocity(std::string name, std::string unit, Vector row);
-  static ResponseQuantity LinearAcceleration(std::string name, std::string unit, Vector row);
+  static ResponseQuantity linearVelocity(std::string name, std::string unit, Vector row);
+  static ResponseQuantity linearAcceleration(std::string name, std::string unit, Vector row);
   // q = r(column) (an interface force) or z(column) - offset (e.g. a penetration).
-  static ResponseQuantity InterfaceForce(std::string name, int column, double sign = 1.0);
-  static ResponseQuantity InterfaceKinematics(std::string name, int column, double offset);
+  static ResponseQuantity interfaceForce(std::string name, int column, double sign = 1.0);
+  static ResponseQuantity interfaceKinematics(std::string name, int column, double offset);
   // q = the k-th ground acceleration [m/s^2].
-  static ResponseQuantity GroundAcceleration(std::string name, int component);
-  static ResponseQuantity Time();
+  static ResponseQuantity groundAcceleration(std::string name, int component);
+  static ResponseQuantity time();
 };
 
 }  // namespace abut::recorders

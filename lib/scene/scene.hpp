@@ -41,8 +41,8 @@ struct AttachPoint {
   std::optional<SlabId> slab;
   Vec3 point = Vec3::Zero();  // for a slab point [m]
 
-  static AttachPoint AtNode(NodeId n) { return {n, std::nullopt, Vec3::Zero()}; }
-  static AttachPoint OnSlab(SlabId s, const Vec3& p) { return {std::nullopt, s, p}; }
+  static AttachPoint atNode(NodeId n) { return {n, std::nullopt, Vec3::Zero()}; }
+  static AttachPoint onSlab(SlabId s, const Vec3& p) { return {std::nullopt, s, p}; }
 };
 
 struct PairSpec {

@@ -28,7 +28,7 @@ SparseRowMatrix translationRows(const ReducedModel& model, const Domain& domain,
     const SparseRowMatrix nr = model.nodeRowsSparse(*p.node);
     const int ndof = domain.node(*p.node).ndof;
     for (Dof d : {Dof::kUx, Dof::kUy, Dof::kUz}) {
-      const int i = DofIndex(ndof, d);
+      const int i = dofIndex(ndof, d);
       if (i >= 0) copy(static_cast<int>(d), nr, i);
     }
     rows.setFromTriplets(t.begin(), t.end());
@@ -94,7 +94,7 @@ class PairTracker final : public Recorder {
 
 }  // namespace
 
-std::string PairColumnName(const std::string& quantity, const std::string& pair) { return quantity + " " + pair; }
+std::string pairColumnName(const std::string& quantity, const std::string& pair) { return quantity + " " + pair; }
 
 const StructureResult& SceneResult::structure(const std::string& name) const {
   for (const auto& s : structures)
@@ -105,10 +105,10 @@ const StructureResult& SceneResult::structure(const std::string& name) const {
 PreparedScene::PreparedScene(const Scene& scene) : scene_(scene) {
   AssemblyOptions assembly = scene.assembly;
   assembly.include_geometric = scene.pdelta;
-  model_ = Assemble(scene.domain, assembly);
+  model_ = assemble(scene.domain, assembly);
   SetDamping(model_, scene.damping);
   for (const auto& [name, damping] : scene.structure_damping)
-    SetDamping(model_, scene.domain.FindStructure(name), damping);
+    SetDamping(model_, scene.domain.findStructure(name), damping);
   K_eff_ = model_.effectiveStiffness();
   const int n = model_.size();
   for (std::size_t i = 0; i < scene.interfaces.size(); ++i) {
@@ -148,7 +148,7 @@ PreparedScene::PreparedScene(const Scene& scene) : scene_(scene) {
   }
   B_.resize(n, nc);
   B_.setFromTriplets(tb.begin(), tb.end());
-  base_rows_ = BaseReactionRows(scene.domain, model_);
+  base_rows_ = baseReactionRows(scene.domain, model_);
   // Roof: the master of the structure's highest slab, else its highest node (the
   // last one at that height); one pass over the slabs and one over the nodes.
   const std::size_t ns = model_.structures.size();
@@ -172,7 +172,7 @@ PreparedScene::PreparedScene(const Scene& scene) : scene_(scene) {
       const int ndof = scene.domain.node(*top[s]).ndof;
       int r = 0;
       for (Dof d : {Dof::kUx, Dof::kUy, Dof::kRz}) {
-        const int i = DofIndex(ndof, d);
+        const int i = dofIndex(ndof, d);
         if (i >= 0)
           for (SparseRowMatrix::InnerIterator it(nr, i); it; ++it) t.emplace_back(r, static_cast<int>(it.col()), it.value());
         ++r;
@@ -204,7 +204,7 @@ PreparedScene::PreparedScene(const Scene& scene) : scene_(scene) {
       const SparseRowMatrix rows = model_.nodeRowsSparse(master);
       const int ndof = scene.domain.node(master).ndof;
       const auto row = [&](Dof d) {
-        const int i = DofIndex(ndof, d);
+        const int i = dofIndex(ndof, d);
         return i >= 0 ? SparseVector(rows.row(i).transpose()) : SparseVector(n);
       };
       StoreyRows st{z, z - below_z, {}, {}, row(Dof::kUx), row(Dof::kUy)};
@@ -218,7 +218,7 @@ PreparedScene::PreparedScene(const Scene& scene) : scene_(scene) {
     }
   }
   for (const auto& rs : model_.structures) periods_.push_back(ModalAnalysis(model_, rs.id).periods);
-  step_scales_ = std::make_shared<const StepSizeScales>(StepSizeScalesOf(*this, periods_));
+  step_scales_ = std::make_shared<const StepSizeScales>(stepSizeScalesOf(*this, periods_));
 }
 
 PreparedScene::PreparedScene(const PreparedScene& same_structures, const Scene& scene)
@@ -248,11 +248,11 @@ PreparedScene::PreparedScene(const PreparedScene& same_structures, const Scene& 
     }
   }
   ABUT_ASSERT(k == rows_.size(), "PreparedScene: the scene has fewer pairs than the prepared one");
-  step_scales_ = std::make_shared<const StepSizeScales>(StepSizeScalesOf(*this, periods_));
+  step_scales_ = std::make_shared<const StepSizeScales>(stepSizeScalesOf(*this, periods_));
 }
 
-std::vector<std::string> PreparedScene::StepSizeWarningsFor(const AnalysisSpec& analysis, bool coupled) const {
-  return StepSizeWarnings(*step_scales_, analysis, coupled && !rows_.empty());
+std::vector<std::string> PreparedScene::stepSizeWarningsFor(const AnalysisSpec& analysis, bool coupled) const {
+  return stepSizeWarnings(*step_scales_, analysis, coupled && !rows_.empty());
 }
 
 SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
@@ -263,7 +263,7 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
   result.integrator = spec.integrator;
   result.dt = spec.transient.dt;
   result.coupled = coupled && !rows_.empty();
-  result.warnings = StepSizeWarningsFor(spec, result.coupled);
+  result.warnings = stepSizeWarningsFor(spec, result.coupled);
 
   // Interface: fresh law instances for every run (their states evolve).
   // One contact interface holds the pairs of every interface spec; its name is
@@ -276,9 +276,9 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
     if (r.bT.cols() > 0) {
       if (!r.spec->tangential_law)
         throw InputError("<api>", r.name + ".tangential_law", "(none)", "a tangential law for a pair with tangents");
-      iface.addPair(r.name, r.bN, r.bT, r.spec->gap, std::move(normal), r.spec->tangential_law->clone());
+      iface.AddPair(r.name, r.bN, r.bT, r.spec->gap, std::move(normal), r.spec->tangential_law->clone());
     } else {
-      iface.addPair(r.name, r.bN, r.spec->gap, std::move(normal));
+      iface.AddPair(r.name, r.bN, r.spec->gap, std::move(normal));
     }
   }
   const auto solver = contact::makeLcpSolver(spec.lcp_solver, spec.lcp_solver_options, "analysis.lcp_solver");
@@ -301,7 +301,7 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
   // Quantities: roof displacements, base forces, pair forces and penetrations.
   std::vector<ResponseQuantity> q;
   for (std::size_t k = 0; k < ground.size(); ++k)
-    q.push_back(ResponseQuantity::GroundAcceleration(ground.size() == 1 ? "ag" : fmt::format("ag{}", k + 1),
+    q.push_back(ResponseQuantity::groundAcceleration(ground.size() == 1 ? "ag" : fmt::format("ag{}", k + 1),
                                                      static_cast<int>(k)));
   const char* roof_names[] = {"Ux", "Uy", "Rz"};
   const char* roof_units[] = {"m", "m", "rad"};
@@ -309,26 +309,26 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
   const char* base_units[] = {"kN", "kN", "kNm"};
   for (std::size_t s = 0; s < model_.structures.size(); ++s)
     for (int i = 0; i < 3; ++i)
-      q.push_back(ResponseQuantity::Linear(roof_names[i] + model_.structures[s].name, roof_units[i],
+      q.push_back(ResponseQuantity::linear(roof_names[i] + model_.structures[s].name, roof_units[i],
                                            SparseVector(roof_rows_[s].row(i).transpose())));
   for (std::size_t s = 0; s < model_.structures.size(); ++s)
     for (int i = 0; i < 3; ++i)
-      q.push_back(ResponseQuantity::Linear(base_names[i] + model_.structures[s].name, base_units[i],
+      q.push_back(ResponseQuantity::linear(base_names[i] + model_.structures[s].name, base_units[i],
                                            SparseVector(base_rows_[s].row(i).transpose())));
   std::vector<int> normal_columns;
   for (int j = 0; j < iface.numPairs(); ++j) normal_columns.push_back(iface.column(PairId(j)));
   if (result.coupled) {
-    const auto column = [&](const char* quantity, int j) { return PairColumnName(quantity, rows_[j].name); };
+    const auto column = [&](const char* quantity, int j) { return pairColumnName(quantity, rows_[j].name); };
     for (int j = 0; j < iface.numPairs(); ++j)
-      q.push_back(ResponseQuantity::InterfaceForce(column("N", j), normal_columns[j]));
+      q.push_back(ResponseQuantity::interfaceForce(column("N", j), normal_columns[j]));
     for (int j = 0; j < iface.numPairs(); ++j) {
       if (iface.pair(PairId(j)).numTangents() > 0)
-        q.push_back(ResponseQuantity::InterfaceForce(column("T", j), normal_columns[j] + 1));
+        q.push_back(ResponseQuantity::interfaceForce(column("T", j), normal_columns[j] + 1));
       else
         q.push_back({column("T", j), "kN", [](const StepSample&) { return 0.0; }});
     }
     for (int j = 0; j < iface.numPairs(); ++j)
-      q.push_back(ResponseQuantity::InterfaceKinematics(column("pen", j), normal_columns[j],
+      q.push_back(ResponseQuantity::interfaceKinematics(column("pen", j), normal_columns[j],
                                                         iface.pair(PairId(j)).gap()));
   }
   // Storey peaks: envelopes only (the history keeps its columns).
@@ -351,8 +351,8 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
       for (std::size_t k = 0; k < storey_rows_[s].size(); ++k) {
         const auto& st = storey_rows_[s][k];
         const int level = static_cast<int>(k) + 1;
-        all.push_back(ResponseQuantity::Linear(storey_name(s, level, "drift_x"), "-", st.drift_x));
-        all.push_back(ResponseQuantity::Linear(storey_name(s, level, "drift_y"), "-", st.drift_y));
+        all.push_back(ResponseQuantity::linear(storey_name(s, level, "drift_x"), "-", st.drift_x));
+        all.push_back(ResponseQuantity::linear(storey_name(s, level, "drift_y"), "-", st.drift_y));
         all.push_back({storey_name(s, level, "acc_x"), "m/s^2", absolute(st.ux, ground_x)});
         all.push_back({storey_name(s, level, "acc_y"), "m/s^2", absolute(st.uy, ground_y)});
       }
@@ -403,9 +403,9 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
     for (int j = 0; j < iface.numPairs(); ++j) {
       PairResult pr;
       pr.name = iface.pair(PairId(j)).name();
-      pr.N = envelopes[PairColumnName("N", pr.name)];
-      pr.T = envelopes[PairColumnName("T", pr.name)];
-      pr.penetration = envelopes[PairColumnName("pen", pr.name)];
+      pr.N = envelopes[pairColumnName("N", pr.name)];
+      pr.T = envelopes[pairColumnName("T", pr.name)];
+      pr.penetration = envelopes[pairColumnName("pen", pr.name)];
       pr.impacts = tracker.impacts(j);
       pr.contact_time = tracker.contactTime(j);
       result.pairs.push_back(std::move(pr));

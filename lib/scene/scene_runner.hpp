@@ -100,7 +100,7 @@ class PreparedScene {
   // Per structure, its periods alone (ascending; K + G with P-Delta).
   const std::vector<Vector>& periods() const { return periods_; }
   // The step-size warnings a run with these analysis settings would carry.
-  std::vector<std::string> StepSizeWarningsFor(const AnalysisSpec& analysis, bool coupled) const;
+  std::vector<std::string> stepSizeWarningsFor(const AnalysisSpec& analysis, bool coupled) const;
 
  private:
   const Scene& scene_;
@@ -122,7 +122,7 @@ class PreparedScene {
 
 // The history column (and envelope name) of a pair quantity: "N <pair>", "T <pair>",
 // "pen <pair>", with the pair's name as in summary.json, so the two outputs agree.
-[[nodiscard]] std::string PairColumnName(const std::string& quantity, const std::string& pair);
+[[nodiscard]] std::string pairColumnName(const std::string& quantity, const std::string& pair);
 
 inline SceneResult RunScene(const Scene& scene) { return PreparedScene(scene).Run(); }
 

@@ -14,11 +14,11 @@ namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
 
-std::string Milliseconds(double t) { return fmt::format("{:.3g} ms", 1e3 * t); }
+std::string milliseconds(double t) { return fmt::format("{:.3g} ms", 1e3 * t); }
 
 }  // namespace
 
-StepSizeScales StepSizeScalesOf(const PreparedScene& prepared, const std::vector<Vector>& periods) {
+StepSizeScales stepSizeScalesOf(const PreparedScene& prepared, const std::vector<Vector>& periods) {
   StepSizeScales s;
   const ReducedModel& model = prepared.model();
   for (std::size_t i = 0; i < model.structures.size() && i < periods.size(); ++i)
@@ -71,7 +71,7 @@ StepSizeScales StepSizeScalesOf(const PreparedScene& prepared, const std::vector
   return s;
 }
 
-std::vector<std::string> StepSizeWarnings(const StepSizeScales& scales, const AnalysisSpec& analysis, bool coupled) {
+std::vector<std::string> stepSizeWarnings(const StepSizeScales& scales, const AnalysisSpec& analysis, bool coupled) {
   const double dt = analysis.transient.dt;
   const std::string& integrator = analysis.integrator;
   std::vector<std::string> warnings;
@@ -88,8 +88,8 @@ std::vector<std::string> StepSizeWarnings(const StepSizeScales& scales, const An
           "dt = {} is coarse for the contacts: {} of {} pairs have a contact period 2 pi sqrt(m_eff/k) shorter than "
           "{:g} dt, the shortest pair '{}' {} (m_eff {:.4g} t, k {:.4g} kN/m); their peak forces may be far off: use "
           "dt <= {}, {}",
-          Milliseconds(dt), coarse, scales.contact.size(), kStepsPerPeriod, worst->pair, Milliseconds(worst->period),
-          worst->m_eff, worst->k, Milliseconds(worst->period / kStepsPerPeriod), advice));
+          milliseconds(dt), coarse, scales.contact.size(), kStepsPerPeriod, worst->pair, milliseconds(worst->period),
+          worst->m_eff, worst->k, milliseconds(worst->period / kStepsPerPeriod), advice));
   }
   const ShortestMode* worst = nullptr;
   for (const auto& m : scales.modes)
@@ -109,8 +109,8 @@ std::vector<std::string> StepSizeWarnings(const StepSizeScales& scales, const An
     }
     warnings.push_back(fmt::format("dt = {} is coarse for the shortest mode: structure '{}' has T_min = {} < {:g} dt{}; "
                                    "use dt <= {}, {}",
-                                   Milliseconds(dt), worst->structure, Milliseconds(worst->period), kStepsPerPeriod,
-                                   accuracy, Milliseconds(worst->period / kStepsPerPeriod), advice));
+                                   milliseconds(dt), worst->structure, milliseconds(worst->period), kStepsPerPeriod,
+                                   accuracy, milliseconds(worst->period / kStepsPerPeriod), advice));
   }
   return warnings;
 }

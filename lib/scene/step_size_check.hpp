@@ -49,11 +49,11 @@ struct StepSizeScales {
 };
 
 // The periods above (independent of dt); `periods` per structure, ascending (ModalAnalysis).
-[[nodiscard]] StepSizeScales StepSizeScalesOf(const PreparedScene& prepared, const std::vector<Vector>& periods);
+[[nodiscard]] StepSizeScales stepSizeScalesOf(const PreparedScene& prepared, const std::vector<Vector>& periods);
 
 // The warnings for the analysis' dt and integrator (empty: dt is fine); `coupled`
 // false skips the contacts.
-[[nodiscard]] std::vector<std::string> StepSizeWarnings(const StepSizeScales& scales, const AnalysisSpec& analysis,
+[[nodiscard]] std::vector<std::string> stepSizeWarnings(const StepSizeScales& scales, const AnalysisSpec& analysis,
                                                         bool coupled);
 
 }  // namespace abut::scene

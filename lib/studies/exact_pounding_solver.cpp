@@ -47,7 +47,7 @@ ExactPoundingSolver::ExactPoundingSolver(Matrix M, Matrix C, Matrix K, Vector io
   }
 }
 
-ExactPoundingSolver ExactPoundingSolver::DecayingSine(Matrix M, Matrix C, Matrix K, Vector iota,
+ExactPoundingSolver ExactPoundingSolver::decayingSine(Matrix M, Matrix C, Matrix K, Vector iota,
                                                       std::vector<GapSpring> springs, double u0, double decay,
                                                       double omega) {
   // u_g = Im(u0 e^{s t}) with s = -decay + i omega, so a_g = Im(u0 s^2 e^{s t}).
@@ -110,7 +110,7 @@ void ExactPoundingSolver::Integrate(const ExactPoundingOptions& options, Visitor
   double t = 0.0;
   Vector x = Vector::Zero(2 * n);
   std::vector<int> just_switched;
-  visit.start(x, closed);
+  visit.Start(x, closed);
   while (t < options.duration) {
     Phase p = make_phase(t, x);
     const double h = std::min(p.shortest_period / options.samples_per_period, options.duration);
@@ -156,7 +156,7 @@ void ExactPoundingSolver::Integrate(const ExactPoundingOptions& options, Visitor
         if ((vk > 0.0) != (ve > 0.0)) {
           auto fv = [&](double tau) { return p.state(tau)(n + i); };
           const double tr = polish(fv, tk, t_end, vk, ve);
-          visit.displacement_extreme(i, tr, p.state(tr)(i));
+          visit.DisplacementExtreme(i, tr, p.state(tr)(i));
         }
       }
       for (int j = 0; j < m; ++j) {
@@ -165,16 +165,16 @@ void ExactPoundingSolver::Integrate(const ExactPoundingOptions& options, Visitor
         if (rk > 0.0 && re <= 0.0) {
           auto fr = [&](double tau) { return rate(p.state(tau), j); };
           const double tr = polish(fr, tk, t_end, rk, re);
-          visit.force_extreme(j, tr, springs_[j].k * std::max(0.0, approach(p.state(tr), j)));
+          visit.ForceExtreme(j, tr, springs_[j].k * std::max(0.0, approach(p.state(tr), j)));
         }
       }
-      visit.interval(p, tk, t_end);
+      visit.Interval(p, tk, t_end);
       tk = t_end;
       xk = x_end;
       y = yn;
       if (j_event >= 0) {
         closed[j_event] = !closed[j_event];
-        visit.event(t_event, j_event, closed[j_event], x_end);
+        visit.Event(t_event, j_event, closed[j_event], x_end);
         just_switched = {j_event};
         switched = true;
       }
@@ -183,7 +183,7 @@ void ExactPoundingSolver::Integrate(const ExactPoundingOptions& options, Visitor
     x = xk;
     if (!switched) break;
   }
-  visit.finish(t, x);
+  visit.Finish(t, x);
 }
 
 namespace {
@@ -191,27 +191,27 @@ struct ResultVisitor {
   ExactPoundingResult& r;
   int n;
   std::vector<double> closed_since;
-  void start(const Vector&, const std::vector<bool>& closed) {
+  void Start(const Vector&, const std::vector<bool>& closed) {
     for (std::size_t j = 0; j < closed.size(); ++j) {
       closed_since.push_back(closed[j] ? 0.0 : -1.0);
       if (closed[j]) r.impacts[j]++;
     }
   }
-  void displacement_extreme(int i, double t, double u) {
+  void DisplacementExtreme(int i, double t, double u) {
     if (std::abs(u) > r.peak_abs_u(i)) {
       r.peak_abs_u(i) = std::abs(u);
       r.peak_abs_u_time(i) = t;
     }
   }
-  void force_extreme(int j, double t, double f) {
+  void ForceExtreme(int j, double t, double f) {
     if (f > r.peak_force[j]) {
       r.peak_force[j] = f;
       r.peak_force_time[j] = t;
     }
   }
   template <class P>
-  void interval(const P&, double, double) {}
-  void event(double t, int j, bool closing, const Vector&) {
+  void Interval(const P&, double, double) {}
+  void Event(double t, int j, bool closing, const Vector&) {
     r.events.push_back({t, j, closing});
     if (closing) {
       r.impacts[j]++;
@@ -221,8 +221,8 @@ struct ResultVisitor {
       closed_since[j] = -1.0;
     }
   }
-  void finish(double t, const Vector& x) {
-    for (int i = 0; i < n; ++i) displacement_extreme(i, t, x(i));
+  void Finish(double t, const Vector& x) {
+    for (int i = 0; i < n; ++i) DisplacementExtreme(i, t, x(i));
     for (std::size_t j = 0; j < closed_since.size(); ++j)
       if (closed_since[j] >= 0.0) r.contact_time[j] += t - closed_since[j];
   }
@@ -232,18 +232,18 @@ struct SampleVisitor {
   const std::vector<double>& times;
   std::vector<Vector>& out;
   std::size_t next = 0;
-  void start(const Vector&, const std::vector<bool>&) {}
-  void displacement_extreme(int, double, double) {}
-  void force_extreme(int, double, double) {}
+  void Start(const Vector&, const std::vector<bool>&) {}
+  void DisplacementExtreme(int, double, double) {}
+  void ForceExtreme(int, double, double) {}
   template <class P>
-  void interval(const P& p, double a, double b) {
+  void Interval(const P& p, double a, double b) {
     while (next < times.size() && times[next] <= b) {
       if (times[next] >= a) out.push_back(p.state(times[next]));
       ++next;
     }
   }
-  void event(double, int, bool, const Vector&) {}
-  void finish(double, const Vector&) {}
+  void Event(double, int, bool, const Vector&) {}
+  void Finish(double, const Vector&) {}
 };
 }  // namespace
 
@@ -262,7 +262,7 @@ ExactPoundingResult ExactPoundingSolver::Solve(const ExactPoundingOptions& optio
   return r;
 }
 
-std::vector<Vector> ExactPoundingSolver::StatesAt(const std::vector<double>& times,
+std::vector<Vector> ExactPoundingSolver::statesAt(const std::vector<double>& times,
                                                   const ExactPoundingOptions& options) const {
   std::vector<Vector> out;
   SampleVisitor v{times, out};

@@ -58,13 +58,13 @@ class ExactPoundingSolver final {
                       std::complex<double> s, std::complex<double> c);
 
   // The paper's ground displacement u0 exp(-decay t) sin(omega t).
-  static ExactPoundingSolver DecayingSine(Matrix M, Matrix C, Matrix K, Vector iota, std::vector<GapSpring> springs,
+  static ExactPoundingSolver decayingSine(Matrix M, Matrix C, Matrix K, Vector iota, std::vector<GapSpring> springs,
                                           double u0 = 0.01, double decay = 2.0, double omega = 4.0 * 3.14159265358979323846);
 
   ExactPoundingResult Solve(const ExactPoundingOptions& options) const;
 
   // State (u, u') at the times requested (sorted ascending), from rest at t = 0.
-  std::vector<Vector> StatesAt(const std::vector<double>& times, const ExactPoundingOptions& options) const;
+  std::vector<Vector> statesAt(const std::vector<double>& times, const ExactPoundingOptions& options) const;
 
  private:
   struct Phase;

@@ -110,23 +110,23 @@ class SceneGuard {
 
 }  // namespace
 
-BasePeaks BasePeaksOf(const StructureResult& s) { return {s.name, s.Hx.peak, s.Hy.peak, s.Mz.peak}; }
+BasePeaks basePeaksOf(const StructureResult& s) { return {s.name, s.Hx.peak, s.Hy.peak, s.Mz.peak}; }
 
-std::vector<BasePeaks> BasePeaksOf(const SceneResult& r) {
+std::vector<BasePeaks> basePeaksOf(const SceneResult& r) {
   std::vector<BasePeaks> v;
-  for (const auto& s : r.structures) v.push_back(BasePeaksOf(s));
+  for (const auto& s : r.structures) v.push_back(basePeaksOf(s));
   return v;
 }
 
-std::optional<double> InfluenceCoefficient(double coupled, double uncoupled, double scale) {
+std::optional<double> influenceCoefficient(double coupled, double uncoupled, double scale) {
   if (!(std::abs(uncoupled) > kZeroPeakRelative * std::abs(scale))) return std::nullopt;
   return (coupled - uncoupled) / uncoupled;
 }
 
-BaseInfluence InfluenceCoefficients(const BasePeaks& c, const BasePeaks& u) {
+BaseInfluence influenceCoefficients(const BasePeaks& c, const BasePeaks& u) {
   const double scale = std::max(std::abs(u.Hx), std::abs(u.Hy));  // [kN]; x 1 m for Mz
-  return {c.structure, InfluenceCoefficient(c.Hx, u.Hx, scale), InfluenceCoefficient(c.Hy, u.Hy, scale),
-          InfluenceCoefficient(c.Mz, u.Mz, scale)};
+  return {c.structure, influenceCoefficient(c.Hx, u.Hx, scale), influenceCoefficient(c.Hy, u.Hy, scale),
+          influenceCoefficient(c.Mz, u.Mz, scale)};
 }
 
 bool GapSweepPoint::contact() const {
@@ -161,7 +161,7 @@ std::vector<PairSeparation> UncoupledSeparation(const PreparedScene& prepared, S
     const DominantMode ma = dominantMode(scene, model, sa, rows.spec->normal);
     const DominantMode mb = dominantMode(scene, model, sb, rows.spec->normal);
     p.T_a = ma.period, p.zeta_a = ma.zeta, p.T_b = mb.period, p.zeta_b = mb.zeta;
-    p.rules = RequiredSeparation({p.u_a, p.u_b, p.T_a, p.T_b, p.zeta_a, p.zeta_b});
+    p.rules = requiredSeparation({p.u_a, p.u_b, p.T_a, p.T_b, p.zeta_a, p.zeta_b});
     out.push_back(p);
   }
   if (uncoupled) *uncoupled = std::move(run);
@@ -180,7 +180,7 @@ GapSweepResult RunGapSweep(Scene& scene, const std::vector<double>& gaps) {
   scene.output.record_history = false;  // the pair sides are recorded at every step on their own
   SceneResult u;
   result.separation = UncoupledSeparation(prepared, &u);
-  result.uncoupled = BasePeaksOf(u);
+  result.uncoupled = basePeaksOf(u);
   for (const auto& p : result.separation) {
     result.exact = std::max(result.exact, p.exact());
     result.abs = std::max(result.abs, p.rules.abs);
@@ -195,9 +195,9 @@ GapSweepResult RunGapSweep(Scene& scene, const std::vector<double>& gaps) {
     if (result.points.empty()) result.warnings = c.warnings;  // the same dt for every gap
     GapSweepPoint point;
     point.gap = g;
-    point.peaks = BasePeaksOf(c);
+    point.peaks = basePeaksOf(c);
     for (std::size_t s = 0; s < point.peaks.size(); ++s)
-      point.influence.push_back(InfluenceCoefficients(point.peaks[s], result.uncoupled[s]));
+      point.influence.push_back(influenceCoefficients(point.peaks[s], result.uncoupled[s]));
     for (const auto& pr : c.pairs) {
       point.impacts.push_back(pr.impacts);
       point.peak_normal.push_back(pr.N.peak);
@@ -216,7 +216,7 @@ GapSweepResult RunGapSweep(Scene& scene, const std::vector<double>& gaps) {
   return result;
 }
 
-std::vector<double> ParseGapRange(const std::string& text, const std::string& source, const std::string& field) {
+std::vector<double> parseGapRange(const std::string& text, const std::string& source, const std::string& field) {
   const std::string expected = "FROM:TO:STEP in metres, e.g. 0:0.03:0.001 (FROM <= TO, STEP > 0)";
   double v[3];
   std::size_t start = 0;

@@ -48,11 +48,11 @@ struct BaseInfluence {
   std::optional<double> Hx, Hy, Mz;  // [-]; nullopt: uncoupled value zero
 };
 
-[[nodiscard]] BasePeaks BasePeaksOf(const StructureResult& s);
-[[nodiscard]] std::vector<BasePeaks> BasePeaksOf(const SceneResult& r);
+[[nodiscard]] BasePeaks basePeaksOf(const StructureResult& s);
+[[nodiscard]] std::vector<BasePeaks> basePeaksOf(const SceneResult& r);
 // c = (coupled - uncoupled)/uncoupled, nullopt when |uncoupled| <= kZeroPeakRelative * scale.
-[[nodiscard]] std::optional<double> InfluenceCoefficient(double coupled, double uncoupled, double scale);
-[[nodiscard]] BaseInfluence InfluenceCoefficients(const BasePeaks& coupled, const BasePeaks& uncoupled);
+[[nodiscard]] std::optional<double> influenceCoefficient(double coupled, double uncoupled, double scale);
+[[nodiscard]] BaseInfluence influenceCoefficients(const BasePeaks& coupled, const BasePeaks& uncoupled);
 
 struct PairSeparation {
   std::string pair, structure_a, structure_b;
@@ -98,7 +98,7 @@ struct GapSweepResult {
 // "FROM:TO:STEP" [m], FROM <= TO, STEP > 0, at most 10000 gaps; the gaps are
 // FROM + k STEP up to TO (TO included within 1e-9 STEP). Errors name `source`
 // and `field`.
-[[nodiscard]] std::vector<double> ParseGapRange(const std::string& text, const std::string& source,
+[[nodiscard]] std::vector<double> parseGapRange(const std::string& text, const std::string& source,
                                                 const std::string& field);
 
 }  // namespace abut::studies

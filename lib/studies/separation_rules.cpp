@@ -11,13 +11,13 @@ namespace {
 
 constexpr const char* kSource = "<api>";
 
-void checkPeak(const char* field, double u) {
+void CheckPeak(const char* field, double u) {
   if (!std::isfinite(u) || u < 0.0) throw InputError(kSource, field, fmt::format("{}", u), "a finite peak displacement >= 0");
 }
 
 }  // namespace
 
-double ModalCorrelation(double T_i, double zeta_i, double T_j, double zeta_j) {
+double modalCorrelation(double T_i, double zeta_i, double T_j, double zeta_j) {
   if (!std::isfinite(T_i) || T_i <= 0.0) throw InputError(kSource, "T_i", fmt::format("{}", T_i), "a period > 0 [s]");
   if (!std::isfinite(T_j) || T_j <= 0.0) throw InputError(kSource, "T_j", fmt::format("{}", T_j), "a period > 0 [s]");
   for (auto [field, z] : {std::pair{"zeta_i", zeta_i}, std::pair{"zeta_j", zeta_j}})
@@ -34,21 +34,21 @@ double ModalCorrelation(double T_i, double zeta_i, double T_j, double zeta_j) {
   return std::min(1.0, num / den);
 }
 
-double SeparationAbs(double u_a, double u_b) {
-  checkPeak("u_a", u_a);
-  checkPeak("u_b", u_b);
+double separationAbs(double u_a, double u_b) {
+  CheckPeak("u_a", u_a);
+  CheckPeak("u_b", u_b);
   return u_a + u_b;
 }
 
-double SeparationSrss(double u_a, double u_b) {
-  checkPeak("u_a", u_a);
-  checkPeak("u_b", u_b);
+double separationSrss(double u_a, double u_b) {
+  CheckPeak("u_a", u_a);
+  CheckPeak("u_b", u_b);
   return std::hypot(u_a, u_b);
 }
 
-double SeparationDdc(double u_a, double u_b, double rho) {
-  checkPeak("u_a", u_a);
-  checkPeak("u_b", u_b);
+double separationDdc(double u_a, double u_b, double rho) {
+  CheckPeak("u_a", u_a);
+  CheckPeak("u_b", u_b);
   if (!(rho >= -1.0 && rho <= 1.0)) throw InputError(kSource, "rho", fmt::format("{}", rho), "a correlation in [-1, 1]");
   // u_a^2 + u_b^2 - 2 rho u_a u_b = (u_a - u_b)^2 + 2 (1 - rho) u_a u_b >= 0: this
   // form cannot go negative by cancellation when rho = 1 and u_a = u_b.
@@ -56,12 +56,12 @@ double SeparationDdc(double u_a, double u_b, double rho) {
   return std::sqrt(d * d + 2.0 * (1.0 - rho) * u_a * u_b);
 }
 
-SeparationRules RequiredSeparation(const SeparationInput& in) {
+SeparationRules requiredSeparation(const SeparationInput& in) {
   SeparationRules r;
-  r.rho = ModalCorrelation(in.T_a, in.zeta_a, in.T_b, in.zeta_b);
-  r.abs = SeparationAbs(in.u_a, in.u_b);
-  r.srss = SeparationSrss(in.u_a, in.u_b);
-  r.ddc = SeparationDdc(in.u_a, in.u_b, r.rho);
+  r.rho = modalCorrelation(in.T_a, in.zeta_a, in.T_b, in.zeta_b);
+  r.abs = separationAbs(in.u_a, in.u_b);
+  r.srss = separationSrss(in.u_a, in.u_b);
+  r.ddc = separationDdc(in.u_a, in.u_b, r.rho);
   return r;
 }
 

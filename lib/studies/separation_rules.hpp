@@ -43,13 +43,13 @@ namespace abut::inline studies {
 // Der Kiureghian's rho; throws InputError unless T_i, T_j > 0 and the zetas are in
 // [0, 1). Undamped (zeta_i = zeta_j = 0): rho = 0 for r != 1 and, at r = 1 where the
 // formula is 0/0, 1 (the limit of equal ratios zeta -> 0).
-[[nodiscard]] double ModalCorrelation(double T_i, double zeta_i, double T_j, double zeta_j);
+[[nodiscard]] double modalCorrelation(double T_i, double zeta_i, double T_j, double zeta_j);
 
 // The three rules; throw InputError for negative or non-finite peaks, or rho
 // outside [-1, 1].
-[[nodiscard]] double SeparationAbs(double u_a, double u_b);
-[[nodiscard]] double SeparationSrss(double u_a, double u_b);
-[[nodiscard]] double SeparationDdc(double u_a, double u_b, double rho);
+[[nodiscard]] double separationAbs(double u_a, double u_b);
+[[nodiscard]] double separationSrss(double u_a, double u_b);
+[[nodiscard]] double separationDdc(double u_a, double u_b, double rho);
 
 struct SeparationInput {
   double u_a = 0.0, u_b = 0.0;        // peak |displacement| of each building alone [m]
@@ -62,6 +62,6 @@ struct SeparationRules {
   double abs = 0.0, srss = 0.0, ddc = 0.0;  // required separations [m]
 };
 
-[[nodiscard]] SeparationRules RequiredSeparation(const SeparationInput& input);
+[[nodiscard]] SeparationRules requiredSeparation(const SeparationInput& input);
 
 }  // namespace abut::studies

@@ -8,7 +8,7 @@
 
 namespace abut::inline studies {
 
-std::vector<double> ErrorScales(const std::vector<PeakKind>& kinds, const std::vector<double>& peaks) {
+std::vector<double> errorScales(const std::vector<PeakKind>& kinds, const std::vector<double>& peaks) {
   ABUT_ASSERT(kinds.size() == peaks.size(), "{} kinds for {} peaks", kinds.size(), peaks.size());
   double shear = 0.0, torque = 0.0, normal = 0.0;
   for (std::size_t i = 0; i < peaks.size(); ++i) {
@@ -106,7 +106,7 @@ StepDoublingResult RunSceneToTolerance(Scene& scene, const StepDoublingOptions& 
     }
     for (const auto& p : last.pairs) {
       q.push_back(p.N.peak);
-      if (name_them) names.push_back(PairColumnName("N", p.name)), kinds.push_back(PeakKind::kNormalForce);
+      if (name_them) names.push_back(pairColumnName("N", p.name)), kinds.push_back(PeakKind::kNormalForce);
     }
     return q;
   };
@@ -114,7 +114,7 @@ StepDoublingResult RunSceneToTolerance(Scene& scene, const StepDoublingOptions& 
   first = peaks(options.initial_dt);
   const std::vector<std::string> fixed_names = names;
   StepDoublingResult res = RunToTolerance(peaks, fixed_names, options,
-                                          [&kinds](const std::vector<double>& q) { return ErrorScales(kinds, q); });
+                                          [&kinds](const std::vector<double>& q) { return errorScales(kinds, q); });
   scene.analysis.transient.dt = res.dt;
   if (result) *result = std::move(last);  // the last run is the finest, the one reported
   return res;

@@ -27,7 +27,7 @@
 // RunSceneToTolerance() applies it to a Scene: the peaks are each structure's Hx,
 // Hy, Mz and each pair's normal force (lib/scene/scene_runner.hpp), the step control and
 // integrator are the scene's, and each error is measured against the scale of the
-// peak's kind over the whole scene (ErrorScales):
+// peak's kind over the whole scene (errorScales):
 //   Hx, Hy of every structure:  S_H = max |H| over all structures and both directions [kN]
 //   Mz of every structure:      S_M = max(max |Mz| over all structures, S_H x 1 m) [kNm]
 //   N of every pair:            S_N = max |N| over all pairs [kN]
@@ -58,7 +58,7 @@ using ScaleFunction = std::function<std::vector<double>(const std::vector<double
 enum class PeakKind { kShear, kTorque, kNormalForce };
 constexpr double kTorqueArm = 1.0;  // [m] S_M >= S_H x kTorqueArm
 // The scene rule above.
-[[nodiscard]] std::vector<double> ErrorScales(const std::vector<PeakKind>& kinds, const std::vector<double>& peaks);
+[[nodiscard]] std::vector<double> errorScales(const std::vector<PeakKind>& kinds, const std::vector<double>& peaks);
 
 struct StepDoublingResult {
   double dt = 0.0;                      // the step of the reported peaks

@@ -14,7 +14,7 @@ namespace {
 
 TEST(AccuracyCommand, JsonForOneRatioMatchesTheNewmarkClosedForm) {
   std::ostringstream out, err;
-  ASSERT_EQ(runMain({"accuracy", "--integrator", "newmark", "--dt-over-T", "0.1", "--json"}, out, err), 0)
+  ASSERT_EQ(RunMain({"accuracy", "--integrator", "newmark", "--dt-over-T", "0.1", "--json"}, out, err), 0)
       << err.str();
   const auto j = nlohmann::json::parse(out.str());
   ASSERT_TRUE(j.is_object()) << out.str();
@@ -29,7 +29,7 @@ TEST(AccuracyCommand, JsonForOneRatioMatchesTheNewmarkClosedForm) {
 
 TEST(AccuracyCommand, SeveralRatiosGiveAnArrayAndRhoInfIsUsed) {
   std::ostringstream out, err;
-  ASSERT_EQ(runMain({"accuracy", "--integrator", "generalized-alpha", "--rho-inf", "0.5", "--dt-over-T", "0.1,10",
+  ASSERT_EQ(RunMain({"accuracy", "--integrator", "generalized-alpha", "--rho-inf", "0.5", "--dt-over-T", "0.1,10",
                      "--dt-over-T", "10000", "--json"},
                     out, err),
             0)
@@ -44,7 +44,7 @@ TEST(AccuracyCommand, SeveralRatiosGiveAnArrayAndRhoInfIsUsed) {
 
 TEST(AccuracyCommand, DefaultTableListsTheFiveRatios) {
   std::ostringstream out, err;
-  ASSERT_EQ(runMain({"accuracy", "--integrator", "houbolt"}, out, err), 0) << err.str();
+  ASSERT_EQ(RunMain({"accuracy", "--integrator", "houbolt"}, out, err), 0) << err.str();
   for (const char* r : {"0.01", "0.05", "0.1", "0.2", "0.5"}) EXPECT_NE(out.str().find(r), std::string::npos) << r;
   EXPECT_NE(out.str().find("period elongation"), std::string::npos);
   // Houbolt at dt/T = 0.1: PE 0.1232057, AD 0.2921332 (its characteristic polynomial).
@@ -54,7 +54,7 @@ TEST(AccuracyCommand, DefaultTableListsTheFiveRatios) {
 
 TEST(AccuracyCommand, UnstableRatioPrintsInfAndJsonNull) {
   std::ostringstream out, err;
-  ASSERT_EQ(runMain({"accuracy", "--integrator", "newmark-linear", "--dt-over-T", "1", "--json"}, out, err), 0);
+  ASSERT_EQ(RunMain({"accuracy", "--integrator", "newmark-linear", "--dt-over-T", "1", "--json"}, out, err), 0);
   const auto j = nlohmann::json::parse(out.str());
   EXPECT_TRUE(j.at("period_elongation").is_null());
   EXPECT_GT(j.at("spectral_radius").get<double>(), 1.0);
@@ -77,7 +77,7 @@ TEST(AccuracyCommand, BadInputIsExitCodeTwoNamingTheOption) {
   };
   for (const auto& c : cases) {
     std::ostringstream out, err;
-    EXPECT_EQ(runMain(c.args, out, err), 2) << c.fragment;
+    EXPECT_EQ(RunMain(c.args, out, err), 2) << c.fragment;
     EXPECT_NE(err.str().find(c.fragment), std::string::npos) << err.str();
   }
 }
@@ -92,7 +92,7 @@ namespace {
 TEST(AccuracyCommandScene, EveryModeOfTheLioliosScene) {
   std::ostringstream out, err;
   const std::string scene = std::string(ABUT_SOURCE_DIR) + "/scenes/liolios-two-buildings.json";
-  ASSERT_EQ(runMain({"accuracy", "--integrator", "houbolt", "--scene", scene, "--dt", "0.002", "--json"}, out, err), 0)
+  ASSERT_EQ(RunMain({"accuracy", "--integrator", "houbolt", "--scene", scene, "--dt", "0.002", "--json"}, out, err), 0)
       << err.str();
   const auto j = nlohmann::json::parse(out.str());
   ASSERT_EQ(j.size(), 6u);  // 3 modes of A, 3 of B
@@ -103,7 +103,7 @@ TEST(AccuracyCommandScene, EveryModeOfTheLioliosScene) {
   EXPECT_EQ(j[0]["structure"], "A");
   EXPECT_NEAR(j[0]["period"].get<double>(), 0.541112839, 1e-6);  // A's first period with P-Delta
   std::ostringstream out2, err2;
-  EXPECT_EQ(runMain({"accuracy", "--integrator", "houbolt", "--dt", "0.01"}, out2, err2), 2);
+  EXPECT_EQ(RunMain({"accuracy", "--integrator", "houbolt", "--dt", "0.01"}, out2, err2), 2);
 }
 
 }  // namespace

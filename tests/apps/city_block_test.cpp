@@ -29,7 +29,7 @@ TEST(CityBlock, HasTheStatedBuildingsStoreysAndPairs) {
   spec.buildings = 4;
   spec.storeys = 3;
   spec.pairs_per_storey = 2;
-  const Scene scene = BuildCityBlock(spec);
+  const Scene scene = buildCityBlock(spec);
   EXPECT_EQ(scene.domain.numStructures(), 4);
   ASSERT_EQ(scene.interfaces.size(), 3u);
   for (const auto& i : scene.interfaces) EXPECT_EQ(i.pairs.size(), 3u * 2u);
@@ -38,7 +38,7 @@ TEST(CityBlock, HasTheStatedBuildingsStoreysAndPairs) {
   EXPECT_EQ(prepared.B().cols(), 3 * 6 * 2);      // normal + tangent per pair
   // Gaps vary along the row.
   EXPECT_NE(scene.interfaces[0].pairs[0].gap, scene.interfaces[1].pairs[0].gap);
-  const auto st = CityBlockStatisticsOf(prepared);
+  const auto st = cityBlockStatisticsOf(prepared);
   EXPECT_EQ(st.pairs, 18);
   EXPECT_EQ(st.dof, 36);
 }
@@ -46,19 +46,19 @@ TEST(CityBlock, HasTheStatedBuildingsStoreysAndPairs) {
 TEST(CityBlock, RejectsSizesOutOfRange) {
   CityBlockSpec spec;
   spec.buildings = 101;
-  EXPECT_THROW(BuildCityBlock(spec), InputError);
+  EXPECT_THROW(buildCityBlock(spec), InputError);
   spec = {};
   spec.storeys = 21;
-  EXPECT_THROW(BuildCityBlock(spec), InputError);
+  EXPECT_THROW(buildCityBlock(spec), InputError);
   spec = {};
   spec.pairs_per_storey = 4;
-  EXPECT_THROW(BuildCityBlock(spec), InputError);
+  EXPECT_THROW(buildCityBlock(spec), InputError);
   spec = {};
   spec.buildings = 10;
   spec.row_length = 3;  // does not divide 10
-  EXPECT_THROW(BuildCityBlock(spec), InputError);
+  EXPECT_THROW(buildCityBlock(spec), InputError);
   spec.row_length = -1;
-  EXPECT_THROW(BuildCityBlock(spec), InputError);
+  EXPECT_THROW(buildCityBlock(spec), InputError);
 }
 
 // Independent rows (row_length) are copies of one row: the same peaks building by
@@ -73,7 +73,7 @@ TEST(CityBlock, IndependentRowsRepeatOneRowExactly) {
   CityBlockSpec three = one;
   three.buildings = 12;
   three.row_length = 4;
-  const Scene s1 = BuildCityBlock(one), s3 = BuildCityBlock(three);
+  const Scene s1 = buildCityBlock(one), s3 = buildCityBlock(three);
   ASSERT_EQ(s3.interfaces.size(), 3u * s1.interfaces.size());
   const SceneResult r1 = PreparedScene(s1).Run(), r3 = PreparedScene(s3).Run();
   ASSERT_EQ(r3.structures.size(), 3u * r1.structures.size());
@@ -107,8 +107,8 @@ TEST(CityBlock, PerStepMemoryGrowsLinearlyWithTheRow) {
     CityBlockSpec spec;
     spec.buildings = n;
     spec.storeys = 4;
-    const Scene scene = BuildCityBlock(spec);
-    bytes[k++] = CityBlockStatisticsOf(PreparedScene(scene)).factor_bytes;
+    const Scene scene = buildCityBlock(spec);
+    bytes[k++] = cityBlockStatisticsOf(PreparedScene(scene)).factor_bytes;
   }
   const double ratio = double(bytes[1]) / double(bytes[0]);
   EXPECT_GT(ratio, 1.9);
@@ -127,7 +127,7 @@ TEST(CityBlock, InterfaceRowsAreSparseAndBHoldsExactlyTheirNonzeros) {
     spec.buildings = n;
     spec.storeys = 3;
     spec.pairs_per_storey = 3;
-    const Scene scene = BuildCityBlock(spec);
+    const Scene scene = buildCityBlock(spec);
     const PreparedScene prepared(scene);
     long sum = 0;
     int centre = 0;
@@ -145,7 +145,7 @@ TEST(CityBlock, InterfaceRowsAreSparseAndBHoldsExactlyTheirNonzeros) {
     // one-column b_T.
     contact::Interface iface("block", prepared.model().size());
     for (const auto& r : prepared.pairRows())
-      iface.addPair(r.name, r.bN, r.bT, r.spec->gap, r.spec->normal_law->clone(), r.spec->tangential_law->clone());
+      iface.AddPair(r.name, r.bN, r.bT, r.spec->gap, r.spec->normal_law->clone(), r.spec->tangential_law->clone());
     EXPECT_EQ(iface.nonZeros(), sum);
     EXPECT_EQ(iface.rowBytes(), 12L * sum + 8L * iface.numPairs());
     EXPECT_EQ(iface.B().nonZeros(), sum);
@@ -155,7 +155,7 @@ TEST(CityBlock, InterfaceRowsAreSparseAndBHoldsExactlyTheirNonzeros) {
 
 // The dense reference set-up of a city block: pair rows by the formula of the
 // slab point from the dense rows of T (no sparse code of the model), B = their
-// dense matrix, the interface by the dense addPair overloads, the same analysis.
+// dense matrix, the interface by the dense AddPair overloads, the same analysis.
 struct ReferenceRun {
   std::vector<Vector> bN, bT;  // per pair
   std::vector<double> peak_N, peak_T, roof_Ux;
@@ -169,9 +169,9 @@ ReferenceRun runDenseReference(const Scene& scene, const PreparedScene& prepared
     const auto master = static_cast<std::size_t>(m.slab_masters[static_cast<std::size_t>(s.value)].value);
     const int o = m.node_offsets[master], nd = m.node_ndof[master];
     Matrix rows(3, n);
-    rows.row(0) = T.row(o + DofIndex(nd, Dof::kUx));
-    rows.row(1) = T.row(o + DofIndex(nd, Dof::kUy));
-    rows.row(2) = T.row(o + DofIndex(nd, Dof::kRz));
+    rows.row(0) = T.row(o + dofIndex(nd, Dof::kUx));
+    rows.row(1) = T.row(o + dofIndex(nd, Dof::kUy));
+    rows.row(2) = T.row(o + dofIndex(nd, Dof::kRz));
     return rows;
   };
   // Translation rows (ux, uy) of a slab point, (1) of elements/rigid_slab.hpp.
@@ -191,7 +191,7 @@ ReferenceRun runDenseReference(const Scene& scene, const PreparedScene& prepared
       const Matrix d = pointRows(p.a) - pointRows(p.b);
       const Vector bn = d.transpose() * p.normal.head<2>();
       const Vector bt = d.transpose() * p.tangents.front().head<2>();
-      iface.addPair(p.name, bn, Matrix(bt), p.gap, p.normal_law->clone(), p.tangential_law->clone());
+      iface.AddPair(p.name, bn, Matrix(bt), p.gap, p.normal_law->clone(), p.tangential_law->clone());
       ref.bN.push_back(bn);
       ref.bT.push_back(bt);
     }
@@ -209,14 +209,14 @@ ReferenceRun runDenseReference(const Scene& scene, const PreparedScene& prepared
   TransientAnalysis analysis(sys, blocks, ground, B, &coupling, *integ, scene.analysis.transient);
   std::vector<ResponseQuantity> q;
   for (int j = 0; j < iface.numPairs(); ++j) {
-    q.push_back(ResponseQuantity::InterfaceForce(fmt::format("N{}", j), iface.column(PairId(j))));
-    q.push_back(ResponseQuantity::InterfaceForce(fmt::format("T{}", j), iface.column(PairId(j)) + 1));
+    q.push_back(ResponseQuantity::interfaceForce(fmt::format("N{}", j), iface.column(PairId(j))));
+    q.push_back(ResponseQuantity::interfaceForce(fmt::format("T{}", j), iface.column(PairId(j)) + 1));
   }
   // Roof Ux: the top slab's master (the last slab of each building).
   for (std::size_t s = 0; s < m.structures.size(); ++s) {
     const SlabId top(static_cast<int>((s + 1) * static_cast<std::size_t>(scene.domain.numSlabs()) /
                                       m.structures.size()) - 1);
-    q.push_back(ResponseQuantity::Linear(fmt::format("Ux{}", s), "m", Vector(masterRows(top).row(0).transpose())));
+    q.push_back(ResponseQuantity::linear(fmt::format("Ux{}", s), "m", Vector(masterRows(top).row(0).transpose())));
   }
   EnvelopeRecorder env(q);
   (void)analysis.Run(env);
@@ -234,7 +234,7 @@ TEST(CityBlock, SparseSetUpRunsLikeADenseReference) {
   spec.storeys = 2;
   spec.gap = 0.001;  // pounding at every interface
   spec.duration = kSanitized ? 0.6 : 1.0;
-  const Scene scene = BuildCityBlock(spec);
+  const Scene scene = buildCityBlock(spec);
   const PreparedScene prepared(scene);
   const ReferenceRun ref = runDenseReference(scene, prepared);
   // Same rows: the sparse ones are the dense formula's nonzeros (both are one
@@ -298,7 +298,7 @@ struct BlockRig {
   static contact::Interface withRows(const PreparedScene& prepared) {
     contact::Interface iface("block", prepared.model().size());
     for (const auto& r : prepared.pairRows())
-      iface.addPair(r.name, r.bN, r.bT, r.spec->gap, r.spec->normal_law->clone(), r.spec->tangential_law->clone());
+      iface.AddPair(r.name, r.bN, r.bT, r.spec->gap, r.spec->normal_law->clone(), r.spec->tangential_law->clone());
     return iface;
   }
 };
@@ -311,10 +311,10 @@ BlockRun runBlock(const PreparedScene& prepared, int component_columns) {
                              {.dt = 1e-3, .duration = 1.5, .step_control = StepControl::kAccept});
   std::vector<ResponseQuantity> q;
   for (int j = 0; j < rig.iface.numPairs(); ++j) {
-    q.push_back(ResponseQuantity::InterfaceForce(fmt::format("N{}", j), rig.iface.column(PairId(j))));
-    q.push_back(ResponseQuantity::InterfaceForce(fmt::format("T{}", j), rig.iface.column(PairId(j)) + 1));
+    q.push_back(ResponseQuantity::interfaceForce(fmt::format("N{}", j), rig.iface.column(PairId(j))));
+    q.push_back(ResponseQuantity::interfaceForce(fmt::format("T{}", j), rig.iface.column(PairId(j)) + 1));
   }
-  for (int i = 0; i < n; ++i) q.push_back(ResponseQuantity::Linear(fmt::format("u{}", i), "m", Vector::Unit(n, i)));
+  for (int i = 0; i < n; ++i) q.push_back(ResponseQuantity::linear(fmt::format("u{}", i), "m", Vector::Unit(n, i)));
   EnvelopeRecorder env(q);
   (void)analysis.Run(env);
   BlockRun out;
@@ -329,7 +329,7 @@ TEST(CityBlock, ComponentWiseContactEqualsTheWholeInterfaceLcp) {
   spec.buildings = 4;
   spec.storeys = 2;
   spec.gap = 0.001;  // pounding at every interface
-  const Scene scene = BuildCityBlock(spec);
+  const Scene scene = buildCityBlock(spec);
   const PreparedScene prepared(scene);
   const BlockRun whole = runBlock(prepared, 1000);
   const BlockRun parts = runBlock(prepared, 0);
@@ -411,7 +411,7 @@ TEST(CityBlock, OpenPairsThatAreNotVisitedRejoinWithTheRightSlip) {
   spec.storeys = 2;
   spec.gap = 0.002;  // contact comes and goes at every interface
   spec.friction = 0.5;
-  const Scene scene = BuildCityBlock(spec);
+  const Scene scene = buildCityBlock(spec);
   const PreparedScene prepared(scene);
   for (const StepControl control : {StepControl::kAccept, StepControl::kLocate}) {
     const bool located = control == StepControl::kLocate;
@@ -450,7 +450,7 @@ TEST(CityBlock, GroupingThroughStructuresEqualsGroupingThroughW) {
   spec.buildings = 5;
   spec.storeys = 2;
   spec.gap = 0.002;
-  const Scene scene = BuildCityBlock(spec);
+  const Scene scene = buildCityBlock(spec);
   const PreparedScene prepared(scene);
   for (const StepControl control : {StepControl::kAccept, StepControl::kLocate}) {
     const History with = runHistory(prepared, {.component_columns = 0}, control, true);

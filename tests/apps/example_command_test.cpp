@@ -17,20 +17,13 @@
 #include "apps/models/liolios_two_buildings.hpp"
 #include "lib/io/gnuplot.hpp"
 #include "lib/studies/gap_sweep.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace abut::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct TempFolder {
-  fs::path path;
-  explicit TempFolder(const std::string& tag)
-      : path(fs::temp_directory_path() / fmt::format("abut-example-test-{}-{}", tag, ::getpid())) {
-    fs::remove_all(path);
-  }
-  ~TempFolder() { fs::remove_all(path); }
-};
+using abut::testing::TempFolder;
 
 std::string readFile(const fs::path& p) {
   std::ifstream in(p);
@@ -45,10 +38,10 @@ bool gnuplotAvailable() {
 }
 
 TEST(ExampleCommand, WritesSummaryHistoryAndPlots) {
-  TempFolder dir("full");
-  const fs::path out_dir = dir.path / "liolios";
+  TempFolder dir("abut-example-test-full");
+  const fs::path out_dir = dir.path() / "liolios";
   std::ostringstream out, err;
-  ASSERT_EQ(runMain({"example", "liolios", "--out", out_dir.string(), "--dt", "0.005"}, out, err), 0) << err.str();
+  ASSERT_EQ(RunMain({"example", "liolios", "--out", out_dir.string(), "--dt", "0.005"}, out, err), 0) << err.str();
   const std::string text = out.str();
   for (const char* s : {"Table 1", "abut U0", "abut C-H-0", "n/a", "All cases", "C-F-20", "Convergence",
                         "newmark against houbolt"})
@@ -57,8 +50,8 @@ TEST(ExampleCommand, WritesSummaryHistoryAndPlots) {
   const auto j = nlohmann::json::parse(readFile(out_dir / "summary.json"));
   EXPECT_EQ(j.at("integrator"), "houbolt");
   EXPECT_EQ(j.at("dt").get<double>(), 0.005);
-  ASSERT_EQ(j.at("cases").size(), models::LioliosCases().size());
-  for (const auto& c : models::LioliosCases())
+  ASSERT_EQ(j.at("cases").size(), models::lioliosCases().size());
+  for (const auto& c : models::lioliosCases())
     for (const char* b : {"A", "B"})
       for (const char* q : {"Hx", "Hy", "Mz"}) {
         const double v = j.at("cases").at(c.id).at(b).at(q).get<double>();
@@ -101,13 +94,14 @@ TEST(ExampleCommand, WritesSummaryHistoryAndPlots) {
   EXPECT_FALSE(fs::exists(out_dir / "gap-sweep.csv"));
   // Nothing but the output folder itself next to it (no staging leftovers).
   int siblings = 0;
-  for (const auto& e : fs::directory_iterator(dir.path)) siblings += e.path() != out_dir;
+  for (const auto& e : fs::directory_iterator(dir.path())) siblings += e.path() != out_dir;
   EXPECT_EQ(siblings, 0);
 }
 
 TEST(ExampleCommand, BadInputWritesNothing) {
-  TempFolder dir("bad");
-  const std::string out_dir = (dir.path / "x").string();
+  TempFolder dir("abut-example-test-bad");
+  const fs::path parent = dir.path() / "parent";
+  const std::string out_dir = (parent / "x").string();
   const std::vector<std::pair<Args, std::string>> cases = {
       {{"example", "liolios", "--out", out_dir, "--dt", "-1"}, "--dt"},
       {{"example", "liolios", "--out", out_dir, "--integrator", "euler"}, "--integrator"},
@@ -119,30 +113,29 @@ TEST(ExampleCommand, BadInputWritesNothing) {
   };
   for (const auto& [args, field] : cases) {
     std::ostringstream out, err;
-    EXPECT_EQ(runMain(args, out, err), 2) << field;
+    EXPECT_EQ(RunMain(args, out, err), 2) << field;
     EXPECT_NE(err.str().find("field '" + field + "'"), std::string::npos) << err.str();
   }
-  EXPECT_FALSE(fs::exists(dir.path));
+  EXPECT_FALSE(fs::exists(parent));  // not even the parent folder
 }
 
 // An output folder that cannot be created is exit 2 at once, naming the path: no
 // case is computed (nothing printed) before it is found out.
 TEST(ExampleCommand, AnUnusableOutputIsExitTwoBeforeAnyCase) {
-  TempFolder dir("target");
-  fs::create_directories(dir.path);
-  std::ofstream(dir.path / "plain-file") << "x";
-  const fs::path bad = dir.path / "plain-file" / "liolios";
+  TempFolder dir("abut-example-test-target");
+  std::ofstream(dir.path() / "plain-file") << "x";
+  const fs::path bad = dir.path() / "plain-file" / "liolios";
   std::ostringstream out, err;
-  EXPECT_EQ(runMain({"example", "liolios", "--out", bad.string(), "--dt", "0.005"}, out, err), 2);
+  EXPECT_EQ(RunMain({"example", "liolios", "--out", bad.string(), "--dt", "0.005"}, out, err), 2);
   EXPECT_NE(err.str().find(bad.string()), std::string::npos) << err.str();
   EXPECT_TRUE(out.str().empty()) << out.str();
 }
 
 TEST(ExampleCommand, SweepGapWritesTheStudy) {
-  TempFolder dir("sweep");
-  const fs::path out_dir = dir.path / "liolios";
+  TempFolder dir("abut-example-test-sweep");
+  const fs::path out_dir = dir.path() / "liolios";
   std::ostringstream out, err;
-  ASSERT_EQ(runMain({"example", "liolios", "--out", out_dir.string(), "--dt", "0.005", "--sweep-gap", "0.02:0.035:0.005"},
+  ASSERT_EQ(RunMain({"example", "liolios", "--out", out_dir.string(), "--dt", "0.005", "--sweep-gap", "0.02:0.035:0.005"},
                     out, err),
             0)
       << err.str();
@@ -160,15 +153,15 @@ TEST(ExampleCommand, SweepGapWritesTheStudy) {
 // (same scene, same runs).
 TEST(SweepCommand, SceneFileAgreesWithTheModelScript) {
   const std::string scene = std::string(ABUT_SOURCE_DIR) + "/scenes/liolios-two-buildings.json";
-  TempFolder dir("scenefile");
+  TempFolder dir("abut-example-test-scenefile");
   std::ostringstream out, err;
-  ASSERT_EQ(runMain({"sweep", scene, "--gap", "0.02:0.03:0.01", "--dt", "0.005", "--out", dir.path.string()}, out, err),
-            0)
+  ASSERT_EQ(
+      RunMain({"sweep", scene, "--gap", "0.02:0.03:0.01", "--dt", "0.005", "--out", (dir / "out").string()}, out, err), 0)
       << err.str();
-  const auto j = nlohmann::json::parse(readFile(dir.path / "summary.json"));
+  const auto j = nlohmann::json::parse(readFile(dir.path() / "out" / "summary.json"));
   models::LioliosSettings s;
   s.dt = 0.005;
-  Scene script = models::BuildLioliosScene(models::LioliosCaseById("C-H-0"), s);
+  Scene script = models::buildLioliosScene(models::lioliosCaseById("C-H-0"), s);
   const GapSweepResult r = RunGapSweep(script, {0.02, 0.03});
   ASSERT_EQ(j["gap_sweep"]["points"].size(), 2u);
   for (std::size_t k = 0; k < 2; ++k)
@@ -185,8 +178,8 @@ TEST(SweepCommand, SceneFileAgreesWithTheModelScript) {
 
 TEST(SweepCommand, BadInput) {
   std::ostringstream out, err;
-  EXPECT_EQ(runMain({"sweep", "no-such-scene.json", "--gap", "0:0.01:0.001"}, out, err), 2);
-  EXPECT_EQ(runMain({"sweep", "x.json"}, out, err), 2);
+  EXPECT_EQ(RunMain({"sweep", "no-such-scene.json", "--gap", "0:0.01:0.001"}, out, err), 2);
+  EXPECT_EQ(RunMain({"sweep", "x.json"}, out, err), 2);
   EXPECT_NE(err.str().find("--gap"), std::string::npos) << err.str();
 }
 
@@ -195,7 +188,7 @@ TEST(SweepCommand, BadInput) {
 TEST(GapSweep, NoContactExactlyFromTheUncoupledMaxApproach) {
   models::LioliosSettings s;
   s.dt = 0.005;
-  Scene scene = models::BuildLioliosScene(models::LioliosCaseById("C-H-0"), s);
+  Scene scene = models::buildLioliosScene(models::lioliosCaseById("C-H-0"), s);
   // First a sweep that locates the exact requirement, then gaps just below/above it.
   const GapSweepResult first = RunGapSweep(scene, {0.0});
   ASSERT_GT(first.exact, 0.0);
@@ -225,7 +218,7 @@ TEST(GapSweep, PairDisplacementsFollowTheRigidSlab) {
   models::LioliosSettings s;
   s.dt = 0.005;
   s.history_interval = 0.0;
-  Scene scene = models::BuildLioliosScene(models::LioliosCaseById("C-H-0"), s);
+  Scene scene = models::buildLioliosScene(models::lioliosCaseById("C-H-0"), s);
   const PreparedScene prepared(scene);
   SceneResult u;  // the uncoupled run the separation made, its history at every step
   const auto sep = UncoupledSeparation(prepared, &u);
@@ -255,14 +248,14 @@ TEST(GapSweep, PairDisplacementsFollowTheRigidSlab) {
   }
 }
 
-TEST(GapSweep, ParseGapRange) {
-  const auto g = ParseGapRange("0:0.03:0.001", "src", "--gap");
+TEST(GapSweep, parseGapRange) {
+  const auto g = parseGapRange("0:0.03:0.001", "src", "--gap");
   ASSERT_EQ(g.size(), 31u);
   EXPECT_EQ(g.front(), 0.0);
   EXPECT_NEAR(g.back(), 0.03, 1e-15);
-  EXPECT_EQ(ParseGapRange("0.01:0.01:0.5", "src", "--gap").size(), 1u);
+  EXPECT_EQ(parseGapRange("0.01:0.01:0.5", "src", "--gap").size(), 1u);
   for (const char* bad : {"", "0:1", "0:1:0", "1:0:0.1", "a:1:0.1", "0:1:0.1:2", "0:1:1e-9"})
-    EXPECT_THROW((void)ParseGapRange(bad, "src", "--gap"), InputError) << bad;
+    EXPECT_THROW((void)parseGapRange(bad, "src", "--gap"), InputError) << bad;
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// `abut lcp`: end to end through runMain, output parsed as JSON.
+// `abut lcp`: end to end through RunMain, output parsed as JSON.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "apps/cli/command.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace abut::cli {
 namespace {
@@ -20,7 +21,7 @@ struct CliRun {
 
 CliRun run(const Args& args) {
   std::ostringstream out, err;
-  const int code = runMain(args, out, err);
+  const int code = RunMain(args, out, err);
   return {code, out.str(), err.str()};
 }
 
@@ -60,7 +61,8 @@ TEST(LcpCommand, NotSolvedExitsOne) {
 }
 
 TEST(LcpCommand, PlainFormatAndTextOutput) {
-  const std::string path = ::testing::TempDir() + "abut_lcp_plain.txt";
+  const abut::testing::TempFolder dir("abut-lcp-command-test");
+  const std::string path = (dir / "plain.txt").string();
   {
     std::ofstream f(path);
     f << "2\n2 1\n1 2\n-1 -1\n";  // v = (1/3, 1/3)

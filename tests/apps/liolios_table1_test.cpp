@@ -47,13 +47,13 @@ Table1Row run(const std::string& id, const std::string& integrator, double dt, d
   s.dt = dt;
   s.duration = duration;
   s.lcp_solver = solver;
-  Scene scene = models::BuildLioliosScene(models::LioliosCaseById(id), s);
+  Scene scene = models::buildLioliosScene(models::lioliosCaseById(id), s);
   scene.output.record_history = false;
-  return Table1RowOf(RunScene(scene));
+  return table1RowOf(RunScene(scene));
 }
 
-void expectRow(const Table1Row& got, const Table1Row& want, double rel, double zero_scale) {
-  const auto g = Values(got), w = Values(want);
+void ExpectRow(const Table1Row& got, const Table1Row& want, double rel, double zero_scale) {
+  const auto g = valuesOf(got), w = valuesOf(want);
   for (int i = 0; i < 6; ++i) {
     const double tol = w[i] == 0.0 ? 1e-9 * zero_scale : rel * std::abs(w[i]);
     EXPECT_NEAR(g[i], w[i], tol) << kTable1Labels[i];
@@ -61,7 +61,7 @@ void expectRow(const Table1Row& got, const Table1Row& want, double rel, double z
 }
 
 double maxRelDifference(const Table1Row& a, const Table1Row& b) {
-  const auto va = Values(a), vb = Values(b);
+  const auto va = valuesOf(a), vb = valuesOf(b);
   double m = 0.0;
   for (int i = 0; i < 6; ++i)
     if (va[i] != 0.0) m = std::max(m, std::abs(vb[i] - va[i]) / std::abs(va[i]));
@@ -70,12 +70,12 @@ double maxRelDifference(const Table1Row& a, const Table1Row& b) {
 
 TEST(LioliosTable1, UncoupledU0MatchesTheStoredRow) {
   const Table1Row u0 = run("U0", "houbolt", 0.001);
-  expectRow(u0, kGoldenU0, kRelU0, kGoldenU0.HxA);
+  ExpectRow(u0, kGoldenU0, kRelU0, kGoldenU0.HxA);
 }
 
 TEST(LioliosTable1, CoupledCH0MatchesTheStoredRow) {
   const Table1Row c = run("C-H-0", "houbolt", 0.001);
-  expectRow(c, kGoldenCH0, kRelCH0, kGoldenCH0.HxA);
+  ExpectRow(c, kGoldenCH0, kRelCH0, kGoldenCH0.HxA);
 }
 
 TEST(LioliosTable1, U0WithinOnePercentOfThePaperAndASymmetric) {
@@ -91,11 +91,11 @@ TEST(LioliosTable1, U0WithinOnePercentOfThePaperAndASymmetric) {
   EXPECT_LE(std::abs(u0.HyA), 1e-9 * u0.HxA);
   EXPECT_LE(std::abs(u0.MzA), 1e-9 * u0.HxA);
   // Its influence coefficients are therefore undefined, not huge numbers.
-  const auto c = Influence(run("C-H-0", "houbolt", 0.001), u0);
+  const auto c = influenceOf(run("C-H-0", "houbolt", 0.001), u0);
   EXPECT_TRUE(c[0].has_value());
   EXPECT_FALSE(c[1].has_value());
   EXPECT_FALSE(c[2].has_value());
-  EXPECT_EQ(FormatCoefficient(c[1]), "n/a");
+  EXPECT_EQ(formatCoefficient(c[1]), "n/a");
 }
 
 TEST(LioliosTable1, CH0IsInsensitiveToRoundOff) {
@@ -118,7 +118,7 @@ TEST(LioliosTable1, HouboltAndNewmarkAgreeAsDtShrinks) {
 }
 
 TEST(LioliosTable1, FormattedTableHasAllColumns) {
-  const std::string t = FormatTable1(models::kPaperUncoupled, kGoldenU0, models::kPaperCoupled, kGoldenCH0);
+  const std::string t = formatTable1(models::kPaperUncoupled, kGoldenU0, models::kPaperCoupled, kGoldenCH0);
   for (const char* s : {"paper", "abut U0", "abut C-H-0", "A Hx [kN]", "B Mz [kNm]", "n/a", "-0.130", "+0.039"})
     EXPECT_NE(t.find(s), std::string::npos) << s << "\n" << t;
 }

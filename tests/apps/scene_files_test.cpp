@@ -15,6 +15,7 @@
 #include "lib/io/scene_file.hpp"
 #include "lib/scene/scene_runner.hpp"
 #include "lib/studies/exact_pounding_solver.hpp"
+#include "tests/support/two_oscillators.hpp"
 
 namespace abut {
 namespace {
@@ -22,7 +23,7 @@ namespace {
 const std::string kScenes = std::string(ABUT_SOURCE_DIR) + "/scenes/";
 
 // Relative Frobenius distance of two matrices (0 for two zero matrices).
-double RelativeDistance(const Matrix& a, const Matrix& b) {
+double relativeDistance(const Matrix& a, const Matrix& b) {
   const double scale = std::max(a.norm(), b.norm());
   return scale == 0.0 ? 0.0 : (a - b).norm() / scale;
 }
@@ -44,7 +45,7 @@ double ExpectSameModel(const PreparedScene& a, const PreparedScene& b, double to
     const StructureId id = sa.id;
     for (const SparseMatrix* m : {&ma.K, &ma.G, &ma.M, &ma.C}) {
       const SparseMatrix& other = m == &ma.K ? mb.K : m == &ma.G ? mb.G : m == &ma.M ? mb.M : mb.C;
-      const double d = RelativeDistance(ma.block(*m, id), mb.block(other, id));
+      const double d = relativeDistance(ma.block(*m, id), mb.block(other, id));
       EXPECT_LE(d, tol);
       worst = std::max(worst, d);
     }
@@ -115,7 +116,7 @@ void CompareLiolios(const std::string& id, const SceneOverrides& case_overrides)
   SCOPED_TRACE("case " + id);
   models::LioliosSettings settings;
   settings.duration = kShortDuration;
-  const Scene script = models::BuildLioliosScene(models::LioliosCaseById(id), settings);
+  const Scene script = models::buildLioliosScene(models::lioliosCaseById(id), settings);
   SceneOverrides overrides = case_overrides;
   overrides.push_back({"/analysis/duration", kShortDuration});
   const Scene file = ReadSceneFile(kScenes + "liolios-two-buildings.json", overrides);
@@ -149,7 +150,7 @@ TEST(LioliosSceneFile, FractureCaseWithGapByOverridesMatchesTheModelScript) {
 // ---------------------------------------------------------------- two oscillators
 
 TEST(TwoOscillatorsSceneFile, MatchesTheModelScript) {
-  const Scene script = models::BuildTwoOscillatorsScene();
+  const Scene script = models::buildTwoOscillatorsScene();
   const Scene file = ReadSceneFile(kScenes + "two-oscillators.json");
   const PreparedScene ps(script), pf(file);
   // Same doubles (alpha = 2 zeta omega written to 17 digits): exact up to the
@@ -175,19 +176,9 @@ TEST(TwoOscillatorsSceneFile, AssembledMatricesAreTheSpecs) {
   EXPECT_EQ(C(0, 1), 0.0);
 }
 
+// The exact solution of the two oscillators, variant D (tests/support/two_oscillators.hpp).
 struct ExactReference {
-  ExactPoundingResult r;
-  ExactReference() {
-    Matrix M = Matrix::Zero(2, 2), K = Matrix::Zero(2, 2), C = Matrix::Zero(2, 2);
-    M.diagonal() << 100.0, 300.0;
-    K.diagonal() << 40000.0, 60000.0;
-    C.diagonal() << 2.0 * 0.05 * 20.0 * 100.0, 2.0 * 0.05 * std::sqrt(200.0) * 300.0;
-    Vector b(2);
-    b << 1.0, -1.0;
-    const ExactPoundingSolver solver =
-        ExactPoundingSolver::DecayingSine(M, C, K, Vector::Ones(2), {GapSpring{b, 0.005, 1.0e6}});
-    r = solver.Solve(ExactPoundingOptions{});
-  }
+  ExactPoundingResult r = testing::TwoOscillators().exact();
 };
 
 // Houbolt with event location against the exact solution (variant D, kc = 1e6).

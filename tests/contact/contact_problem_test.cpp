@@ -76,7 +76,7 @@ Interface identityInterface(std::vector<PairSpec> specs) {
   for (size_t j = 0; j < specs.size(); ++j) {
     const int nt = specs[j].tangential ? specs[j].tangential->numTangents() : 0;
     const Matrix I = Matrix::Identity(n, n);
-    itf.addPair("pair" + std::to_string(j), I.col(c), I.middleCols(c + 1, nt), specs[j].gap,
+    itf.AddPair("pair" + std::to_string(j), I.col(c), I.middleCols(c + 1, nt), specs[j].gap,
                 std::move(specs[j].normal), std::move(specs[j].tangential));
     c += 1 + nt;
   }
@@ -378,7 +378,7 @@ TEST(ContactProblem, LioliosTwoPairsAgreeWithEnumerationForEverySolver) {
     Vector bn(6), bt(6);
     bn << 1, 0, -(y - ycA), -1, 0, (y - ycB);
     bt << 0, 1, (0 - xcA), 0, -1, -(0 - xcB);
-    itf.addPair(y < 20 ? "south" : "north", bn, bt, 0.0, crushing(), coulomb(0.4, kKn));
+    itf.AddPair(y < 20 ? "south" : "north", bn, bt, 0.0, crushing(), coulomb(0.4, kKn));
   }
   const Matrix B = itf.denseB();
   std::mt19937 rng(2026);
@@ -441,8 +441,8 @@ int compareKeptAndFresh(bool reuse_active_set) {
   Interface itf("AB", 4);
   {
     const Matrix I = Matrix::Identity(4, 4);
-    itf.addPair("south", I.col(0), I.middleCols(1, 1), 0.0, crushing(true), coulomb(0.4, kKn));
-    itf.addPair("north", I.col(2), I.middleCols(3, 1), 0.0, crushing(false), coulomb(0.4, kKn));
+    itf.AddPair("south", I.col(0), I.middleCols(1, 1), 0.0, crushing(true), coulomb(0.4, kKn));
+    itf.AddPair("north", I.col(2), I.middleCols(3, 1), 0.0, crushing(false), coulomb(0.4, kKn));
   }
   std::mt19937 rng(7);
   const Matrix W1 = randomSpd(4, 1e-7, 4e-7, rng), W2 = randomSpd(4, 2e-7, 6e-7, rng);

@@ -28,7 +28,7 @@ Interface sceneLike() {
     Vector bn(6), bt(6);
     bn << 1, 0, -y, -1, 0, y;     // ux = Ux - (y - yc) Rz
     bt << 0, 1, xa, 0, -1, -xb;   // uy = Uy + (x - xc) Rz
-    itf.addPair(y < 0 ? "south" : "north", bn, bt, 0.002, linear(), coulomb(1));
+    itf.AddPair(y < 0 ? "south" : "north", bn, bt, 0.002, linear(), coulomb(1));
   }
   return itf;
 }
@@ -93,8 +93,8 @@ TEST(Interface, StoresOnlyTheNonzerosOfTheRows) {
   SparseMatrix bt(n, 1);
   bt.insert(8, 0) = 1.0;
   bt.insert(n - 2, 0) = 0.0;  // an explicit zero is not kept
-  big.addPair("far", bn, bt, 0.01, linear(), coulomb(1));
-  big.addPair("normal only", bn, 0.01, linear());
+  big.AddPair("far", bn, bt, 0.01, linear(), coulomb(1));
+  big.AddPair("normal only", bn, 0.01, linear());
   EXPECT_EQ(big.nonZeros(), 2 + 1 + 2);
   // Exactly the 5 entries (8-byte value + 4-byte index each) and the column starts
   // of the two tangent matrices (n_t + 1 = 2 and 1 ints): 5 x 12 + 3 x 4 = 72
@@ -124,7 +124,7 @@ TEST(Interface, SparseAndDenseOverloadsAgree) {
   Interface sparse("AB", 6);
   for (int j = 0; j < 2; ++j) {
     const auto& p = dense.pair(PairId(j));
-    sparse.addPair(p.name(), p.bN(), p.bT(), p.gap(), linear(), coulomb(1));
+    sparse.AddPair(p.name(), p.bN(), p.bT(), p.gap(), linear(), coulomb(1));
   }
   EXPECT_EQ(Matrix(sparse.B()), dense.denseB());
   // The sparse overloads check like the dense ones (same fields).
@@ -132,13 +132,13 @@ TEST(Interface, SparseAndDenseOverloadsAgree) {
   wrong.insert(0) = 1.0;
   zero.insert(1) = 0.0;
   nan.insert(2) = std::nan("");
-  EXPECT_THROW(sparse.addPair("w", wrong, 0.0, linear()), InputError);
-  EXPECT_THROW(sparse.addPair("z", zero, 0.0, linear()), InputError);
-  EXPECT_THROW(sparse.addPair("n", nan, 0.0, linear()), InputError);
+  EXPECT_THROW(sparse.AddPair("w", wrong, 0.0, linear()), InputError);
+  EXPECT_THROW(sparse.AddPair("z", zero, 0.0, linear()), InputError);
+  EXPECT_THROW(sparse.AddPair("n", nan, 0.0, linear()), InputError);
   SparseVector ok(6);
   ok.insert(0) = 1.0;
-  EXPECT_THROW(sparse.addPair("t", ok, SparseMatrix(6, 3), 0.0, linear(), coulomb(2)), InputError);
-  EXPECT_THROW(sparse.addPair("north", ok, 0.0, linear()), InputError);  // duplicate name
+  EXPECT_THROW(sparse.AddPair("t", ok, SparseMatrix(6, 3), 0.0, linear(), coulomb(2)), InputError);
+  EXPECT_THROW(sparse.AddPair("north", ok, 0.0, linear()), InputError);  // duplicate name
   EXPECT_EQ(sparse.numPairs(), 2);
 }
 
@@ -152,20 +152,20 @@ TEST(Interface, RejectsInconsistentPairs) {
     }
     return std::string("(accepted)");
   };
-  EXPECT_NE(field([&] { itf.addPair("a", Vector::Ones(3), 0.0, linear()); }).find("b_n"), std::string::npos);
-  EXPECT_NE(field([&] { itf.addPair("a", Vector::Zero(2), 0.0, linear()); }).find("b_n"), std::string::npos);
-  EXPECT_NE(field([&] { itf.addPair("a", Vector::Ones(2), std::nan(""), linear()); }).find("gap"), std::string::npos);
-  EXPECT_NE(field([&] { itf.addPair("a", Vector::Ones(2), 0.0, nullptr); }).find("normal_law"), std::string::npos);
-  EXPECT_NE(field([&] { itf.addPair("a", Vector::Ones(2), Matrix::Ones(2, 1), 0.0, linear(), nullptr); })
+  EXPECT_NE(field([&] { itf.AddPair("a", Vector::Ones(3), 0.0, linear()); }).find("b_n"), std::string::npos);
+  EXPECT_NE(field([&] { itf.AddPair("a", Vector::Zero(2), 0.0, linear()); }).find("b_n"), std::string::npos);
+  EXPECT_NE(field([&] { itf.AddPair("a", Vector::Ones(2), std::nan(""), linear()); }).find("gap"), std::string::npos);
+  EXPECT_NE(field([&] { itf.AddPair("a", Vector::Ones(2), 0.0, nullptr); }).find("normal_law"), std::string::npos);
+  EXPECT_NE(field([&] { itf.AddPair("a", Vector::Ones(2), Matrix::Ones(2, 1), 0.0, linear(), nullptr); })
                 .find("tangential_law"),
             std::string::npos);
-  EXPECT_NE(field([&] { itf.addPair("a", Vector::Ones(2), Matrix::Ones(2, 1), 0.0, linear(), coulomb(2)); })
+  EXPECT_NE(field([&] { itf.AddPair("a", Vector::Ones(2), Matrix::Ones(2, 1), 0.0, linear(), coulomb(2)); })
                 .find("tangential_law"),
             std::string::npos);
-  EXPECT_NE(field([&] { itf.addPair("a", Vector::Ones(2), Matrix::Ones(2, 3), 0.0, linear(), coulomb(2)); }).find("b_t"),
+  EXPECT_NE(field([&] { itf.AddPair("a", Vector::Ones(2), Matrix::Ones(2, 3), 0.0, linear(), coulomb(2)); }).find("b_t"),
             std::string::npos);
-  EXPECT_EQ(field([&] { itf.addPair("a", Vector::Ones(2), -0.001, linear()); }), "(accepted)");  // initial overlap
-  EXPECT_NE(field([&] { itf.addPair("a", Vector::Ones(2), 0.0, linear()); }).find("name"), std::string::npos);
+  EXPECT_EQ(field([&] { itf.AddPair("a", Vector::Ones(2), -0.001, linear()); }), "(accepted)");  // initial overlap
+  EXPECT_NE(field([&] { itf.AddPair("a", Vector::Ones(2), 0.0, linear()); }).find("name"), std::string::npos);
   EXPECT_EQ(itf.numPairs(), 1);
   EXPECT_THROW(Interface("bad", 0), InputError);
   EXPECT_THROW((void)itf.kinematics(Vector::Zero(3)), InputError);

@@ -61,7 +61,7 @@ TEST(BlockPrincipalPivotingSolver, SafeguardBreaksTheCycleOfPureBlockPivoting) {
 // The friction LCP of DESIGN.md section 2 for `P` pairs (rows lambda, s+, s- per
 // pair, blocked), linear normal law k_N, elastic stick k_T, coefficient f, from a
 // random SPD compliance W: not a P-matrix (the s+ and s- columns are opposite).
-void frictionLcp(int P, std::mt19937& rng, Matrix& M, Vector& q) {
+void FrictionLcp(int P, std::mt19937& rng, Matrix& M, Vector& q) {
   std::normal_distribution<double> g;
   Matrix R(2 * P, 2 * P);
   for (int j = 0; j < 2 * P; ++j)
@@ -92,7 +92,7 @@ TEST(BlockPrincipalPivotingSolver, SolvesTheNonPFrictionStructure) {
   for (int trial = 0; trial < 8; ++trial) {
     Matrix M;
     Vector q;
-    frictionLcp(21, rng, M, q);
+    FrictionLcp(21, rng, M, q);
     EXPECT_EQ(BlockPrincipalPivotingSolver().Solve(M, q).status, LcpStatus::kSolved) << trial;
     BlockPrincipalPivotingSolver::Options jp;
     jp.murty_fallback = false;

@@ -43,8 +43,8 @@ Vector row(int n, int a, int b) { return unit(n, a) - unit(n, b); }  // +1 on DO
 // slope changes 1e4, -1.5e4, 5e3, gap 0. Two frictionless 1-DOF-per-body rows.
 Interface twoPairs() {
   Interface itf("AB", 3);
-  itf.addPair("linear", row(3, 0, 1), 1e-3, std::make_unique<LinearElasticLaw>(1000.0));
-  itf.addPair("crushing", row(3, 1, 2), 0.0,
+  itf.AddPair("linear", row(3, 0, 1), 1e-3, std::make_unique<LinearElasticLaw>(1000.0));
+  itf.AddPair("crushing", row(3, 1, 2), 0.0,
               std::make_unique<PiecewiseLinearLaw>(PiecewiseLinearLaw::crushing(100, 0.01, 0.03)));
   return itf;
 }
@@ -118,7 +118,7 @@ TEST(LcpBuilder, DampedPairGetsAScaledMuRow) {
   LinearElasticLaw::Options o;
   o.damping = 50.0;
   Interface itf("AB", 2);
-  itf.addPair("damped", row(2, 0, 1), 0.0, std::make_unique<LinearElasticLaw>(1000.0, o));
+  itf.AddPair("damped", row(2, 0, 1), 0.0, std::make_unique<LinearElasticLaw>(1000.0, o));
   LcpBuilder lcp(itf);
   lcp.Collect({true}, {true});
   ASSERT_EQ(lcp.order(), 2);
@@ -149,7 +149,7 @@ TEST(LcpBuilder, CoulombPairEliminatesTheStickEquation) {
   Matrix bt = Matrix::Zero(4, 1);
   bt(1, 0) = 1.0;
   bt(3, 0) = -1.0;
-  itf.addPair("rubbing", row(4, 0, 2), bt, 1e-3, std::make_unique<LinearElasticLaw>(1000.0),
+  itf.AddPair("rubbing", row(4, 0, 2), bt, 1e-3, std::make_unique<LinearElasticLaw>(1000.0),
               std::make_unique<CoulombFriction>(co));
   LcpBuilder lcp(itf);
   lcp.Collect({true}, {false});

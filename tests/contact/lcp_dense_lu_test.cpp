@@ -49,13 +49,13 @@ TEST(LcpDenseLu, ExchangePivotFollowsItsFormula) {
       else if (j == c) expected(i, j) = -T(i, c) / p;
       else expected(i, j) = T(i, j) - T(i, c) * T(r, j) / p;
     }
-  exchangePivot(T.data(), T.rows(), rows, cols, r, c);
+  ExchangePivot(T.data(), T.rows(), rows, cols, r, c);
   for (int j = 0; j < cols; ++j)
     for (int i = 0; i < rows; ++i)
       EXPECT_NEAR(T(i, j), expected(i, j), 4 * kEps * (1.0 + std::abs(expected(i, j)))) << i << "," << j;
   // Pivoting back on the same entry restores the tableau.
-  exchangePivot(T.data(), T.rows(), rows, cols, r, c);
-  exchangePivot(T.data(), T.rows(), rows, cols, r, c);
+  ExchangePivot(T.data(), T.rows(), rows, cols, r, c);
+  ExchangePivot(T.data(), T.rows(), rows, cols, r, c);
   for (int j = 0; j < cols; ++j)
     for (int i = 0; i < rows; ++i) EXPECT_NEAR(T(i, j), expected(i, j), 1e2 * kEps * (1.0 + std::abs(expected(i, j))));
 }
@@ -65,7 +65,7 @@ TEST(LcpDenseLu, AffineIsMvPlusQ) {
   const Matrix M = randomWellConditioned(6, rng);
   Vector q = Vector::LinSpaced(6, -1.0, 1.0), v = Vector::Zero(6), w;
   v[1] = 0.5, v[4] = -2.0;  // mostly zeros, as in contact problems
-  affine(M, q, v, w);
+  Affine(M, q, v, w);
   EXPECT_LE((w - (M * v + q)).lpNorm<Eigen::Infinity>(), 1e2 * kEps);
 }
 
@@ -76,10 +76,10 @@ TEST(LcpDenseLu, FactorAndSolveAgreeWithEigen) {
     const Vector b = Vector::LinSpaced(n, 1.0, 2.0);
     Matrix LU = A;
     Eigen::VectorXi perm(n);
-    const LuInfo info = luFactor(LU, perm, kDefaultPivotTolerance);
+    const LuInfo info = LuFactor(LU, perm, kDefaultPivotTolerance);
     ASSERT_FALSE(info.singular) << n;
     Vector x = b;
-    luSolve(LU, perm, x);
+    LuSolve(LU, perm, x);
     EXPECT_LE((A * x - b).lpNorm<Eigen::Infinity>(), 1e3 * kEps * A.lpNorm<Eigen::Infinity>() * x.lpNorm<Eigen::Infinity>())
         << n;
     // The determinant's sign matches Eigen's.
@@ -91,15 +91,15 @@ TEST(LcpDenseLu, RankDeficientMatrixIsSingular) {
   Matrix A(3, 3);
   A << 1, 2, 3, 2, 4, 6, 1, 0, 1;  // row 2 = 2 row 1
   Eigen::VectorXi perm(3);
-  EXPECT_TRUE(luFactor(A, perm, kDefaultPivotTolerance).singular);
+  EXPECT_TRUE(LuFactor(A, perm, kDefaultPivotTolerance).singular);
   // Nearly singular beyond the threshold 1 / (k pivot_tolerance): still singular;
   // comfortably inside it: factored.
   Matrix B = Matrix::Identity(2, 2), C = B;
   B(1, 1) = 1e-17;
   C(1, 1) = 1e-10;
   Eigen::VectorXi perm2(2);
-  EXPECT_TRUE(luFactor(B, perm2, kDefaultPivotTolerance).singular);
-  EXPECT_FALSE(luFactor(C, perm2, kDefaultPivotTolerance).singular);
+  EXPECT_TRUE(LuFactor(B, perm2, kDefaultPivotTolerance).singular);
+  EXPECT_FALSE(LuFactor(C, perm2, kDefaultPivotTolerance).singular);
 }
 
 TEST(LcpDenseLu, PrincipalSubsystemSolvesMAlphaAlpha) {
@@ -107,9 +107,9 @@ TEST(LcpDenseLu, PrincipalSubsystemSolvesMAlphaAlpha) {
   const Matrix M = randomWellConditioned(7, rng);
   const Vector q = Vector::LinSpaced(7, -3.0, 3.0);
   DenseScratch s;
-  s.reserve(7);
+  s.Reserve(7);
   s.index.head(3) << 0, 3, 6;
-  const LuInfo info = solvePrincipal(M, q, s, 3, kDefaultPivotTolerance);
+  const LuInfo info = SolvePrincipal(M, q, s, 3, kDefaultPivotTolerance);
   ASSERT_FALSE(info.singular);
   Matrix Ma(3, 3);
   Vector qa(3);
@@ -133,12 +133,12 @@ TEST(LcpDenseLu, PolishingRecoversTheBasicSolutionAndNeverWorsens) {
   Vector v = v_star;
   v[0] += 1e-6, v[2] -= 3e-7;  // a pivoting method's rounding, exaggerated
   const double before = complementarityResidual(M, q, v);
-  const double after = polishOnSupport(M, q, v, 0.0, s, w, kDefaultPivotTolerance);
+  const double after = PolishOnSupport(M, q, v, 0.0, s, w, kDefaultPivotTolerance);
   EXPECT_LT(after, before);
   EXPECT_LE((v - v_star).lpNorm<Eigen::Infinity>(), 1e2 * kEps * 5.0);
   // Already exact (residual below the threshold): untouched.
   Vector exact = v_star;
-  (void)polishOnSupport(M, q, exact, 1.0, s, w, kDefaultPivotTolerance);
+  (void)PolishOnSupport(M, q, exact, 1.0, s, w, kDefaultPivotTolerance);
   EXPECT_EQ(exact, v_star);
 }
 

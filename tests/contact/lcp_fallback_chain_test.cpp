@@ -17,7 +17,7 @@ std::string siconos(const char* file) { return std::string(ABUT_SHARED_DIR) + "/
 // The bimatrix game lcp_CPS_3 (n = 4, not P, solvable; README: Lemke fails on it
 // with the covering vector of ones, as Siconos' Lemke does).
 TEST(LcpFallbackChain, LemkeRayTerminationIsRescuedAndTheAnswerIsASolution) {
-  const LcpProblem p = readLcpFile(siconos("lcp_CPS_3.dat"));
+  const LcpProblem p = ReadLcpFile(siconos("lcp_CPS_3.dat"));
   const LemkeSolver lemke;
   ASSERT_EQ(lemke.Solve(p.M, p.q).status, LcpStatus::kRayTermination);  // the premise
   const LcpEnumeration all = enumerateLcpSolutions(p.M, p.q);
@@ -48,8 +48,8 @@ TEST(LcpFallbackChain, LemkeRayTerminationIsRescuedAndTheAnswerIsASolution) {
 // chain skips the configured method and stops at the first success, so the
 // outcome names exactly which method solved it.
 TEST(LcpFallbackChain, EnumerationRescuesWhenEveryPivotingMethodFails) {
-  const LcpProblem a = readLcpFile(siconos("lcp_CPS_3.dat"));
-  const LcpProblem b = readLcpFile(siconos("lcp_CPS_2.dat"));
+  const LcpProblem a = ReadLcpFile(siconos("lcp_CPS_3.dat"));
+  const LcpProblem b = ReadLcpFile(siconos("lcp_CPS_2.dat"));
   const int n = 7;
   Matrix M = Matrix::Zero(n, n);
   M.topLeftCorner(4, 4) = a.M;
@@ -94,7 +94,7 @@ TEST(LcpFallbackChain, ASolvedLcpNeedsNoFallbackAndAnInfeasibleOneIsNotForced) {
   EXPECT_EQ(outcome.rescuer, -1);
   EXPECT_TRUE(outcome.attempts.empty());
   // No v >= 0 with M v + q >= 0 (README: lcp_Pang_isolated_sol_perturbed): every method fails.
-  const LcpProblem p = readLcpFile(siconos("lcp_Pang_isolated_sol_perturbed.dat"));
+  const LcpProblem p = ReadLcpFile(siconos("lcp_Pang_isolated_sol_perturbed.dat"));
   EXPECT_FALSE(LcpFallbackChain().Solve(LemkeSolver(), p.M, p.q, {}, sol, outcome));
   EXPECT_NE(sol.status, LcpStatus::kSolved);
   EXPECT_NE(outcome.attempts.find("'enum': infeasible"), std::string::npos) << outcome.attempts;

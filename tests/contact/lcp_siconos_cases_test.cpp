@@ -63,7 +63,7 @@ class SiconosCase : public ::testing::TestWithParam<Case> {};
 
 TEST_P(SiconosCase, EverySolverGetsTheRightStatus) {
   const Case& c = GetParam();
-  const LcpProblem p = readLcpFile(path(c.file));
+  const LcpProblem p = ReadLcpFile(path(c.file));
   ASSERT_EQ(p.q.size(), c.n);
   const double bar = 1e-9 * (1.0 + p.q.lpNorm<Eigen::Infinity>());  // the acceptance bar
   const bool symmetric = (p.M - p.M.transpose()).lpNorm<Eigen::Infinity>() == 0.0;
@@ -122,8 +122,8 @@ TEST(SiconosCases, MurtysExponentialExamples) {
   // Murty (1988) chapter 6: on lcp_exp_murty2 Lemke needs 2^n = 64 pivots, and on
   // both files the least-index principal pivoting needs 2^n - 1 = 63 (n = 6);
   // block pivoting, with whole-block exchanges, needs n + 1 = 7 LU solves.
-  const LcpProblem m1 = readLcpFile(path("lcp_exp_murty.dat"));
-  const LcpProblem m2 = readLcpFile(path("lcp_exp_murty2.dat"));
+  const LcpProblem m1 = ReadLcpFile(path("lcp_exp_murty.dat"));
+  const LcpProblem m2 = ReadLcpFile(path("lcp_exp_murty2.dat"));
   EXPECT_EQ(LemkeSolver().Solve(m2.M, m2.q).iterations, 64);
   EXPECT_EQ(MurtyPivotingSolver().Solve(m1.M, m1.q).iterations, 63);
   EXPECT_EQ(MurtyPivotingSolver().Solve(m2.M, m2.q).iterations, 63);
@@ -132,7 +132,7 @@ TEST(SiconosCases, MurtysExponentialExamples) {
 
 TEST(SiconosCases, IsolatedSolutionOfPang) {
   // README: the isolated solution z = (1, 0, 0).
-  const LcpProblem p = readLcpFile(path("lcp_Pang_isolated_sol.dat"));
+  const LcpProblem p = ReadLcpFile(path("lcp_Pang_isolated_sol.dat"));
   for (const char* name : {"lemke", "enum"}) {
     const LcpResult r = makeLcpSolver(name)->Solve(p.M, p.q);
     ASSERT_TRUE(r.solved()) << name;
@@ -142,7 +142,7 @@ TEST(SiconosCases, IsolatedSolutionOfPang) {
 
 TEST(SiconosCases, ContinuumOfCps1) {
   // README: M = ones(2,2), q = (-1,-1): every z >= 0 with z1 + z2 = 1 solves it.
-  const LcpProblem p = readLcpFile(path("lcp_CPS_1.dat"));
+  const LcpProblem p = ReadLcpFile(path("lcp_CPS_1.dat"));
   for (const std::string& name : lcpSolverNames()) {
     const LcpResult r = makeLcpSolver(name)->Solve(p.M, p.q);
     ASSERT_TRUE(r.solved()) << name;

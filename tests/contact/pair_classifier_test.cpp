@@ -37,9 +37,9 @@ Interface onePair(std::unique_ptr<materials::NormalLaw> normal, std::unique_ptr<
   Matrix bt = Matrix::Zero(4, tangents);
   for (int t = 0; t < tangents; ++t) bt(t == 0 ? 1 : 0, t) = 1.0, bt(t == 0 ? 3 : 2, t) = -1.0;
   if (tangents == 0)
-    itf.addPair("p", bn, 0.0, std::move(normal));
+    itf.AddPair("p", bn, 0.0, std::move(normal));
   else
-    itf.addPair("p", bn, bt, 0.0, std::move(normal), std::move(tangential));
+    itf.AddPair("p", bn, bt, 0.0, std::move(normal), std::move(tangential));
   return itf;
 }
 
@@ -88,16 +88,16 @@ TEST(PairClassifier, BrokenInTheTrialAndAfterCommit) {
   Interface itf = onePair(std::make_unique<PiecewiseLinearLaw>(PiecewiseLinearLaw::crushing(100, 0.01, 0.03, o)),
                           coulomb(0.4, 1), 1);
   ContactPair& pair = itf.pair(PairId(0));
-  setPairTrialState(pair, 0.02, slip1(0.0));
+  SetPairTrialState(pair, 0.02, slip1(0.0));
   EXPECT_EQ(classifyPair(pair, 0.02, 50.0, slip1(0.0), kTol).normal, NormalState::kContact);
-  setPairTrialState(pair, 0.04, slip1(0.0));  // past d_break = 0.03
+  SetPairTrialState(pair, 0.04, slip1(0.0));  // past d_break = 0.03
   EXPECT_TRUE(pair.normalLaw().trialBroken());
   PairStatus broken;
   broken.normal = NormalState::kBroken;
   EXPECT_EQ(classifyPair(pair, 0.04, 0.0, slip1(1.0), kTol), broken);  // no segment, no slip
   pair.normalLaw().Commit();
   // Committed: broken whatever the penetration, and the law's state is no longer set.
-  setPairTrialState(pair, -1.0, slip1(0.0));
+  SetPairTrialState(pair, -1.0, slip1(0.0));
   EXPECT_TRUE(pair.normalLaw().trialBroken());
   EXPECT_EQ(classifyPair(pair, -1.0, 0.0, slip1(0.0), kTol), broken);
   EXPECT_EQ(classifyPair(pair, 0.005, 50.0, slip1(0.0), kTol), broken);
@@ -106,7 +106,7 @@ TEST(PairClassifier, BrokenInTheTrialAndAfterCommit) {
 TEST(PairClassifier, TrialStateGoesToBothLaws) {
   Interface itf = onePair(std::make_unique<LinearElasticLaw>(1e6), coulomb(0.4, 1), 1);
   ContactPair& pair = itf.pair(PairId(0));
-  setPairTrialState(pair, 1e-3, slip1(2e-3));
+  SetPairTrialState(pair, 1e-3, slip1(2e-3));
   EXPECT_EQ(pair.tangentialLaw()->trialSlip(), slip1(2e-3));
   EXPECT_EQ(pair.tangentialLaw()->slip(), slip1(0.0));  // committed slip unchanged
 }

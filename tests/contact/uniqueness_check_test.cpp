@@ -22,8 +22,8 @@ PiecewiseLinearLaw crushing() { return PiecewiseLinearLaw::crushing(100, 0.01, 0
 // "stable" (linear, column 0) and "soft" (crushing, column 1), uncoupled.
 Interface twoPairs() {
   Interface itf("AB", 3);
-  itf.addPair("stable", Vector(Vector::Unit(3, 0) - Vector::Unit(3, 1)), 0.0, std::make_unique<LinearElasticLaw>(1e3));
-  itf.addPair("soft", Vector(Vector::Unit(3, 1) - Vector::Unit(3, 2)), 0.0,
+  itf.AddPair("stable", Vector(Vector::Unit(3, 0) - Vector::Unit(3, 1)), 0.0, std::make_unique<LinearElasticLaw>(1e3));
+  itf.AddPair("soft", Vector(Vector::Unit(3, 1) - Vector::Unit(3, 2)), 0.0,
               std::make_unique<PiecewiseLinearLaw>(crushing()));
   return itf;
 }
@@ -87,7 +87,7 @@ NotPMatrixInfo diagnose(double z_soft, int enumeration_max) {
   lcp.Gather(0.0, z, W, 0.0);
   lcp.FormQ(0.0, nullptr);
   const NormalBlockCheck check = checkNormalBlock(lcp, 8);
-  return diagnoseNotP(itf, lcp, W, check, enumeration_max);
+  return DiagnoseNotP(itf, lcp, W, check, enumeration_max);
 }
 
 TEST(UniquenessCheck, DiagnosisBlamesTheSofteningPair) {

@@ -68,12 +68,12 @@ inline Trajectory integrate(TransientIntegrator& integ, const OwnedSystem& sys, 
   const Matrix M(sys.M), C(sys.C), K(sys.K);
   std::map<EffectiveCoefficients, Eigen::LDLT<Matrix>> cache;
   for (double dt : steps) {
-    const EffectiveCoefficients c = integ.Coefficients(dt);
+    const EffectiveCoefficients c = integ.coefficients(dt);
     auto it = cache.find(c);
     if (it == cache.end()) it = cache.emplace(c, Eigen::LDLT<Matrix>(c.a0 * M + c.a1 * C + K)).first;
     const double t_next = integ.state().t + dt;
     const Vector f_next = f(t_next);
-    const Vector u = it->second.solve(integ.EffectiveLoad(dt, f_next));
+    const Vector u = it->second.solve(integ.effectiveLoad(dt, f_next));
     integ.Commit(dt, u, f_next);
     record();
   }

@@ -15,7 +15,7 @@
 //
 // (in namespace abut::contracts). The contract: the NVI input checks; the
 // consistent start; coefficients that depend only on the step once started;
-// VelocityAt() predicting the committed velocity; the unknown force f_x entering
+// velocityAt() predicting the committed velocity; the unknown force f_x entering
 // like a known load; convergence at the stated order on an undamped free vibration
 // (the observed order from 3 step sizes) and on a forced damped response with a
 // closed form; the spectral radius (= 1 for a non-dissipative scheme, < 1 for a
@@ -112,8 +112,8 @@ inline std::vector<Vector> freeSteps(TransientIntegrator& integ, const OwnedSyst
   const Vector z = Vector::Zero(sys.size());
   const Matrix M(sys.M), C(sys.C), K(sys.K);
   for (int n = 0; n < steps; ++n) {
-    const EffectiveCoefficients c = integ.Coefficients(dt);
-    const Vector un = Eigen::LDLT<Matrix>(c.a0 * M + c.a1 * C + K).solve(integ.EffectiveLoad(dt, z));
+    const EffectiveCoefficients c = integ.coefficients(dt);
+    const Vector un = Eigen::LDLT<Matrix>(c.a0 * M + c.a1 * C + K).solve(integ.effectiveLoad(dt, z));
     integ.Commit(dt, un, z);
     u.push_back(un);
   }
@@ -167,8 +167,8 @@ inline ::testing::AssertionResult longRunsAsStated(const Maker& make, bool dissi
     double peak = 0.0, e0 = 0.5 * omega * omega, e_drift = 0.0;
     bool blew_up = false;
     for (int n = 0; n < steps; ++n) {
-      const EffectiveCoefficients cn = integ->Coefficients(ratio);
-      const Vector u = integ->EffectiveLoad(ratio, z1) / (cn.a0 + omega * omega);
+      const EffectiveCoefficients cn = integ->coefficients(ratio);
+      const Vector u = integ->effectiveLoad(ratio, z1) / (cn.a0 + omega * omega);
       if (!u.allFinite() || std::abs(u[0]) > 1e6) {
         blew_up = true;
         break;
@@ -209,8 +209,8 @@ TYPED_TEST_SUITE_P(TransientIntegratorContract);
 TYPED_TEST_P(TransientIntegratorContract, RejectsUseBeforeStartAndBadInput) {
   using namespace integrator;
   auto integ = this->make();
-  EXPECT_THROW((void)integ->Coefficients(0.01), InputError);
-  EXPECT_THROW((void)integ->EffectiveLoad(0.01, Vector::Zero(1)), InputError);
+  EXPECT_THROW((void)integ->coefficients(0.01), InputError);
+  EXPECT_THROW((void)integ->effectiveLoad(0.01, Vector::Zero(1)), InputError);
   EXPECT_THROW(integ->Commit(0.01, Vector::Zero(1), Vector::Zero(1)), InputError);
   const OwnedSystem sys = sdof(2.0 * kPi, 0.05);
   const Vector z1 = Vector::Zero(1);
@@ -218,12 +218,12 @@ TYPED_TEST_P(TransientIntegratorContract, RejectsUseBeforeStartAndBadInput) {
   EXPECT_THROW(integ->Start(integrators::SecondOrderSystem{}, 0.0, z1, z1, z1), InputError);
   integ->Start(sys.view(), 0.0, z1, z1, z1);
   for (double bad : {0.0, -0.01, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
-    EXPECT_THROW((void)integ->Coefficients(bad), InputError) << bad;
-    EXPECT_THROW((void)integ->EffectiveLoad(bad, z1), InputError) << bad;
+    EXPECT_THROW((void)integ->coefficients(bad), InputError) << bad;
+    EXPECT_THROW((void)integ->effectiveLoad(bad, z1), InputError) << bad;
   }
-  EXPECT_THROW((void)integ->EffectiveLoad(0.01, Vector::Zero(3)), InputError);
+  EXPECT_THROW((void)integ->effectiveLoad(0.01, Vector::Zero(3)), InputError);
   try {
-    (void)integ->EffectiveLoad(-1.0, z1);
+    (void)integ->effectiveLoad(-1.0, z1);
     FAIL() << "no throw";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("dt"), std::string::npos) << e.what();
@@ -259,11 +259,11 @@ TYPED_TEST_P(TransientIntegratorContract, CoefficientsDependOnlyOnTheStepOnceSta
   const Vector z1 = Vector::Zero(1);
   (void)integrate(*integ, sys, [](double) { return Vector::Zero(1); }, Vector::Ones(1), z1,
                   uniformSteps(0.01, 0.01 * (TypeParam::kStartupSteps + 3)));
-  EXPECT_EQ(integ->Coefficients(0.01), integ->Coefficients(0.01));
-  EXPECT_NE(integ->Coefficients(0.01), integ->Coefficients(0.02));
+  EXPECT_EQ(integ->coefficients(0.01), integ->coefficients(0.01));
+  EXPECT_NE(integ->coefficients(0.01), integ->coefficients(0.02));
 }
 
-// VelocityAt(dt, u) predicts the velocity Commit(dt, u, .) produces, and is
+// velocityAt(dt, u) predicts the velocity Commit(dt, u, .) produces, and is
 // affine in u with the slope a1 of K_hat (the rate map of contact damping).
 TYPED_TEST_P(TransientIntegratorContract, VelocityAtPredictsTheCommittedVelocity) {
   using namespace integrator;
@@ -273,12 +273,12 @@ TYPED_TEST_P(TransientIntegratorContract, VelocityAtPredictsTheCommittedVelocity
   integ->Start(sys.view(), 0.0, Vector::Zero(1), Vector::Zero(1), Vector::Constant(1, -g.acceleration(0.0)));
   for (int n = 0; n < TypeParam::kStartupSteps + 3; ++n) {  // through the start-up and regular steps
     const double dt = 0.01 * (1.0 + 0.3 * n);
-    const EffectiveCoefficients c = integ->Coefficients(dt);
+    const EffectiveCoefficients c = integ->coefficients(dt);
     const Vector f = Vector::Constant(1, -g.acceleration(integ->state().t + dt));
     const double k_hat = c.a0 * sys.M.coeff(0, 0) + c.a1 * sys.C.coeff(0, 0) + sys.K.coeff(0, 0);
-    const Vector u = integ->EffectiveLoad(dt, f) / k_hat;
-    const Vector v0 = integ->VelocityAt(dt, Vector::Zero(1));
-    const Vector v = integ->VelocityAt(dt, u);
+    const Vector u = integ->effectiveLoad(dt, f) / k_hat;
+    const Vector v0 = integ->velocityAt(dt, Vector::Zero(1));
+    const Vector v = integ->velocityAt(dt, u);
     // Affine with slope a1: exact up to round-off of the terms (~ a1 |u|).
     EXPECT_NEAR(v[0], v0[0] + c.a1 * u[0], 64 * kEps * (std::abs(v0[0]) + c.a1 * std::abs(u[0])));
     integ->Commit(dt, u, f);
@@ -302,10 +302,10 @@ TYPED_TEST_P(TransientIntegratorContract, UnknownForceEntersLikeAKnownLoad) {
   double worst = 0.0, scale = 0.0;
   for (std::size_t n = 0; n < steps.size(); ++n) {
     const double dt = steps[n];
-    const EffectiveCoefficients c = b->Coefficients(dt);
+    const EffectiveCoefficients c = b->coefficients(dt);
     const double k_hat = c.a0 * sys.M.coeff(0, 0) + c.a1 * sys.C.coeff(0, 0) + sys.K.coeff(0, 0);
     const Vector f_x = f(b->state().t + dt);
-    const Vector u = (b->EffectiveLoad(dt, Vector::Zero(1)) + f_x) / k_hat;
+    const Vector u = (b->effectiveLoad(dt, Vector::Zero(1)) + f_x) / k_hat;
     b->Commit(dt, u, f_x);
     worst = std::max(worst, std::abs(u[0] - ref.u[n + 1][0]));
     scale = std::max(scale, std::abs(ref.u[n + 1][0]));

@@ -55,9 +55,9 @@ TEST(StrongId, DistinctTypesCompare) {
 }
 
 TEST(Logging, RejectsUnknownLevel) {
-  EXPECT_NO_THROW(setLogLevel("info"));
-  EXPECT_THROW(setLogLevel("loud"), InputError);
-  setLogLevel("warn");
+  EXPECT_NO_THROW(SetLogLevel("info"));
+  EXPECT_THROW(SetLogLevel("loud"), InputError);
+  SetLogLevel("warn");
 }
 
 }  // namespace

@@ -29,12 +29,12 @@ struct Disc final : Shape {
 
 Registry<Shape> shapes() {
   Registry<Shape> r("shape");
-  r.add("square", "a square of side a (1)", [](Parameters& p) {
+  r.Add("square", "a square of side a (1)", [](Parameters& p) {
     const double a = p.number("a", 1.0);
-    p.check(a > 0.0, "a", "a side > 0");
+    p.Check(a > 0.0, "a", "a side > 0");
     return std::make_unique<Square>(a);
   });
-  r.add("disc", [](Parameters& p) { return std::make_unique<Disc>(p.number("r")); });
+  r.Add("disc", [](Parameters& p) { return std::make_unique<Disc>(p.number("r")); });
   return r;
 }
 
@@ -60,30 +60,30 @@ TEST(Registry, NamesKeepTheirRegistrationOrder) {
 
 TEST(Registry, CreatesByNameWithDefaultsAndOptions) {
   const auto r = shapes();
-  EXPECT_EQ(r.create("square")->area(), 1.0);
-  EXPECT_EQ(r.create("square", ParameterSet().set("a", 3.0))->area(), 9.0);
-  EXPECT_EQ(r.create("disc", ParameterSet().set("r", 2.0))->area(), 12.0);
+  EXPECT_EQ(r.Create("square")->area(), 1.0);
+  EXPECT_EQ(r.Create("square", ParameterSet().Set("a", 3.0))->area(), 9.0);
+  EXPECT_EQ(r.Create("disc", ParameterSet().Set("r", 2.0))->area(), 12.0);
 }
 
 TEST(Registry, ErrorsNameTheSourceFieldAndValue) {
   const auto r = shapes();
   const ParameterSet stored("model.json", "/shape/");
-  auto [f1, m1] = inputError([&] { return r.create("triangle", stored); });
+  auto [f1, m1] = inputError([&] { return r.Create("triangle", stored); });
   EXPECT_EQ(f1, "/shape/type");
   EXPECT_NE(m1.find("model.json"), std::string::npos) << m1;
   EXPECT_NE(m1.find("a registered shape: square, disc"), std::string::npos) << m1;
-  auto [f2, m2] = inputError([&] { return r.create("triangle", stored, "/shape/name"); });
+  auto [f2, m2] = inputError([&] { return r.Create("triangle", stored, "/shape/name"); });
   EXPECT_EQ(f2, "/shape/name");
-  auto [f3, m3] = inputError([&] { return r.create("disc", stored); });  // r is required
+  auto [f3, m3] = inputError([&] { return r.Create("disc", stored); });  // r is required
   EXPECT_EQ(f3, "/shape/r");
   EXPECT_NE(m3.find("required by shape 'disc'"), std::string::npos) << m3;
-  auto [f4, m4] = inputError([&] { return r.create("square", ParameterSet(stored).set("a", -1.0)); });
+  auto [f4, m4] = inputError([&] { return r.Create("square", ParameterSet(stored).Set("a", -1.0)); });
   EXPECT_EQ(f4, "/shape/a");
   EXPECT_NE(m4.find("'-1'"), std::string::npos) << m4;
-  auto [f5, m5] = inputError([&] { return r.create("square", ParameterSet(stored).set("side", 2.0)); });
+  auto [f5, m5] = inputError([&] { return r.Create("square", ParameterSet(stored).Set("side", 2.0)); });
   EXPECT_EQ(f5, "/shape/side");  // not read by the factory: a typo
   EXPECT_NE(m5.find("no such parameter for shape 'square'"), std::string::npos) << m5;
-  auto [f6, m6] = inputError([&] { return r.create("square", ParameterSet(stored).set("a", std::string("big"))); });
+  auto [f6, m6] = inputError([&] { return r.Create("square", ParameterSet(stored).Set("a", std::string("big"))); });
   EXPECT_EQ(f6, "/shape/a");
   EXPECT_NE(m6.find("a number"), std::string::npos) << m6;
 }
@@ -91,25 +91,25 @@ TEST(Registry, ErrorsNameTheSourceFieldAndValue) {
 TEST(Registry, AStoredSetIsNeverMarkedRead) {
   // Every create reads a copy: the same stored set is checked in full each time.
   const auto r = shapes();
-  const ParameterSet stored = ParameterSet().set("a", 2.0).set("typo", 1.0);
-  EXPECT_THROW((void)r.create("square", stored), InputError);
-  EXPECT_THROW((void)r.create("square", stored), InputError);
+  const ParameterSet stored = ParameterSet().Set("a", 2.0).Set("typo", 1.0);
+  EXPECT_THROW((void)r.Create("square", stored), InputError);
+  EXPECT_THROW((void)r.Create("square", stored), InputError);
 }
 
 TEST(Registry, RefusesEmptyNullAndRepeatedRegistrations) {
   auto r = shapes();
   const auto square = [](Parameters&) { return std::make_unique<Square>(1.0); };
-  EXPECT_THROW(r.add("", square), InputError);
-  EXPECT_THROW(r.add("square", square), InputError);
-  EXPECT_THROW(r.add("cube", Registry<Shape>::Factory()), InputError);
-  r.add("unit", square);
+  EXPECT_THROW(r.Add("", square), InputError);
+  EXPECT_THROW(r.Add("square", square), InputError);
+  EXPECT_THROW(r.Add("cube", Registry<Shape>::Factory()), InputError);
+  r.Add("unit", square);
   EXPECT_EQ(r.names().back(), "unit");
 }
 
 TEST(Parameters, TypedAccessorsCheckIntegersChoicesAndPairs) {
   ParameterSet p("f", "/x/", "test");
-  p.set("n", 3.0).set("half", 2.5).set("huge", 1e12).set("mode", std::string("fast")).set("flag", true);
-  p.set("points", std::vector<std::array<double, 2>>{{0.0, 0.0}, {1.0, 2.0}});
+  p.Set("n", 3.0).Set("half", 2.5).Set("huge", 1e12).Set("mode", std::string("fast")).Set("flag", true);
+  p.Set("points", std::vector<std::array<double, 2>>{{0.0, 0.0}, {1.0, 2.0}});
   EXPECT_EQ(p.integer("n"), 3);
   EXPECT_THROW((void)p.integer("half"), InputError);
   EXPECT_THROW((void)p.integer("huge"), InputError);

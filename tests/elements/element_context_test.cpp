@@ -28,7 +28,7 @@ class TwoNodeContext final : public ElementContext {
 TEST(ElementContext, TwoNodesResolvesBothEndsAndNamesTheBadOne) {
   const TwoNodeContext context;
   ParameterSet p("test", "/e/", "element");
-  p.set("nodes", std::vector<std::string>{"i", "j"});
+  p.Set("nodes", std::vector<std::string>{"i", "j"});
   const auto ends = twoNodes(p, context);
   EXPECT_EQ(ends[0].id, NodeId(4));
   EXPECT_EQ(ends[1].id, NodeId(9));
@@ -36,7 +36,7 @@ TEST(ElementContext, TwoNodesResolvesBothEndsAndNamesTheBadOne) {
   EXPECT_EQ(ends[1].coordinates.z(), 3.0);
 
   ParameterSet bad("test", "/e/", "element");
-  bad.set("nodes", std::vector<std::string>{"i", "k"});
+  bad.Set("nodes", std::vector<std::string>{"i", "k"});
   try {
     (void)twoNodes(bad, context);
     ADD_FAILURE() << "an unknown node was accepted";
@@ -45,10 +45,10 @@ TEST(ElementContext, TwoNodesResolvesBothEndsAndNamesTheBadOne) {
     EXPECT_EQ(e.value(), "k");
   }
   ParameterSet same("test", "/e/", "element");
-  same.set("nodes", std::vector<std::string>{"i", "i"});
+  same.Set("nodes", std::vector<std::string>{"i", "i"});
   EXPECT_THROW((void)twoNodes(same, context), InputError);
   ParameterSet three("test", "/e/", "element");
-  three.set("nodes", std::vector<std::string>{"i", "j", "i"});
+  three.Set("nodes", std::vector<std::string>{"i", "j", "i"});
   EXPECT_THROW((void)twoNodes(three, context), InputError);
 }
 

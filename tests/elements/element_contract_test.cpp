@@ -19,7 +19,7 @@ using elements::Element;
 using elements::ElementGeometry;
 using elements::FrameElement;
 
-const materials::ElasticSection kSection = materials::RectangularSection(0.3, 0.5, 3.0e7, 1.25e7);
+const materials::ElasticSection kSection = materials::rectangularSection(0.3, 0.5, 3.0e7, 1.25e7);
 
 // A skew member (no axis parallel to a global one), so that the transformation is exercised.
 template <elements::FrameMass Mass, elements::FrameGeometricStiffness Geometric>
@@ -40,7 +40,7 @@ struct Column3d {
 template <elements::FrameMass Mass, elements::FrameGeometricStiffness Geometric>
 struct FramePlanar {
   static ElementCase make() {
-    return {FrameElement::Planar(NodeId(0), NodeId(1), kSection,
+    return {FrameElement::planar(NodeId(0), NodeId(1), kSection,
                                  {.mass_per_length = 0.9, .mass = Mass, .geometric = Geometric}),
             {{Vec3(-1.0, 0.5, 0.0), Vec3(2.0, 4.5, 0.0)}}};
   }
@@ -88,7 +88,7 @@ class BrokenElement final : public Element {
   explicit BrokenElement(Fault f) : Element({NodeId(0), NodeId(1)}, 3, "Broken"), fault_(f) {}
 
  private:
-  Matrix DoStiffness(const ElementGeometry&) const override {
+  Matrix doStiffness(const ElementGeometry&) const override {
     Matrix K = Matrix::Zero(6, 6);
     K(0, 0) = K(3, 3) = k_;
     K(0, 3) = K(3, 0) = -k_;
@@ -97,19 +97,19 @@ class BrokenElement final : public Element {
     if (fault_ == Fault::kImpure) K *= 1.0 + 1e-3 * calls_++;
     return K;
   }
-  Matrix DoMass(const ElementGeometry&) const override {
+  Matrix doMass(const ElementGeometry&) const override {
     Matrix M = Matrix::Identity(6, 6);
     if (fault_ == Fault::kNegativeMass) M(1, 4) = M(4, 1) = 1.5;  // indefinite 2x2 block
     return M;
   }
-  Matrix DoGeometricStiffness(const ElementGeometry&, double N) const override {
+  Matrix doGeometricStiffness(const ElementGeometry&, double N) const override {
     Matrix G = Matrix::Zero(6, 6);
     const double n = fault_ == Fault::kQuadraticG ? N * std::abs(N) * 1e-4 : N;
     G(1, 1) = G(4, 4) = n / 4.0;
     G(1, 4) = G(4, 1) = -n / 4.0;
     return G;
   }
-  double DoAxialForce(const ElementGeometry&, const Vector& u) const override {
+  double doAxialForce(const ElementGeometry&, const Vector& u) const override {
     return fault_ == Fault::kOwnAxialForce ? k_ * (u[3] - u[0]) + 1.0 : k_ * (u[3] - u[0]);
   }
   double k_ = 5e4;

@@ -25,7 +25,7 @@ class TestContext final : public ElementContext {
     nodes_["b"] = {NodeId(1), 6, Vec3(0, 0, 3)};
     nodes_["p"] = {NodeId(2), 3, Vec3(0, 0, 0)};
     nodes_["q"] = {NodeId(3), 3, Vec3(4, 0, 0)};
-    sections_["col"] = materials::RectangularSection(0.4, 0.5, 3e7, 1.25e7);
+    sections_["col"] = materials::rectangularSection(0.4, 0.5, 3e7, 1.25e7);
   }
   ElementNode node(const std::string& id, const std::string& field) const override {
     const auto it = nodes_.find(id);
@@ -52,7 +52,7 @@ ParameterSet params() { return ParameterSet("test", "/e/", "element"); }
 InputError createError(const std::string& kind, ParameterSet p) {
   TestContext c;
   try {
-    (void)elementRegistry().create(kind, p, c);
+    (void)elementRegistry().Create(kind, p, c);
   } catch (const InputError& e) {
     return e;
   }
@@ -68,8 +68,8 @@ TEST(ElementRegistry, BuiltInKindsInRegistrationOrder) {
 TEST(ElementRegistry, CreatesASpring) {
   TestContext c;
   ParameterSet p = params();
-  p.set("nodes", std::vector<std::string>{"a", "b"}).set("k", std::vector<double>{1, 2, 3, 4, 5, 6});
-  const auto e = elementRegistry().create("springs", p, c);
+  p.Set("nodes", std::vector<std::string>{"a", "b"}).Set("k", std::vector<double>{1, 2, 3, 4, 5, 6});
+  const auto e = elementRegistry().Create("springs", p, c);
   const auto* spring = dynamic_cast<const ZeroLengthSpring*>(e.get());
   ASSERT_NE(spring, nullptr);
   EXPECT_EQ(spring->nodes(), (std::vector<NodeId>{NodeId(0), NodeId(1)}));
@@ -80,8 +80,8 @@ TEST(ElementRegistry, CreatesASpring) {
 TEST(ElementRegistry, CreatesAMass) {
   TestContext c;
   ParameterSet p = params();
-  p.set("node", std::string("p")).set("m", std::vector<double>{10, 10, 2});
-  const auto e = elementRegistry().create("masses", p, c);
+  p.Set("node", std::string("p")).Set("m", std::vector<double>{10, 10, 2});
+  const auto e = elementRegistry().Create("masses", p, c);
   const auto* mass = dynamic_cast<const LumpedMass*>(e.get());
   ASSERT_NE(mass, nullptr);
   EXPECT_EQ(mass->nodes(), (std::vector<NodeId>{NodeId(2)}));
@@ -91,14 +91,14 @@ TEST(ElementRegistry, CreatesAMass) {
 TEST(ElementRegistry, CreatesFramesWithTheirOptionsAndAxialForce) {
   TestContext c;
   ParameterSet p = params();
-  p.set("nodes", std::vector<std::string>{"a", "b"})
-      .set("section", std::string("col"))
-      .set("vy", std::vector<double>{1, 0, 0})
-      .set("mass_per_length", 0.9)
-      .set("mass", std::string("lumped"))
-      .set("geometric", std::string("consistent"))
-      .set("axial_force", -300.0);
-  const auto e = elementRegistry().create("frames", p, c);
+  p.Set("nodes", std::vector<std::string>{"a", "b"})
+      .Set("section", std::string("col"))
+      .Set("vy", std::vector<double>{1, 0, 0})
+      .Set("mass_per_length", 0.9)
+      .Set("mass", std::string("lumped"))
+      .Set("geometric", std::string("consistent"))
+      .Set("axial_force", -300.0);
+  const auto e = elementRegistry().Create("frames", p, c);
   const auto* frame = dynamic_cast<const FrameElement*>(e.get());
   ASSERT_NE(frame, nullptr);
   EXPECT_EQ(frame->nodes(), (std::vector<NodeId>{NodeId(0), NodeId(1)}));
@@ -110,39 +110,39 @@ TEST(ElementRegistry, CreatesFramesWithTheirOptionsAndAxialForce) {
   EXPECT_EQ(c.axial_force_, -300.0);
 
   ParameterSet planar = params();
-  planar.set("nodes", std::vector<std::string>{"p", "q"}).set("section", std::string("col")).set("planar", true);
-  const auto f = elementRegistry().create("frames", planar, c);
+  planar.Set("nodes", std::vector<std::string>{"p", "q"}).Set("section", std::string("col")).Set("planar", true);
+  const auto f = elementRegistry().Create("frames", planar, c);
   EXPECT_TRUE(dynamic_cast<const FrameElement&>(*f).options().planar);
   EXPECT_EQ(c.axial_force_, 0.0);  // no "axial_force": none
 }
 
 TEST(ElementRegistry, ErrorsNameTheFieldAndValue) {
   ParameterSet p = params();
-  p.set("nodes", std::vector<std::string>{"a", "zz"}).set("k", std::vector<double>{1, 2, 3, 4, 5, 6});
+  p.Set("nodes", std::vector<std::string>{"a", "zz"}).Set("k", std::vector<double>{1, 2, 3, 4, 5, 6});
   InputError e = createError("springs", p);
   EXPECT_EQ(e.field(), "/e/nodes/1");
   EXPECT_EQ(e.value(), "zz");
-  p.set("nodes", std::vector<std::string>{"a", "a"});
+  p.Set("nodes", std::vector<std::string>{"a", "a"});
   EXPECT_EQ(createError("springs", p).field(), "/e/nodes");  // two different nodes
-  p.set("nodes", std::vector<std::string>{"a", "b"}).set("k", std::vector<double>{1, 2, 3});
+  p.Set("nodes", std::vector<std::string>{"a", "b"}).Set("k", std::vector<double>{1, 2, 3});
   e = createError("springs", p);
   EXPECT_EQ(e.field(), "/e/k");
   EXPECT_NE(std::string(e.what()).find("an array of 6 finite numbers"), std::string::npos) << e.what();
-  p.set("k", std::vector<double>{1, 2, 3, 4, 5, -6});
+  p.Set("k", std::vector<double>{1, 2, 3, 4, 5, -6});
   EXPECT_EQ(createError("springs", p).field(), "/e/k");
-  p.set("k", std::vector<double>{1, 2, 3, 4, 5, 6}).set("stiffness", 5.0);
+  p.Set("k", std::vector<double>{1, 2, 3, 4, 5, 6}).Set("stiffness", 5.0);
   e = createError("springs", p);
   EXPECT_EQ(e.field(), "/e/stiffness");
   EXPECT_NE(std::string(e.what()).find("no such parameter"), std::string::npos) << e.what();
 
   ParameterSet f = params();
-  f.set("nodes", std::vector<std::string>{"a", "b"}).set("section", std::string("beam"));
+  f.Set("nodes", std::vector<std::string>{"a", "b"}).Set("section", std::string("beam"));
   e = createError("frames", f);
   EXPECT_EQ(e.field(), "/e/section");
   EXPECT_EQ(e.value(), "beam");
-  f.set("section", std::string("col")).set("vy", std::vector<double>{0, 0, 2});  // along the member
+  f.Set("section", std::string("col")).Set("vy", std::vector<double>{0, 0, 2});  // along the member
   EXPECT_EQ(createError("frames", f).field(), "/e/vy");
-  f.set("vy", std::vector<double>{1, 0, 0}).set("planar", true);  // 6-DOF nodes
+  f.Set("vy", std::vector<double>{1, 0, 0}).Set("planar", true);  // 6-DOF nodes
   EXPECT_EQ(createError("frames", f).field(), "/e/nodes");
 }
 
@@ -157,15 +157,15 @@ TEST(ElementRegistry, UnknownKindListsTheRegisteredOnes) {
 TEST(ElementRegistry, CallersRegisterTheirOwnKinds) {
   // A registry of its own: the process-wide one is shared with the scene-file tests.
   ElementRegistry r("element kind");
-  r.add("anchors", "a spring to a fixed node", [](Parameters& p, ElementContext& c) -> std::unique_ptr<Element> {
+  r.Add("anchors", "a spring to a fixed node", [](Parameters& p, ElementContext& c) -> std::unique_ptr<Element> {
     const ElementNode n = c.node(p.string("node"), p.field("node"));
     const ElementNode ground = c.node(p.string("ground"), p.field("ground"));
     return std::make_unique<ZeroLengthSpring>(n.id, ground.id, Vector::Constant(n.ndof, p.number("k")));
   });
   TestContext c;
   ParameterSet p = params();
-  p.set("node", std::string("b")).set("ground", std::string("a")).set("k", 7.0);
-  const auto e = r.create("anchors", p, c);
+  p.Set("node", std::string("b")).Set("ground", std::string("a")).Set("k", 7.0);
+  const auto e = r.Create("anchors", p, c);
   EXPECT_EQ(dynamic_cast<const ZeroLengthSpring&>(*e).springStiffness(), Vector::Constant(6, 7.0));
   EXPECT_EQ(r.names(), std::vector<std::string>{"anchors"});
 }

@@ -17,7 +17,7 @@ class ShearSpring final : public Element {
   ShearSpring(NodeId i, NodeId j, double k) : Element({i, j}, 3, "ShearSpring"), k_(k) {}
 
  private:
-  Matrix DoStiffness(const ElementGeometry&) const override {
+  Matrix doStiffness(const ElementGeometry&) const override {
     Matrix K = Matrix::Zero(6, 6);
     K(0, 0) = K(3, 3) = k_;
     K(0, 3) = K(3, 0) = -k_;
@@ -32,7 +32,7 @@ class BrokenElement final : public Element {
   BrokenElement() : Element({NodeId(0)}, 3, "Broken") {}
 
  private:
-  Matrix DoStiffness(const ElementGeometry&) const override { return Matrix::Zero(2, 2); }
+  Matrix doStiffness(const ElementGeometry&) const override { return Matrix::Zero(2, 2); }
 };
 
 const ElementGeometry kTwoPoints{{Vec3::Zero(), Vec3::Zero()}};

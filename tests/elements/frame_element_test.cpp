@@ -14,7 +14,7 @@ namespace abut::elements {
 namespace {
 
 using materials::ElasticSection;
-using materials::RectangularSection;
+using materials::rectangularSection;
 
 constexpr double kE = 3.0e7;
 constexpr double kG = kE / 2.4;
@@ -23,18 +23,18 @@ constexpr double kH = 4.0;
 // ulps; 1e-13 leaves a margin of ~500 eps.
 constexpr double kRel = 1e-13;
 
-ElementGeometry Column(double h = kH) { return ElementGeometry{{Vec3(0, 0, 0), Vec3(0, 0, h)}}; }
+ElementGeometry columnGeometry(double h = kH) { return ElementGeometry{{Vec3(0, 0, 0), Vec3(0, 0, h)}}; }
 
-FrameElement MakeColumn(const ElasticSection& s, const Vec3& vy, FrameElement::Options o = {}) {
+FrameElement makeColumn(const ElasticSection& s, const Vec3& vy, FrameElement::Options o = {}) {
   return FrameElement(NodeId(0), NodeId(1), s, vy, o);
 }
 
 // Tip flexibility of node j with node i fixed: (K_jj)^-1.
-Matrix TipFlexibility(const Matrix& K) { return K.bottomRightCorner(6, 6).inverse(); }
+Matrix tipFlexibility(const Matrix& K) { return K.bottomRightCorner(6, 6).inverse(); }
 
 TEST(FrameElement, CantileverTipFlexibilityIsLCubedOver3EI) {
-  const ElasticSection s = RectangularSection(0.6, 0.4, kE, kG);
-  const Matrix f = TipFlexibility(MakeColumn(s, Vec3::UnitX()).stiffness(Column()));
+  const ElasticSection s = rectangularSection(0.6, 0.4, kE, kG);
+  const Matrix f = tipFlexibility(makeColumn(s, Vec3::UnitX()).stiffness(columnGeometry()));
   // local y = +X: sway along X bends about local z (Iz).
   EXPECT_NEAR(f(0, 0), kH * kH * kH / (3 * kE * s.Iz), kRel * f(0, 0));
   EXPECT_NEAR(f(1, 1), kH * kH * kH / (3 * kE * s.Iy), kRel * f(1, 1));
@@ -43,8 +43,8 @@ TEST(FrameElement, CantileverTipFlexibilityIsLCubedOver3EI) {
 }
 
 TEST(FrameElement, FixedFixedSwayAxialAndTorsionalStiffness) {
-  const ElasticSection s = RectangularSection(0.6, 0.4, kE, kG);
-  const Matrix K = MakeColumn(s, Vec3::UnitX()).stiffness(Column());
+  const ElasticSection s = rectangularSection(0.6, 0.4, kE, kG);
+  const Matrix K = makeColumn(s, Vec3::UnitX()).stiffness(columnGeometry());
   // Top rotations fixed: the sway stiffness is the diagonal entry itself.
   const double kx = 12 * kE * s.Iz / (kH * kH * kH), ky = 12 * kE * s.Iy / (kH * kH * kH);
   EXPECT_NEAR(K(6, 6), kx, kRel * kx);
@@ -57,9 +57,9 @@ TEST(FrameElement, FixedFixedSwayAxialAndTorsionalStiffness) {
 TEST(FrameElement, StrongAxisSwapsWithOrientation) {
   // The scene's 40/60 column: 60 cm side along local y. 'Oriented X' (vy = X)
   // is stiff along X (I = 0.0072), 'oriented Y' (vy = Y) stiff along Y.
-  const ElasticSection s = RectangularSection(0.6, 0.4, kE, kG);
-  const Matrix Kx = MakeColumn(s, Vec3::UnitX()).stiffness(Column());
-  const Matrix Ky = MakeColumn(s, Vec3::UnitY()).stiffness(Column());
+  const ElasticSection s = rectangularSection(0.6, 0.4, kE, kG);
+  const Matrix Kx = makeColumn(s, Vec3::UnitX()).stiffness(columnGeometry());
+  const Matrix Ky = makeColumn(s, Vec3::UnitY()).stiffness(columnGeometry());
   const double strong = 12 * kE * 0.0072 / 64.0, weak = 12 * kE * 0.0032 / 64.0;
   EXPECT_NEAR(Kx(6, 6), strong, kRel * strong);
   EXPECT_NEAR(Kx(7, 7), weak, kRel * weak);
@@ -68,7 +68,7 @@ TEST(FrameElement, StrongAxisSwapsWithOrientation) {
 }
 
 TEST(FrameElement, RigidBodyMotionsAreStressFree) {
-  const ElasticSection s = RectangularSection(0.3, 0.8, kE, kG);
+  const ElasticSection s = rectangularSection(0.3, 0.8, kE, kG);
   const ElementGeometry g{{Vec3(1, 2, 3), Vec3(4, -1, 7)}};
   const FrameElement e(NodeId(0), NodeId(1), s, Vec3(0.3, 1.0, -0.2));
   const Matrix K = e.stiffness(g);
@@ -88,7 +88,7 @@ TEST(FrameElement, RigidBodyMotionsAreStressFree) {
 }
 
 TEST(FrameElement, MassReproducesRigidBodyInertia) {
-  const ElasticSection s = RectangularSection(0.3, 0.8, kE, kG);
+  const ElasticSection s = rectangularSection(0.3, 0.8, kE, kG);
   const double mbar = 0.6, L = 5.0;
   const ElementGeometry g{{Vec3(0, 0, 4), Vec3(L, 0, 4)}};
   for (FrameMass type : {FrameMass::kConsistent, FrameMass::kLumped}) {
@@ -117,9 +117,9 @@ TEST(FrameElement, MassReproducesRigidBodyInertia) {
 }
 
 TEST(FrameElement, GeometricStiffnessStringAndConsistent) {
-  const ElasticSection s = RectangularSection(0.3, 0.3, kE, kG);
+  const ElasticSection s = rectangularSection(0.3, 0.3, kE, kG);
   const double P = 190.0;  // compression
-  const Matrix Gs = MakeColumn(s, Vec3::UnitX()).geometricStiffness(Column(), -P);
+  const Matrix Gs = makeColumn(s, Vec3::UnitX()).geometricStiffness(columnGeometry(), -P);
   // String form: -P/h on the top's ux, uy; nothing on rotations or uz.
   EXPECT_NEAR(Gs(6, 6), -P / kH, kRel * P / kH);
   EXPECT_NEAR(Gs(7, 7), -P / kH, kRel * P / kH);
@@ -128,7 +128,7 @@ TEST(FrameElement, GeometricStiffnessStringAndConsistent) {
   EXPECT_EQ(Gs(8, 8), 0.0);
   FrameElement::Options o;
   o.geometric = FrameGeometricStiffness::kConsistent;
-  const Matrix Gc = MakeColumn(s, Vec3::UnitX(), o).geometricStiffness(Column(), -P);
+  const Matrix Gc = makeColumn(s, Vec3::UnitX(), o).geometricStiffness(columnGeometry(), -P);
   EXPECT_NEAR(Gc(6, 6), -6.0 * P / (5.0 * kH), kRel * P / kH);
   EXPECT_NEAR(Gc(10, 10), -2.0 * P * kH / 15.0, kRel * P * kH);
   // Both forms vanish for a rigid translation.
@@ -139,16 +139,16 @@ TEST(FrameElement, GeometricStiffnessStringAndConsistent) {
 }
 
 TEST(FrameElement, LocalEndForcesOfCantilever) {
-  const ElasticSection s = RectangularSection(0.3, 0.3, kE, kG);
-  const FrameElement e = MakeColumn(s, Vec3::UnitX());
-  const Matrix K = e.stiffness(Column());
+  const ElasticSection s = rectangularSection(0.3, 0.3, kE, kG);
+  const FrameElement e = makeColumn(s, Vec3::UnitX());
+  const Matrix K = e.stiffness(columnGeometry());
   // Tip load F along X at node j, base fixed.
   const double F = 10.0;
   Vector f = Vector::Zero(6);
   f(0) = F;
   Vector u = Vector::Zero(12);
   u.tail(6) = K.bottomRightCorner(6, 6).ldlt().solve(f);
-  const Vector fl = e.localEndForces(Column(), u);
+  const Vector fl = e.localEndForces(columnGeometry(), u);
   // Local y = +X: base shear -F along local y, base moment about local z = -F h
   // (end forces act on the element), tip shear F, tip moment 0.
   EXPECT_NEAR(fl(1), -F, 1e-12 * F);
@@ -158,16 +158,16 @@ TEST(FrameElement, LocalEndForcesOfCantilever) {
   // Axial force from an elongation d: N = EA d / L (tension positive).
   Vector ua = Vector::Zero(12);
   ua(8) = 1e-4;
-  EXPECT_NEAR(e.axialForce(Column(), ua), kE * s.A * 1e-4 / kH, kRel * kE * s.A * 1e-4 / kH);
+  EXPECT_NEAR(e.axialForce(columnGeometry(), ua), kE * s.A * 1e-4 / kH, kRel * kE * s.A * 1e-4 / kH);
 }
 
 TEST(FrameElement, PlanarIsTheInPlaneSubsetOf3D) {
-  const ElasticSection s = RectangularSection(0.3, 0.5, kE, kG);
+  const ElasticSection s = rectangularSection(0.3, 0.5, kE, kG);
   const ElementGeometry g{{Vec3(0, 0, 0), Vec3(3, 4, 0)}};
   FrameElement::Options o;
   o.mass_per_length = 0.4;
   o.geometric = FrameGeometricStiffness::kConsistent;
-  const auto planar = FrameElement::Planar(NodeId(0), NodeId(1), s, o);
+  const auto planar = FrameElement::planar(NodeId(0), NodeId(1), s, o);
   EXPECT_EQ(planar->dofsPerNode(), 3);
   const FrameElement three(NodeId(0), NodeId(1), s, Vec3::UnitZ().cross(Vec3(3, 4, 0).normalized()), o);
   const int idx[6] = {0, 1, 5, 6, 7, 11};
@@ -188,7 +188,7 @@ TEST(FrameElement, PlanarIsTheInPlaneSubsetOf3D) {
 }
 
 TEST(FrameElement, RejectsBadInput) {
-  const ElasticSection s = RectangularSection(0.3, 0.3, kE, kG);
+  const ElasticSection s = rectangularSection(0.3, 0.3, kE, kG);
   EXPECT_THROW(FrameElement(NodeId(0), NodeId(0), s, Vec3::UnitX()), InputError);
   FrameElement::Options o;
   o.mass_per_length = -1;
@@ -196,9 +196,9 @@ TEST(FrameElement, RejectsBadInput) {
   ElasticSection bad = s;
   bad.A = 0;
   EXPECT_THROW(FrameElement(NodeId(0), NodeId(1), bad, Vec3::UnitX()), InputError);
-  const FrameElement e = MakeColumn(s, Vec3::UnitX());
+  const FrameElement e = makeColumn(s, Vec3::UnitX());
   EXPECT_THROW((void)e.stiffness(ElementGeometry{{Vec3::Zero()}}), InputError);
-  EXPECT_THROW((void)e.endForces(Column(), Vector::Zero(6)), InputError);
+  EXPECT_THROW((void)e.endForces(columnGeometry(), Vector::Zero(6)), InputError);
 }
 
 }  // namespace

@@ -22,7 +22,7 @@ TEST(FrameTransformation, ColumnWithVyAlongX) {
 
 TEST(FrameTransformation, BeamAlongMinusXKeepsLocalZUp) {
   const Vec3 xi(0, 0, 4), xj(-5, 0, 4);
-  const FrameTransformation t(FrameTransformation::DefaultVy(xi, xj));
+  const FrameTransformation t(FrameTransformation::defaultVy(xi, xj));
   const Mat3 R = t.rotation(xi, xj);
   EXPECT_TRUE(R.row(0).isApprox(-Vec3::UnitX().transpose(), kTol));
   EXPECT_TRUE(R.row(1).isApprox(-Vec3::UnitY().transpose(), kTol));
@@ -42,8 +42,8 @@ TEST(FrameTransformation, OrthonormalRightHandedForSkewMember) {
 }
 
 TEST(FrameTransformation, DefaultVyOfVerticalMemberIsX) {
-  EXPECT_TRUE(FrameTransformation::DefaultVy({1, 1, 0}, {1, 1, 3}).isApprox(Vec3::UnitX()));
-  EXPECT_TRUE(FrameTransformation::DefaultVy({0, 0, 0}, {0, 2, 0}).isApprox(-Vec3::UnitX()));  // Z x Y = -X
+  EXPECT_TRUE(FrameTransformation::defaultVy({1, 1, 0}, {1, 1, 3}).isApprox(Vec3::UnitX()));
+  EXPECT_TRUE(FrameTransformation::defaultVy({0, 0, 0}, {0, 2, 0}).isApprox(-Vec3::UnitX()));  // Z x Y = -X
 }
 
 TEST(FrameTransformation, RejectsDegenerateInput) {

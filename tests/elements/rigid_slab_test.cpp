@@ -24,9 +24,9 @@ TEST(RigidSlab, ConstraintIsTheInPlaneRigidBodyMotion) {
 }
 
 TEST(RigidSlab, SlavedDofIndices) {
-  EXPECT_EQ(RigidSlab::SlavedDofs(6), (std::array<int, 3>{0, 1, 5}));
-  EXPECT_EQ(RigidSlab::SlavedDofs(3), (std::array<int, 3>{0, 1, 2}));
-  EXPECT_THROW((void)RigidSlab::SlavedDofs(4), InputError);
+  EXPECT_EQ(RigidSlab::slavedDofs(6), (std::array<int, 3>{0, 1, 5}));
+  EXPECT_EQ(RigidSlab::slavedDofs(3), (std::array<int, 3>{0, 1, 2}));
+  EXPECT_THROW((void)RigidSlab::slavedDofs(4), InputError);
 }
 
 TEST(RigidSlab, RejectsBadInput) {

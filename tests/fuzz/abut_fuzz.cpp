@@ -134,7 +134,7 @@ Outcome Execute(const std::vector<std::string>& args, const std::vector<std::str
     setrlimit(RLIMIT_AS, &mem);
     alarm(static_cast<unsigned>(settings.timeout_s));
     std::ostringstream o, e;
-    const int code = abut::cli::runMain(args, o, e);
+    const int code = abut::cli::RunMain(args, o, e);
     WriteText(err_file, e.str());
     std::_Exit(code);
   }
@@ -217,7 +217,7 @@ class JsonMutator {
   }
 
   // Every value's pointer (an iterative walk: the seeds are shallow anyway).
-  static std::vector<json::json_pointer> Pointers(const json& doc) {
+  static std::vector<json::json_pointer> allPointers(const json& doc) {
     std::vector<json::json_pointer> out{json::json_pointer()}, todo{json::json_pointer()};
     while (!todo.empty()) {
       const json::json_pointer p = todo.back();
@@ -239,7 +239,7 @@ class JsonMutator {
 
   // One mutation; true: truncate the text afterwards.
   bool Apply(json& doc) {
-    const auto pointers = Pointers(doc);
+    const auto pointers = allPointers(doc);
     const json::json_pointer p = Choose(pointers);
     json& v = doc[p];
     switch (Pick(12)) {

@@ -130,7 +130,7 @@ TEST(Accuracy, FreeVibrationThroughTheClassAgreesWithTheAmplificationMatrix) {
 
 TEST(Accuracy, GeneralizedAlphaReachesItsHighFrequencyRadius) {
   for (double rho : {0.0, 0.5, 0.9, 1.0}) {
-    const ParameterSet o = ParameterSet().set("rho_inf", rho);
+    const ParameterSet o = ParameterSet().Set("rho_inf", rho);
     // At W -> infinity the three roots coincide at -rho_inf (Chung & Hulbert's
     // design); a triple root perturbed by O(1/W^2) moves by O(W^(-2/3)), so from
     // dt/T = 1e2 to 1e4 the deviation shrinks by ~100^(-2/3) = 0.046 (held to < 0.1)

@@ -44,8 +44,8 @@ TEST(GeneralizedAlpha, BalanceAtTheAlphaPointsIncludesThePreviousContactForce) {
   std::vector<S> hist = {{ga.state().u[0], ga.state().v[0], ga.state().a[0], 1.0}};
   const double f_known[2] = {1.2, 0.8}, f_x[2] = {-3.0, 0.5};
   for (int n = 0; n < 2; ++n) {
-    const auto co = ga.Coefficients(dt);
-    const double u = (ga.EffectiveLoad(dt, Vector::Constant(1, f_known[n]))[0] + f_x[n]) / (co.a0 * m + co.a1 * c + k);
+    const auto co = ga.coefficients(dt);
+    const double u = (ga.effectiveLoad(dt, Vector::Constant(1, f_known[n]))[0] + f_x[n]) / (co.a0 * m + co.a1 * c + k);
     ga.Commit(dt, Vector::Constant(1, u), Vector::Constant(1, f_known[n] + f_x[n]));
     hist.push_back({ga.state().u[0], ga.state().v[0], ga.state().a[0], f_known[n] + f_x[n]});
   }

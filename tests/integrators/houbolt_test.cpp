@@ -30,23 +30,23 @@ TEST(Houbolt, StartUpAndRegularCoefficients) {
   const double tol = 64 * kEps;
   auto near = [&](double got, double want) { EXPECT_NEAR(got, want, tol * std::abs(want)); };
   // Step 1: Hermite-Taylor cubic (u0, v0, a0, u1): p'' = 6 u1/h^2 + ..., p' = 3 u1/h + ...
-  near(h.Coefficients(dt).a0, 6.0 / (dt * dt));
-  near(h.Coefficients(dt).a1, 3.0 / dt);
+  near(h.coefficients(dt).a0, 6.0 / (dt * dt));
+  near(h.coefficients(dt).a1, 3.0 / dt);
   h.Commit(dt, Vector::Ones(1), z);
   // Step 2: cubic through (u0, v0) at t0, u1, u2 (derived by hand in s = (t - t2)/h:
   // p = u2 + c1 s + c2 s^2 + c3 s^3 with the u2-weights c1 = 2, c2 = 5/4, c3 = 1/4).
-  near(h.Coefficients(dt).a0, 2.0 * 1.25 / (dt * dt));
-  near(h.Coefficients(dt).a1, 2.0 / dt);
+  near(h.coefficients(dt).a0, 2.0 * 1.25 / (dt * dt));
+  near(h.coefficients(dt).a1, 2.0 / dt);
   h.Commit(dt, Vector::Ones(1), z);
   // Regular: a0 = 2/dt^2, a1 = 11/(6 dt).
-  near(h.Coefficients(dt).a0, 2.0 / (dt * dt));
-  near(h.Coefficients(dt).a1, 11.0 / (6.0 * dt));
+  near(h.coefficients(dt).a0, 2.0 / (dt * dt));
+  near(h.coefficients(dt).a1, 11.0 / (6.0 * dt));
   // An unequal next step changes them (the cubic through the actual times): for
   // dt_new = dt/2 after steps of dt, the nodes are s = 0, -1, -3, -5 in units of
   // dt_new and the u_{n+1}-weight of p'' is 2 (sum of 1/(s_i s_j) over pairs of
   // {-1, -3, -5}) = 2 (1/3 + 1/5 + 1/15) = 6/5, of p' the sum of -1/s_i = 1 + 1/3 + 1/5.
-  near(h.Coefficients(dt / 2).a0, 1.2 / (0.25 * dt * dt));
-  near(h.Coefficients(dt / 2).a1, (1.0 + 1.0 / 3.0 + 0.2) / (0.5 * dt));
+  near(h.coefficients(dt / 2).a0, 1.2 / (0.25 * dt * dt));
+  near(h.coefficients(dt / 2).a1, (1.0 + 1.0 / 3.0 + 0.2) / (0.5 * dt));
   EXPECT_EQ(h.stepsTaken(), 2);
 }
 
@@ -151,10 +151,10 @@ TEST(Houbolt, StartUpDoesNotDominateTheErrorConstant) {
     b.SetHistory(hist, dt);
     Trajectory exact_start;
     for (std::size_t n = 2; n < steps.size(); ++n) {
-      const EffectiveCoefficients c = b.Coefficients(dt);
+      const EffectiveCoefficients c = b.coefficients(dt);
       const double k_hat = c.a0 + c.a1 * sys.C.coeff(0, 0) + sys.K.coeff(0, 0);
       const Vector fn = f(b.state().t + dt);
-      b.Commit(dt, b.EffectiveLoad(dt, fn) / k_hat, fn);
+      b.Commit(dt, b.effectiveLoad(dt, fn) / k_hat, fn);
       exact_start.t.push_back(b.state().t);
       exact_start.u.push_back(b.state().u);
     }

@@ -10,7 +10,7 @@ namespace {
 
 TEST(IntegratorFactory, BuildsEveryListedName) {
   for (const auto& name : integratorNames()) EXPECT_EQ(makeIntegrator(name)->name(), name);
-  auto g = makeIntegrator("generalized-alpha", ParameterSet().set("rho_inf", 0.3));
+  auto g = makeIntegrator("generalized-alpha", ParameterSet().Set("rho_inf", 0.3));
   EXPECT_DOUBLE_EQ(dynamic_cast<GeneralizedAlpha&>(*g).options().rho_inf, 0.3);
 }
 

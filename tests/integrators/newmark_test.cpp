@@ -20,8 +20,8 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 TEST(Newmark, OptionsAndNames) {
   EXPECT_EQ(Newmark().name(), "newmark");
-  EXPECT_EQ(Newmark(Newmark::Options::LinearAcceleration()).name(), "newmark-linear");
-  EXPECT_DOUBLE_EQ(Newmark::Options::LinearAcceleration().beta, 1.0 / 6.0);
+  EXPECT_EQ(Newmark(Newmark::Options::linearAcceleration()).name(), "newmark-linear");
+  EXPECT_DOUBLE_EQ(Newmark::Options::linearAcceleration().beta, 1.0 / 6.0);
   EXPECT_THROW(Newmark(Newmark::Options{0.0, 0.5}), InputError);
   EXPECT_THROW(Newmark(Newmark::Options{0.25, 0.4}), InputError);
   EXPECT_THROW(Newmark(Newmark::Options{0.6, 0.5}), InputError);
@@ -37,8 +37,8 @@ TEST(Newmark, OneStepByHand) {
   const double a1 = (1.5 - 0.3 * v_pred - 50.0 * u_pred) / (2.0 + 0.3 * g * dt + 50.0 * b * dt * dt);
   Newmark nm;
   nm.Start(sys.view(), 0.0, Vector::Constant(1, u0), Vector::Constant(1, v0), Vector::Constant(1, 1.0));
-  const auto c = nm.Coefficients(dt);
-  const double u1 = nm.EffectiveLoad(dt, Vector::Constant(1, 1.5))[0] / (c.a0 * 2.0 + c.a1 * 0.3 + 50.0);
+  const auto c = nm.coefficients(dt);
+  const double u1 = nm.effectiveLoad(dt, Vector::Constant(1, 1.5))[0] / (c.a0 * 2.0 + c.a1 * 0.3 + 50.0);
   nm.Commit(dt, Vector::Constant(1, u1), Vector::Constant(1, 1.5));
   // Same algebra in another order: round-off of the largest term a0 u ~ 1600 * 0.1.
   EXPECT_NEAR(nm.state().u[0], u_pred + b * dt * dt * a1, 1e3 * kEps);
@@ -68,9 +68,9 @@ TEST(Newmark, OneStepByHandWithSymmetricAndNonSymmetricDamping) {
     const Vector a1 = (m + g * dt * c + b * dt * dt * k).lu().solve(f1 - c * v_pred - k * u_pred);
     Newmark nm;
     nm.Start(sys.view(), 0.0, u0, v0, f0);
-    const auto co = nm.Coefficients(dt);
+    const auto co = nm.coefficients(dt);
     const Matrix khat = co.a0 * m + co.a1 * c + k;
-    nm.Commit(dt, khat.lu().solve(nm.EffectiveLoad(dt, f1)), f1);
+    nm.Commit(dt, khat.lu().solve(nm.effectiveLoad(dt, f1)), f1);
     const Vector u1 = u_pred + b * dt * dt * a1;
     EXPECT_LE((nm.state().u - u1).lpNorm<Eigen::Infinity>(), 1e3 * kEps) << "gyro " << gyro;
     EXPECT_LE((nm.state().a - a1).lpNorm<Eigen::Infinity>(), 1e3 * kEps / (dt * dt)) << "gyro " << gyro;
@@ -99,12 +99,12 @@ TEST(Newmark, AverageAccelerationConservesEnergyOnAThreeDofSystem) {
   nm.Start(sys.view(), 0.0, u0, v0, Vector::Zero(3));
   auto energy = [&] { return 0.5 * nm.state().v.dot(m * nm.state().v) + 0.5 * nm.state().u.dot(k * nm.state().u); };
   const double e0 = energy(), dt = 1.0;  // T_min ~ 0.2 s
-  const auto c = nm.Coefficients(dt);
+  const auto c = nm.coefficients(dt);
   const Eigen::LDLT<Matrix> khat(c.a0 * m + k);
   const int n_steps = kLongRun;  // 1e5 (1e4 under sanitizers)
   double drift = 0.0;
   for (int n = 0; n < n_steps; ++n) {
-    nm.Commit(dt, khat.solve(nm.EffectiveLoad(dt, Vector::Zero(3))), Vector::Zero(3));
+    nm.Commit(dt, khat.solve(nm.effectiveLoad(dt, Vector::Zero(3))), Vector::Zero(3));
     drift = std::max(drift, std::abs(energy() - e0) / e0);
   }
   EXPECT_LE(drift, 10.0 * n_steps * kEps);

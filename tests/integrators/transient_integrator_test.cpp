@@ -36,12 +36,12 @@ class BackwardEuler final : public TransientIntegrator {
 
  private:
   void DoStart(const Vector&) override {}
-  EffectiveCoefficients DoCoefficients(double dt) const override { return {1.0 / (dt * dt), 1.0 / dt}; }
-  Vector DoEffectiveLoad(double dt, const Vector& f) const override {
+  EffectiveCoefficients doCoefficients(double dt) const override { return {1.0 / (dt * dt), 1.0 / dt}; }
+  Vector doEffectiveLoad(double dt, const Vector& f) const override {
     const Vector& u = state_.u;
     const Vector& v = state_.v;
     const Vector mv = *system().M * Vector((u + dt * v) / (dt * dt));
-    return f + mv + DampingTimes(u / dt);
+    return f + mv + dampingTimes(u / dt);
   }
   void DoCommit(double dt, const Vector& u, const Vector&) override {
     const Vector v = (u - state_.u) / dt;
@@ -49,9 +49,9 @@ class BackwardEuler final : public TransientIntegrator {
     state_.v = v;
     state_.u = u;
   }
-  Vector DoVelocityAt(double dt, const Vector& u) const override { return (u - state_.u) / dt; }
-  int DoHistorySize() const override { return 2; }
-  Matrix DoHistory() const override {
+  Vector doVelocityAt(double dt, const Vector& u) const override { return (u - state_.u) / dt; }
+  int doHistorySize() const override { return 2; }
+  Matrix doHistory() const override {
     Matrix h(state_.u.size(), 2);
     h << state_.u, state_.v;
     return h;

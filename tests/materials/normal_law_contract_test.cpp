@@ -70,8 +70,8 @@ class BrokenLaw final : public NormalLaw {
   }
 
  private:
-  const PiecewiseLinearForm& DoPiecewise() const override { return form_; }
-  bool DoBroken(bool trial) const override { return trial ? trial_broken_ : broken_; }
+  const PiecewiseLinearForm& doPiecewise() const override { return form_; }
+  bool doBroken(bool trial) const override { return trial ? trial_broken_ : broken_; }
   void DoSetTrialPenetration(double d) override {
     const bool past = d > kBreak || (fault_ == Fault::kBreaksWhenOpen && d < -1e-4);  // "separation breaks it"
     trial_broken_ = broken_ || past;

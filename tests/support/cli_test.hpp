@@ -1,33 +1,21 @@
 #pragma once
 // CliTest: a GoogleTest fixture for tests that drive the `abut` commands in-process
-// (runMain of apps/cli/command.hpp): a fresh temporary folder per test, removed
-// afterwards, and Run() returning the exit code and both streams.
+// (RunMain of apps/cli/command.hpp): a fresh temporary folder per test, root_
+// (tests/support/temp_folder.hpp), and Run() returning the exit code and both streams.
 #include <gtest/gtest.h>
-#include <unistd.h>
-
 #include <filesystem>
-#include <fmt/format.h>
 #include <sstream>
 #include <string>
 
 #include "apps/cli/command.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace abut::cli::testing {
 
 class CliTest : public ::testing::Test {
  protected:
   // `prefix` names the test's folders under the system's temporary directory.
-  explicit CliTest(std::string prefix) : prefix_(std::move(prefix)) {}
-
-  void SetUp() override {
-    static int counter = 0;
-    root_ = std::filesystem::temp_directory_path() / fmt::format("{}-{}-{}", prefix_, ::getpid(), counter++);
-    std::filesystem::create_directories(root_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    std::filesystem::remove_all(root_, ec);
-  }
+  explicit CliTest(const std::string& prefix) : folder_(prefix) {}
 
   struct Outcome {
     int code;
@@ -35,14 +23,15 @@ class CliTest : public ::testing::Test {
   };
   static Outcome Run(const Args& args) {
     std::ostringstream out, err;
-    const int code = runMain(args, out, err);
+    const int code = RunMain(args, out, err);
     return {code, out.str(), err.str()};
   }
 
-  std::filesystem::path root_;
-
  private:
-  std::string prefix_;
+  abut::testing::TempFolder folder_;
+
+ protected:
+  const std::filesystem::path root_ = folder_.path();
 };
 
 }  // namespace abut::cli::testing

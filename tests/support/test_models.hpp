@@ -45,7 +45,7 @@ inline Storey AddStorey(Domain& d, StructureId s, const std::vector<ColumnAt>& c
     const NodeId top = d.AddNode(s, {c.x, c.y, z0 + kH});
     if (fix_top_rotations) d.Fix(top, {Dof::kRx, Dof::kRy});
     st.columns.push_back(
-        d.Emplace<elements::FrameElement>(base, top, materials::RectangularSection(c.dy, c.dz, kE, kG), c.vy));
+        d.Emplace<elements::FrameElement>(base, top, materials::rectangularSection(c.dy, c.dz, kE, kG), c.vy));
     st.tops.push_back(top);
   }
   st.slab = d.AddRigidSlab(s, {xc, yc, z0 + kH}, st.tops, mass, polar);
@@ -54,7 +54,7 @@ inline Storey AddStorey(Domain& d, StructureId s, const std::vector<ColumnAt>& c
 
 // Sway stiffness of a fixed-fixed column (rotations fixed at both ends) along
 // local y (bending about local z, Iz = dz dy^3 / 12) and along local z.
-inline double SwayY(const ColumnAt& c) { return 12 * kE * (c.dz * c.dy * c.dy * c.dy / 12) / (kH * kH * kH); }
-inline double SwayZ(const ColumnAt& c) { return 12 * kE * (c.dy * c.dz * c.dz * c.dz / 12) / (kH * kH * kH); }
+inline double swayY(const ColumnAt& c) { return 12 * kE * (c.dz * c.dy * c.dy * c.dy / 12) / (kH * kH * kH); }
+inline double swayZ(const ColumnAt& c) { return 12 * kE * (c.dy * c.dz * c.dz * c.dz / 12) / (kH * kH * kH); }
 
 }  // namespace abut::testing

@@ -43,7 +43,7 @@ struct TwoOscillators {
   ExactPoundingResult exact(double duration = 5.0) const {
     ExactPoundingOptions o;
     o.duration = duration;
-    return ExactPoundingSolver::DecayingSine(Md, Cd, Kd, iota, {{bN, gap, kc}}).Solve(o);
+    return ExactPoundingSolver::decayingSine(Md, Cd, Kd, iota, {{bN, gap, kc}}).Solve(o);
   }
 };
 

@@ -30,7 +30,7 @@ struct RunResult {
 
 RunResult run(const PoundingScene& s, const std::string& integrator, double dt, StepControl control) {
   contact::Interface iface("AB", 2);
-  iface.addPair("p", s.bN, s.gap, std::make_unique<materials::LinearElasticLaw>(s.kc));
+  iface.AddPair("p", s.bN, s.gap, std::make_unique<materials::LinearElasticLaw>(s.kc));
   const auto solver = contact::makeLcpSolver("lemke");
   ContactCoupling coupling(iface, *solver);
   const SparseMatrix B = iface.B();
@@ -41,8 +41,8 @@ RunResult run(const PoundingScene& s, const std::string& integrator, double dt, 
   Vector ea(2), eb(2);
   ea << 1, 0;
   eb << 0, 1;
-  EnvelopeRecorder env({ResponseQuantity::Linear("uA", "m", ea), ResponseQuantity::Linear("uB", "m", eb),
-                        ResponseQuantity::InterfaceForce("N", 0)});
+  EnvelopeRecorder env({ResponseQuantity::linear("uA", "m", ea), ResponseQuantity::linear("uB", "m", eb),
+                        ResponseQuantity::interfaceForce("N", 0)});
   const auto stats = analysis.Run(env);
   return {env["uA"].peak, env["uB"].peak, env["N"].peak, env["N"].time, stats};
 }
@@ -75,7 +75,7 @@ struct FirstImpact final : Recorder {
 
 double firstImpact(const PoundingScene& s, double dt, StepControl control) {
   contact::Interface iface("AB", 2);
-  iface.addPair("p", s.bN, s.gap, std::make_unique<materials::LinearElasticLaw>(s.kc));
+  iface.AddPair("p", s.bN, s.gap, std::make_unique<materials::LinearElasticLaw>(s.kc));
   const auto solver = contact::makeLcpSolver("lemke");
   ContactCoupling coupling(iface, *solver);
   const SparseMatrix B = iface.B();
@@ -130,7 +130,7 @@ TEST(ContactCoupling, ComplianceIdHoldsForOneSolveOnly) {
     for (int j = 0; j < 2; ++j) {
       Vector bN = Vector::Zero(3);
       bN[j] = 1.0, bN[j + 1] = -1.0;
-      iface.addPair(fmt::format("p{}", j), bN, 0.0, std::make_unique<materials::LinearElasticLaw>(1e3));
+      iface.AddPair(fmt::format("p{}", j), bN, 0.0, std::make_unique<materials::LinearElasticLaw>(1e3));
     }
   };
   Matrix W1(2, 2), W2(2, 2);
@@ -175,7 +175,7 @@ TEST(ContactCoupling, RevertInComponentModeLeavesTheCommittedState) {
       materials::CoulombFriction::Options fo;
       fo.f = 0.3;
       fo.k_t = 1e3;
-      iface.addPair(fmt::format("p{}", j), bN, bT, 0.0, std::make_unique<materials::LinearElasticLaw>(1e3),
+      iface.AddPair(fmt::format("p{}", j), bN, bT, 0.0, std::make_unique<materials::LinearElasticLaw>(1e3),
                     std::make_unique<materials::CoulombFriction>(fo));
     }
   };

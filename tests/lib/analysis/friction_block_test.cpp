@@ -71,7 +71,7 @@ BlockRun run(double a0, double dt, double f = kF, StepControl control = StepCont
   fo.f = f;
   fo.k_t = k_t;
   // Pre-compressed by the weight: at u = 0 the pair carries m g (static equilibrium).
-  iface.addPair("base", bN, bT, -kMass * kG / kStiff, std::make_unique<materials::LinearElasticLaw>(kStiff),
+  iface.AddPair("base", bN, bT, -kMass * kG / kStiff, std::make_unique<materials::LinearElasticLaw>(kStiff),
                 std::make_unique<materials::CoulombFriction>(fo));
   const auto solver = contact::makeLcpSolver("lemke");
   ContactCoupling coupling(iface, *solver);

@@ -33,11 +33,11 @@ struct Coupling {
     Vector bn1 = Vector::Zero(6), bn2 = Vector::Zero(6);
     Matrix bt1 = Matrix::Zero(6, 1);
     bn1[0] = 1, bn1[3] = -1, bt1(1, 0) = 1, bt1(4, 0) = -1, bn2[2] = 1, bn2[5] = -1;
-    owned->iface.addPair("crush", bn1, bt1, 0.002,
+    owned->iface.AddPair("crush", bn1, bt1, 0.002,
                          materials::PiecewiseLinearLaw::crushing(1125.0, 0.0006, 0.003, {.fracture_memory = true}).clone(),
                          std::make_unique<materials::CoulombFriction>(
                              materials::CoulombFriction::Options{.f = 0.4, .k_t = 1.875e6}));
-    owned->iface.addPair("lin", bn2, 0.001, std::make_unique<materials::LinearElasticLaw>(2e6));
+    owned->iface.AddPair("lin", bn2, 0.001, std::make_unique<materials::LinearElasticLaw>(2e6));
     const SparseMatrix B = owned->iface.B();
     const Vector k_hat = (Vector(6) << 4e6, 5e6, 6e6, 3e6, 7e6, 8e6).finished();
     const SparseMatrix W = (B.transpose() * k_hat.cwiseInverse().asDiagonal() * B).pruned();

@@ -31,10 +31,10 @@ double maxError(const std::string& integrator, double dt) {
                              *integ, {.dt = dt, .duration = 2.0});
   Vector row(2);
   row << 1.0, 0.0;
-  HistoryRecorder history({ResponseQuantity::Linear("uA", "m", row)}, 0.0);
+  HistoryRecorder history({ResponseQuantity::linear("uA", "m", row)}, 0.0);
   (void)analysis.Run(history);
-  const auto exact = ExactPoundingSolver::DecayingSine(o.Md, o.Cd, o.Kd, Vector::Ones(2), {})
-                         .StatesAt(history.times(), ExactPoundingOptions{.duration = 2.0});
+  const auto exact = ExactPoundingSolver::decayingSine(o.Md, o.Cd, o.Kd, Vector::Ones(2), {})
+                         .statesAt(history.times(), ExactPoundingOptions{.duration = 2.0});
   double err = 0.0;
   for (std::size_t k = 0; k < exact.size(); ++k) err = std::max(err, std::abs(history.rows()[k][0] - exact[k](0)));
   return err;
@@ -67,11 +67,11 @@ TEST(TransientAnalysis, EnvelopeSeesPeakAndTime) {
                              {.dt = 0.0005, .duration = 5.0});
   Vector row(2);
   row << 0.0, 1.0;
-  EnvelopeRecorder env({ResponseQuantity::Linear("uB", "m", row)});
+  EnvelopeRecorder env({ResponseQuantity::linear("uB", "m", row)});
   const auto stats = analysis.Run(env);
   EXPECT_EQ(stats.steps, 10000);
   EXPECT_EQ(stats.factorizations, 1);  // constant dt: one factorization
-  const auto exact = ExactPoundingSolver::DecayingSine(o.Md, o.Cd, o.Kd, Vector::Ones(2), {}).Solve({});
+  const auto exact = ExactPoundingSolver::decayingSine(o.Md, o.Cd, o.Kd, Vector::Ones(2), {}).Solve({});
   // Newmark's error at dt/T = 0.0011 is ~(omega dt)^2/12 ~ 4e-5 relative: allow 1e-3.
   EXPECT_NEAR(env["uB"].peak, exact.peak_abs_u(1), 1e-3 * exact.peak_abs_u(1));
   EXPECT_NEAR(env["uB"].time, exact.peak_abs_u_time(1), 2 * 0.0005);

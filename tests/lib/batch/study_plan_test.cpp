@@ -12,6 +12,7 @@
 
 #include "lib/batch/study_rows.hpp"
 #include "lib/core/errors.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace abut {
 namespace {
@@ -20,18 +21,18 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 Study WriteStudy(const json& axes, const std::string& name, const json& set = json::object()) {
-  const fs::path path = fs::temp_directory_path() / fmt::format("abut-study-plan-{}-{}.json", ::getpid(), name);
+  const abut::testing::TempFolder dir("abut-study-plan-test");
+  const fs::path path = dir / (name + ".json");
   std::ofstream(path) << json{{"format", "abut-study-1"},
                               {"scene", fs::path(ABUT_SOURCE_DIR) / "scenes" / "two-oscillators.json"},
                               {"set", set},
                               {"axes", axes}}
                              .dump();
   Study s = ReadStudyFile(path.string());
-  fs::remove(path);
   return s;
 }
 
-std::vector<std::string> Names(const StudyPlan& plan) {
+std::vector<std::string> taskNames(const StudyPlan& plan) {
   std::vector<std::string> names;
   for (const auto& c : plan.columns) names.push_back(c.name);
   return names;
@@ -47,7 +48,7 @@ TEST(StudyPlan, ColumnsAreAxesStatusTimesThenPeaksWithTheirKinds) {
                                              "A.Hx", "A.Hy", "A.Mz", "A.Ux", "A.Uy", "A.Rz",
                                              "B.Hx", "B.Hy", "B.Mz", "B.Ux", "B.Uy", "B.Rz",
                                              "AB.N", "AB.T", "AB.penetration", "AB.impacts", "AB.contact_time"};
-  EXPECT_EQ(Names(plan), expected);
+  EXPECT_EQ(taskNames(plan), expected);
   EXPECT_EQ(plan.first_peak, 7u);
   EXPECT_EQ(plan.columns[0].kind, StudyColumn::Kind::kReal);
   EXPECT_EQ(plan.columns[1].kind, StudyColumn::Kind::kText);
@@ -65,7 +66,7 @@ TEST(StudyPlan, PeakColumnsAreTheUnionOverTheTasks) {
   second["name"] = "AB2", second["pairs"][0]["name"] = "AB2";
   third["name"] = "AB3", third["pairs"][0]["name"] = "AB3";
   const json set = {{"/interfaces", {base, second}}};
-  const auto names = Names(PlanStudy(
+  const auto names = taskNames(PlanStudy(
       WriteStudy({{{"name", "second"}, {"pointer", "/interfaces/1"}, {"values", {second, third}}}}, "union", set), 1));
   for (const char* pair : {"AB.N", "AB2.N", "AB3.N"}) EXPECT_EQ(std::count(names.begin(), names.end(), pair), 1) << pair;
   EXPECT_LT(std::find(names.begin(), names.end(), "AB2.N"), std::find(names.begin(), names.end(), "AB3.N"));

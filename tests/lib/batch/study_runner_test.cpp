@@ -18,6 +18,7 @@
 #include "lib/io/study_merge.hpp"
 #include "lib/studies/run_peaks.hpp"
 #include "tests/support/study_results.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace abut {
 namespace {
@@ -27,15 +28,8 @@ using nlohmann::json;
 
 class StudyRunnerTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    static int counter = 0;
-    root_ = fs::temp_directory_path() / fmt::format("abut-study-runner-test-{}-{}", ::getpid(), counter++);
-    fs::create_directories(root_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(root_, ec);
-  }
+  abut::testing::TempFolder folder_{"abut-study-runner-test"};
+  const fs::path root_ = folder_.path();
   // Two oscillators for half a second: 2 gaps x 3 contact stiffnesses (a gap of
   // 1 mm pounds, 50 mm does not) and, with `failing`, a divergence limit that stops
   // the second half of the runs.
@@ -57,7 +51,6 @@ class StudyRunnerTest : public ::testing::Test {
     return RunStudy(study, dir, {.jobs = jobs, .shard = shard, .shards = shards}, log);
   }
   static std::vector<StudyRow> Timeless(const fs::path& db) { return abut::testing::timelessRows(db); }
-  fs::path root_;
 };
 
 TEST_F(StudyRunnerTest, RowsHoldThePeaksOfTheSingleRunBitForBit) {

@@ -2,6 +2,7 @@
 // prepared structures, and that tasks of one structural variant do share their
 // structural document, so that reusing their prepared structures is sound.
 #include "lib/batch/study_task.hpp"
+#include "tests/support/temp_folder.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -28,8 +29,7 @@ TEST(StudyTask, PointersThatTouchTheStructures) {
 }
 
 TEST(StudyTask, TasksOfOneVariantShareTheirStructuralDocument) {
-  const fs::path dir = fs::temp_directory_path() / fmt::format("abut-study-task-test-{}", ::getpid());
-  fs::create_directories(dir);
+  const abut::testing::TempFolder dir("abut-study-task-test");
   const json study = {
       {"format", "abut-study-1"},
       {"scene", fs::path(ABUT_SOURCE_DIR) / "scenes" / "liolios-two-buildings.json"},
@@ -53,7 +53,6 @@ TEST(StudyTask, TasksOfOneVariantShareTheirStructuralDocument) {
   for (std::int64_t t = 0; t < 8; ++t) EXPECT_TRUE(runner.Run(t).ok);
   EXPECT_EQ(runner.preparations(), 2u);
   EXPECT_EQ(runner.reuses(), 6u);
-  fs::remove_all(dir);
 }
 
 }  // namespace

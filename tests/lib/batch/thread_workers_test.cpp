@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "lib/core/interrupt.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace abut {
 namespace {
@@ -21,7 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 
 Study OscillatorStudy() {
-  const fs::path path = fs::temp_directory_path() / fmt::format("abut-thread-workers-{}.json", ::getpid());
+  const abut::testing::TempFolder dir("abut-thread-workers-test");
+  const fs::path path = dir / "study.json";
   std::ofstream(path) << nlohmann::json{
       {"format", "abut-study-1"},
       {"scene", fs::path(ABUT_SOURCE_DIR) / "scenes" / "two-oscillators.json"},
@@ -29,7 +31,6 @@ Study OscillatorStudy() {
       {"axes", {{{"name", "gap"}, {"pointer", "/interfaces/*/pairs/*/gap"}, {"values", {0.0, 0.001, 0.002, 0.003, 0.004, 0.005, 0.006, 0.007}}}}}}
                              .dump();
   Study s = ReadStudyFile(path.string());
-  fs::remove(path);
   return s;
 }
 

@@ -45,17 +45,17 @@ class BrokenMotion final : public GroundMotion {
   explicit BrokenMotion(Fault f) : GroundMotion("broken"), fault_(f) {}
 
  private:
-  double DoAcceleration(double t) const override {
+  double doAcceleration(double t) const override {
     if (t < 0.0) return fault_ == Fault::kMovesBeforeTheStart ? 1e-3 : 0.0;
     if (t > 2.0 && fault_ != Fault::kBeyondTheRecord) return 0.0;
     return -std::sin(t);
   }
-  std::optional<double> DoVelocity(double t) const override {
+  std::optional<double> doVelocity(double t) const override {
     if (t < 0.0) return 0.0;
     return fault_ == Fault::kWrongVelocity ? -std::cos(t) : std::cos(t);
   }
-  std::optional<double> DoDisplacement(double t) const override { return t < 0.0 ? 0.0 : std::sin(t); }
-  double DoDuration() const override { return 2.0; }
+  std::optional<double> doDisplacement(double t) const override { return t < 0.0 ? 0.0 : std::sin(t); }
+  double doDuration() const override { return 2.0; }
   Fault fault_;
 };
 using Fault = BrokenMotion::Fault;

@@ -17,6 +17,7 @@
 #include "lib/ground/ground_motion_analytic_decaying_sine.hpp"
 #include "lib/ground/ground_motion_tabulated_acceleration.hpp"
 #include "lib/io/ground_motion_io.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace abut {
 namespace {
@@ -104,7 +105,7 @@ TEST(ReadAt2, AllSharedRecordsRoundTrip) {
   for (const auto& f : facts) {
     AccelerationFileOptions o;
     o.leading_zero = f.file == "elCentro.AT2";
-    const auto m = readAt2(kDir + f.file, o);
+    const auto m = ReadAt2(kDir + f.file, o);
     const std::size_t n = f.npts + (o.leading_zero ? 1 : 0);
     ASSERT_EQ(m->size(), n) << f.file;
     EXPECT_EQ(m->dt(), f.dt) << f.file;
@@ -123,7 +124,7 @@ TEST(ReadAt2, AllSharedRecordsRoundTrip) {
   // elCentro starts 0, 0.00630, 0.00364 (README: the Chopra table).
   AccelerationFileOptions o;
   o.leading_zero = true;
-  const auto el = readAt2(kDir + "elCentro.AT2", o);
+  const auto el = ReadAt2(kDir + "elCentro.AT2", o);
   EXPECT_EQ(el->values()[0], 0.0);
   EXPECT_EQ(el->values()[1], 0.0063);
   EXPECT_EQ(el->values()[2], 0.00364);
@@ -131,16 +132,15 @@ TEST(ReadAt2, AllSharedRecordsRoundTrip) {
 
 class MalformedFile : public ::testing::Test {
  protected:
-  std::string write(const std::string& name, const std::string& text) {
-    const auto dir = std::filesystem::temp_directory_path() / "abut_ground_motion_test";
-    std::filesystem::create_directories(dir);
-    const auto path = (dir / name).string();
+  abut::testing::TempFolder dir_{"abut-ground-motion-test"};
+  std::string Write(const std::string& name, const std::string& text) {
+    const auto path = (dir_ / name).string();
     std::ofstream(path, std::ios::binary) << text;
     return path;
   }
   // Expects InputError whose message names the file and "line N".
   template <class F>
-  void expectError(F&& f, const std::string& path, int line, const std::string& fragment) {
+  void ExpectError(F&& f, const std::string& path, int line, const std::string& fragment) {
     try {
       f();
       ADD_FAILURE() << "no error for " << path;
@@ -155,45 +155,45 @@ class MalformedFile : public ::testing::Test {
 };
 
 TEST_F(MalformedFile, TruncatedNonNumericAndWrongNpts) {
-  const auto ok = write("ok.at2", head + "NPTS=    6, DT=   .0100 SEC\r\n .1E-01 .2E-01 -.3E-01\r\n .4 .5 .6\r\n");
-  EXPECT_EQ(readAt2(ok)->size(), 6u);
-  EXPECT_DOUBLE_EQ(readAt2(ok)->values()[2], -0.03);
-  const auto truncated = write("truncated.at2", head + "NPTS=    6, DT=   .0100 SEC\r\n .1 .2 .3\r\n .4 .5\r\n");
-  expectError([&] { (void)readAt2(truncated); }, truncated, 6, "truncated: 5 values read, NPTS = 6");
-  const auto nonnum = write("nonnumeric.at2", head + "NPTS=    6, DT=   .0100 SEC\r\n .1 .2 .3\r\n .4 x.5 .6\r\n");
-  expectError([&] { (void)readAt2(nonnum); }, nonnum, 6, "non-numeric value 'x.5'");
-  const auto toomany = write("toomany.at2", head + "NPTS=    4, DT=   .0100 SEC\r\n .1 .2 .3\r\n .4 .5 .6\r\n");
-  expectError([&] { (void)readAt2(toomany); }, toomany, 6, "more values than NPTS = 4");
-  const auto badhead = write("nohead.at2", head + "N = 6 DT .01\r\n .1 .2 .3\r\n");
+  const auto ok = Write("ok.at2", head + "NPTS=    6, DT=   .0100 SEC\r\n .1E-01 .2E-01 -.3E-01\r\n .4 .5 .6\r\n");
+  EXPECT_EQ(ReadAt2(ok)->size(), 6u);
+  EXPECT_DOUBLE_EQ(ReadAt2(ok)->values()[2], -0.03);
+  const auto truncated = Write("truncated.at2", head + "NPTS=    6, DT=   .0100 SEC\r\n .1 .2 .3\r\n .4 .5\r\n");
+  ExpectError([&] { (void)ReadAt2(truncated); }, truncated, 6, "truncated: 5 values read, NPTS = 6");
+  const auto nonnum = Write("nonnumeric.at2", head + "NPTS=    6, DT=   .0100 SEC\r\n .1 .2 .3\r\n .4 x.5 .6\r\n");
+  ExpectError([&] { (void)ReadAt2(nonnum); }, nonnum, 6, "non-numeric value 'x.5'");
+  const auto toomany = Write("toomany.at2", head + "NPTS=    4, DT=   .0100 SEC\r\n .1 .2 .3\r\n .4 .5 .6\r\n");
+  ExpectError([&] { (void)ReadAt2(toomany); }, toomany, 6, "more values than NPTS = 4");
+  const auto badhead = Write("nohead.at2", head + "N = 6 DT .01\r\n .1 .2 .3\r\n");
   try {
-    (void)readAt2(badhead);
+    (void)ReadAt2(badhead);
     ADD_FAILURE();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("NPTS"), std::string::npos) << e.what();
   }
-  const auto zero_dt = write("zerodt.at2", head + "NPTS=    3, DT=   0.0 SEC\r\n .1 .2 .3\r\n");
-  expectError([&] { (void)readAt2(zero_dt); }, zero_dt, 4, "DT");
-  EXPECT_THROW((void)readAt2("/nonexistent/file.at2"), InputError);
+  const auto zero_dt = Write("zerodt.at2", head + "NPTS=    3, DT=   0.0 SEC\r\n .1 .2 .3\r\n");
+  ExpectError([&] { (void)ReadAt2(zero_dt); }, zero_dt, 4, "DT");
+  EXPECT_THROW((void)ReadAt2("/nonexistent/file.at2"), InputError);
 }
 
 TEST_F(MalformedFile, PlainFiles) {
-  const auto one = write("one.txt", "# a comment\n0.1\n0.2\n\n-0.3\n");
+  const auto one = Write("one.txt", "# a comment\n0.1\n0.2\n\n-0.3\n");
   PlainFileOptions o;
   o.dt = 0.02;
-  const auto m = readPlainMotion(one, o);
+  const auto m = ReadPlainMotion(one, o);
   EXPECT_EQ(m->size(), 3u);
   EXPECT_DOUBLE_EQ(m->acceleration(0.04), -0.3);  // m/s^2 by default for plain files
-  const auto two = write("two.txt", "0.0 0.0\n0.5 1.0\n1.5 3.0\n");
+  const auto two = Write("two.txt", "0.0 0.0\n0.5 1.0\n1.5 3.0\n");
   PlainFileOptions o2;
   o2.in_g = true;
-  const auto m2 = readPlainMotion(two, o2);
+  const auto m2 = ReadPlainMotion(two, o2);
   EXPECT_DOUBLE_EQ(m2->acceleration(1.0), 2.0 * 9.81);
-  const auto bad = write("bad.txt", "0.0 0.0\n0.5 1.0 7\n");
-  expectError([&] { (void)readPlainMotion(bad, o2); }, bad, 2, "3 columns");
-  const auto order = write("order.txt", "0.0 0.0\n0.5 1.0\n0.4 1.0\n");
-  expectError([&] { (void)readPlainMotion(order, o2); }, order, 3, "time 0.4");
-  const auto nn = write("nn.txt", "0.1\nabc\n");
-  expectError([&] { (void)readPlainMotion(nn, o); }, nn, 2, "non-numeric value 'abc'");
+  const auto bad = Write("bad.txt", "0.0 0.0\n0.5 1.0 7\n");
+  ExpectError([&] { (void)ReadPlainMotion(bad, o2); }, bad, 2, "3 columns");
+  const auto order = Write("order.txt", "0.0 0.0\n0.5 1.0\n0.4 1.0\n");
+  ExpectError([&] { (void)ReadPlainMotion(order, o2); }, order, 3, "time 0.4");
+  const auto nn = Write("nn.txt", "0.1\nabc\n");
+  ExpectError([&] { (void)ReadPlainMotion(nn, o); }, nn, 2, "non-numeric value 'abc'");
 }
 
 // ---------------------------------------------------------------- El Centro SDOF
@@ -223,8 +223,8 @@ double peakDeformation(double Tn, double zeta, double dt, const GroundMotion& g,
   double peak = 0.0;
   for (long i = 1; i <= n; ++i) {
     const Vector f = Vector::Constant(1, -g.acceleration(i * dt));
-    const auto c = integ->Coefficients(dt);
-    const Vector u = integ->EffectiveLoad(dt, f) / (c.a0 + c.a1 * 2 * zeta * w + w * w);
+    const auto c = integ->coefficients(dt);
+    const Vector u = integ->effectiveLoad(dt, f) / (c.a0 + c.a1 * 2 * zeta * w + w * w);
     integ->Commit(dt, u, f);
     if (i % sample_every == 0) peak = std::max(peak, std::abs(u[0]));
   }
@@ -234,7 +234,7 @@ double peakDeformation(double Tn, double zeta, double dt, const GroundMotion& g,
 TEST(ElCentroSdof, ChopraPeaksWithNewmarkAndHoubolt) {
   AccelerationFileOptions o;
   o.leading_zero = true;
-  const auto g = readAt2(kDir + "elCentro.AT2", o);
+  const auto g = ReadAt2(kDir + "elCentro.AT2", o);
   const double Tn[3] = {0.5, 1.0, 2.0}, ref[3] = {0.06794, 0.15159, 0.18967};
   for (const std::string integrator : {"newmark", "houbolt"}) {
     for (int i = 0; i < 3; ++i) {

@@ -22,6 +22,7 @@
 
 #include "lib/core/errors.hpp"
 #include "lib/core/interrupt.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace abut {
 namespace {
@@ -30,16 +31,14 @@ namespace fs = std::filesystem;
 
 class AtomicOutputTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    static int counter = 0;
-    root_ = fs::temp_directory_path() / fmt::format("abut-atomic-output-test-{}-{}", ::getpid(), counter++);
-    fs::create_directories(root_);
-  }
+  abut::testing::TempFolder folder_{"abut-atomic-output-test"};
+  const fs::path root_ = folder_.path();
+
+  // The locked folder is unlocked so that folder_ can remove it.
   void TearDown() override {
     std::error_code ec;
     if (immutable_) SetImmutable(root_ / "locked", false);
     fs::permissions(root_ / "locked", fs::perms::owner_all, ec);
-    fs::remove_all(root_, ec);
   }
   // A folder nobody may write in: permissions for a user, the immutable
   // attribute for root (who ignores permissions). False if neither is possible.
@@ -76,7 +75,6 @@ class AtomicOutputTest : public ::testing::Test {
     std::sort(names.begin(), names.end());
     return names;
   }
-  fs::path root_;
 };
 
 TEST_F(AtomicOutputTest, NothingExistsBeforeCommitEverythingAfter) {

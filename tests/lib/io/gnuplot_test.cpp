@@ -1,6 +1,7 @@
 // GnuplotPlotter: a figure becomes a PNG; a missing gnuplot is reported once and
 // plotting goes on; a failing gnuplot run throws with gnuplot's message.
 #include "lib/io/gnuplot.hpp"
+#include "tests/support/temp_folder.hpp"
 
 #include <gtest/gtest.h>
 
@@ -38,18 +39,12 @@ Figure sineFigure() {
   return f;
 }
 
-struct TempFolder {
-  fs::path path = fs::temp_directory_path() / fs::path("abut-gnuplot-test-" + std::to_string(::getpid()));
-  TempFolder() { fs::create_directories(path); }
-  ~TempFolder() { fs::remove_all(path); }
-};
-
 TEST(Gnuplot, WritesAPng) {
   std::ostringstream warn;
   GnuplotPlotter plotter(&warn);
   if (!plotter.available()) GTEST_SKIP() << "gnuplot is not installed: " << warn.str();
-  TempFolder dir;
-  const fs::path png = dir.path / "sine.png";
+  abut::testing::TempFolder dir("abut-gnuplot-test");
+  const fs::path png = dir.path() / "sine.png";
   ASSERT_EQ(plotter.Plot(sineFigure(), png), PlotStatus::kWritten);
   std::ifstream in(png, std::ios::binary);
   char magic[8] = {};
@@ -62,13 +57,13 @@ TEST(Gnuplot, WritesAPng) {
 TEST(Gnuplot, MissingGnuplotIsReportedOnceAndNothingIsWritten) {
   std::ostringstream warn;
   GnuplotPlotter plotter(&warn, {"/nonexistent/abut-no-gnuplot", "Sans,10"});
-  TempFolder dir;
-  EXPECT_EQ(plotter.Plot(sineFigure(), dir.path / "a.png"), PlotStatus::kGnuplotMissing);
-  EXPECT_EQ(plotter.Plot(sineFigure(), dir.path / "b.png"), PlotStatus::kGnuplotMissing);
+  abut::testing::TempFolder dir("abut-gnuplot-test");
+  EXPECT_EQ(plotter.Plot(sineFigure(), dir.path() / "a.png"), PlotStatus::kGnuplotMissing);
+  EXPECT_EQ(plotter.Plot(sineFigure(), dir.path() / "b.png"), PlotStatus::kGnuplotMissing);
   const std::string w = warn.str();
   EXPECT_NE(w.find("gnuplot not found"), std::string::npos) << w;
   EXPECT_EQ(std::count(w.begin(), w.end(), '\n'), 1) << w;
-  EXPECT_FALSE(fs::exists(dir.path / "a.png"));
+  EXPECT_FALSE(fs::exists(dir.path() / "a.png"));
 }
 
 TEST(Gnuplot, FailingScriptThrowsWithGnuplotsMessage) {
@@ -76,15 +71,15 @@ TEST(Gnuplot, FailingScriptThrowsWithGnuplotsMessage) {
   if (!plotter.available()) GTEST_SKIP() << "gnuplot is not installed";
   Figure f = sineFigure();
   f.panels[0].series[0].style = "no-such-style";
-  TempFolder dir;
+  abut::testing::TempFolder dir("abut-gnuplot-test");
   try {
-    (void)plotter.Plot(f, dir.path / "bad.png");
+    (void)plotter.Plot(f, dir.path() / "bad.png");
     FAIL() << "expected PlotError";
   } catch (const PlotError& e) {
     EXPECT_NE(std::string(e.what()).find("gnuplot failed"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("no-such-style"), std::string::npos) << e.what();
   }
-  EXPECT_FALSE(fs::exists(dir.path / "bad.png"));
+  EXPECT_FALSE(fs::exists(dir.path() / "bad.png"));
 }
 
 TEST(Gnuplot, InconsistentFigureIsBadInput) {
@@ -99,7 +94,7 @@ TEST(Gnuplot, InconsistentFigureIsBadInput) {
 
 TEST(Gnuplot, ScriptQuotesTitlesAndDrawsMarkers) {
   const Figure f = sineFigure();
-  const std::string s = GnuplotScript(f, "pngcairo", "Sans,11", {"s0.dat", "s1.dat"}, "out.png");
+  const std::string s = gnuplotScript(f, "pngcairo", "Sans,11", {"s0.dat", "s1.dat"}, "out.png");
   EXPECT_NE(s.find("title \"test \\\"figure\\\"\""), std::string::npos) << s;
   EXPECT_NE(s.find("set arrow from 0.29999999999999999, graph 0"), std::string::npos) << s;
   EXPECT_NE(s.find("\"s1.dat\" using 1:2 with lines"), std::string::npos) << s;
@@ -109,7 +104,7 @@ TEST(Gnuplot, ScriptQuotesTitlesAndDrawsMarkers) {
 TEST(Gnuplot, LogarithmicAxesArePerPanel) {
   Figure f = sineFigure();
   f.panels[0].log_y = true;  // the second panel stays linear: each panel resets both axes
-  const std::string s = GnuplotScript(f, "pngcairo", "Sans,11", {"s0.dat", "s1.dat"}, "out.png");
+  const std::string s = gnuplotScript(f, "pngcairo", "Sans,11", {"s0.dat", "s1.dat"}, "out.png");
   const auto first = s.find("\nset logscale y"), second = s.find("\nunset logscale y");
   ASSERT_NE(first, std::string::npos) << s;
   ASSERT_NE(second, std::string::npos) << s;

@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "lib/core/errors.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace abut::io {
 namespace {
@@ -17,7 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(InputFile, ReadsAFileWholeUpToTheLimit) {
-  const fs::path p = fs::temp_directory_path() / fmt::format("abut-input-file-test-{}.txt", ::getpid());
+  const abut::testing::TempFolder dir("abut-input-file-test");
+  const fs::path p = dir / "input.txt";
   std::ofstream(p, std::ios::binary) << std::string(1000, 'x');
   EXPECT_EQ(ReadInputFile(p.string(), 1000).size(), 1000u);  // exactly the limit
   try {
@@ -28,7 +30,6 @@ TEST(InputFile, ReadsAFileWholeUpToTheLimit) {
     EXPECT_NE(std::string(e.what()).find("at most 999 bytes"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("--max-file-mb"), std::string::npos) << e.what();
   }
-  fs::remove(p);
 }
 
 TEST(InputFile, AnEndlessFileIsRefusedAtTheLimit) {

@@ -65,12 +65,12 @@ TEST(JsonParameters, StringsAndLists) {
 
 TEST(ParameterSetLists, ReadLikeJson) {
   ParameterSet s("api", "/e/", "element 'x'");
-  s.set("k", std::vector<double>{1, 2}).set("nodes", std::vector<std::string>{"a", "b"}).set("id", std::string("c"));
+  s.Set("k", std::vector<double>{1, 2}).Set("nodes", std::vector<std::string>{"a", "b"}).Set("id", std::string("c"));
   EXPECT_EQ(s.numbers("k", 2), (std::vector<double>{1, 2}));
   EXPECT_EQ(s.strings("nodes", 2, "two ids"), (std::vector<std::string>{"a", "b"}));
   EXPECT_EQ(errorField([&] { s.numbers("nodes"); }), "/e/nodes");
   EXPECT_EQ(errorField([&] { s.strings("k", 2, "two ids"); }), "/e/k");
-  s.set("inf", std::vector<double>{1, std::numeric_limits<double>::infinity()});
+  s.Set("inf", std::vector<double>{1, std::numeric_limits<double>::infinity()});
   EXPECT_EQ(errorField([&] { s.numbers("inf"); }), "/e/inf");
 }
 

@@ -12,37 +12,37 @@ namespace {
 
 using nlohmann::json;
 
-json Document() {
+json testDocument() {
   return json::parse(R"({"interfaces": [{"pairs": [{"gap": 0}, {"gap": 1}]}, {"pairs": [{"gap": 2}]}],
                          "analysis": {"dt": 0.001}, "a~b/c": 7, "empty": []})");
 }
 
-std::vector<std::string> Expanded(const std::string& pattern) {
+std::vector<std::string> expanded(const std::string& pattern) {
   std::vector<std::string> out;
-  for (const auto& p : expandPointerPattern(Document(), pattern, "study.json", "/axes/0/pointer"))
+  for (const auto& p : expandPointerPattern(testDocument(), pattern, "study.json", "/axes/0/pointer"))
     out.push_back(p.to_string());
   return out;
 }
 
 TEST(JsonPointerPattern, StarsExpandToEveryItemInDocumentOrder) {
-  EXPECT_EQ(Expanded("/interfaces/*/pairs/*/gap"),
+  EXPECT_EQ(expanded("/interfaces/*/pairs/*/gap"),
             (std::vector<std::string>{"/interfaces/0/pairs/0/gap", "/interfaces/0/pairs/1/gap",
                                       "/interfaces/1/pairs/0/gap"}));
-  EXPECT_EQ(Expanded("/interfaces/1/pairs/*/gap"), (std::vector<std::string>{"/interfaces/1/pairs/0/gap"}));
-  EXPECT_EQ(Expanded("/interfaces/*"), (std::vector<std::string>{"/interfaces/0", "/interfaces/1"}));
+  EXPECT_EQ(expanded("/interfaces/1/pairs/*/gap"), (std::vector<std::string>{"/interfaces/1/pairs/0/gap"}));
+  EXPECT_EQ(expanded("/interfaces/*"), (std::vector<std::string>{"/interfaces/0", "/interfaces/1"}));
 }
 
 TEST(JsonPointerPattern, PlainPointersAndNewLastMembers) {
-  EXPECT_EQ(Expanded("/analysis/dt"), (std::vector<std::string>{"/analysis/dt"}));
-  EXPECT_EQ(Expanded("/analysis/duration"), (std::vector<std::string>{"/analysis/duration"}));  // a new member
-  EXPECT_EQ(Expanded("/a~0b~1c"), (std::vector<std::string>{"/a~0b~1c"}));                       // RFC 6901 escapes
-  EXPECT_EQ(Expanded(""), (std::vector<std::string>{""}));                                       // the whole document
+  EXPECT_EQ(expanded("/analysis/dt"), (std::vector<std::string>{"/analysis/dt"}));
+  EXPECT_EQ(expanded("/analysis/duration"), (std::vector<std::string>{"/analysis/duration"}));  // a new member
+  EXPECT_EQ(expanded("/a~0b~1c"), (std::vector<std::string>{"/a~0b~1c"}));                       // RFC 6901 escapes
+  EXPECT_EQ(expanded(""), (std::vector<std::string>{""}));                                       // the whole document
 }
 
 TEST(JsonPointerPattern, MissingPartsNameTheSourceFieldAndWhere) {
   const auto message = [](const std::string& pattern) {
     try {
-      (void)Expanded(pattern);
+      (void)expanded(pattern);
     } catch (const InputError& e) {
       EXPECT_EQ(e.source(), "study.json");
       EXPECT_EQ(e.field(), "/axes/0/pointer");

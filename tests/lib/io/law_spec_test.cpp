@@ -39,8 +39,8 @@ class HertzDampLaw final : public NormalLaw {
   std::unique_ptr<NormalLaw> clone() const override { return std::make_unique<HertzDampLaw>(*this); }
 
  private:
-  const PiecewiseLinearForm& DoPiecewise() const override { return form_; }
-  double DoDampingCoefficient() const override { return c_; }
+  const PiecewiseLinearForm& doPiecewise() const override { return form_; }
+  double doDampingCoefficient() const override { return c_; }
   double kh_, d_max_;
   int n_;
   double c_;
@@ -123,7 +123,7 @@ TEST(LawRegistry, RegisteringAUserLawIsOneCall) {
   auto& reg = NormalLawRegistry::instance();
   ASSERT_FALSE(reg.contains("hertzdamp"));
   // The one call:
-  reg.add("hertzdamp", [](LawParameters& p) {
+  reg.Add("hertzdamp", [](LawParameters& p) {
     return std::make_unique<HertzDampLaw>(p.number("kh"), p.number("d_max"), p.integer("segments", 10),
                                           p.number("damping", 0.0));
   });
@@ -135,8 +135,8 @@ TEST(LawRegistry, RegisteringAUserLawIsOneCall) {
   // Unknown parameters are rejected for user laws too.
   EXPECT_THROW((void)createLaw(reg, "hertzdamp", {{"kh", 2e7}, {"d_max", 0.01}, {"cn", 1}}), InputError);
   // A name can be registered once.
-  EXPECT_THROW(reg.add("hertzdamp", [](LawParameters&) { return std::unique_ptr<NormalLaw>(); }), InputError);
-  EXPECT_THROW(reg.add("", [](LawParameters&) { return std::unique_ptr<NormalLaw>(); }), InputError);
+  EXPECT_THROW(reg.Add("hertzdamp", [](LawParameters&) { return std::unique_ptr<NormalLaw>(); }), InputError);
+  EXPECT_THROW(reg.Add("", [](LawParameters&) { return std::unique_ptr<NormalLaw>(); }), InputError);
 }
 
 // The user's law under the contract every NormalLaw passes.

@@ -23,7 +23,7 @@ std::string errorOf(const std::function<void()>& f) {
 
 TEST(LcpFile, SiconosDenseIsColumnMajor) {
   // README: the lines of lcp_CPS_2.dat are the COLUMNS of M.
-  const LcpProblem p = readLcpFile(siconos("lcp_CPS_2.dat"));
+  const LcpProblem p = ReadLcpFile(siconos("lcp_CPS_2.dat"));
   Matrix M(3, 3);
   M << 0, -1, 2, 2, 0, -2, -1, 1, 0;
   EXPECT_EQ(p.M, M);
@@ -33,18 +33,18 @@ TEST(LcpFile, SiconosDenseIsColumnMajor) {
 
 TEST(LcpFile, SparseBlockFilesEqualTheirDenseTwins) {
   for (const char* name : {"lcp_deudeu", "lcp_ortiz", "lcp_trivial"}) {
-    const LcpProblem dense = readLcpFile(siconos((std::string(name) + ".dat").c_str()));
-    const LcpProblem block = readLcpFile(siconos((std::string(name) + "_block.dat").c_str()));
+    const LcpProblem dense = ReadLcpFile(siconos((std::string(name) + ".dat").c_str()));
+    const LcpProblem block = ReadLcpFile(siconos((std::string(name) + "_block.dat").c_str()));
     EXPECT_EQ(dense.M, block.M) << name;
     EXPECT_EQ(dense.q, block.q) << name;
   }
   // lcp_ortiz_block: four 2x2 blocks, the first [[3, 1], [-1, 2]] (column-major 3 -1 1 2).
-  const LcpProblem o = readLcpFile(siconos("lcp_ortiz_block.dat"));
+  const LcpProblem o = ReadLcpFile(siconos("lcp_ortiz_block.dat"));
   EXPECT_EQ(o.M(0, 0), 3.0);
   EXPECT_EQ(o.M(1, 0), -1.0);
   EXPECT_EQ(o.M(0, 1), 1.0);
   EXPECT_EQ(o.M(1, 1), 2.0);
-  EXPECT_EQ(readLcpFile(siconos("lcp_trivial_block.dat")).M, Vector::LinSpaced(9, 1, 9).asDiagonal().toDenseMatrix());
+  EXPECT_EQ(ReadLcpFile(siconos("lcp_trivial_block.dat")).M, Vector::LinSpaced(9, 1, 9).asDiagonal().toDenseMatrix());
 }
 
 TEST(LcpFile, FormatFromExtension) {
@@ -61,19 +61,19 @@ TEST(LcpFile, PlainFormatRoundTrips) {
   M << 2.0, 1.0 / 3.0, -1e-300, 4.0;
   const Vector q = (Vector(2) << -1.0, 0.1).finished();
   std::stringstream ss;
-  writePlainLcp(ss, M, q);
-  const LcpProblem p = parsePlainLcp(ss, "mem");
+  WritePlainLcp(ss, M, q);
+  const LcpProblem p = ParsePlainLcp(ss, "mem");
   EXPECT_EQ(p.M, M);  // 17 significant digits: exact
   EXPECT_EQ(p.q, q);
   std::istringstream commented("# a comment\n2\n\n1 0\n0 1\n# q next\n-1 +2\n");
-  EXPECT_EQ(parsePlainLcp(commented, "mem").q, (Vector(2) << -1, 2).finished());
+  EXPECT_EQ(ParsePlainLcp(commented, "mem").q, (Vector(2) << -1, 2).finished());
 }
 
 TEST(LcpFile, PlainErrorsNameFileLineAndField) {
   const auto parse = [](const std::string& text) {
     return errorOf([&] {
       std::istringstream in(text);
-      (void)parsePlainLcp(in, "case.txt");
+      (void)ParsePlainLcp(in, "case.txt");
     });
   };
   EXPECT_NE(parse("").find("case.txt: field 'line 1: n'"), std::string::npos);
@@ -89,7 +89,7 @@ TEST(LcpFile, SiconosErrorsNameFileLineAndField) {
   const auto parse = [](const std::string& text) {
     return errorOf([&] {
       std::istringstream in(text);
-      (void)parseSiconosLcp(in, "bad.dat");
+      (void)ParseSiconosLcp(in, "bad.dat");
     });
   };
   EXPECT_NE(parse("2\n0\n2\n3\n").find("bad.dat: field 'line 4: size1 (columns of M)' has value '3'"), std::string::npos);
@@ -100,7 +100,7 @@ TEST(LcpFile, SiconosErrorsNameFileLineAndField) {
   // SBM with a block number out of sequence.
   EXPECT_NE(parse("2 1 2 2 1 1 1 2 2 2 1 0 1 0 5 1 0 0 1 -1 -1").find("block number of block 0' has value '5'"),
             std::string::npos);
-  EXPECT_NE(errorOf([] { (void)readLcpFile("/nonexistent/x.dat"); }).find("/nonexistent/x.dat"), std::string::npos);
+  EXPECT_NE(errorOf([] { (void)ReadLcpFile("/nonexistent/x.dat"); }).find("/nonexistent/x.dat"), std::string::npos);
 }
 
 }  // namespace
@@ -114,7 +114,7 @@ TEST(LcpFile, OrderAndSizeBeyondTheLimitsAreRefusedBeforeAllocating) {
   const auto siconos = [](const std::string& text, const io::LcpReadLimits& limits) {
     return errorOf([&] {
       std::istringstream in(text);
-      (void)parseSiconosLcp(in, "big.dat", limits);
+      (void)ParseSiconosLcp(in, "big.dat", limits);
     });
   };
   const std::string huge = "100000 0 100000 100000\n100000 100000\n1 2 3\n";
@@ -125,10 +125,10 @@ TEST(LcpFile, OrderAndSizeBeyondTheLimitsAreRefusedBeforeAllocating) {
   EXPECT_NE(siconos("3 0 3 3 3 3\n1 0 0 0 1 0 0 0 1\n-1 -1 -1\n", {.max_order = 2}).find("[1, 2]"), std::string::npos);
   EXPECT_EQ(siconos("3 0 3 3 3 3\n1 0 0 0 1 0 0 0 1\n-1 -1 -1\n", {.max_order = 3}), "no error");
   std::istringstream plain("100000\n");
-  EXPECT_NE(errorOf([&] { (void)parsePlainLcp(plain, "big.txt"); }).find("--max-order"), std::string::npos);
+  EXPECT_NE(errorOf([&] { (void)ParsePlainLcp(plain, "big.txt"); }).find("--max-order"), std::string::npos);
   // The size: read no further than the limit.
   std::istringstream big(std::string(5000, ' ') + "1 1 1\n");
-  EXPECT_NE(errorOf([&] { (void)parseSiconosLcp(big, "pad.dat", {.max_bytes = 4096}); })
+  EXPECT_NE(errorOf([&] { (void)ParseSiconosLcp(big, "pad.dat", {.max_bytes = 4096}); })
                 .find("at most 0.00390625 MiB (raise the limit with abut lcp --max-file-mb)"),
             std::string::npos);
 }

@@ -16,7 +16,7 @@ namespace abut::scene_file {
 namespace {
 
 DampingModel damping(const std::string& text) {
-  const nlohmann::json j = ParseJsonText(text, "t.json");
+  const nlohmann::json j = parseJsonText(text, "t.json");
   ObjectReader r(j, "t.json", "/damping");
   return ReadDamping(r);
 }
@@ -76,7 +76,7 @@ const char* kTwoStructures = R"({"structures": [
    "springs": [{"id": "B-storey", "nodes": ["B-base", "B-roof"], "k": [60000, 0, 0]}]}]})";
 
 TEST(SceneFileModel, ReadsStructuresNodesAndTheirNames) {
-  const nlohmann::json j = ParseJsonText(kTwoStructures, "m.json");
+  const nlohmann::json j = parseJsonText(kTwoStructures, "m.json");
   ObjectReader root(j, "m.json", "");
   Scene scene;
   const ModelNames names = ReadModel(root, scene);
@@ -90,9 +90,9 @@ TEST(SceneFileModel, ReadsStructuresNodesAndTheirNames) {
   EXPECT_EQ(std::get<RayleighDamping>(scene.structure_damping.at("A")).alpha, 2.0);
   EXPECT_EQ(scene.structure_damping.count("B"), 0u);
   // Node references resolve by id; an unknown id names the pointer.
-  EXPECT_EQ(NodeAt(nlohmann::json("A-base"), names, "m.json", "/x"), names.nodes.at("A-base"));
+  EXPECT_EQ(nodeAt(nlohmann::json("A-base"), names, "m.json", "/x"), names.nodes.at("A-base"));
   try {
-    (void)NodeAt(nlohmann::json("C-roof"), names, "m.json", "/interfaces/0/pairs/0/a");
+    (void)nodeAt(nlohmann::json("C-roof"), names, "m.json", "/interfaces/0/pairs/0/a");
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/interfaces/0/pairs/0/a"), std::string::npos) << e.what();
@@ -114,7 +114,7 @@ InputError modelError(const nlohmann::json& doc) {
 }
 
 TEST(SceneFileModel, UnknownElementKindListsTheRegisteredKinds) {
-  nlohmann::json doc = ParseJsonText(kTwoStructures, "m.json");
+  nlohmann::json doc = parseJsonText(kTwoStructures, "m.json");
   doc["structures"][1]["beams"] = nlohmann::json::array();
   const InputError e = modelError(doc);
   EXPECT_EQ(e.source(), "m.json");
@@ -124,12 +124,12 @@ TEST(SceneFileModel, UnknownElementKindListsTheRegisteredKinds) {
 }
 
 TEST(SceneFileModel, ElementEntryErrorsNameTheirField) {
-  nlohmann::json doc = ParseJsonText(kTwoStructures, "m.json");
+  nlohmann::json doc = parseJsonText(kTwoStructures, "m.json");
   doc["structures"][0]["springs"][0]["k"] = {40000, 0};
   InputError e = modelError(doc);
   EXPECT_EQ(e.field(), "/structures/0/springs/0/k");
   EXPECT_NE(std::string(e.what()).find("an array of 3 finite numbers"), std::string::npos) << e.what();
-  doc = ParseJsonText(kTwoStructures, "m.json");
+  doc = parseJsonText(kTwoStructures, "m.json");
   doc["structures"][0]["springs"][0]["nodes"][1] = "B-roof";  // a node of the other structure
   e = modelError(doc);
   EXPECT_EQ(e.field(), "/structures/0/springs/0/nodes/1");
@@ -141,7 +141,7 @@ TEST(SceneFileModel, ElementEntryErrorsNameTheirField) {
 void RegisterAnchors() {
   auto& registry = elements::elementRegistry();
   if (registry.contains("anchors")) return;  // --gtest_repeat
-  registry.add("anchors", "a node tied to a fixed node", [](Parameters& p, elements::ElementContext& c) {
+  registry.Add("anchors", "a node tied to a fixed node", [](Parameters& p, elements::ElementContext& c) {
     const elements::ElementNode n = c.node(p.string("node"), p.field("node"));
     const elements::ElementNode ground = c.node(p.string("ground"), p.field("ground"));
     return std::unique_ptr<elements::Element>(
@@ -151,7 +151,7 @@ void RegisterAnchors() {
 
 TEST(SceneFileModel, UserRegisteredElementKindIsReadFromTheSceneDocument) {
   RegisterAnchors();
-  nlohmann::json doc = ParseJsonText(kTwoStructures, "m.json");
+  nlohmann::json doc = parseJsonText(kTwoStructures, "m.json");
   doc["structures"][1]["anchors"] = {{{"id", "B-anchor"}, {"node", "B-roof"}, {"ground", "B-base"}, {"k", 500.0}}};
   ObjectReader root(doc, "m.json", "");
   Scene scene;
@@ -171,7 +171,7 @@ TEST(SceneFileModel, UserRegisteredElementKindIsReadFromTheSceneDocument) {
 }
 
 TEST(SceneFileModel, NoStructuresIsAnError) {
-  const nlohmann::json j = ParseJsonText(R"({"structures": []})", "m.json");
+  const nlohmann::json j = parseJsonText(R"({"structures": []})", "m.json");
   ObjectReader root(j, "m.json", "");
   Scene scene;
   EXPECT_THROW((void)ReadModel(root, scene), InputError);

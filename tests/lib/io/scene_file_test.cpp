@@ -23,33 +23,18 @@
 #include "lib/scene/scene_runner.hpp"
 #include "materials/elastic_section.hpp"
 #include "materials/normal_law_linear_elastic.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace abut {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-class TempDir {
- public:
-  TempDir() {
-    static int counter = 0;
-    path_ = fs::temp_directory_path() / fmt::format("abut-scene-file-test-{}-{}", ::getpid(), counter++);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using abut::testing::TempFolder;
 
 // Two one-DOF oscillators (the shape of scenes/two-oscillators.json) with a
 // frictionless pair: the document every bad-input test breaks in one place.
-json OscillatorsDocument() {
+json oscillatorsDocument() {
   auto building = [](const std::string& name, double x, double m, double k, double alpha) {
     return json{{"name", name},
                 {"nodes",
@@ -86,7 +71,7 @@ fs::path Write(const fs::path& dir, const std::string& name, const std::string& 
 // Reads the document from a file and expects an InputError that names the file,
 // the pointer `field` exactly and a value containing `value`.
 void ExpectBadInput(const json& document, const std::string& field, const std::string& value) {
-  TempDir dir;
+  TempFolder dir("abut-scene-file-test");
   const fs::path file = Write(dir.path(), "scene-under-test.json", document.dump(2));
   try {
     (void)ReadSceneFile(file.string());
@@ -103,8 +88,8 @@ void ExpectBadInput(const json& document, const std::string& field, const std::s
 // ---------------------------------------------------------------- good input
 
 TEST(SceneFile, OscillatorsDocumentBuildsTheApiScene) {
-  TempDir dir;
-  const fs::path file = Write(dir.path(), "oscillators.json", OscillatorsDocument().dump());
+  TempFolder dir("abut-scene-file-test");
+  const fs::path file = Write(dir.path(), "oscillators.json", oscillatorsDocument().dump());
   const Scene s = ReadSceneFile(file.string());
   EXPECT_EQ(s.name, "oscillators");  // default: the file's stem
   ASSERT_EQ(s.domain.numStructures(), 2);
@@ -138,7 +123,7 @@ TEST(SceneFile, OscillatorsDocumentBuildsTheApiScene) {
 // API: the assembled K, G and M are the same numbers.
 TEST(SceneFile, FramesSectionsSlabsAndAxialForcesMatchTheApi) {
   const double E = 3.0e7, G = 1.25e7;
-  json doc = OscillatorsDocument();
+  json doc = oscillatorsDocument();
   doc["sections"] = {{"col", {{"type", "rectangular"}, {"dy", 0.6}, {"dz", 0.4}, {"E", E}, {"G", G}}},
                      {"beam", {{"type", "elastic"}, {"E", E}, {"G", G}, {"A", 0.24}, {"Iy", 0.0128}, {"Iz", 0.0018},
                                {"J", 0.0055}}}};
@@ -159,7 +144,7 @@ TEST(SceneFile, FramesSectionsSlabsAndAxialForcesMatchTheApi) {
   doc.erase("interfaces");
   doc["pdelta"] = true;
   doc["damping"] = {{"type", "modal"}, {"ratios", 0.05}};
-  TempDir dir;
+  TempFolder dir("abut-scene-file-test");
   const Scene s = ReadSceneFile(Write(dir.path(), "portal.json", doc.dump()).string());
 
   Domain d;
@@ -168,16 +153,16 @@ TEST(SceneFile, FramesSectionsSlabsAndAxialForcesMatchTheApi) {
   const NodeId b2 = d.AddNode(p, {6, 0, 0}), t2 = d.AddNode(p, {6, 0, 4});
   d.FixAll(b1);
   d.FixAll(b2);
-  const auto col = materials::RectangularSection(0.6, 0.4, E, G);
+  const auto col = materials::rectangularSection(0.6, 0.4, E, G);
   const materials::ElasticSection beam{E, G, 0.24, 0.0128, 0.0018, 0.0055};
   const ElementId c1 = d.Emplace<elements::FrameElement>(b1, t1, col, Vec3::UnitX());
   const ElementId c2 = d.Emplace<elements::FrameElement>(b2, t2, col, Vec3::UnitY());
   d.Emplace<elements::FrameElement>(t1, t2, beam,
-                                    elements::FrameTransformation::DefaultVy(Vec3(0, 0, 4), Vec3(6, 0, 4)));
+                                    elements::FrameTransformation::defaultVy(Vec3(0, 0, 4), Vec3(6, 0, 4)));
   d.AddRigidSlab(p, {3, 0, 4}, {t1, t2}, 50.0, 400.0);
   d.SetAxialForce(c1, -300.0);
   d.SetAxialForce(c2, -500.0);
-  const ReducedModel api = Assemble(d, {});
+  const ReducedModel api = assemble(d, {});
   const PreparedScene file(s);
   ASSERT_EQ(file.model().size(), api.size());
   // Same doubles, same order of operations: identical to round-off (4 ulps of the norm).
@@ -190,11 +175,11 @@ TEST(SceneFile, FramesSectionsSlabsAndAxialForcesMatchTheApi) {
 }
 
 TEST(SceneFile, GroundMotionFilesResolveAgainstTheScenesFolder) {
-  TempDir dir;
+  TempFolder dir("abut-scene-file-test");
   fs::create_directories(dir.path() / "records");
   fs::copy_file(fs::path(ABUT_SHARED_DIR) / "ground-motions" / "elCentro.AT2", dir.path() / "records" / "elCentro.AT2");
   Write(dir.path() / "records", "steps.txt", "# t a\n0 0\n0.1 1.0\n0.2 -2.0\n");
-  json doc = OscillatorsDocument();
+  json doc = oscillatorsDocument();
   doc["ground_motions"] = {
       {{"type", "at2"}, {"file", "records/elCentro.AT2"}, {"scale", 0.5}, {"direction", "x"}},
       {{"type", "plain"}, {"file", "records/steps.txt"}, {"direction", {0, 1, 0}}},
@@ -209,7 +194,7 @@ TEST(SceneFile, GroundMotionFilesResolveAgainstTheScenesFolder) {
   ASSERT_EQ(s.ground.size(), 4u);
   AccelerationFileOptions o;
   o.scale = 0.5;
-  const auto direct = readAt2((dir.path() / "records" / "elCentro.AT2").string(), o);
+  const auto direct = ReadAt2((dir.path() / "records" / "elCentro.AT2").string(), o);
   for (double t : {0.0, 0.37, 2.02, 10.0}) EXPECT_EQ(s.ground[0].motion->acceleration(t), direct->acceleration(t));
   EXPECT_EQ(s.ground[0].direction, Vec3::UnitX());
   // Plain two-column file in m/s^2, linear between samples (to the round-off
@@ -223,7 +208,7 @@ TEST(SceneFile, GroundMotionFilesResolveAgainstTheScenesFolder) {
 }
 
 TEST(SceneFile, AnalysisOutputAndDampingOptions) {
-  json doc = OscillatorsDocument();
+  json doc = oscillatorsDocument();
   doc["analysis"] = {{"integrator", "newmark"},
                      {"integrator_options", {{"beta", 1.0 / 6.0}, {"gamma", 0.6}}},
                      {"dt", 0.002},
@@ -237,7 +222,7 @@ TEST(SceneFile, AnalysisOutputAndDampingOptions) {
   doc["structures"][0]["damping"] = {
       {"type", "rayleigh"}, {"targets", {{{"omega", 10.0}, {"zeta", 0.05}}, {{"omega", 30.0}, {"zeta", 0.05}}}}};
   doc["damping"] = {{"type", "modal"}, {"ratios", {0.02}}};
-  TempDir dir;
+  TempFolder dir("abut-scene-file-test");
   const Scene s = ReadSceneFile(Write(dir.path(), "s.json", doc.dump()).string());
   EXPECT_EQ(s.analysis.integrator, "newmark");
   const auto integrator = integrators::makeIntegrator(s.analysis.integrator, s.analysis.integrator_options);
@@ -255,15 +240,15 @@ TEST(SceneFile, AnalysisOutputAndDampingOptions) {
   EXPECT_FALSE(s.output.record_history);
   EXPECT_EQ(s.output.history_interval, 0.01);
   const RayleighDamping r = std::get<RayleighDamping>(s.structure_damping.at("A"));
-  const RayleighDamping expected = RayleighDamping::FromRatios(10.0, 0.05, 30.0, 0.05);
+  const RayleighDamping expected = RayleighDamping::fromRatios(10.0, 0.05, 30.0, 0.05);
   EXPECT_EQ(r.alpha, expected.alpha);
   EXPECT_EQ(r.beta, expected.beta);
   EXPECT_EQ(std::get<ModalDamping>(s.damping).ratios, std::vector<double>{0.02});
 }
 
 TEST(SceneFile, OverridesChangeTheDocumentBeforeItIsRead) {
-  TempDir dir;
-  const fs::path file = Write(dir.path(), "s.json", OscillatorsDocument().dump());
+  TempFolder dir("abut-scene-file-test");
+  const fs::path file = Write(dir.path(), "s.json", oscillatorsDocument().dump());
   const Scene s = ReadSceneFile(file.string(), {{"/coupled", false},
                                                 {"/interfaces/0/pairs/0/gap", 0.02},
                                                 {"/analysis/step_control", "locate"}});
@@ -285,34 +270,34 @@ TEST(SceneFile, OverridesChangeTheDocumentBeforeItIsRead) {
 // ---------------------------------------------------------------- bad input
 
 TEST(SceneFileBadInput, MissingField) {
-  json doc = OscillatorsDocument();
+  json doc = oscillatorsDocument();
   doc["analysis"].erase("dt");
   ExpectBadInput(doc, "/analysis/dt", "(missing)");
 }
 
 TEST(SceneFileBadInput, WrongType) {
-  json doc = OscillatorsDocument();
+  json doc = oscillatorsDocument();
   doc["structures"][0]["nodes"][1]["mass"] = "heavy";
   ExpectBadInput(doc, "/structures/0/nodes/1/mass", "\"heavy\"");
-  doc = OscillatorsDocument();
+  doc = oscillatorsDocument();
   doc["interfaces"][0]["pairs"][0]["gap"] = "5 mm";
   ExpectBadInput(doc, "/interfaces/0/pairs/0/gap", "\"5 mm\"");
 }
 
 TEST(SceneFileBadInput, UnknownFieldIsRejected) {
-  json doc = OscillatorsDocument();
+  json doc = oscillatorsDocument();
   doc["structures"][1]["springs"][0]["stiffness"] = 5;
   ExpectBadInput(doc, "/structures/1/springs/0/stiffness", "5");
-  doc = OscillatorsDocument();
+  doc = oscillatorsDocument();
   doc["analysis"]["time_step"] = 0.01;  // a typo of "dt"
   ExpectBadInput(doc, "/analysis/time_step", "0.01");
-  doc = OscillatorsDocument();
+  doc = oscillatorsDocument();
   doc["analysis"]["integrator_options"] = {{"beta", 0.25}};  // houbolt has no options
   ExpectBadInput(doc, "/analysis/integrator_options/beta", "0.25");
   doc["analysis"]["integrator"] = "newmark";
   doc["analysis"]["integrator_options"] = {{"beta", 0.7}};  // out of (0, 0.5]
   ExpectBadInput(doc, "/analysis/integrator_options/beta", "0.7");
-  doc = OscillatorsDocument();
+  doc = oscillatorsDocument();
   doc["analysis"]["lcp_solver_options"] = {{"max_pivots", 2.5}};  // lemke's limit is an integer
   ExpectBadInput(doc, "/analysis/lcp_solver_options/max_pivots", "2.5");
   doc["analysis"]["lcp_solver_options"] = {{"max_sweeps", 10}};  // a pgs option, not lemke's
@@ -320,7 +305,7 @@ TEST(SceneFileBadInput, UnknownFieldIsRejected) {
 }
 
 TEST(SceneFileBadInput, BadLawParameter) {
-  json doc = OscillatorsDocument();
+  json doc = oscillatorsDocument();
   doc["interfaces"][0]["pairs"][0]["normal_law"] = {{"type", "piecewise_linear"},
                                                     {"points", {{0.001, 0}, {0.002, 500}}}};
   ExpectBadInput(doc, "/interfaces/0/pairs/0/normal_law/points", "0.001");
@@ -329,21 +314,21 @@ TEST(SceneFileBadInput, BadLawParameter) {
 }
 
 TEST(SceneFileBadInput, UnknownLawName) {
-  json doc = OscillatorsDocument();
+  json doc = oscillatorsDocument();
   doc["interfaces"][0]["pairs"][0]["normal_law"]["type"] = "elasto-plastic";
   ExpectBadInput(doc, "/interfaces/0/pairs/0/normal_law/type", "elasto-plastic");
 }
 
 TEST(SceneFileBadInput, MissingGroundMotionFile) {
-  json doc = OscillatorsDocument();
+  json doc = oscillatorsDocument();
   doc["ground_motions"][0] = {{"type", "at2"}, {"file", "records/missing.AT2"}, {"direction", "x"}};
   ExpectBadInput(doc, "/ground_motions/0/file", "records/missing.AT2");
 }
 
 TEST(SceneFileBadInput, MalformedGroundMotionFileNamesTheSceneField) {
-  TempDir dir;
+  TempFolder dir("abut-scene-file-test");
   Write(dir.path(), "broken.AT2", "header\nno npts line here\n0.1 0.2\n");
-  json doc = OscillatorsDocument();
+  json doc = oscillatorsDocument();
   doc["ground_motions"][0] = {{"type", "at2"}, {"file", "broken.AT2"}, {"direction", "x"}};
   const fs::path file = Write(dir.path(), "scene.json", doc.dump());
   try {
@@ -356,46 +341,46 @@ TEST(SceneFileBadInput, MalformedGroundMotionFileNamesTheSceneField) {
 }
 
 TEST(SceneFileBadInput, ReferencesAndGeometry) {
-  json doc = OscillatorsDocument();
+  json doc = oscillatorsDocument();
   doc["interfaces"][0]["pairs"][0]["b"] = {{"node", "C-roof"}};
   ExpectBadInput(doc, "/interfaces/0/pairs/0/b/node", "C-roof");
-  doc = OscillatorsDocument();
+  doc = oscillatorsDocument();
   doc["structures"][1]["springs"][0]["nodes"][0] = "A-base";  // a node of another structure
   ExpectBadInput(doc, "/structures/1/springs/0/nodes/0", "A-base");
-  doc = OscillatorsDocument();
+  doc = oscillatorsDocument();
   doc["interfaces"][0]["pairs"][0]["normal"] = {1, 1, 0};
   ExpectBadInput(doc, "/interfaces/0/pairs/0/normal", "[1,1,0]");
-  doc = OscillatorsDocument();
+  doc = oscillatorsDocument();
   doc["interfaces"][0]["pairs"][0]["tangential_law"] = {{"type", "coulomb"}, {"f", 0.4}, {"kt", 1e6}};
   ExpectBadInput(doc, "/interfaces/0/pairs/0/tangential_law", "coulomb");
-  doc = OscillatorsDocument();
+  doc = oscillatorsDocument();
   doc["structures"][0]["nodes"][1]["fix"] = {"uz"};  // a 3-DOF node has no uz
   ExpectBadInput(doc, "/structures/0/nodes/1/fix/0", "uz");
-  doc = OscillatorsDocument();
+  doc = oscillatorsDocument();
   doc["structures"][1]["nodes"][0]["id"] = "A-base";  // ids are unique in the scene
   ExpectBadInput(doc, "/structures/1/nodes/0/id", "A-base");
 }
 
 TEST(SceneFileBadInput, UnitsFormatAndNames) {
-  json doc = OscillatorsDocument();
+  json doc = oscillatorsDocument();
   doc["units"]["force"] = "kip";
   ExpectBadInput(doc, "/units/force", "kip");
-  doc = OscillatorsDocument();
+  doc = oscillatorsDocument();
   doc["format"] = "abut-scene-0";
   ExpectBadInput(doc, "/format", "abut-scene-0");
-  doc = OscillatorsDocument();
+  doc = oscillatorsDocument();
   doc["analysis"]["integrator"] = "runge-kutta";
   ExpectBadInput(doc, "/analysis/integrator", "runge-kutta");
-  doc = OscillatorsDocument();
+  doc = oscillatorsDocument();
   doc["analysis"]["lcp_solver"] = "gurobi";
   ExpectBadInput(doc, "/analysis/lcp_solver", "gurobi");
-  doc = OscillatorsDocument();
+  doc = oscillatorsDocument();
   doc["analysis"]["dt"] = -0.001;
   ExpectBadInput(doc, "/analysis/dt", "-0.001");
 }
 
 TEST(SceneFileBadInput, SyntaxErrorsAndRepeatedKeys) {
-  TempDir dir;
+  TempFolder dir("abut-scene-file-test");
   const fs::path bad = Write(dir.path(), "broken.json", "{\n  \"format\": \"abut-scene-1\",\n  \"units\": {,}\n}\n");
   try {
     (void)ReadSceneFile(bad.string());
@@ -426,7 +411,7 @@ TEST(SceneFileBadInput, SyntaxErrorsAndRepeatedKeys) {
 
 // Reads text as a scene file and returns the InputError (a failure if there is none).
 InputError BadText(const std::string& text, const std::string& name = "robust.json") {
-  TempDir dir;
+  TempFolder dir("abut-scene-file-test");
   const fs::path file = Write(dir.path(), name, text);
   try {
     (void)ReadSceneFile(file.string());
@@ -441,7 +426,7 @@ TEST(SceneFileBadInput, DeepNestingIsRefusedWhereItGoesTooDeep) {
   // 100000 levels crashed the reader (recursive dump, copy); refused past 64 levels,
   // at the pointer where the 65th opens, wherever it is.
   const std::string deep = std::string(100000, '[') + std::string(100000, ']');
-  const std::string doc = OscillatorsDocument().dump();
+  const std::string doc = oscillatorsDocument().dump();
   std::string at64;
   for (int i = 0; i < 64; ++i) at64 += "/0";
   for (const auto& [text, field] :
@@ -461,7 +446,7 @@ TEST(SceneFileBadInput, DeepNestingIsRefusedWhereItGoesTooDeep) {
 
 TEST(SceneFileBadInput, ANumberBeyondADoubleNamesTheFileAndField) {
   // 1e400 was nlohmann's out_of_range: exit 1 and no file or field.
-  std::string text = OscillatorsDocument().dump();
+  std::string text = oscillatorsDocument().dump();
   const std::string dt = "\"dt\":0.001";
   ASSERT_NE(text.find(dt), std::string::npos);
   text.replace(text.find(dt), dt.size(), "\"dt\":1e400");
@@ -474,41 +459,41 @@ TEST(SceneFileBadInput, ANumberBeyondADoubleNamesTheFileAndField) {
 }
 
 TEST(SceneFileBadInput, IdsAreUniqueAcrossKinds) {
-  json doc = OscillatorsDocument();
+  json doc = oscillatorsDocument();
   doc["structures"][0]["springs"][0]["id"] = "A-base";  // a spring named like a node
   ExpectBadInput(doc, "/structures/0/springs/0/id", "A-base");
-  doc = OscillatorsDocument();
+  doc = oscillatorsDocument();
   doc["interfaces"][0]["pairs"][0]["name"] = "B-storey";  // a pair named like an element
   ExpectBadInput(doc, "/interfaces/0/pairs/0/name", "B-storey");
 }
 
 TEST(SceneFileBadInput, CoordinatesAreBounded) {
   // 1e308 gave an infinite Mz (null in summary.json) and exit 0.
-  json doc = OscillatorsDocument();
+  json doc = oscillatorsDocument();
   doc["structures"][0]["nodes"][1]["xyz"] = {1e308, 0, 0};
   ExpectBadInput(doc, "/structures/0/nodes/1/xyz/0", "1e+308");
-  doc = OscillatorsDocument();
+  doc = oscillatorsDocument();
   doc["structures"][1]["reference_point"] = {0, -2e6, 0};
   ExpectBadInput(doc, "/structures/1/reference_point/1", "-2000000");
-  doc = OscillatorsDocument();
+  doc = oscillatorsDocument();
   doc["structures"][0]["nodes"][1]["xyz"] = {1e6, 0, 0};  // the limit itself is accepted
   EXPECT_NO_THROW((void)ParseScene(doc, "s.json", "."));
 }
 
 TEST(SceneFileBadInput, RunsBeyondTheStepLimitAreRefused) {
   // dt 1e-300 and duration 1e19 ran 0 steps (exit 0, all peaks 0); 1e-9 and 5e9 ran for ever.
-  json doc = OscillatorsDocument();
+  json doc = oscillatorsDocument();
   doc["analysis"]["dt"] = 1e-300;
   ExpectBadInput(doc, "/analysis/dt", "1e-300");
   doc["analysis"]["dt"] = 1e-9;
   ExpectBadInput(doc, "/analysis/dt", "1e-09");
-  doc = OscillatorsDocument();
+  doc = oscillatorsDocument();
   doc["analysis"]["duration"] = 5e9;
   ExpectBadInput(doc, "/analysis/duration", "5000000000");
   doc["analysis"]["duration"] = 1e19;
   ExpectBadInput(doc, "/analysis/duration", "1e+19");
   // The limit is a field: 0.5 s / 1 ms = 500 steps.
-  doc = OscillatorsDocument();
+  doc = oscillatorsDocument();
   doc["analysis"]["max_steps"] = 499;
   try {
     (void)ParseScene(doc, "s.json", ".");
@@ -524,7 +509,7 @@ TEST(SceneFileBadInput, RunsBeyondTheStepLimitAreRefused) {
 
 TEST(SceneFileBadInput, HistoryIntervalIsAMultipleOfDt) {
   // 2.5 ms at dt = 1 ms gave rows 3 ms and 2 ms apart by turns.
-  json doc = OscillatorsDocument();
+  json doc = oscillatorsDocument();
   doc["output"] = {{"history_interval", 0.0025}};
   ExpectBadInput(doc, "/output/history_interval", "0.0025");
   for (double ok : {0.0, 0.0005, 0.001, 0.003, 0.1}) {
@@ -537,7 +522,7 @@ TEST(SceneFileBadInput, HistoryIntervalIsAMultipleOfDt) {
 
 TEST(SceneFileBadInput, HistoryBeyondItsLimitIsRefused) {
   // 0.5 s every 2 ms: 251 rows x (t, ag, 6 x 2 structures, 3 x 1 pair) = 251 x 17 = 4267 values.
-  json doc = OscillatorsDocument();
+  json doc = oscillatorsDocument();
   doc["output"] = {{"max_history_values", 4266}};
   try {
     (void)ParseScene(doc, "s.json", ".");
@@ -553,7 +538,7 @@ TEST(SceneFileBadInput, HistoryBeyondItsLimitIsRefused) {
 
 TEST(SceneFileBadInput, NormalLawsBeyondTheSegmentLimitAreRefused) {
   // A 100000-point crushing curve took 2.4 GB (one LCP unknown per segment).
-  json doc = OscillatorsDocument();
+  json doc = oscillatorsDocument();
   doc["interfaces"][0]["pairs"][0]["normal_law"] = {{"type", "piecewise_linear"},
                                                     {"points", {{0, 0}, {0.001, 100}, {0.002, 50}, {0.003, 80}}}};
   // Four segments: three between the points and the one held beyond the last.
@@ -571,7 +556,7 @@ TEST(SceneFileBadInput, NormalLawsBeyondTheSegmentLimitAreRefused) {
 }
 
 TEST(SceneFileBadInput, RecordSamplingStepsAreBounded) {
-  json doc = OscillatorsDocument();
+  json doc = oscillatorsDocument();
   doc["ground_motions"][0] = {{"type", "table"}, {"dt", 1e-300}, {"values", {0, 1, 0}}, {"direction", "x"}};
   ExpectBadInput(doc, "/ground_motions/0/dt", "1e-300");
   doc["ground_motions"][0] = {{"type", "table"}, {"times", {0, 1e300}}, {"values", {0, 1}}, {"direction", "x"}};
@@ -580,9 +565,9 @@ TEST(SceneFileBadInput, RecordSamplingStepsAreBounded) {
 
 // A scene of the oscillators under a record file written beside it; the InputError.
 InputError RecordError(const std::string& record_name, const std::string& record, const json& motion) {
-  TempDir dir;
+  TempFolder dir("abut-scene-file-test");
   Write(dir.path(), record_name, record);
-  json doc = OscillatorsDocument();
+  json doc = oscillatorsDocument();
   doc["ground_motions"][0] = motion;
   const fs::path file = Write(dir.path(), "scene.json", doc.dump());
   try {
@@ -616,9 +601,9 @@ TEST(SceneFileBadInput, MalformedRecordHeadersAndColumns) {
       RecordError("r.txt", two, {{"type", "plain"}, {"file", "r.txt"}, {"dt", 0.01}, {"direction", "x"}});
   EXPECT_NE(std::string(cols.what()).find("no \"dt\" for a two-column"), std::string::npos) << cols.what();
   // ... but several values a line with a dt remain a one-column record read in order.
-  TempDir dir;
+  TempFolder dir("abut-scene-file-test");
   Write(dir.path(), "r.txt", "0.1 0.2 0.3\n0.4 0.5 0.6\n0.7 0.8\n");
-  json doc = OscillatorsDocument();
+  json doc = oscillatorsDocument();
   doc["ground_motions"][0] = {{"type", "plain"}, {"file", "r.txt"}, {"dt", 0.01}, {"direction", "x"}};
   EXPECT_NO_THROW((void)ReadSceneFile(Write(dir.path(), "scene.json", doc.dump()).string()));
 }
@@ -626,8 +611,8 @@ TEST(SceneFileBadInput, MalformedRecordHeadersAndColumns) {
 // ---------------------------------------------------------------- ObjectReader
 
 TEST(ObjectReader, PointersEscapeAndUnknownKeysAreReported) {
-  EXPECT_EQ(Pointer("/a", "b/c~d"), "/a/b~1c~0d");
-  EXPECT_EQ(Pointer("/a", 3), "/a/3");
+  EXPECT_EQ(childPointer("/a", "b/c~d"), "/a/b~1c~0d");
+  EXPECT_EQ(childPointer("/a", 3), "/a/3");
   const json j = {{"x", 1.5}, {"typo", true}};
   ObjectReader r(j, "f.json", "/obj");
   EXPECT_EQ(r.number("x"), 1.5);

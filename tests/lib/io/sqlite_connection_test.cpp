@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "lib/core/errors.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace abut::io {
 namespace {
@@ -19,16 +20,8 @@ namespace fs = std::filesystem;
 
 class SqliteConnectionTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    static int counter = 0;
-    dir_ = fs::temp_directory_path() / fmt::format("abut-sqlite-test-{}-{}", ::getpid(), counter++);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  fs::path dir_;
+  abut::testing::TempFolder folder_{"abut-sqlite-test"};
+  const fs::path dir_ = folder_.path();
 };
 
 TEST_F(SqliteConnectionTest, ErrorsNameTheDatabaseAndCarrySqlitesMessage) {

@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "lib/core/errors.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace abut::io {
 namespace {
@@ -28,15 +29,8 @@ using Kind = StudyColumn::Kind;
 
 class StudyDatabaseTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    static int counter = 0;
-    dir_ = fs::temp_directory_path() / fmt::format("abut-study-db-test-{}-{}", ::getpid(), counter++);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
+  abut::testing::TempFolder folder_{"abut-study-db-test"};
+  const fs::path dir_ = folder_.path();
 
   static StudyIdentity identity() {
     StudyIdentity id;
@@ -60,11 +54,10 @@ class StudyDatabaseTest : public ::testing::Test {
             {0.01 * static_cast<double>(task), task * 100, 1.0 / (1.0 + static_cast<double>(task)), std::monostate{},
              fmt::format("task {}", task)}};
   }
-  fs::path dir_;
 };
 
 // Bit-for-bit equality of rows (== would take -0.0 for +0.0).
-bool SameBits(const StudyValue& a, const StudyValue& b) {
+bool sameBits(const StudyValue& a, const StudyValue& b) {
   if (a.index() != b.index()) return false;
   if (const double* x = std::get_if<double>(&a)) {
     const double y = std::get<double>(b);
@@ -325,7 +318,7 @@ TEST_F(StudyDatabaseTest, ValuesRoundTripBitForBit) {
   for (std::size_t k = 0; k + 1 < rows.size(); ++k) {
     EXPECT_EQ(back[k].task, rows[k].task);
     for (std::size_t c = 0; c < cols.size(); ++c)
-      EXPECT_TRUE(SameBits(back[k].values[c], rows[k].values[c])) << "task " << k << " column " << cols[c].name;
+      EXPECT_TRUE(sameBits(back[k].values[c], rows[k].values[c])) << "task " << k << " column " << cols[c].name;
   }
   // NaN is stored as NULL (SQLite's rule for a bound NaN; documented).
   EXPECT_TRUE(std::holds_alternative<std::monostate>(back.back().values[0]));

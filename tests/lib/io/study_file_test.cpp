@@ -13,6 +13,7 @@
 #include <set>
 
 #include "lib/core/errors.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace abut {
 namespace {
@@ -22,18 +23,15 @@ using nlohmann::json;
 
 class StudyFileTest : public ::testing::Test {
  protected:
+  abut::testing::TempFolder folder_{"abut-study-file-test"};
+  const fs::path root_ = folder_.path();
+
   void SetUp() override {
-    static int counter = 0;
-    root_ = fs::temp_directory_path() / fmt::format("abut-study-file-test-{}-{}", ::getpid(), counter++);
     fs::create_directories(root_ / "scenes");
     fs::create_directories(root_ / "studies" / "records");
     json scene = json::parse(std::ifstream(fs::path(ABUT_SOURCE_DIR) / "scenes" / "two-oscillators.json"));
     scene["ground_motions"][0] = {{"type", "at2"}, {"file", "base.AT2"}, {"direction", "x"}};
     std::ofstream(root_ / "scenes" / "osc.json") << scene.dump(1);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(root_, ec);
   }
   // Writes the study (its "scene" defaulted) and reads it.
   Study Read(json study) {
@@ -54,7 +52,6 @@ class StudyFileTest : public ::testing::Test {
     ADD_FAILURE() << "accepted: " << study.dump();
     return InputError("", "", "", "");
   }
-  fs::path root_;
 };
 
 TEST_F(StudyFileTest, ProductVariesTheLastAxisFastest) {

@@ -19,6 +19,7 @@
 
 #include "lib/core/errors.hpp"
 #include "lib/io/study_database.hpp"
+#include "tests/support/temp_folder.hpp"
 
 namespace abut::io {
 namespace {
@@ -28,15 +29,8 @@ using Kind = StudyColumn::Kind;
 
 class StudyMergeTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    static int counter = 0;
-    dir_ = fs::temp_directory_path() / fmt::format("abut-study-merge-test-{}-{}", ::getpid(), counter++);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
+  abut::testing::TempFolder folder_{"abut-study-merge-test"};
+  const fs::path dir_ = folder_.path();
 
   static constexpr long long kTasks = 30;
   static StudyIdentity identity(int shard, int shards) {
@@ -72,7 +66,7 @@ class StudyMergeTest : public ::testing::Test {
     db.InsertMany(rows);
     return path;
   }
-  std::size_t FileCount(const fs::path& dir) const {
+  std::size_t fileCount(const fs::path& dir) const {
     return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
   }
   static std::string Read(const fs::path& p) {
@@ -82,7 +76,6 @@ class StudyMergeTest : public ::testing::Test {
     return s.str();
   }
 
-  fs::path dir_;
   int files_ = 0;
 };
 
@@ -109,7 +102,7 @@ TEST_F(StudyMergeTest, ThreeShardsMergeIntoWhatOneProcessWrites) {
   EXPECT_EQ(Read(summary.csv), reference.csv());
   merged.Close();
   // Only the database and its CSV: no temporary file, no WAL left.
-  EXPECT_EQ(FileCount(out.parent_path()), 2u);
+  EXPECT_EQ(fileCount(out.parent_path()), 2u);
   // The merged database is the study's (shard 0 of 1): a study resumes on it.
   EXPECT_EQ(StudyDatabase::Open(out, identity(0, 1), columns()).finishedTasks().size(), static_cast<size_t>(kTasks));
 }
@@ -223,7 +216,7 @@ TEST_F(StudyMergeTest, TemporariesOfADeadMergeAreRemoved) {
   EXPECT_FALSE(fs::exists(stale));
   EXPECT_FALSE(fs::exists(stale.string() + "-wal"));
   EXPECT_FALSE(fs::exists(stale_csv));
-  EXPECT_EQ(FileCount(out.parent_path()), 2u);
+  EXPECT_EQ(fileCount(out.parent_path()), 2u);
 }
 
 // A merge killed by SIGKILL at moments spread over its run leaves either no
@@ -281,7 +274,7 @@ TEST_F(StudyMergeTest, AMergeKilledAtAnyMomentLeavesNoHalfDatabase) {
   EXPECT_EQ(StudyDatabase::OpenExisting(out).rows(), rows);
   std::string files;
   for (const auto& e : fs::directory_iterator(out.parent_path())) files += e.path().filename().string() + " ";
-  EXPECT_EQ(FileCount(out.parent_path()), 2u) << files;  // the database and its CSV, nothing a killed merge left
+  EXPECT_EQ(fileCount(out.parent_path()), 2u) << files;  // the database and its CSV, nothing a killed merge left
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// SummaryJson (lib/io/summary_json.hpp): every documented key, with the values of
+// summaryJson (lib/io/summary_json.hpp): every documented key, with the values of
 // the SceneResult it came from.
 #include "lib/io/summary_json.hpp"
 
@@ -9,7 +9,7 @@
 namespace abut {
 namespace {
 
-TEST(SummaryJson, HasTheDocumentedKeysAndValues) {
+TEST(summaryJson, HasTheDocumentedKeysAndValues) {
   SceneResult r;
   r.scene = "s";
   r.integrator = "houbolt";
@@ -35,7 +35,7 @@ TEST(SummaryJson, HasTheDocumentedKeysAndValues) {
   r.stats.lcp_step_splits = 1;
   r.cpu_seconds = 0.5;
 
-  const nlohmann::json j = SummaryJson(r);
+  const nlohmann::json j = summaryJson(r);
   for (const char* key : {"scene", "integrator", "dt", "coupled", "units", "structures", "pairs", "statistics",
                           "cpu_seconds"})
     EXPECT_TRUE(j.contains(key)) << key;

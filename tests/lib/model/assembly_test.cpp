@@ -24,12 +24,12 @@ TEST(Assembly, FixedFixedColumnUnderRigidSlab) {
   const StructureId s = d.AddStructure("S");
   const ColumnAt c{0, 0, Vec3::UnitX(), 0.6, 0.4};
   testing::AddStorey(d, s, {c}, 0, 0, 10.0, 5.0, true);
-  const ReducedModel rm = Assemble(d);
+  const ReducedModel rm = assemble(d);
   ASSERT_EQ(rm.size(), 3);
   const Matrix K(rm.K);
   EXPECT_NEAR(K(0, 0), 12 * kE * 0.0072 / 64, kRel * K(0, 0));  // 12 E Iz / h^3, local y = X
   EXPECT_NEAR(K(1, 1), 12 * kE * 0.0032 / 64, kRel * K(1, 1));
-  const double J = materials::RectangleTorsionConstant(0.6, 0.4);
+  const double J = materials::rectangleTorsionConstant(0.6, 0.4);
   EXPECT_NEAR(K(2, 2), kG * J / kH, kRel * K(2, 2));  // GJ / h
 }
 
@@ -39,7 +39,7 @@ TEST(Assembly, CantileverColumnUnderRigidSlab) {
   const StructureId s = d.AddStructure("S");
   const ColumnAt c{0, 0, Vec3::UnitY(), 0.6, 0.4};  // strong axis along Y
   testing::AddStorey(d, s, {c}, 0, 0, 10.0, 5.0, false);
-  const ReducedModel rm = Assemble(d);
+  const ReducedModel rm = assemble(d);
   const Matrix K(rm.K);
   EXPECT_NEAR(K(0, 0), 3 * kE * 0.0032 / 64, kRel * K(0, 0));
   EXPECT_NEAR(K(1, 1), 3 * kE * 0.0072 / 64, kRel * K(1, 1));
@@ -52,9 +52,9 @@ TEST(Assembly, PlanarPortalFrameWithFlexibleBeam) {
   //   k = (24 E Ic / h^3) (1 + 6 rho) / (4 + 6 rho),  rho = (Ib / L) / (Ic / h)
   // (Chopra, Dynamics of Structures, Example 1.1 in this notation).
   const double h = 3.0, L = 6.0;
-  const materials::ElasticSection col = materials::RectangularSection(0.4, 0.3, kE, kG);  // Iz = 0.3*0.4^3/12
+  const materials::ElasticSection col = materials::rectangularSection(0.4, 0.3, kE, kG);  // Iz = 0.3*0.4^3/12
   for (const double beam_depth : {0.2, 0.5, 1.2}) {
-    const materials::ElasticSection beam = materials::RectangularSection(beam_depth, 0.3, kE, kG);
+    const materials::ElasticSection beam = materials::rectangularSection(beam_depth, 0.3, kE, kG);
     Domain d;
     const StructureId s = d.AddStructure("portal");
     const NodeId b1 = d.AddNode(s, {0, 0, 0}, 3), b2 = d.AddNode(s, {L, 0, 0}, 3);
@@ -63,12 +63,12 @@ TEST(Assembly, PlanarPortalFrameWithFlexibleBeam) {
     d.FixAll(b2);
     d.Fix(t1, {Dof::kUy});
     d.Fix(t2, {Dof::kUy});
-    d.AddElement(elements::FrameElement::Planar(b1, t1, col));
-    d.AddElement(elements::FrameElement::Planar(b2, t2, col));
-    d.AddElement(elements::FrameElement::Planar(t1, t2, beam));
+    d.AddElement(elements::FrameElement::planar(b1, t1, col));
+    d.AddElement(elements::FrameElement::planar(b2, t2, col));
+    d.AddElement(elements::FrameElement::planar(t1, t2, beam));
     d.SetNodalMass(t1, Vector::Unit(3, 0));
     d.SetNodalMass(t2, Vector::Unit(3, 0));
-    const ReducedModel rm = Assemble(d);
+    const ReducedModel rm = assemble(d);
     ASSERT_EQ(rm.size(), 2);  // ux of both tops; rotations condensed
     const double rho = (beam.Iz / L) / (col.Iz / h);
     const double k = 24 * kE * col.Iz / (h * h * h) * (1 + 6 * rho) / (4 + 6 * rho);
@@ -88,17 +88,17 @@ TEST(Assembly, SymmetricStoreyTorsionalStiffnessIsSumKrSquared) {
   Domain d;
   const StructureId s = d.AddStructure("S");
   testing::AddStorey(d, s, cols, xc, yc, 1.0, 1.0, true);
-  const Matrix K(Assemble(d).K);
+  const Matrix K(assemble(d).K);
   double kx = 0, ky = 0, ktheta = 0;
   for (const ColumnAt& c : cols) {
     // vy = X: sway along X is along local y; vy = Y: along local y too for Y.
-    const double kxi = c.vy.x() != 0 ? testing::SwayY(c) : testing::SwayZ(c);
-    const double kyi = c.vy.x() != 0 ? testing::SwayZ(c) : testing::SwayY(c);
+    const double kxi = c.vy.x() != 0 ? testing::swayY(c) : testing::swayZ(c);
+    const double kyi = c.vy.x() != 0 ? testing::swayZ(c) : testing::swayY(c);
     kx += kxi;
     ky += kyi;
     // sum k_i r_i^2 plus the columns' own torsion G J / h.
     ktheta += kxi * (c.y - yc) * (c.y - yc) + kyi * (c.x - xc) * (c.x - xc) +
-              kG * materials::RectangleTorsionConstant(0.6, 0.4) / kH;
+              kG * materials::rectangleTorsionConstant(0.6, 0.4) / kH;
   }
   EXPECT_NEAR(K(0, 0), kx, kRel * kx);
   EXPECT_NEAR(K(1, 1), ky, kRel * ky);
@@ -120,11 +120,11 @@ TEST(Assembly, EccentricStoreyCouplingIsEccentricityTimesStiffness) {
   Domain d;
   const StructureId s = d.AddStructure("S");
   testing::AddStorey(d, s, cols, xc, yc, 1.0, 1.0, true);
-  const Matrix K(Assemble(d).K);
+  const Matrix K(assemble(d).K);
   double kx = 0, ky = 0, sx = 0, sy = 0;
   for (const ColumnAt& c : cols) {
-    const double kxi = c.vy.x() != 0 ? testing::SwayY(c) : testing::SwayZ(c);
-    const double kyi = c.vy.x() != 0 ? testing::SwayZ(c) : testing::SwayY(c);
+    const double kxi = c.vy.x() != 0 ? testing::swayY(c) : testing::swayZ(c);
+    const double kyi = c.vy.x() != 0 ? testing::swayZ(c) : testing::swayY(c);
     kx += kxi;
     ky += kyi;
     sx += kyi * c.x;
@@ -143,7 +143,7 @@ TEST(Assembly, MassOfNodesElementsAndSlabs) {
   const ColumnAt c{1, 2, Vec3::UnitX(), 0.3, 0.3};
   const testing::Storey st = testing::AddStorey(d, s, {c}, 1, 2, 10.0, 7.0, true);
   d.SetNodalMass(st.tops[0], (Vector(6) << 2, 2, 0, 0, 0, 0).finished());
-  const ReducedModel rm = Assemble(d);
+  const ReducedModel rm = assemble(d);
   const Matrix M(rm.M);
   EXPECT_DOUBLE_EQ(M(0, 0), 12.0);
   EXPECT_DOUBLE_EQ(M(1, 1), 12.0);

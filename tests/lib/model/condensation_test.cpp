@@ -18,7 +18,7 @@ using testing::kE;
 using testing::kG;
 using testing::kH;
 
-TEST(StaticCondensation, IsTheSchurComplement) {
+TEST(staticCondensation, IsTheSchurComplement) {
   // A fixed SPD matrix (diagonally dominant, so the condition number is small).
   Matrix A(5, 5);
   A << 10, 1, 2, 0, 1,  //
@@ -27,7 +27,7 @@ TEST(StaticCondensation, IsTheSchurComplement) {
       0, 3, 1, 7, 1,    //
       1, 0, 2, 1, 6;
   const SparseMatrix K = A.sparseView();
-  const CondensationResult r = StaticCondensation(K, {3, 1}, "S");
+  const CondensationResult r = staticCondensation(K, {3, 1}, "S");
   EXPECT_EQ(r.retained, (std::vector<int>{1, 3}));
   const std::vector<int> ret = {1, 3}, con = {0, 2, 4};
   const Matrix schur = A(ret, ret) - A(ret, con) * A(con, con).inverse() * A(con, ret);
@@ -39,11 +39,11 @@ TEST(StaticCondensation, IsTheSchurComplement) {
   EXPECT_LT((A(con, Eigen::all) * r.T).norm(), 1e-13 * A.norm());
 }
 
-TEST(StaticCondensation, NamesTheDofOfAMechanism) {
+TEST(staticCondensation, NamesTheDofOfAMechanism) {
   Matrix A = Matrix::Identity(3, 3);
   A(2, 2) = 0.0;
   try {
-    (void)StaticCondensation(A.sparseView(), {0}, "B", {"a", "b", "node 7 uz"});
+    (void)staticCondensation(A.sparseView(), {0}, "B", {"a", "b", "node 7 uz"});
     FAIL() << "no throw";
   } catch (const NumericalError& e) {
     EXPECT_NE(std::string(e.what()).find("'B'"), std::string::npos) << e.what();
@@ -62,11 +62,11 @@ Domain FrameStorey(SlabId* slab) {
                                                {6, 4, Vec3::UnitX(), 0.3, 0.3},
                                                {0, 4, Vec3::UnitX(), 0.3, 0.3}};
   const testing::Storey st = testing::AddStorey(d, s, cols, 2.5, 1.5, 50.0, 300.0, false);
-  const materials::ElasticSection beam = materials::RectangularSection(0.3, 0.5, kE, kG);
+  const materials::ElasticSection beam = materials::rectangularSection(0.3, 0.5, kE, kG);
   for (std::size_t k = 0; k < 4; ++k) {
     const NodeId i = st.tops[k], j = st.tops[(k + 1) % 4];
     d.Emplace<elements::FrameElement>(
-        i, j, beam, elements::FrameTransformation::DefaultVy(d.node(i).coordinates, d.node(j).coordinates));
+        i, j, beam, elements::FrameTransformation::defaultVy(d.node(i).coordinates, d.node(j).coordinates));
   }
   *slab = st.slab;
   return d;
@@ -75,14 +75,14 @@ Domain FrameStorey(SlabId* slab) {
 TEST(Condensation, CondensedStoreyEqualsFullModelResponse) {
   SlabId slab;
   const Domain d = FrameStorey(&slab);
-  const ReducedModel rm = Assemble(d);
+  const ReducedModel rm = assemble(d);
   ASSERT_EQ(rm.size(), 3);
   const Matrix Kc(rm.K);
 
   // Full model: every free DOF kept (uz, rx, ry of the tops + the master).
   AssemblyOptions keep_all;
   keep_all.condense_massless = false;
-  const ReducedModel full = Assemble(d, keep_all);
+  const ReducedModel full = assemble(d, keep_all);
   ASSERT_EQ(full.size(), 4 * 3 + 3);
   const NodeId master = d.slab(slab).masterNode();
   const int im[3] = {full.index(master, Dof::kUx), full.index(master, Dof::kUy), full.index(master, Dof::kRz)};
@@ -110,11 +110,11 @@ TEST(Condensation, RetainKeepsAMasslessDof) {
   const NodeId top0 = d.slab(slab).slaves()[0];
   AssemblyOptions o;
   o.retain = {{top0, Dof::kUz}};
-  const ReducedModel rm = Assemble(d, o);
+  const ReducedModel rm = assemble(d, o);
   EXPECT_EQ(rm.size(), 4);
   EXPECT_GE(rm.index(top0, Dof::kUz), 0);
   o.retain = {{top0, Dof::kUx}};  // slaved
-  EXPECT_THROW((void)Assemble(d, o), InputError);
+  EXPECT_THROW((void)assemble(d, o), InputError);
 }
 
 TEST(Condensation, MechanismIsReportedWithStructureAndDof) {
@@ -124,7 +124,7 @@ TEST(Condensation, MechanismIsReportedWithStructureAndDof) {
   const NodeId dangling = d.AddNode(s, {9, 9, 4});  // no element, nothing fixed
   d.SetNodalMass(dangling, Vector::Zero(6));
   try {
-    (void)Assemble(d);
+    (void)assemble(d);
     FAIL() << "no throw";
   } catch (const LossOfDefinitenessError& e) {
     EXPECT_EQ(e.structure(), "loose");
@@ -132,7 +132,7 @@ TEST(Condensation, MechanismIsReportedWithStructureAndDof) {
   }
   AssemblyOptions o;
   o.check_definiteness = false;
-  EXPECT_THROW((void)Assemble(d, o), NumericalError);  // from the condensation itself
+  EXPECT_THROW((void)assemble(d, o), NumericalError);  // from the condensation itself
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ using testing::ColumnAt;
 using testing::kH;
 
 // Two structures: a two-storey eccentric building and a one-storey one.
-Domain TwoStructures() {
+Domain twoStructures() {
   Domain d;
   const StructureId a = d.AddStructure("A");
   const std::vector<ColumnAt> c1 = {{0, 0, Vec3::UnitX(), 0.6, 0.4}, {6, 0, Vec3::UnitY(), 0.6, 0.4},
@@ -30,9 +30,9 @@ Domain TwoStructures() {
 }
 
 TEST(Damping, ModalDampingIsExactInEveryMode) {
-  const Domain d = TwoStructures();
-  ReducedModel rm = Assemble(d);
-  const StructureId a = d.FindStructure("A");
+  const Domain d = twoStructures();
+  ReducedModel rm = assemble(d);
+  const StructureId a = d.findStructure("A");
   const std::vector<double> zeta = {0.02, 0.03, 0.05, 0.04, 0.06, 0.01};
   SetDamping(rm, a, ModalDamping{zeta});
   const ModalResult m = ModalAnalysis(rm, a);
@@ -43,17 +43,17 @@ TEST(Damping, ModalDampingIsExactInEveryMode) {
   EXPECT_LT((modal_c - Matrix(expected.asDiagonal())).norm(), 1e-12 * expected.norm());
   // B untouched, no coupling.
   const Matrix C(rm.C);
-  const DofRange ra = rm.range(a), rb = rm.range(d.FindStructure("B"));
+  const DofRange ra = rm.range(a), rb = rm.range(d.findStructure("B"));
   EXPECT_EQ(C.block(rb.offset, rb.offset, rb.count, rb.count).norm(), 0.0);
   EXPECT_EQ(C.block(ra.offset, rb.offset, ra.count, rb.count).norm(), 0.0);
 }
 
 TEST(Damping, ModalDampingUsesTheGeometricStiffness) {
-  Domain d = TwoStructures();
-  const StructureId b = d.FindStructure("B");
+  Domain d = twoStructures();
+  const StructureId b = d.findStructure("B");
   for (int e = 0; e < d.numElements(); ++e)
     if (d.elementStructure(ElementId(e)) == b) d.SetAxialForce(ElementId(e), -300.0);
-  ReducedModel rm = Assemble(d);
+  ReducedModel rm = assemble(d);
   SetDamping(rm, ModalDamping{{0.05}});
   const ModalResult m = ModalAnalysis(rm, b);  // modes of K + G
   const Matrix modal_c = m.shapes.transpose() * rm.block(rm.C, b) * m.shapes;
@@ -61,11 +61,11 @@ TEST(Damping, ModalDampingUsesTheGeometricStiffness) {
 }
 
 TEST(Damping, RayleighHitsItsTwoTargetRatios) {
-  const Domain d = TwoStructures();
-  ReducedModel rm = Assemble(d);
-  const StructureId a = d.FindStructure("A");
+  const Domain d = twoStructures();
+  ReducedModel rm = assemble(d);
+  const StructureId a = d.findStructure("A");
   const ModalResult m = ModalAnalysis(rm, a);
-  const RayleighDamping r = RayleighDamping::FromRatios(m.omega(0), 0.05, m.omega(4), 0.03);
+  const RayleighDamping r = RayleighDamping::fromRatios(m.omega(0), 0.05, m.omega(4), 0.03);
   SetDamping(rm, a, r);
   const Matrix modal_c = m.shapes.transpose() * rm.block(rm.C, a) * m.shapes;
   // Rayleigh damping is classical: Phi^T C Phi is diagonal; zeta_i = c_ii / (2 omega_i).
@@ -76,12 +76,12 @@ TEST(Damping, RayleighHitsItsTwoTargetRatios) {
 }
 
 TEST(Damping, RejectsBadInput) {
-  EXPECT_THROW((void)RayleighDamping::FromRatios(10, 0.05, 10, 0.05), InputError);
-  EXPECT_THROW((void)RayleighDamping::FromRatios(1, 0.5, 100, 0.001), InputError);  // alpha > 0, beta < 0
-  const Domain d = TwoStructures();
-  ReducedModel rm = Assemble(d);
-  EXPECT_THROW(SetDamping(rm, d.FindStructure("A"), ModalDamping{{0.05, 0.05}}), InputError);
-  EXPECT_THROW(SetDamping(rm, d.FindStructure("A"), ModalDamping{{1.5}}), InputError);
+  EXPECT_THROW((void)RayleighDamping::fromRatios(10, 0.05, 10, 0.05), InputError);
+  EXPECT_THROW((void)RayleighDamping::fromRatios(1, 0.5, 100, 0.001), InputError);  // alpha > 0, beta < 0
+  const Domain d = twoStructures();
+  ReducedModel rm = assemble(d);
+  EXPECT_THROW(SetDamping(rm, d.findStructure("A"), ModalDamping{{0.05, 0.05}}), InputError);
+  EXPECT_THROW(SetDamping(rm, d.findStructure("A"), ModalDamping{{1.5}}), InputError);
 }
 
 }  // namespace

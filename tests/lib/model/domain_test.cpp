@@ -13,7 +13,7 @@
 namespace abut {
 namespace {
 
-const materials::ElasticSection kSection = materials::RectangularSection(0.3, 0.3, 3e7, 1.25e7);
+const materials::ElasticSection kSection = materials::rectangularSection(0.3, 0.3, 3e7, 1.25e7);
 
 TEST(Domain, BuildsNodesElementsSlabsWithTypedIds) {
   Domain d;
@@ -33,7 +33,7 @@ TEST(Domain, BuildsNodesElementsSlabsWithTypedIds) {
   EXPECT_EQ(d.slabOf(n1), s);
   EXPECT_FALSE(d.slabOf(n0).has_value());
   EXPECT_EQ(d.elementsAt(n1).size(), 1u);
-  EXPECT_EQ(d.FindStructure("A"), a);
+  EXPECT_EQ(d.findStructure("A"), a);
   d.SetAxialForce(e, -100.0);
   EXPECT_EQ(d.axialForce(e), -100.0);
 }
@@ -67,7 +67,7 @@ TEST(Domain, RejectsInconsistentModels) {
   d.AddRigidSlab(a, {0, 0, 4}, {a1}, 1, 1);
   EXPECT_THROW(d.AddRigidSlab(a, {0, 0, 4}, {a1}, 1, 1), InputError);  // already on a slab
   EXPECT_THROW(d.Fix(a1, {Dof::kUx}), InputError);                     // slaved DOF
-  EXPECT_THROW(d.FindStructure("C"), InputError);
+  EXPECT_THROW(d.findStructure("C"), InputError);
 }
 
 TEST(DofMap, NumbersByStructureAndEliminatesFixedAndSlaved) {

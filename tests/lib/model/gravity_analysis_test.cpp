@@ -21,12 +21,12 @@ TEST(GravityAnalysis, ColumnAxialForcesAndTheirGeometricStiffness) {
                                       {5, 4, Vec3::UnitX(), 0.3, 0.3},
                                       {0, 4, Vec3::UnitX(), 0.3, 0.3}};
   const testing::Storey st = testing::AddStorey(d, s, cols, 2.5, 2, 10.0, 40.0, false);
-  const materials::ElasticSection beam = materials::RectangularSection(0.3, 0.6, testing::kE, testing::kG);
+  const materials::ElasticSection beam = materials::rectangularSection(0.3, 0.6, testing::kE, testing::kG);
   std::vector<ElementId> beams;
   for (std::size_t k = 0; k < 4; ++k) {
     const NodeId i = st.tops[k], j = st.tops[(k + 1) % 4];
     beams.push_back(d.Emplace<elements::FrameElement>(
-        i, j, beam, elements::FrameTransformation::DefaultVy(d.node(i).coordinates, d.node(j).coordinates)));
+        i, j, beam, elements::FrameTransformation::defaultVy(d.node(i).coordinates, d.node(j).coordinates)));
   }
   // Unequal loads: the beams redistribute them, but the column forces must
   // add up to the total load (vertical equilibrium) and be compressive.
@@ -43,7 +43,7 @@ TEST(GravityAnalysis, ColumnAxialForcesAndTheirGeometricStiffness) {
   EXPECT_NEAR(sum, -700.0, 1e-9 * 700);
   for (const ElementId& e : beams) EXPECT_NEAR(d.axialForce(e), 0.0, 1e-9 * 700);  // slab takes no in-plane force
   // String G at the master: -sum P / h on Ux and Uy.
-  const Matrix G(Assemble(d).G);
+  const Matrix G(assemble(d).G);
   EXPECT_NEAR(G(0, 0), -700.0 / kH, 1e-9 * 700 / kH);
   EXPECT_NEAR(G(1, 1), -700.0 / kH, 1e-9 * 700 / kH);
 }

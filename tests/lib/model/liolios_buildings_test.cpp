@@ -63,7 +63,7 @@ struct Plan {
 struct MassProps {
   double W, m, xc, yc, J;
 };
-MassProps SceneMass(const Plan& p, const std::vector<ColumnSpec>& cols) {
+MassProps sceneMass(const Plan& p, const std::vector<ColumnSpec>& cols) {
   const double Lx = p.x1 - p.x0, Ly = p.y1 - p.y0;
   const double w_slab = Lx * Ly * (0.25 * 25.0 + 1.5);
   const double w_beams = 2 * (Lx + Ly) * 0.30 * (0.80 - 0.25) * 25.0;
@@ -95,21 +95,21 @@ struct Building {
 Building AddBuilding(Domain& d, const std::string& name, const Plan& plan, const std::vector<ColumnSpec>& cols) {
   Building b;
   b.id = d.AddStructure(name);
-  b.mass = SceneMass(plan, cols);
-  const materials::ElasticSection beam = materials::RectangularSection(0.3, 0.8, kE, kG);
+  b.mass = sceneMass(plan, cols);
+  const materials::ElasticSection beam = materials::rectangularSection(0.3, 0.8, kE, kG);
   std::vector<NodeId> tops;
   for (const ColumnSpec& c : cols) {
     const NodeId base = d.AddNode(b.id, {c.x, c.y, 0});
     d.FixAll(base);
     const NodeId top = d.AddNode(b.id, {c.x, c.y, kH});
     tops.push_back(top);
-    const ElementId e = d.Emplace<elements::FrameElement>(base, top, materials::RectangularSection(c.dy, c.dz, kE, kG), c.vy);
+    const ElementId e = d.Emplace<elements::FrameElement>(base, top, materials::rectangularSection(c.dy, c.dz, kE, kG), c.vy);
     d.SetAxialForce(e, -c.P);  // compression
     b.columns.push_back(e);
   }
   for (std::size_t k = 0; k < tops.size(); ++k) {
     const NodeId i = tops[k], j = tops[(k + 1) % tops.size()];
-    const Vec3 vy = elements::FrameTransformation::DefaultVy(d.node(i).coordinates, d.node(j).coordinates);
+    const Vec3 vy = elements::FrameTransformation::defaultVy(d.node(i).coordinates, d.node(j).coordinates);
     d.Emplace<elements::FrameElement>(i, j, beam, vy);
   }
   b.slab = d.AddRigidSlab(b.id, {b.mass.xc, b.mass.yc, kH}, tops, b.mass.m, b.mass.J);
@@ -125,7 +125,7 @@ struct Scene {
   }
 };
 
-std::string Format(const Matrix& a) {
+std::string matrixText(const Matrix& a) {
   std::string s;
   for (int r = 0; r < a.rows(); ++r) {
     s += "    [";
@@ -157,7 +157,7 @@ TEST(LioliosBuildings, MassesCentresAndInertiaMatchTheSceneTable) {
     EXPECT_NEAR(sum, cols == &kColumnsA ? 2997.0 : 10962.0, 1e-9);
   }
 
-  const ReducedModel rm = Assemble(s.d);
+  const ReducedModel rm = assemble(s.d);
   ASSERT_EQ(rm.size(), 6);
   for (const Building* b : {&s.A, &s.B}) {
     const DofRange r = rm.range(b->id);
@@ -179,10 +179,10 @@ TEST(LioliosBuildings, StiffnessPDeltaPeriodsAndReactions) {
   const Scene s;
   AssemblyOptions with_g;
   with_g.compute_critical_load_factor = true;
-  ReducedModel rm = Assemble(s.d, with_g);
+  ReducedModel rm = assemble(s.d, with_g);
   AssemblyOptions no_g;
   no_g.include_geometric = false;
-  const ReducedModel rm0 = Assemble(s.d, no_g);
+  const ReducedModel rm0 = assemble(s.d, no_g);
 
   for (const Building* b : {&s.A, &s.B}) {
     const std::string& name = s.d.structure(b->id).name;
@@ -204,22 +204,22 @@ TEST(LioliosBuildings, StiffnessPDeltaPeriodsAndReactions) {
     // Base reactions R_s = K + G for a one-storey building (sum of column base
     // shears and torsional moments about the CM); relative round-off of the
     // end-force sums over ~40 elements.
-    const Matrix R = BaseReactionMatrix(s.d, rm, b->id).middleCols(rm.range(b->id).offset, 3);
+    const Matrix R = baseReactionMatrix(s.d, rm, b->id).middleCols(rm.range(b->id).offset, 3);
     EXPECT_LT((R - (K + G)).norm(), 1e-10 * K.norm());
-    const Matrix R0 = BaseReactionMatrix(s.d, rm0, b->id).middleCols(rm0.range(b->id).offset, 3);
+    const Matrix R0 = baseReactionMatrix(s.d, rm0, b->id).middleCols(rm0.range(b->id).offset, 3);
     EXPECT_LT((R0 - rm0.block(rm0.K, b->id)).norm(), 1e-10 * K.norm());
 
     const ModalResult m0 = ModalAnalysis(rm0, b->id);
     const ModalResult m1 = ModalAnalysis(rm, b->id);
     for (int i = 0; i < 3; ++i) EXPECT_GT(m1.periods(i), m0.periods(i));  // P-Delta softens every mode
-    std::cout << fmt::format("Building {}: K (elastic, [kN/m, kN, kNm]) =\n{}", name, Format(K))
-              << fmt::format("  G (P-Delta) =\n{}", Format(G))
-              << fmt::format("  K + G =\n{}", Format(K + G))
+    std::cout << fmt::format("Building {}: K (elastic, [kN/m, kN, kNm]) =\n{}", name, matrixText(K))
+              << fmt::format("  G (P-Delta) =\n{}", matrixText(G))
+              << fmt::format("  K + G =\n{}", matrixText(K + G))
               << fmt::format("  periods without P-Delta [s]: {:.9f} {:.9f} {:.9f}\n", m0.periods(0), m0.periods(1), m0.periods(2))
               << fmt::format("  periods with P-Delta    [s]: {:.9f} {:.9f} {:.9f}\n", m1.periods(0), m1.periods(1), m1.periods(2))
               << fmt::format("  critical gravity load factor lambda_cr = {:.6f}\n", rm.structure(b->id).critical_load_factor)
-              << fmt::format("  mode shapes (with P-Delta, mass-normalised; rows Ux, Uy, Rz):\n{}", Format(m1.shapes))
-              << fmt::format("  effective mass X, Y, Rz per mode:\n{}", Format(m1.effective_mass(Eigen::all, std::vector<int>{0, 1, 3})));
+              << fmt::format("  mode shapes (with P-Delta, mass-normalised; rows Ux, Uy, Rz):\n{}", matrixText(m1.shapes))
+              << fmt::format("  effective mass X, Y, Rz per mode:\n{}", matrixText(m1.effective_mass(Eigen::all, std::vector<int>{0, 1, 3})));
   }
   // A is doubly symmetric about its CM: no coupling between Ux, Uy, Rz.
   const Matrix KA = rm.block(rm.K + rm.G, s.A.id);
@@ -244,13 +244,13 @@ TEST(LioliosBuildings, StiffnessPDeltaPeriodsAndReactions) {
     const Matrix expected = Vector(0.1 * m.omega).asDiagonal();
     EXPECT_LT((modal_c - expected).norm(), 1e-12 * expected.norm());
     std::cout << fmt::format("Building {}: C (modal 5 %, with P-Delta) =\n{}", s.d.structure(b->id).name,
-                             Format(rm.block(rm.C, b->id)));
+                             matrixText(rm.block(rm.C, b->id)));
   }
 }
 
 TEST(LioliosBuildings, ContactPointKinematics) {
   const Scene s;
-  const ReducedModel rm = Assemble(s.d);
+  const ReducedModel rm = assemble(s.d);
   // Pair 1 at (0, 14.25, h): A's node A4t (column 4's top) and a point of B's
   // slab that is not a node; both maps must give the rigid-slab relation of the
   // scene (section 7.1 offsets).

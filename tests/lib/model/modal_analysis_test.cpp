@@ -28,9 +28,9 @@ TEST(ModalAnalysis, SingleStoreyPeriodsAre2PiSqrtMOverK) {
   const ColumnAt c{0, 0, Vec3::UnitX(), 0.6, 0.4};
   const double m = 25.0, J = 40.0;
   testing::AddStorey(d, s, {c}, 0, 0, m, J, true);
-  const ModalResult r = ModalAnalysis(Assemble(d), s);
-  const double kx = testing::SwayY(c), ky = testing::SwayZ(c);
-  const double kt = kG * materials::RectangleTorsionConstant(0.6, 0.4) / kH;
+  const ModalResult r = ModalAnalysis(assemble(d), s);
+  const double kx = testing::swayY(c), ky = testing::swayZ(c);
+  const double kt = kG * materials::rectangleTorsionConstant(0.6, 0.4) / kH;
   std::vector<double> expected = {2 * std::numbers::pi * std::sqrt(m / kx), 2 * std::numbers::pi * std::sqrt(m / ky),
                                   2 * std::numbers::pi * std::sqrt(J / kt)};
   std::sort(expected.begin(), expected.end(), std::greater<>());
@@ -49,10 +49,10 @@ TEST(ModalAnalysis, TwoStoreyShearBuildingAgainstClosedForm) {
   const double m1 = 40.0, m2 = 25.0;
   const testing::Storey s1 = testing::AddStorey(d, s, cols1, 3, 0, m1, 100.0, true);
   testing::AddStorey(d, s, cols2, 3, 0, m2, 60.0, true, kH, s1.tops);
-  const ReducedModel rm = Assemble(d);
+  const ReducedModel rm = assemble(d);
   ASSERT_EQ(rm.size(), 6);
   const ModalResult r = ModalAnalysis(rm, s);
-  const double k1 = 2 * testing::SwayY(cols1[0]), k2 = 2 * testing::SwayY(cols2[0]);
+  const double k1 = 2 * testing::swayY(cols1[0]), k2 = 2 * testing::swayY(cols2[0]);
   const double a = (k1 + k2) / m1 + k2 / m2, disc = std::sqrt(a * a - 4 * k1 * k2 / (m1 * m2));
   const double w1 = std::sqrt((a - disc) / 2), w2 = std::sqrt((a + disc) / 2);
   // The X modes are uncoupled from Y and torsion (symmetric plan): find them.

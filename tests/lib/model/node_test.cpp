@@ -8,21 +8,21 @@ namespace abut {
 namespace {
 
 TEST(Node, DofNamesAndIndicesFollowTheConvention) {
-  EXPECT_EQ(DofName(Dof::kUx), "ux");
-  EXPECT_EQ(DofName(Dof::kRz), "rz");
+  EXPECT_EQ(dofName(Dof::kUx), "ux");
+  EXPECT_EQ(dofName(Dof::kRz), "rz");
   // 3D: ux uy uz rx ry rz.
   for (int i = 0; i < 6; ++i) {
-    EXPECT_EQ(DofIndex(6, DofAt(6, i)), i);
-    EXPECT_EQ(static_cast<int>(DofAt(6, i)), i);
+    EXPECT_EQ(dofIndex(6, dofAt(6, i)), i);
+    EXPECT_EQ(static_cast<int>(dofAt(6, i)), i);
   }
   // 2D frame in x-y: ux uy rz; no uz, rx, ry.
-  EXPECT_EQ(DofAt(3, 0), Dof::kUx);
-  EXPECT_EQ(DofAt(3, 1), Dof::kUy);
-  EXPECT_EQ(DofAt(3, 2), Dof::kRz);
-  EXPECT_EQ(DofIndex(3, Dof::kRz), 2);
-  EXPECT_EQ(DofIndex(3, Dof::kUz), -1);
-  EXPECT_EQ(DofIndex(3, Dof::kRx), -1);
-  EXPECT_EQ(DofIndex(3, Dof::kRy), -1);
+  EXPECT_EQ(dofAt(3, 0), Dof::kUx);
+  EXPECT_EQ(dofAt(3, 1), Dof::kUy);
+  EXPECT_EQ(dofAt(3, 2), Dof::kRz);
+  EXPECT_EQ(dofIndex(3, Dof::kRz), 2);
+  EXPECT_EQ(dofIndex(3, Dof::kUz), -1);
+  EXPECT_EQ(dofIndex(3, Dof::kRx), -1);
+  EXPECT_EQ(dofIndex(3, Dof::kRy), -1);
 }
 
 TEST(Node, FixityQueries) {

@@ -34,7 +34,7 @@ TEST(ReducedModel, RowMapsAreTheRowsOfT) {
     Building b;
     AssemblyOptions o;
     o.condense_massless = condense;
-    const ReducedModel rm = Assemble(b.d, o);
+    const ReducedModel rm = assemble(b.d, o);
     const int n = rm.size();
     ASSERT_GT(n, 0);
     EXPECT_EQ(condense, n == 6);  // 3 slab DOFs per storey once the rotations are condensed
@@ -71,7 +71,7 @@ TEST(ReducedModel, RowMapsAreTheRowsOfT) {
 // not part of the influence vector's meaning.)
 TEST(ReducedModel, InfluenceVectorsAreRigidGroundMotions) {
   Building b;
-  const ReducedModel rm = Assemble(b.d);
+  const ReducedModel rm = assemble(b.d);
   const Vector ix = rm.influenceVector(Dof::kUx), iy = rm.influenceVector(Dof::kUy), rz = rm.influenceVector(Dof::kRz);
   const Vec3 centre = rm.structures.front().centre;
   int masters = 0;
@@ -92,7 +92,7 @@ TEST(ReducedModel, InfluenceVectorsAreRigidGroundMotions) {
 
 TEST(ReducedModel, LookupsOfUnknownThingsAreErrors) {
   Building b;
-  const ReducedModel rm = Assemble(b.d);
+  const ReducedModel rm = assemble(b.d);
   EXPECT_THROW((void)rm.structure(StructureId(5)), InputError);
   EXPECT_EQ(rm.index(b.storeys[0].tops[0], Dof::kRx), -1);  // condensed
   EXPECT_EQ(rm.effectiveStiffness().nonZeros(), SparseMatrix(rm.K + rm.G).nonZeros());

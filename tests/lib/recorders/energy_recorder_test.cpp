@@ -24,7 +24,7 @@ Balance run(double dt, bool damped, const std::string& integrator) {
   const testing::TwoOscillators o(damped);
   const SparseMatrix &M = o.M, &C = o.C, &K = o.K;
   contact::Interface iface("AB", 2);
-  iface.addPair("p", o.bN, o.gap, std::make_unique<materials::LinearElasticLaw>(o.kc));
+  iface.AddPair("p", o.bN, o.gap, std::make_unique<materials::LinearElasticLaw>(o.kc));
   const auto solver = contact::makeLcpSolver("lemke");
   ContactCoupling coupling(iface, *solver);
   const SparseMatrix B = iface.B();

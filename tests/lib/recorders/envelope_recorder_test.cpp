@@ -11,7 +11,7 @@ namespace abut::recorders {
 namespace {
 
 // A recorder of one quantity whose value at each sample is taken from `values`.
-std::vector<Envelope> Record(const std::vector<double>& values) {
+std::vector<Envelope> envelopesOf(const std::vector<double>& values) {
   std::size_t k = 0;
   EnvelopeRecorder r({ResponseQuantity{"q", "kN", [&](const StepSample&) { return values[k]; }}});
   for (k = 0; k < values.size(); ++k) {
@@ -23,7 +23,7 @@ std::vector<Envelope> Record(const std::vector<double>& values) {
 }
 
 TEST(EnvelopeRecorder, PeakIsTheLargestMagnitudeAndItsTime) {
-  const Envelope e = Record({0.0, 2.0, -3.0, 1.0})[0];
+  const Envelope e = envelopesOf({0.0, 2.0, -3.0, 1.0})[0];
   EXPECT_EQ(e.peak, 3.0);
   EXPECT_DOUBLE_EQ(e.time, 0.2);
   EXPECT_EQ(e.max, 2.0);
@@ -34,10 +34,10 @@ TEST(EnvelopeRecorder, ANonFiniteValueBecomesThePeakAndStays) {
   // NaN fails every comparison: it used to leave the envelope untouched, so a run
   // whose forces overflowed reported finite peaks.
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
-  const Envelope a = Record({1.0, nan, 5.0})[0];
+  const Envelope a = envelopesOf({1.0, nan, 5.0})[0];
   EXPECT_TRUE(std::isnan(a.peak));
   EXPECT_DOUBLE_EQ(a.time, 0.1);
-  const Envelope b = Record({1.0, -inf, nan, 5.0})[0];
+  const Envelope b = envelopesOf({1.0, -inf, nan, 5.0})[0];
   EXPECT_EQ(b.peak, inf);
   EXPECT_DOUBLE_EQ(b.time, 0.1);
 }

@@ -11,7 +11,7 @@ namespace abut {
 namespace {
 
 TEST(HistoryRecorder, HeaderQuotesNamesWithCommasOrQuotes) {
-  HistoryRecorder h({ResponseQuantity::Time(), {"N a,b", "kN", [](const StepSample&) { return 1.0; }},
+  HistoryRecorder h({ResponseQuantity::time(), {"N a,b", "kN", [](const StepSample&) { return 1.0; }},
                      {"T say \"x\"", "kN", [](const StepSample&) { return 2.0; }}},
                     0.0);
   StepSample s;

@@ -55,7 +55,7 @@ struct Peaks final : Recorder {
 Peaks run(const Oscillators& o, const std::string& integrator, double dt, double duration, StepControl control,
           bool coupled = true, std::function<double(double)> ag = groundAcc) {
   contact::Interface iface("AB", 2);
-  iface.addPair("p", o.bN, o.gap, std::make_unique<materials::LinearElasticLaw>(o.kc));
+  iface.AddPair("p", o.bN, o.gap, std::make_unique<materials::LinearElasticLaw>(o.kc));
   const auto solver = contact::makeLcpSolver("lemke");
   ContactCoupling coupling(iface, *solver);
   const SparseMatrix B = coupled ? iface.B() : SparseMatrix(2, 0);
@@ -240,7 +240,7 @@ FrictionRecorder runFriction(double f) {
   fo.f = f;
   fo.k_t = kt;
   contact::Interface iface("AB", 4);
-  iface.addPair("p", bN, bT, 0.0, std::make_unique<materials::LinearElasticLaw>(1e6),
+  iface.AddPair("p", bN, bT, 0.0, std::make_unique<materials::LinearElasticLaw>(1e6),
                 std::make_unique<materials::CoulombFriction>(fo));
   const auto solver = contact::makeLcpSolver("lemke");
   ContactCoupling coupling(iface, *solver);
@@ -282,7 +282,7 @@ struct Column {
     const NodeId base = d.AddNode(s, {0, 0, 0});
     d.FixAll(base);
     const NodeId top = d.AddNode(s, {0, 0, 4});
-    col = d.Emplace<elements::FrameElement>(base, top, materials::RectangularSection(0.4, 0.4, 3e7, 1.25e7),
+    col = d.Emplace<elements::FrameElement>(base, top, materials::rectangularSection(0.4, 0.4, 3e7, 1.25e7),
                                             Vec3::UnitX());
     d.AddRigidSlab(s, {0, 0, 4}, {top}, 50.0, 500.0);
     d.SetAxialForce(col, -P);
@@ -295,16 +295,16 @@ TEST(Extremes, PDeltaAmplifiesAsOneOverOneMinusPOverPcrAndFailsClearlyAtBuckling
     Column c(100.0);
     AssemblyOptions o;
     o.compute_critical_load_factor = true;
-    const ReducedModel m = Assemble(c.d, o);
+    const ReducedModel m = assemble(c.d, o);
     Pcr = 100.0 * m.structures[0].critical_load_factor;
     Column c0(0.0);
-    k0 = Matrix(Assemble(c0.d).effectiveStiffness())(0, 0);
+    k0 = Matrix(assemble(c0.d).effectiveStiffness())(0, 0);
     // String P-Delta: P_cr = k h exactly (round-off of the eigen solve: 1e-9).
     EXPECT_NEAR(Pcr, k0 * 4.0, 1e-9 * Pcr);
   }
   for (double ratio : {0.0, 0.5, 0.9, 0.99}) {
     Column c(ratio * Pcr);
-    const ReducedModel m = Assemble(c.d);
+    const ReducedModel m = assemble(c.d);
     const double k = Matrix(m.effectiveStiffness())(0, 0);
     // Static response to a lateral force: u(P) / u(0) = k0 / k.
     EXPECT_NEAR(k0 / k, 1.0 / (1.0 - ratio), 1e-8 / (1.0 - ratio)) << ratio;
@@ -312,7 +312,7 @@ TEST(Extremes, PDeltaAmplifiesAsOneOverOneMinusPOverPcrAndFailsClearlyAtBuckling
   for (double ratio : {1.0 + 1e-9, 1.2}) {
     Column c(ratio * Pcr);
     try {
-      (void)Assemble(c.d);
+      (void)assemble(c.d);
       ADD_FAILURE() << "no error at P = " << ratio << " P_cr";
     } catch (const LossOfDefinitenessError& e) {
       EXPECT_EQ(e.structure(), "column");

@@ -62,7 +62,7 @@ json ReadJson(const std::string& path) {
 }
 
 // The scene document with one perturbation applied.
-json Perturb(json d, const std::string& solver, double gap, const double* f, bool fm, const std::string& record) {
+json perturbed(json d, const std::string& solver, double gap, const double* f, bool fm, const std::string& record) {
   for (auto& itf : d["interfaces"])
     for (auto& p : itf["pairs"]) {
       p["gap"] = gap;
@@ -79,15 +79,15 @@ json Perturb(json d, const std::string& solver, double gap, const double* f, boo
   return d;
 }
 
-bool AnyPair(const json& d, bool (*test)(const json& pair)) {
+bool anyPair(const json& d, bool (*test)(const json& pair)) {
   for (const auto& itf : d["interfaces"])
     for (const auto& p : itf["pairs"])
       if (test(p)) return true;
   return false;
 }
-bool Frictional(const json& p) { return p.contains("tangential_law"); }
+bool isFrictional(const json& p) { return p.contains("tangential_law"); }
 // Fracture memory is an option of the piecewise-linear (crushing) law only.
-bool Softening(const json& p) { return p["normal_law"]["type"] == "piecewise_linear"; }
+bool isSoftening(const json& p) { return p["normal_law"]["type"] == "piecewise_linear"; }
 
 void RunOne(const json& doc, const std::string& label, const std::string& sc, const std::string& integrator,
             double dt, double duration, Tally& tally) {
@@ -108,7 +108,7 @@ void RunOne(const json& doc, const std::string& label, const std::string& sc, co
 
 // The variants of one scene: the given ones (f and fracture memory dropped where
 // the scene has no friction / no softening law, duplicates removed), or the product.
-std::vector<Variant> Variants(const Grid& g, bool frictional, bool softening) {
+std::vector<Variant> gridVariants(const Grid& g, bool frictional, bool softening) {
   std::vector<Variant> all;
   if (g.variants.empty()) {
     for (const auto& record : g.records)
@@ -135,9 +135,9 @@ Tally RunGrid(const Grid& g) {
   Tally tally;
   for (const std::string& file : g.scenes) {
     const json base = ReadJson(std::string(ABUT_SOURCE_DIR) + "/scenes/" + file);
-    for (const Variant& v : Variants(g, AnyPair(base, Frictional), AnyPair(base, Softening)))
+    for (const Variant& v : gridVariants(g, anyPair(base, isFrictional), anyPair(base, isSoftening)))
       for (const auto& solver : g.solvers) {
-        const json doc = Perturb(base, solver, v.gap, v.f >= 0.0 ? &v.f : nullptr, v.fracture_memory, v.record);
+        const json doc = perturbed(base, solver, v.gap, v.f >= 0.0 ? &v.f : nullptr, v.fracture_memory, v.record);
         for (const auto& sc : g.step_controls)
           for (const auto& integrator : g.integrators) {
             const std::string label = fmt::format("{} {} {} {} dt={} gap={} f={} fm={} {}", file, sc, integrator,
@@ -166,7 +166,7 @@ struct PaperRun {
 Scene PaperScene(const PaperRun& run) {
   const json base = ReadJson(std::string(ABUT_SOURCE_DIR) + "/scenes/liolios-two-buildings.json");
   const double f = 0.4;
-  Scene scene = ParseScene(Perturb(base, "lemke", run.gap, &f, false, "pulse"), "paper", ABUT_SOURCE_DIR "/scenes");
+  Scene scene = ParseScene(perturbed(base, "lemke", run.gap, &f, false, "pulse"), "paper", ABUT_SOURCE_DIR "/scenes");
   scene.analysis.integrator = run.integrator;
   scene.analysis.transient.dt = run.dt;
   scene.analysis.transient.duration = run.duration;
@@ -209,7 +209,7 @@ TEST(RobustnessMatrix, RigidStickUnderEventLocationRunsThrough) {
   for (const RigidRun& run : runs) {
     SCOPED_TRACE(fmt::format("{} {} dt = {}", run.integrator, run.solver, run.dt));
     const double f = 0.4;
-    json doc = Perturb(base, run.solver, 0.0, &f, false, "pulse");
+    json doc = perturbed(base, run.solver, 0.0, &f, false, "pulse");
     doc["interfaces"][0]["pairs"][0]["tangential_law"] = {{"type", "coulomb"}, {"f", f}, {"stick", "rigid"}};
     Scene scene = ParseScene(doc, "paper-rigid", ABUT_SOURCE_DIR "/scenes");
     scene.analysis.integrator = run.integrator;

@@ -11,15 +11,15 @@
 namespace abut {
 namespace {
 
-TEST(RunSize, EvenHistoryInterval) {
-  EXPECT_TRUE(EvenHistoryInterval(0.0, 0.001));     // every step
-  EXPECT_TRUE(EvenHistoryInterval(0.0005, 0.001));  // below dt: every step
-  EXPECT_TRUE(EvenHistoryInterval(0.001, 0.001));
-  EXPECT_TRUE(EvenHistoryInterval(0.002, 0.0005));  // 4 only approximately in floating point
-  EXPECT_TRUE(EvenHistoryInterval(0.01, 0.001));
-  EXPECT_FALSE(EvenHistoryInterval(0.0015, 0.001));
-  EXPECT_FALSE(EvenHistoryInterval(0.0025, 0.001));
-  EXPECT_FALSE(EvenHistoryInterval(0.002 * (1 + 1e-6), 0.001));
+TEST(RunSize, evenHistoryInterval) {
+  EXPECT_TRUE(evenHistoryInterval(0.0, 0.001));     // every step
+  EXPECT_TRUE(evenHistoryInterval(0.0005, 0.001));  // below dt: every step
+  EXPECT_TRUE(evenHistoryInterval(0.001, 0.001));
+  EXPECT_TRUE(evenHistoryInterval(0.002, 0.0005));  // 4 only approximately in floating point
+  EXPECT_TRUE(evenHistoryInterval(0.01, 0.001));
+  EXPECT_FALSE(evenHistoryInterval(0.0015, 0.001));
+  EXPECT_FALSE(evenHistoryInterval(0.0025, 0.001));
+  EXPECT_FALSE(evenHistoryInterval(0.002 * (1 + 1e-6), 0.001));
 }
 
 // Two structures with a node each, one interface of two pairs, one ground motion.
@@ -49,31 +49,31 @@ Scene twoStructures() {
 TEST(RunSize, HistoryRowsPerIntervalOrPerStep) {
   Scene s = twoStructures();
   // 1 s at dt = 0.5 ms, every 2 ms: the initial row and 500 more (1 / 0.002 ~ 500 - eps).
-  EXPECT_EQ(HistoryRows(s, 0.0005), 501.0);
+  EXPECT_EQ(historyRows(s, 0.0005), 501.0);
   // Interval at or below dt: one row per step.
-  EXPECT_EQ(HistoryRows(s, 0.002), 501.0);
-  EXPECT_EQ(HistoryRows(s, 0.004), 251.0);
+  EXPECT_EQ(historyRows(s, 0.002), 501.0);
+  EXPECT_EQ(historyRows(s, 0.004), 251.0);
   s.analysis.transient.duration = 0.3;
   s.output.history_interval = 0.0;
-  EXPECT_EQ(HistoryRows(s, 0.0001), 3001.0);  // 0.3 / 0.0001 is 3000 only approximately
-  EXPECT_EQ(HistoryRows(s, 0.0007), 1.0 + 429.0);  // ceil(428.57): the last step is partial
+  EXPECT_EQ(historyRows(s, 0.0001), 3001.0);  // 0.3 / 0.0001 is 3000 only approximately
+  EXPECT_EQ(historyRows(s, 0.0007), 1.0 + 429.0);  // ceil(428.57): the last step is partial
 }
 
 TEST(RunSize, HistoryColumnsCountPairsOnlyWhenCoupled) {
   Scene s = twoStructures();
   // t, 1 ground acceleration, 6 per structure, 3 per pair.
-  EXPECT_EQ(HistoryColumns(s), 1.0 + 1.0 + 12.0 + 6.0);
+  EXPECT_EQ(historyColumns(s), 1.0 + 1.0 + 12.0 + 6.0);
   s.coupled = false;
-  EXPECT_EQ(HistoryColumns(s), 1.0 + 1.0 + 12.0);
+  EXPECT_EQ(historyColumns(s), 1.0 + 1.0 + 12.0);
   s.ground.push_back(s.ground.front());
-  EXPECT_EQ(HistoryColumns(s), 1.0 + 2.0 + 12.0);
+  EXPECT_EQ(historyColumns(s), 1.0 + 2.0 + 12.0);
 }
 
 TEST(RunSize, HistoryValuesAreRowsTimesColumnsOrNone) {
   Scene s = twoStructures();
-  EXPECT_EQ(HistoryValues(s, 0.0005), 501.0 * 20.0);
+  EXPECT_EQ(historyValues(s, 0.0005), 501.0 * 20.0);
   s.output.record_history = false;
-  EXPECT_EQ(HistoryValues(s, 0.0005), 0.0);
+  EXPECT_EQ(historyValues(s, 0.0005), 0.0);
 }
 
 }  // namespace

@@ -20,7 +20,7 @@ TEST(Scene, Defaults) {
   EXPECT_EQ(std::get<ModalDamping>(s.damping).ratios, std::vector<double>{0.05});
   EXPECT_EQ(s.analysis.integrator, "houbolt");
   EXPECT_EQ(s.analysis.lcp_solver, "lemke");
-  const AttachPoint n = AttachPoint::AtNode(NodeId(3)), p = AttachPoint::OnSlab(SlabId(1), {1, 2, 3});
+  const AttachPoint n = AttachPoint::atNode(NodeId(3)), p = AttachPoint::onSlab(SlabId(1), {1, 2, 3});
   EXPECT_EQ(n.node, NodeId(3));
   EXPECT_FALSE(n.slab.has_value());
   EXPECT_EQ(p.slab, SlabId(1));
@@ -49,9 +49,9 @@ TEST(Scene, PairRowsAreTheRelativeMotionAlongNormalAndTangents) {
     scene.interfaces[0].pairs.push_back(std::move(p));
   };
   const Vec3 point(4.05, 3.0, testing::kH);
-  add(AttachPoint::OnSlab(sa.slab, point), AttachPoint::OnSlab(sb.slab, point), Vec3::UnitX(), Vec3::UnitY());
+  add(AttachPoint::onSlab(sa.slab, point), AttachPoint::onSlab(sb.slab, point), Vec3::UnitX(), Vec3::UnitY());
   const Vec3 n(0.6, 0.8, 0.0), t(-0.8, 0.6, 0.0);
-  add(AttachPoint::AtNode(sa.tops[1]), AttachPoint::AtNode(sb.tops[0]), n, t);
+  add(AttachPoint::atNode(sa.tops[1]), AttachPoint::atNode(sb.tops[0]), n, t);
   const PreparedScene prepared(scene);
   const ReducedModel& m = prepared.model();
   ASSERT_EQ(prepared.pairRows().size(), 2u);

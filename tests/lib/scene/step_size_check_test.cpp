@@ -18,7 +18,7 @@ namespace {
 constexpr double kTwoPi = 6.283185307179586;
 const std::string kScenes = std::string(ABUT_SOURCE_DIR) + "/scenes/";
 
-bool Mentions(const std::vector<std::string>& warnings, const std::string& text) {
+bool mentions(const std::vector<std::string>& warnings, const std::string& text) {
   for (const auto& w : warnings)
     if (w.find(text) != std::string::npos) return true;
   return false;
@@ -27,7 +27,7 @@ bool Mentions(const std::vector<std::string>& warnings, const std::string& text)
 TEST(StepSizeCheck, TwoOscillatorsContactPeriodAndModes) {
   Scene scene = ReadSceneFile(kScenes + "two-oscillators.json");
   const PreparedScene prepared(scene);
-  const StepSizeScales s = StepSizeScalesOf(prepared, prepared.periods());
+  const StepSizeScales s = stepSizeScalesOf(prepared, prepared.periods());
   ASSERT_EQ(s.contact.size(), 1u);
   // Two point masses 100 t and 300 t: m_eff = 100 x 300 / 400 = 75 t; k = kc = 1e6 kN/m.
   EXPECT_NEAR(s.contact[0].m_eff, 75.0, 1e-12 * 75.0);
@@ -38,19 +38,19 @@ TEST(StepSizeCheck, TwoOscillatorsContactPeriodAndModes) {
 
   // The shipped dt (0.5 ms) is fine; 6 ms > T_c / 10 = 5.44 ms is not (contact only:
   // T_min / 10 = 31 ms); 40 ms is coarse for both.
-  EXPECT_TRUE(prepared.StepSizeWarningsFor(scene.analysis, true).empty());
+  EXPECT_TRUE(prepared.stepSizeWarningsFor(scene.analysis, true).empty());
   scene.analysis.transient.dt = 0.006;
-  auto w = prepared.StepSizeWarningsFor(scene.analysis, true);
+  auto w = prepared.stepSizeWarningsFor(scene.analysis, true);
   ASSERT_EQ(w.size(), 1u);
-  EXPECT_TRUE(Mentions(w, "coarse for the contacts: 1 of 1 pairs")) << w[0];
-  EXPECT_TRUE(Mentions(w, "use dt <= 5.44 ms")) << w[0];
-  EXPECT_TRUE(Mentions(w, "--tolerance")) << w[0];
-  EXPECT_TRUE(prepared.StepSizeWarningsFor(scene.analysis, false).empty());  // uncoupled: no contact
+  EXPECT_TRUE(mentions(w, "coarse for the contacts: 1 of 1 pairs")) << w[0];
+  EXPECT_TRUE(mentions(w, "use dt <= 5.44 ms")) << w[0];
+  EXPECT_TRUE(mentions(w, "--tolerance")) << w[0];
+  EXPECT_TRUE(prepared.stepSizeWarningsFor(scene.analysis, false).empty());  // uncoupled: no contact
   scene.analysis.transient.dt = 0.04;
-  w = prepared.StepSizeWarningsFor(scene.analysis, true);
+  w = prepared.stepSizeWarningsFor(scene.analysis, true);
   ASSERT_EQ(w.size(), 2u);
-  EXPECT_TRUE(Mentions(w, "coarse for the shortest mode: structure 'A'")) << w[1];
-  EXPECT_TRUE(Mentions(w, "period elongation")) << w[1];
+  EXPECT_TRUE(mentions(w, "coarse for the shortest mode: structure 'A'")) << w[1];
+  EXPECT_TRUE(mentions(w, "period elongation")) << w[1];
   // The run carries them.
   scene.analysis.transient.duration = 0.2;
   EXPECT_EQ(prepared.Run().warnings, w);
@@ -61,7 +61,7 @@ TEST(StepSizeCheck, TwoOscillatorsContactPeriodAndModes) {
 TEST(StepSizeCheck, SlabPointsAddTheirRotation) {
   const Scene scene = ReadSceneFile(kScenes + "row-of-three.json");
   const PreparedScene prepared(scene);
-  const StepSizeScales s = StepSizeScalesOf(prepared, prepared.periods());
+  const StepSizeScales s = stepSizeScalesOf(prepared, prepared.periods());
   ASSERT_EQ(s.contact.size(), 8u);  // 1|3: floor 1; 3|5: floors 1-3; two pairs per floor
   // |y - yc| = 3 m; J = m (8^2 + 12^2) / 12 as the file writes it (6 decimals).
   const auto mobility = [](double m) { return 1.0 / m + 9.0 / (std::round(m * (64.0 + 144.0) / 12.0 * 1e6) / 1e6); };
@@ -77,10 +77,10 @@ TEST(StepSizeCheck, SlabPointsAddTheirRotation) {
 TEST(StepSizeCheck, RowOfThreeWarnsAtFiveMillisecondsNotAtOne) {
   Scene scene = ReadSceneFile(kScenes + "row-of-three.json");
   const PreparedScene prepared(scene);
-  const auto coarse = prepared.StepSizeWarningsFor(scene.analysis, true);
-  EXPECT_TRUE(Mentions(coarse, "dt = 5 ms is coarse for the contacts: 8 of 8 pairs")) << coarse.at(0);
+  const auto coarse = prepared.stepSizeWarningsFor(scene.analysis, true);
+  EXPECT_TRUE(mentions(coarse, "dt = 5 ms is coarse for the contacts: 8 of 8 pairs")) << coarse.at(0);
   scene.analysis.transient.dt = 0.001;
-  const auto fine = prepared.StepSizeWarningsFor(scene.analysis, true);
+  const auto fine = prepared.stepSizeWarningsFor(scene.analysis, true);
   EXPECT_TRUE(fine.empty()) << fine.at(0);
 }
 
@@ -90,7 +90,7 @@ TEST(StepSizeCheck, RowOfThreeWarnsAtFiveMillisecondsNotAtOne) {
 TEST(StepSizeCheck, PaperSceneAtItsStepHasNoWarning) {
   const Scene scene = ReadSceneFile(kScenes + "liolios-two-buildings.json");
   const PreparedScene prepared(scene);
-  const auto w = prepared.StepSizeWarningsFor(scene.analysis, true);
+  const auto w = prepared.stepSizeWarningsFor(scene.analysis, true);
   EXPECT_TRUE(w.empty()) << w.at(0);
 }
 

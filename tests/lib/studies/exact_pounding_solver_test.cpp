@@ -47,7 +47,7 @@ Vector rk4(const TwoOscillators& s, const std::vector<GapSpring>& springs, doubl
 
 TEST(ExactPounding, FreeVibrationPeaksMatchTheSceneNotes) {
   const TwoOscillators s;
-  const auto solver = ExactPoundingSolver::DecayingSine(s.M, s.C, s.K, s.iota, {});
+  const auto solver = ExactPoundingSolver::decayingSine(s.M, s.C, s.K, s.iota, {});
   const auto r = solver.Solve({});
   // The scene notes quote 7.66 mm and 23.44 mm (rounded to 0.01 mm).
   EXPECT_NEAR(r.peak_abs_u(0) * 1e3, 7.66, 0.005);
@@ -56,7 +56,7 @@ TEST(ExactPounding, FreeVibrationPeaksMatchTheSceneNotes) {
 
 TEST(ExactPounding, FirstImpactAtTheQuotedTime) {
   const TwoOscillators s;
-  const auto solver = ExactPoundingSolver::DecayingSine(s.M, s.C, s.K, s.iota, {s.spring(0.005, 1e6)});
+  const auto solver = ExactPoundingSolver::decayingSine(s.M, s.C, s.K, s.iota, {s.spring(0.005, 1e6)});
   const auto r = solver.Solve({});
   ASSERT_FALSE(r.events.empty());
   EXPECT_TRUE(r.events.front().closing);
@@ -69,9 +69,9 @@ TEST(ExactPounding, AgreesWithFineRungeKuttaThroughImpacts) {
   TwoOscillators s;
   s.C = 2.0 * 0.05 * Vector((Vector(2) << 20.0 * 100.0, 14.142 * 300.0).finished()).asDiagonal();
   const std::vector<GapSpring> springs{s.spring(0.005, 1e6)};
-  const auto solver = ExactPoundingSolver::DecayingSine(s.M, s.C, s.K, s.iota, springs);
+  const auto solver = ExactPoundingSolver::decayingSine(s.M, s.C, s.K, s.iota, springs);
   const double T = 1.0;
-  const auto states = solver.StatesAt({T}, ExactPoundingOptions{.duration = T});
+  const auto states = solver.statesAt({T}, ExactPoundingOptions{.duration = T});
   ASSERT_EQ(states.size(), 1u);
   // RK4 across the force kink converges at second order; the two step sizes bound its error.
   const Vector x1 = rk4(s, springs, T, 2e-5), x2 = rk4(s, springs, T, 1e-5);
@@ -85,7 +85,7 @@ TEST(ExactPounding, StiffContactApproachesElasticRigidImpact) {
   const TwoOscillators s;
   double previous = 1e9;
   for (double kc : {1e6, 1e8, 1e10}) {
-    const auto r = ExactPoundingSolver::DecayingSine(s.M, s.C, s.K, s.iota, {s.spring(0.005, kc)}).Solve({});
+    const auto r = ExactPoundingSolver::decayingSine(s.M, s.C, s.K, s.iota, {s.spring(0.005, kc)}).Solve({});
     const double per_impact = r.contact_time[0] / r.impacts[0];
     EXPECT_LT(per_impact, previous);
     previous = per_impact;
@@ -96,7 +96,7 @@ TEST(ExactPounding, StiffContactApproachesElasticRigidImpact) {
 TEST(ExactPounding, RejectsBadInput) {
   const TwoOscillators s;
   GapSpring bad = s.spring(0.005, -1.0);
-  EXPECT_THROW(ExactPoundingSolver::DecayingSine(s.M, s.C, s.K, s.iota, {bad}), InputError);
+  EXPECT_THROW(ExactPoundingSolver::decayingSine(s.M, s.C, s.K, s.iota, {bad}), InputError);
 }
 
 }  // namespace

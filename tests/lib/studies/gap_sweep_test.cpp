@@ -26,8 +26,8 @@ class SlabPointRecorder final : public Recorder {
       if ((domain.slab(SlabId(k)).masterPoint() - master).norm() < 1e-9) {
         const NodeId m = domain.slab(SlabId(k)).masterNode();
         const SparseRowMatrix rows = model.nodeRowsSparse(m);
-        ux_ = SparseVector(rows.row(DofIndex(domain.node(m).ndof, Dof::kUx)).transpose());
-        rz_ = SparseVector(rows.row(DofIndex(domain.node(m).ndof, Dof::kRz)).transpose());
+        ux_ = SparseVector(rows.row(dofIndex(domain.node(m).ndof, Dof::kUx)).transpose());
+        rz_ = SparseVector(rows.row(dofIndex(domain.node(m).ndof, Dof::kRz)).transpose());
         arm_ = y - master.y();
       }
   }

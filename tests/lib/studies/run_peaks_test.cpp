@@ -15,14 +15,14 @@ namespace {
 
 const std::string kScenes = std::string(ABUT_SOURCE_DIR) + "/scenes/";
 
-SceneOverrides NoHistory(SceneOverrides more = {}) {
+SceneOverrides noHistory(SceneOverrides more = {}) {
   more.push_back({"/output/history", false});
   return more;
 }
 
 TEST(RunPeaks, ColumnsOfTheSceneAreThePeaksOfItsRun) {
   for (const char* file : {"two-oscillators.json", "liolios-two-buildings.json", "row-of-three.json"}) {
-    const Scene scene = ReadSceneFile(kScenes + file, NoHistory({{"/analysis/duration", 0.5}, {"/output/storeys", true}}));
+    const Scene scene = ReadSceneFile(kScenes + file, noHistory({{"/analysis/duration", 0.5}, {"/output/storeys", true}}));
     const SceneResult r = RunScene(scene);
     const auto peaks = runPeaksOf(r);
     const auto columns = runPeakColumnsOf(scene);
@@ -35,7 +35,7 @@ TEST(RunPeaks, ColumnsOfTheSceneAreThePeaksOfItsRun) {
 }
 
 TEST(RunPeaks, ValuesAreTheEnvelopePeaks) {
-  const Scene scene = ReadSceneFile(kScenes + "two-oscillators.json", NoHistory());
+  const Scene scene = ReadSceneFile(kScenes + "two-oscillators.json", noHistory());
   const SceneResult r = RunScene(scene);
   const auto peaks = runPeaksOf(r);
   ASSERT_EQ(peaks.size(), 2u * 6u + 5u);
@@ -50,18 +50,18 @@ TEST(RunPeaks, ValuesAreTheEnvelopePeaks) {
   EXPECT_EQ(peaks[15].value, r.pairs[0].impacts);
   EXPECT_TRUE(peaks[15].integer);
   // Uncoupled: no pair peaks, but the columns stay (empty cells).
-  const Scene uncoupled = ReadSceneFile(kScenes + "two-oscillators.json", NoHistory({{"/coupled", false}}));
+  const Scene uncoupled = ReadSceneFile(kScenes + "two-oscillators.json", noHistory({{"/coupled", false}}));
   EXPECT_EQ(runPeaksOf(RunScene(uncoupled)).size(), 12u);
   EXPECT_EQ(runPeakColumnsOf(uncoupled).size(), 17u);
 }
 
 // Laws, gaps, ground motion, analysis: all may differ from the scene the structures were prepared from.
 TEST(RunPeaks, ReusedStructuresRunBitForBitAsFreshOnes) {
-  const Scene first = ReadSceneFile(kScenes + "liolios-two-buildings.json", NoHistory({{"/analysis/duration", 1.0}}));
+  const Scene first = ReadSceneFile(kScenes + "liolios-two-buildings.json", noHistory({{"/analysis/duration", 1.0}}));
   const PreparedScene prepared(first);
   const Scene other = ReadSceneFile(
       kScenes + "liolios-two-buildings.json",
-      NoHistory({{"/analysis/duration", 1.5},
+      noHistory({{"/analysis/duration", 1.5},
                  {"/analysis/integrator", "newmark"},
                  {"/interfaces/0/pairs/0/gap", 0.002},
                  {"/interfaces/0/pairs/1/normal_law", {{"type", "linear"}, {"kc", 5e5}}},
@@ -78,9 +78,9 @@ TEST(RunPeaks, ReusedStructuresRunBitForBitAsFreshOnes) {
 }
 
 TEST(RunPeaks, ReuseRefusesADifferentInterfaceGeometry) {
-  const Scene first = ReadSceneFile(kScenes + "two-oscillators.json", NoHistory());
+  const Scene first = ReadSceneFile(kScenes + "two-oscillators.json", noHistory());
   const PreparedScene prepared(first);
-  const Scene moved = ReadSceneFile(kScenes + "two-oscillators.json", NoHistory({{"/interfaces/0/pairs/0/normal", {-1, 0, 0}}}));
+  const Scene moved = ReadSceneFile(kScenes + "two-oscillators.json", noHistory({{"/interfaces/0/pairs/0/normal", {-1, 0, 0}}}));
   EXPECT_THROW(PreparedScene(prepared, moved), LogicError);
 }
 

@@ -46,10 +46,10 @@ TEST(StepDoubling, ErrorScalesPerKind) {
   using K = PeakKind;
   const std::vector<K> kinds = {K::kShear, K::kShear, K::kTorque, K::kShear, K::kTorque, K::kNormalForce,
                                 K::kNormalForce};
-  const auto s = ErrorScales(kinds, {500.0, -20.0, 0.04, 300.0, 0.01, 1005.0, -3.0});
+  const auto s = errorScales(kinds, {500.0, -20.0, 0.04, 300.0, 0.01, 1005.0, -3.0});
   EXPECT_EQ(s, (std::vector<double>{500.0, 500.0, 500.0 * kTorqueArm, 500.0, 500.0 * kTorqueArm, 1005.0, 1005.0}));
   // A large torque is its own scale.
-  EXPECT_EQ(ErrorScales({K::kShear, K::kTorque}, {10.0, -4000.0})[1], 4000.0);
+  EXPECT_EQ(errorScales({K::kShear, K::kTorque}, {10.0, -4000.0})[1], 4000.0);
 }
 
 // A torque near zero beside large shears (0.04 kNm beside 500 kN) whose value moves
@@ -68,7 +68,7 @@ TEST(StepDoubling, ANearZeroTorqueDoesNotChaseRoundOff) {
   o.max_halvings = 8;
   EXPECT_FALSE(RunToTolerance(peaks, {"HxA", "MzA"}, o).converged);
   const auto r = RunToTolerance(peaks, {"HxA", "MzA"}, o, [](const std::vector<double>& q) {
-    return ErrorScales({PeakKind::kShear, PeakKind::kTorque}, q);
+    return errorScales({PeakKind::kShear, PeakKind::kTorque}, q);
   });
   ASSERT_TRUE(r.converged);
   EXPECT_EQ(r.scales[1], r.peaks[0] * kTorqueArm);
@@ -100,7 +100,7 @@ TEST(StepDoubling, MeetsTheToleranceOnTheExactPoundingSolution) {
   const auto solver = contact::makeLcpSolver("lemke");
   const auto peaks = [&](double dt) {
     contact::Interface iface("AB", 2);
-    iface.addPair("p", bN, gap, std::make_unique<materials::LinearElasticLaw>(kc));
+    iface.AddPair("p", bN, gap, std::make_unique<materials::LinearElasticLaw>(kc));
     ContactCoupling coupling(iface, *solver);
     const SparseMatrix B = iface.B();
     // Houbolt with fixed steps: its own O(dt^2) error dominates the peaks, so they

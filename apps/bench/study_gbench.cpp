@@ -47,7 +47,7 @@ struct Fixture {
   std::unique_ptr<PreparedScene> prepared = std::make_unique<PreparedScene>(first.scene);
   std::int64_t task = 137;  // any task of the prepared variant (all 200 share the structures)
 
-  Scene OnModel() const {
+  Scene sceneOnModel() const {
     return ParseSceneOnModel(batch::taskSceneDocument(study, task, true), "task", folder, *first.model, nullptr);
   }
   static Fixture& get() {
@@ -78,7 +78,7 @@ BENCHMARK(ParseOnModel);
 
 void Rebind(benchmark::State& state) {
   Fixture& f = Fixture::get();
-  const Scene scene = f.OnModel();
+  const Scene scene = f.sceneOnModel();
   for (auto _ : state) {
     const PreparedScene reused(*f.prepared, scene);
     benchmark::DoNotOptimize(&reused);
@@ -88,7 +88,7 @@ BENCHMARK(Rebind);
 
 void RunSetUp(benchmark::State& state) {
   Fixture& f = Fixture::get();
-  Scene scene = f.OnModel();
+  Scene scene = f.sceneOnModel();
   scene.analysis.transient.duration = scene.analysis.transient.dt;
   const PreparedScene reused(*f.prepared, scene);
   for (auto _ : state) benchmark::DoNotOptimize(reused.Run());
@@ -97,7 +97,7 @@ BENCHMARK(RunSetUp);
 
 void Loop(benchmark::State& state) {
   Fixture& f = Fixture::get();
-  const Scene scene = f.OnModel();
+  const Scene scene = f.sceneOnModel();
   const PreparedScene reused(*f.prepared, scene);
   for (auto _ : state) benchmark::DoNotOptimize(reused.Run());
 }
@@ -105,7 +105,7 @@ BENCHMARK(Loop)->Unit(benchmark::kMillisecond);
 
 void Peaks(benchmark::State& state) {
   Fixture& f = Fixture::get();
-  const Scene scene = f.OnModel();
+  const Scene scene = f.sceneOnModel();
   const SceneResult r = PreparedScene(*f.prepared, scene).Run();
   for (auto _ : state) benchmark::DoNotOptimize(runPeaksOf(r));
 }
@@ -114,7 +114,7 @@ BENCHMARK(Peaks);
 void Row(benchmark::State& state) {
   Fixture& f = Fixture::get();
   const batch::StudyPlan plan = batch::PlanStudy(f.study, 1);
-  const Scene scene = f.OnModel();
+  const Scene scene = f.sceneOnModel();
   batch::StudyTaskResult result;
   result.task = f.task;
   result.ok = true;

@@ -23,7 +23,7 @@ auto GuardTask(const Study& study, std::int64_t task, F&& f) -> decltype(f()) {
     return f();
   } catch (const InputError& e) {
     if (e.source() != "<api>") throw;
-    throw SceneFileError(e, taskSource(study, task));
+    throw sceneFileError(e, taskSource(study, task));
   }
 }
 

@@ -67,7 +67,7 @@ constexpr int kTagResult = 1;  // worker -> rank 0: a result (or an empty "ready
 constexpr int kTagTask = 2;    // rank 0 -> worker: a task index, or kStop
 constexpr long long kStop = -1;
 
-std::string Encode(const StudyTaskResult& r) {
+std::string encode(const StudyTaskResult& r) {
   nlohmann::json peaks = nlohmann::json::array();
   for (const auto& p : r.peaks) peaks.push_back({p.name, p.value, p.integer});
   const auto bytes = nlohmann::json::to_msgpack(
@@ -75,7 +75,7 @@ std::string Encode(const StudyTaskResult& r) {
   return std::string(bytes.begin(), bytes.end());
 }
 
-StudyTaskResult Decode(const std::string& bytes) {
+StudyTaskResult decode(const std::string& bytes) {
   const nlohmann::json j = nlohmann::json::from_msgpack(bytes);
   StudyTaskResult r;
   r.task = j.at("task").get<std::int64_t>();
@@ -106,7 +106,7 @@ StudyRunSummary Worker(const Study& study) {
       const StudyTaskResult r = runner.Run(task);
       ++summary.ran;
       summary.failed += r.ok ? 0 : 1;
-      payload = Encode(r);
+      payload = encode(r);
     } catch (const Interrupted&) {
       // not recorded; rank 0 stops handing out tasks when it sees the signal too
     }
@@ -246,7 +246,7 @@ StudyRunSummary Dispatcher(const Study& study, const std::filesystem::path& dir,
       buffer.assign(static_cast<std::size_t>(bytes), '\0');
       MPI_Recv(buffer.data(), bytes, MPI_BYTE, source, kTagResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       int& q = queued[static_cast<std::size_t>(source)];
-      if (!buffer.empty()) write(Decode(buffer));
+      if (!buffer.empty()) write(decode(buffer));
       if (q > 0) --q;  // a result (or an interrupted run); the first message is "ready"
       for (; q < kInFlight && more(); ++q) SendTask(source, pending[next++]);
       if (q == 0) {

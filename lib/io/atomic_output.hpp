@@ -69,4 +69,8 @@ class AtomicOutput final {
   bool committed_ = false;
 };
 
+// Whether the process `pid` is alive (on this machine): what a dead one left behind
+// (staging files, shard locks) may be removed.
+[[nodiscard]] bool processAlive(long pid);
+
 }  // namespace abut::io

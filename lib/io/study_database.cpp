@@ -25,7 +25,7 @@ constexpr int kFormat = 1;                  // PRAGMA user_version
 constexpr int kBusyTimeoutMs = 10000;
 
 // Identifiers compare case-blind in SQLite (ASCII only).
-std::string Folded(std::string_view name) {
+std::string folded(std::string_view name) {
   std::string out(name);
   for (char& c : out)
     if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
@@ -49,7 +49,7 @@ void CheckColumns(const std::vector<StudyColumn>& columns) {
     if (name.empty()) throw InputError("<api>", field, "\"\"", "a column name that is not empty");
     if (name.find('\0') != std::string::npos)
       throw InputError("<api>", field, name, "a column name without NUL characters");
-    if (!seen.insert(Folded(name)).second)
+    if (!seen.insert(folded(name)).second)
       throw InputError("<api>", field, name,
                        "a column name other than 'task' and the names before it (compared ignoring ASCII case, "
                        "as SQLite does)");
@@ -68,7 +68,7 @@ const char* DeclaredType(StudyColumn::Kind kind) {
   return "BLOB";
 }
 
-StudyColumn::Kind KindOf(const std::string& text, const fs::path& path) {
+StudyColumn::Kind kindOf(const std::string& text, const fs::path& path) {
   if (text == "integer") return StudyColumn::Kind::kInteger;
   if (text == "real") return StudyColumn::Kind::kReal;
   if (text == "text") return StudyColumn::Kind::kText;
@@ -87,7 +87,7 @@ std::string InsertSql(const std::vector<StudyColumn>& columns) {
 void Configure(const SqliteConnection& c) {
   c.SetBusyTimeout(kBusyTimeoutMs);
   SqliteStatement wal = c.prepare("PRAGMA journal_mode=WAL");
-  const std::string mode = wal.Step() ? Folded(wal.textColumn(0)) : std::string();
+  const std::string mode = wal.Step() ? folded(wal.textColumn(0)) : std::string();
   if (mode != "wal")
     throw InputError(c.path().string(), "journal_mode", mode, "WAL (a file system with shared memory and locks)");
   // NORMAL, not FULL: see the header (a killed process loses nothing either way).
@@ -169,7 +169,7 @@ Stored ReadStored(const SqliteConnection& c) {
   }
   if (count != 1) throw InputError(where, "study", fmt::format("{} rows", count), "one row (the study's identity)");
   SqliteStatement columns = c.prepare("SELECT name, kind FROM columns ORDER BY position");
-  while (columns.Step()) stored.columns.push_back({columns.textColumn(0), KindOf(columns.textColumn(1), c.path())});
+  while (columns.Step()) stored.columns.push_back({columns.textColumn(0), kindOf(columns.textColumn(1), c.path())});
   // The table itself must have these columns (a database edited by hand might not).
   std::vector<std::string> names;
   SqliteStatement info = c.prepare("SELECT name FROM pragma_table_info('runs') ORDER BY cid");
@@ -212,7 +212,7 @@ void CompareIdentity(const fs::path& path, const StudyIdentity& stored, const St
 }
 
 // The value as text for the messages.
-std::string ValueText(const StudyValue& value) {
+std::string valueText(const StudyValue& value) {
   return std::visit(
       [](const auto& v) -> std::string {
         using T = std::decay_t<decltype(v)>;
@@ -228,7 +228,7 @@ std::string ValueText(const StudyValue& value) {
       value);
 }
 
-bool HasKind(const StudyValue& value, StudyColumn::Kind kind) {
+bool hasKind(const StudyValue& value, StudyColumn::Kind kind) {
   switch (kind) {
     case StudyColumn::Kind::kInteger:
       return std::holds_alternative<long long>(value);
@@ -380,8 +380,8 @@ void StudyDatabase::CheckRow(const StudyRow& row) const {
     throw InputError(where, fmt::format("values of task {}", row.task), fmt::format("{} values", row.values.size()),
                      fmt::format("{} values, one per column", columns_.size()));
   for (std::size_t i = 0; i < columns_.size(); ++i)
-    if (!std::holds_alternative<std::monostate>(row.values[i]) && !HasKind(row.values[i], columns_[i].kind))
-      throw InputError(where, fmt::format("runs.{} of task {}", columns_[i].name, row.task), ValueText(row.values[i]),
+    if (!std::holds_alternative<std::monostate>(row.values[i]) && !hasKind(row.values[i], columns_[i].kind))
+      throw InputError(where, fmt::format("runs.{} of task {}", columns_[i].name, row.task), valueText(row.values[i]),
                        fmt::format("a {} or NULL", toString(columns_[i].kind)));
 }
 

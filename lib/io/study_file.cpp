@@ -27,7 +27,7 @@ struct Patch {
   std::vector<json::json_pointer> at;
 };
 
-bool IsValidAxisName(const std::string& name) {
+bool isValidAxisName(const std::string& name) {
   return !name.empty() && name.size() <= 64 &&
          name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.-") ==
              std::string::npos;
@@ -51,7 +51,7 @@ void ResolveFiles(json& value, const fs::path& folder) {
 
 // The value an axis sets, with a relative file name (a "file" member, or the
 // value itself at a pointer ending in "file") made absolute against the study's folder.
-json Resolved(const json& value, const json::json_pointer& at, const fs::path& folder) {
+json resolved(const json& value, const json::json_pointer& at, const fs::path& folder) {
   json v = value;
   if (v.is_string() && !at.empty() && at.back() == "file") {
     const fs::path p(v.get<std::string>());
@@ -137,7 +137,7 @@ json taskDocumentOf(const Study& study, std::int64_t task, bool without_model) {
                            axis.pointers[k],
                            fmt::format("a pointer that exists in the scene of {} (an earlier axis replaced its parent)",
                                        study.taskLabel(task)));
-        doc[at] = Resolved(value, at, study.folder);
+        doc[at] = resolved(value, at, study.folder);
         if (without_model && at.empty()) {
           doc.erase("sections");
           doc.erase("structures");
@@ -181,7 +181,7 @@ Study ParseStudy(const std::string& text, const std::string& path) {
     for (const auto& [pattern, value] : set->items()) {
       const std::string field = childPointer("/set", pattern);
       for (const auto& at : expandPointerPattern(study.scene, pattern, path, field))
-        study.scene[at] = Resolved(value, at, study.folder);
+        study.scene[at] = resolved(value, at, study.folder);
     }
   }
 
@@ -196,7 +196,7 @@ Study ParseStudy(const std::string& text, const std::string& path) {
     ObjectReader ar(axes[a], path, childPointer("/axes", a));
     StudyAxis axis;
     axis.name = ar.string("name");
-    if (!IsValidAxisName(axis.name))
+    if (!isValidAxisName(axis.name))
       ar.Fail("name", "a column name of letters, digits, '_', '.' and '-' (at most 64)");
     if (!names.insert(axis.name).second)
       ar.Fail("name", "a name no other axis has and not one of task, status, message, wall_s, analysis_s");

@@ -15,6 +15,7 @@
 
 #include "lib/core/errors.hpp"
 #include "lib/core/logging.hpp"
+#include "lib/io/atomic_output.hpp"
 #include "lib/io/study_database.hpp"
 
 namespace abut::inline io {
@@ -37,8 +38,6 @@ void RemoveQuietly(const fs::path& db) {
   for (const fs::path& p : WithCompanions(db)) fs::remove(p, ec);
 }
 
-bool ProcessAlive(long pid) { return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM; }
-
 // Removes ".<name>.tmp-<pid>-<n>[-wal|-shm|-journal]" of processes no longer
 // alive (the database's, and the CSV's of WriteFileAtomically).
 void RemoveStaleTemporaries(const fs::path& out) {
@@ -58,7 +57,7 @@ void RemoveStaleTemporaries(const fs::path& out) {
     } catch (const std::exception&) {
       continue;
     }
-    if (pid > 0 && pid != static_cast<long>(::getpid()) && !ProcessAlive(pid)) stale.push_back(e.path());
+    if (pid > 0 && pid != static_cast<long>(::getpid()) && !processAlive(pid)) stale.push_back(e.path());
   }
   for (const fs::path& p : stale) fs::remove(p, ec);
 }
@@ -77,7 +76,7 @@ void RenameNoReplace(const fs::path& from, const fs::path& to) {
   if (ec) throw InputError(to.string(), "(output)", ec.message(), "a database file that can be created");
 }
 
-std::string ColumnsText(const std::vector<StudyColumn>& columns) {
+std::string columnsText(const std::vector<StudyColumn>& columns) {
   std::string out;
   for (const StudyColumn& c : columns)
     out += fmt::format("{}{} ({})", out.empty() ? "" : ", ", c.name, toString(c.kind));
@@ -97,7 +96,7 @@ void CheckSameStudy(const fs::path& path, const StudyDatabase& db, const fs::pat
   differ("scene_hash", a.scene_hash, b.scene_hash);
   differ("task_count", std::to_string(a.task_count), std::to_string(b.task_count));
   differ("shards", std::to_string(a.shards), std::to_string(b.shards));
-  if (db.columns() != first.columns()) differ("columns", ColumnsText(db.columns()), ColumnsText(first.columns()));
+  if (db.columns() != first.columns()) differ("columns", columnsText(db.columns()), columnsText(first.columns()));
 }
 
 }  // namespace

@@ -61,9 +61,10 @@ bench-study: build
 	bash scripts/bench-study.sh $(BUILD)
 
 bench: build
-	@cmake --build $(BUILD) -j $(JOBS) --target abut_bench lcp_gbench
+	@cmake --build $(BUILD) -j $(JOBS) --target abut_bench lcp_gbench study_gbench
 	./$(BUILD)/bin/abut_bench
 	./$(BUILD)/bin/lcp_gbench --benchmark_min_time=0.05
+	./$(BUILD)/bin/study_gbench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 
 clean:
 	rm -rf build build-asan out

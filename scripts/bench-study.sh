@@ -5,6 +5,10 @@
 # parallel efficiency against one worker (T1 / (N T_N), with N capped at the cores),
 # the per-run overhead (study wall time with one worker minus the time-stepping loops,
 # per run) as a fraction of one run's analysis time, and the peak memory per worker.
+# "loop share" is the fraction of the workers' time (min(N, cores) x the study's time)
+# spent in the runs' time-stepping loops (their analysis_s, summed from the database):
+# measured within one study, it does not depend on how fast the machine happened to
+# be during another (on a shared VM the same single-worker study takes 1.0 to 1.7 s).
 #
 # Usage: scripts/bench-study.sh [BUILD_DIR]
 set -euo pipefail
@@ -24,13 +28,18 @@ run() {
 }
 # T1 / (min(N, cores) T_N): the efficiency of N workers on this machine's cores.
 efficiency() { awk -v t1="$1" -v tn="$2" -v n="$3" -v c="$cores" 'BEGIN { if (n > c) n = c; printf "%.2f", t1 / (n * tn) }'; }
+# sum(analysis_s) / (min(N, cores) T_N) of the study in folder $1.
+loop_share() {
+  local loops; loops=$(sqlite3 "$1/study.sqlite" "SELECT SUM(analysis_s) FROM runs")
+  awk -v l="$loops" -v tn="$2" -v n="$3" -v c="$cores" 'BEGIN { if (n > c) n = c; printf "%.2f", l / (n * tn) }'
+}
 
-printf "%-14s %12s %11s %13s %11s %10s\n" "workers" "process [s]" "efficiency" "in study [s]" "efficiency" "peak RSS"
+printf "%-14s %12s %11s %13s %11s %11s %10s\n" "workers" "process [s]" "efficiency" "in study [s]" "efficiency" "loop share" "peak RSS"
 for n in 1 2 4; do
   read -r t rss ts < <(run "threads$n" "$abut" study "$study" --out "$work/threads$n" --jobs "$n" --no-progress)
   [ "$n" = 1 ] && { t1=$t; ts1=$ts; }
-  printf "%-14s %12s %11s %13s %11s %7d MB\n" "threads $n" "$t" "$(efficiency "$t1" "$t" "$n")" "$ts" \
-    "$(efficiency "$ts1" "$ts" "$n")" $(( rss / 1024 ))
+  printf "%-14s %12s %11s %13s %11s %11s %7d MB\n" "threads $n" "$t" "$(efficiency "$t1" "$t" "$n")" "$ts" \
+    "$(efficiency "$ts1" "$ts" "$n")" "$(loop_share "$work/threads$n" "$ts" "$n")" $(( rss / 1024 ))
 done
 if "$abut" study --help | grep -q "built with MPI"; then
   # -np 1 is a single process: abut then runs as without mpirun (threads); -np N > 1: N ranks,
@@ -38,8 +47,8 @@ if "$abut" study --help | grep -q "built with MPI"; then
   for n in 2 3 4; do
     read -r t rss ts < <(run "mpi$n" mpirun --allow-run-as-root --oversubscribe -np "$n" \
                            "$abut" study "$study" --out "$work/mpi$n" --no-progress)
-    printf "%-14s %12s %11s %13s %11s %10s\n" "mpirun -np $n" "$t" "$(efficiency "$t1" "$t" "$n")" "$ts" \
-      "$(efficiency "$ts1" "$ts" "$n")" "-"
+    printf "%-14s %12s %11s %13s %11s %11s %10s\n" "mpirun -np $n" "$t" "$(efficiency "$t1" "$t" "$n")" "$ts" \
+      "$(efficiency "$ts1" "$ts" "$n")" "$(loop_share "$work/mpi$n" "$ts" "$n")" "-"
   done
 fi
 # Per-run overhead: everything but the time-stepping loops, per run, with one worker.

@@ -14,8 +14,8 @@
 //  (c) law knobs: Hertz segments N, friction polygon directions n_d (3D pair), PGS
 //      tolerance;
 //  (d) the Pareto front and the cheapest setting for 1 %, 0.1 %, 0.01 %;
-//  (e) per-step time of the oscillators vs OpenSees 3.8 (5.3 us/step) and the time
-//      to 0.1 % peak-force accuracy (OpenSees: 0.27 s);
+//  (e) the oscillators against OpenSees 3.8 (../shared/peers): per step, and the
+//      cheapest step that keeps 0.1 % at every finer step too (OpenSees: 8750 steps, 45 ms);
 //  (f) per-step time of the paper scene (target < 1 us/step);
 //  scaling: city blocks of N buildings x S storeys (apps/models/city_block.hpp), time per
 //      step and memory against N and S with the fitted exponents.
@@ -404,26 +404,62 @@ json SectionOscillators(const Config& cfg, std::ostream& os) {
   os << " cheapest setting for a target error:\n";
   out["recommendation"] = Recommend(pts, os);
 
-  // (e) against OpenSees 3.8.
-  os << "\n(e) Two oscillators against OpenSees 3.8 (5.3 us/step; 0.029 s at 1 ms, 0.27 s at 0.1 ms)\n";
+  // (e) against OpenSees 3.8: its figures as measured on this machine, interleaved run
+  // by run with abut (../shared/peers/opensees-two-oscillators.md, fast machine state).
+  // Accuracy per second, not per step, is the comparison that counts: OpenSees' cheapest
+  // setting whose every finer step also keeps the peak contact force within 0.1 %.
+  constexpr double kOpenSeesUsPerStep = 5.1;            // Newmark, dt 1 ms, with its 3 recorders
+  constexpr double kOpenSeesRobustAnalysis = 0.045;     // [s] Newmark, 8750 steps (dt 0.571 ms)
+  constexpr double kOpenSeesRobustProcess = 0.119;      // [s] the same, whole process
+  constexpr double kOpenSeesRecorderShare = 0.40;       // of its analysis time: abut's loop here records no history
+  os << fmt::format("\n(e) Two oscillators against OpenSees 3.8 ({} us/step; 0.1 % on the peak force robustly: "
+                    "{:.0f} ms analysis, {:.0f} ms process)\n",
+                    kOpenSeesUsPerStep, 1e3 * kOpenSeesRobustAnalysis, 1e3 * kOpenSeesRobustProcess);
   for (const auto& p : pts)
-    if (p.control == "accept" && (p.dt == 1e-3 || p.dt == 1e-4))
-      os << fmt::format("  {:<18} dt {:g}: {:.3f} us/step ({:.1f}x faster than 5.3; target 0.25)\n", p.integrator,
-                        p.dt, p.us_per_step, 5.3 / p.us_per_step);
-  for (const auto& p : pts)
-    if (p.control == "accept" && (p.dt == 1e-3 || p.dt == 1e-4))
+    if (p.control == "accept" && (p.dt == 1e-3 || p.dt == 1e-4)) {
+      os << fmt::format("  {:<18} dt {:g}: {:.3f} us/step (1/{:.0f} of OpenSees' {})\n", p.integrator, p.dt,
+                        p.us_per_step, kOpenSeesUsPerStep / p.us_per_step, kOpenSeesUsPerStep);
       out["per_step"].push_back({{"integrator", p.integrator}, {"dt", p.dt}, {"us_per_step", p.us_per_step},
-                                 {"speedup_vs_opensees", 5.3 / p.us_per_step}});
-  for (const std::string control : {"accept", "locate"}) {
-    const GridPoint* best = nullptr;
-    for (const auto& p : pts)
-      if (p.control == control && p.errors.at("N") <= 1e-3 && (!best || p.cpu < best->cpu)) best = &p;
-    if (best) {
-      os << fmt::format("  0.1 % peak force, {:<6}: {:<36} {:.5f} s ({:.0f}x less than OpenSees' 0.27 s; target 50x)\n",
-                        control, best->label(), best->cpu, 0.27 / best->cpu);
-      out["time_to_0.1pct_force"][control] = {{"setting", best->toJson()}, {"speedup_vs_opensees", 0.27 / best->cpu}};
+                                 {"speedup_vs_opensees", kOpenSeesUsPerStep / p.us_per_step}});
     }
-  }
+  // The robust cheapest step: dt = 5 s / n on n = 2500, 2750, ..., 20000 (the peers' grid),
+  // the coarsest n whose every finer n also passes (a single coarse point may pass by luck,
+  // where a grid point falls on the peak). Against the force alone (OpenSees' criterion)
+  // and against the force and both peak displacements (issue 16's).
+  const RunStats fixed_8750 = TimedOscillators(o, law, "newmark", 5.0 / 8750, StepControl::kAccept, 0.1);
+  os << fmt::format("  abut newmark accept at OpenSees' 8750 steps: {:.2f} ms analysis\n", 1e3 * fixed_8750.cpu);
+  out["newmark_8750_cpu"] = fixed_8750.cpu;
+  const std::vector<std::pair<std::string, StepControl>> settings = {
+      {"newmark", StepControl::kAccept}, {"newmark", StepControl::kLocate}, {"houbolt", StepControl::kLocate}};
+  for (const bool all_three : {false, true})
+    for (const auto& [integ, control] : settings) {
+      int robust = 0;  // the coarsest passing n with every finer n passing
+      for (int n = 20000; n >= 2500; n -= 250) {
+        const RunStats r = RunOscillators(o, law, integ, 5.0 / n, control);
+        double e = relErr(r.N, exact.peak_force[0]);
+        if (all_three) e = std::max({e, relErr(r.uA, exact.peak_abs_u(0)), relErr(r.uB, exact.peak_abs_u(1))});
+        if (e > 1e-3) break;
+        robust = n;
+      }
+      const std::string label = fmt::format("{} {}", integ, controlName(control));
+      const char* criterion = all_three ? "force and displacements" : "force";
+      if (robust == 0) {
+        os << fmt::format("  0.1 % ({}), {:<16}: not reached at 20000 steps\n", criterion, label);
+        continue;
+      }
+      const RunStats t = TimedOscillators(o, law, integ, 5.0 / robust, control, 0.1);
+      const double opensees_quiet = (1.0 - kOpenSeesRecorderShare) * kOpenSeesRobustAnalysis;
+      os << fmt::format("  0.1 % ({}), {:<16}: {} steps (dt {:.3f} ms) {:.2f} ms analysis = 1/{:.1f} of OpenSees' "
+                        "{:.0f} ms (1/{:.1f} of its ~{:.0f} ms without recorders), {:.2f}x abut's 8750 fixed Newmark "
+                        "steps\n",
+                        criterion, label, robust, 5e3 / robust, 1e3 * t.cpu, kOpenSeesRobustAnalysis / t.cpu,
+                        1e3 * kOpenSeesRobustAnalysis, opensees_quiet / t.cpu, 1e3 * opensees_quiet,
+                        t.cpu / fixed_8750.cpu);
+      out["robust_0.1pct"][all_three ? "force_and_displacements" : "force"][label] = {
+          {"steps", robust}, {"cpu", t.cpu}, {"opensees_ratio", kOpenSeesRobustAnalysis / t.cpu},
+          {"opensees_without_recorders_ratio", opensees_quiet / t.cpu},
+          {"ratio_to_newmark_8750", t.cpu / fixed_8750.cpu}};
+    }
   Plot(pts, "Two pounding oscillators (variant D): error vs CPU time",
        cfg.plot_dir + "/bench-two-oscillators.png");
   return out;

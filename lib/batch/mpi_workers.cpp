@@ -91,12 +91,22 @@ void SendTask(int rank, long long task) { MPI_Send(&task, 1, MPI_LONG_LONG, rank
 
 // A worker rank: says it is ready, then runs the tasks rank 0 sends (up to
 // kInFlight queued, so it never waits for the next one) and answers each with its
-// result, until told to stop.
+// result, until told to stop. Results go out with MPI_Isend: a blocking send of a
+// result waited (in Open MPI's progress loop, on this rank's core) until rank 0's
+// dispatcher, which polls every half millisecond, took it; the worker now goes on
+// with its next run and completes the send before the one after.
 StudyRunSummary Worker(const Study& study) {
   StudyRunSummary summary;
   StudyTaskRunner runner(study);
   std::string payload;  // empty: "ready", or a run that was interrupted
-  MPI_Send(payload.data(), 0, MPI_BYTE, 0, kTagResult, MPI_COMM_WORLD);
+  std::string sending;  // the payload in flight (MPI reads it until its send completes)
+  MPI_Request send = MPI_REQUEST_NULL;
+  const auto post = [&] {
+    MPI_Wait(&send, MPI_STATUS_IGNORE);
+    sending.swap(payload);
+    MPI_Isend(sending.data(), static_cast<int>(sending.size()), MPI_BYTE, 0, kTagResult, MPI_COMM_WORLD, &send);
+  };
+  post();
   while (true) {
     long long task = kStop;
     MPI_Recv(&task, 1, MPI_LONG_LONG, 0, kTagTask, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
@@ -110,8 +120,9 @@ StudyRunSummary Worker(const Study& study) {
     } catch (const Interrupted&) {
       // not recorded; rank 0 stops handing out tasks when it sees the signal too
     }
-    MPI_Send(payload.data(), static_cast<int>(payload.size()), MPI_BYTE, 0, kTagResult, MPI_COMM_WORLD);
+    post();
   }
+  MPI_Wait(&send, MPI_STATUS_IGNORE);
   summary.preparations = runner.preparations();
   summary.reuses = runner.reuses();
   return summary;

@@ -66,9 +66,13 @@ TEST(ThreadWorkers, AFailingWriterStopsTheWorkersAndItsErrorComesOut) {
 
 TEST(ThreadWorkers, AnInterruptStopsTheStudyAfterTheFinishedResults) {
   const Study s = OscillatorStudy();
+  // 400 runs (the 8 tasks again and again) of about 0.2 ms: the worker cannot finish
+  // them all before the writer, woken by each result, has seen the third.
+  std::vector<std::int64_t> tasks;
+  for (int k = 0; k < 400; ++k) tasks.push_back(k % 8);
   int written = 0;
   try {
-    (void)RunOnThreads(s, {0, 1, 2, 3, 4, 5, 6, 7}, 1, [&](StudyTaskResult&&) {
+    (void)RunOnThreads(s, tasks, 1, [&](StudyTaskResult&&) {
       if (++written == 3) RequestInterrupt(2);
     });
     ADD_FAILURE() << "no interrupt";
@@ -77,7 +81,7 @@ TEST(ThreadWorkers, AnInterruptStopsTheStudyAfterTheFinishedResults) {
   }
   ClearInterrupt();
   EXPECT_GE(written, 3);
-  EXPECT_LT(written, 8);
+  EXPECT_LT(written, 400);
 }
 
 }  // namespace

@@ -15,18 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// GuardSceneFile (lib/io/scene_file.hpp) with the task's source made only when an
-// error needs it (formatting the axis values is a noticeable part of a short run's set-up).
-template <class F>
-auto GuardTask(const Study& study, std::int64_t task, F&& f) -> decltype(f()) {
-  try {
-    return f();
-  } catch (const InputError& e) {
-    if (e.source() != "<api>") throw;
-    throw sceneFileError(e, taskSource(study, task));
-  }
-}
-
 }  // namespace
 
 std::string taskSource(const Study& study, std::int64_t task) {
@@ -88,26 +76,27 @@ StudyTaskResult StudyTaskRunner::Run(std::int64_t task) {
   const auto start = std::chrono::steady_clock::now();
   try {
     std::unique_ptr<Scene> checked = checked_ != nullptr ? checked_->Take(task) : nullptr;
+    const auto source = [&] { return taskSource(study_, task); };  // made for parses and errors, not every run
     const fs::path folder = study_.scene_file.parent_path();
     const std::string variant = structuralVariantOf(study_, task);
     auto hit = std::find_if(cache_.begin(), cache_.end(), [&](const Prepared& p) { return p.variant == variant; });
     SceneResult r;
     if (hit == cache_.end()) {
-      ParsedScene parsed = ParseSceneKeepingModel(taskSceneDocument(study_, task), taskSource(study_, task), folder, &records_);
+      ParsedScene parsed = ParseSceneKeepingModel(taskSceneDocument(study_, task), source(), folder, &records_);
       auto scene = std::make_unique<Scene>(std::move(parsed.scene));
-      auto prepared = GuardTask(study_, task, [&] { return std::make_unique<PreparedScene>(*scene); });
+      auto prepared = GuardSceneFile(source, [&] { return std::make_unique<PreparedScene>(*scene); });
       cache_.push_front({variant, std::move(scene), std::move(parsed.model), std::move(prepared)});
       if (cache_.size() > capacity_) cache_.pop_back();
       ++preparations_;
-      r = GuardTask(study_, task, [&] { return cache_.front().prepared->Run(); });
+      r = GuardSceneFile(source, [&] { return cache_.front().prepared->Run(); });
     } else {
       cache_.splice(cache_.begin(), cache_, hit);
       ++reuses_;
       const Scene scene = checked != nullptr ? std::move(*checked)
                                              : ParseSceneOnModel(taskSceneDocument(study_, task, true),
-                                                                 taskSource(study_, task), folder, *hit->model, &records_);
+                                                                 source(), folder, *hit->model, &records_);
       const PreparedScene reused(*hit->prepared, scene);
-      r = GuardTask(study_, task, [&] { return reused.Run(); });
+      r = GuardSceneFile(source, [&] { return reused.Run(); });
     }
     result.peaks = runPeaksOf(r);
     result.analysis_s = r.cpu_seconds;

@@ -24,6 +24,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "lib/core/errors.hpp"
@@ -84,14 +85,18 @@ Scene ReadSceneFile(const std::string& path, const SceneOverrides& overrides = {
 InputError sceneFileError(const InputError& error, const std::string& path);
 
 // Runs f() (preparing or running the scene of file `path`), translating its
-// "<api>" InputErrors by sceneFileError().
-template <class F>
-auto GuardSceneFile(const std::string& path, F&& f) -> decltype(f()) {
+// "<api>" InputErrors by sceneFileError(). `path` may also be a callable that makes
+// the name, called only for an error (a study's task label costs a run's set-up time).
+template <class Path, class F>
+auto GuardSceneFile(const Path& path, F&& f) -> decltype(f()) {
   try {
     return f();
   } catch (const InputError& e) {
     if (e.source() != "<api>") throw;
-    throw sceneFileError(e, path);
+    if constexpr (std::is_invocable_v<const Path&>)
+      throw sceneFileError(e, path());
+    else
+      throw sceneFileError(e, path);
   }
 }
 

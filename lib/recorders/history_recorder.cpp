@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <iterator>
 #include <ostream>
 
 #include "lib/core/errors.hpp"
@@ -51,14 +52,24 @@ std::string csvField(const std::string& text) {
 }  // namespace
 
 void HistoryRecorder::WriteCsv(std::ostream& out) const {
-  out << "t [s]";
-  for (const auto& q : quantities_) out << "," << csvField(q.name + " [" + q.unit + "]");
-  out << "\n";
+  // Formatted in place into one buffer, written a megabyte at a time: a string and a
+  // stream insertion per value were about half of a small scene's whole process.
+  constexpr std::size_t kFlushBytes = std::size_t{1} << 20;
+  fmt::memory_buffer buffer;
+  const auto text = std::back_inserter(buffer);
+  fmt::format_to(text, "t [s]");
+  for (const auto& q : quantities_) fmt::format_to(text, ",{}", csvField(q.name + " [" + q.unit + "]"));
+  buffer.push_back('\n');
   for (std::size_t k = 0; k < rows_.size(); ++k) {
-    out << fmt::format("{:.6f}", times_[k]);
-    for (double v : rows_[k]) out << fmt::format(",{:.9g}", v);
-    out << "\n";
+    fmt::format_to(text, "{:.6f}", times_[k]);
+    for (double v : rows_[k]) fmt::format_to(text, ",{:.9g}", v);
+    buffer.push_back('\n');
+    if (buffer.size() >= kFlushBytes) {
+      out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+      buffer.clear();
+    }
   }
+  out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
 }
 
 }  // namespace abut::recorders

@@ -5,6 +5,7 @@
 
 #include "lib/core/errors.hpp"
 #include "materials/normal_law_hertz.hpp"
+#include "materials/normal_law_kelvin_voigt.hpp"
 #include "materials/normal_law_linear_elastic.hpp"
 #include "materials/normal_law_piecewise_linear.hpp"
 #include "materials/tangential_law_coulomb_friction.hpp"
@@ -43,6 +44,23 @@ std::unique_ptr<NormalLaw> MakeHertz(LawParameters& p) {
   return std::make_unique<HertzLaw>(kh, d_max, o, p.source(), p.prefix());
 }
 
+// k, and c directly or from a target restitution e and the reduced mass m (one way only).
+std::unique_ptr<NormalLaw> MakeKelvinVoigt(LawParameters& p) {
+  const double k = p.number("k");
+  if (p.has("c")) {
+    for (const char* other : {"e", "m"})
+      p.Check(!p.has(other), other, "either c, or e with the reduced mass m, not both (c is given)");
+    return std::make_unique<KelvinVoigtLaw>(k, p.number("c"), p.source(), p.prefix());
+  }
+  if (!p.has("e")) p.Fail("c", "(missing)", "a dashpot c [kN s/m], or a target restitution e with the reduced mass m [t]");
+  const double e = p.number("e");
+  p.Check(e > 0.0 && e <= 1.0, "e", "a coefficient of restitution in (0, 1]");
+  const double m = p.number("m");
+  p.Check(std::isfinite(m) && m > 0.0, "m", "the reduced mass m1 m2 / (m1 + m2) > 0 [t] the restitution is calibrated for");
+  p.Check(std::isfinite(k) && k > 0.0, "k", "a finite contact stiffness > 0 [kN/m]");
+  return std::make_unique<KelvinVoigtLaw>(k, KelvinVoigtLaw::dampingForRestitution(k, m, e), p.source(), p.prefix());
+}
+
 std::unique_ptr<TangentialLaw> MakeCoulomb(LawParameters& p) {
   CoulombFriction::Options o;
   o.f = p.number("f");
@@ -58,6 +76,8 @@ void RegisterBuiltins(Registry<NormalLaw>& r) {
   r.Add("piecewise_linear", "points [[d, p], ...] from [0, 0], beyond the last: hold or extend", MakePiecewiseLinear);
   r.Add("linear", "linear elastic spring kc [kN/m]", MakeLinear);
   r.Add("hertz", "Hertz kh d^1.5 in secant segments up to d_max", MakeHertz);
+  r.Add("kelvin_voigt", "Kelvin-Voigt spring k [kN/m] and dashpot c, or c from a restitution e and reduced mass m",
+        MakeKelvinVoigt);
 }
 void RegisterBuiltins(Registry<TangentialLaw>& r) {
   r.Add("coulomb", "Coulomb friction f with elastic (kt) or rigid stick", MakeCoulomb);

@@ -18,6 +18,9 @@
 //                       (default "hold"), fracture_memory (bool, false), damping c_n (0)
 //   "linear":           kc (required), damping (0)
 //   "hertz":            kh (required), d_max (required), segments (20), damping (0)
+//   "kelvin_voigt":     k (required), and c, or e (in (0, 1]) with the reduced mass m [t]:
+//                       c = 2 xi sqrt(k m), xi = -ln e / sqrt(pi^2 + ln^2 e)
+//                       (materials/normal_law_kelvin_voigt.hpp)
 // Built-in tangential laws:
 //   "coulomb":          f (required), stick "elastic" | "rigid" ("elastic"), kt (required for
 //                       elastic stick), tangents 1 | 2 (1), directions n_d (8, used when tangents = 2)

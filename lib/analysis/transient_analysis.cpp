@@ -234,6 +234,14 @@ bool TransientAnalysis::Advance(double h, bool to_grid, double t_grid, Trial& tr
   return false;
 }
 
+void TransientAnalysis::SetInitialVelocity(const Vector& v0) {
+  if (v0.size() != system_.size())
+    throw InputError("<api>", "initial velocity", fmt::format("{} entries", v0.size()),
+                     fmt::format("one per DOF ({})", system_.size()));
+  if (!v0.allFinite()) throw InputError("<api>", "initial velocity", "not finite", "finite velocities [m/s]");
+  v0_ = v0;
+}
+
 TransientStatistics TransientAnalysis::Run(Recorder& recorder) {
   const int n = system_.size();
   stats_ = {};
@@ -248,7 +256,7 @@ TransientStatistics TransientAnalysis::Run(Recorder& recorder) {
     f0.noalias() -= B_ * r_committed_;
     status_committed_ = contact_->committedStatus();
   }
-  integrator_.Start(system_, 0.0, Vector::Zero(n), Vector::Zero(n), f0);
+  integrator_.Start(system_, 0.0, Vector::Zero(n), v0_.size() == n ? v0_ : Vector::Zero(n), f0);
   {
     const auto& s = integrator_.state();
     StepSample sample{0.0, &s.u, &s.v, &s.a, &r_committed_, &z_committed_, &status_committed_, &ag0, true};

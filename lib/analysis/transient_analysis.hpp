@@ -2,7 +2,10 @@
 // TransientAnalysis: drives a TransientIntegrator over a ground motion, with
 // the interface forces of a StepContact model solved at every step.
 //
-//     M u'' + C u' + K u = -M sum_k iota_k a_gk(t) - B r,     u(0) = u'(0) = 0
+//     M u'' + C u' + K u = -M sum_k iota_k a_gk(t) - B r,     u(0) = 0, u'(0) = v0
+//
+// (v0 = 0, from rest, unless SetInitialVelocity() gives one: free bodies meeting
+// at a given speed, lib/studies/two_mass_impact.hpp.)
 //
 // One step t_n -> t_n + h (DESIGN.md section 3):
 //   1. the integrator gives K_hat = a0 M + a1 C + K and F_hat from its history;
@@ -107,7 +110,10 @@ class TransientAnalysis final {
                     std::vector<GroundInput> ground, const SparseMatrix& B, StepContact* contact,
                     integrators::TransientIntegrator& integrator, TransientOptions options);
 
-  // Runs from rest at t = 0 to the duration; Record() at t = 0 and after every step.
+  // The velocity u'(0) [m/s] of the next Run() (size n, finite; default zero: from rest).
+  // Throws InputError for a wrong size or a non-finite entry.
+  void SetInitialVelocity(const Vector& v0);
+  // Runs from u(0) = 0, u'(0) = v0 at t = 0 to the duration; Record() at t = 0 and after every step.
   TransientStatistics Run(Recorder& recorder);
 
   const TransientOptions& options() const { return options_; }
@@ -143,6 +149,7 @@ class TransientAnalysis final {
   TransientStatistics stats_;
   double t_ = 0.0;
   Vector r_committed_, z_committed_;
+  Vector v0_;  // initial velocity; empty: zero
   contact::InterfaceStatus status_committed_;
 };
 

@@ -9,6 +9,7 @@
 
 #include "materials/law_registry.hpp"
 #include "materials/normal_law_hertz.hpp"
+#include "materials/normal_law_kelvin_voigt.hpp"
 #include "materials/normal_law_linear_elastic.hpp"
 #include "materials/normal_law_piecewise_linear.hpp"
 
@@ -16,6 +17,7 @@ namespace abut::contracts {
 namespace {
 
 using materials::HertzLaw;
+using materials::KelvinVoigtLaw;
 using materials::LinearElasticLaw;
 using materials::NormalLaw;
 using materials::PiecewiseLinearForm;
@@ -26,6 +28,12 @@ struct Linear {
 };
 struct Hertz {
   static std::unique_ptr<NormalLaw> make() { return std::make_unique<HertzLaw>(3.16e7, 0.005, HertzLaw::Options{.segments = 12}); }
+};
+// k = 1e6 kN/m, c for e = 0.6 at a reduced mass of 50 t.
+struct KelvinVoigt {
+  static std::unique_ptr<NormalLaw> make() {
+    return std::make_unique<KelvinVoigtLaw>(1e6, KelvinVoigtLaw::dampingForRestitution(1e6, 50.0, 0.6));
+  }
 };
 // The paper's crushing law (1125 kN at 0.6 mm, zero from 3 mm), holonomic.
 struct Crushing {
@@ -44,12 +52,13 @@ struct PiecewiseExtended {
   }
 };
 
-using BuiltInLaws = ::testing::Types<Linear, Hertz, Crushing, CrushingWithFractureMemory, PiecewiseExtended>;
+using BuiltInLaws = ::testing::Types<Linear, Hertz, KelvinVoigt, Crushing, CrushingWithFractureMemory, PiecewiseExtended>;
 INSTANTIATE_TYPED_TEST_SUITE_P(BuiltIn, NormalLawContract, BuiltInLaws);
 
 // A law registered as a built-in without a case above fails here.
 TEST(NormalLawContractCoverage, EveryBuiltInNameIsInstantiated) {
-  const std::set<std::string> covered = {Linear::make()->name(), Hertz::make()->name(), Crushing::make()->name()};
+  const std::set<std::string> covered = {Linear::make()->name(), Hertz::make()->name(), KelvinVoigt::make()->name(),
+                                         Crushing::make()->name()};
   for (const std::string& name : materials::NormalLawRegistry::instance().names())
     if (name != "hertzdamp") {  // (the example's law registers itself)
       EXPECT_TRUE(covered.count(name)) << name;

@@ -6,10 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "lib/core/errors.hpp"
 #include "lib/io/law_spec.hpp"
 #include "materials/normal_law_hertz.hpp"
+#include "materials/normal_law_kelvin_voigt.hpp"
 #include "materials/normal_law_piecewise_linear.hpp"
 #include "materials/tangential_law_coulomb_friction.hpp"
 #include "tests/contracts/normal_law_contract.hpp"
@@ -143,6 +145,45 @@ TEST(LawRegistry, RegisteringAUserLawIsOneCall) {
 struct UserHertzDamp {
   static std::unique_ptr<NormalLaw> make() { return std::make_unique<HertzDampLaw>(3.16e7, 0.005, 10, 80.0); }
 };
+
+// "kelvin_voigt" from a scene's "normal_law": k with c, or c from a target e and the
+// reduced mass m (c = 2 xi sqrt(k m), xi = -ln e / sqrt(pi^2 + ln^2 e)); one way only.
+TEST(LawRegistry, KelvinVoigtFromKAndCOrFromRestitution) {
+  auto& reg = NormalLawRegistry::instance();
+  const auto direct = createLawFromSpec(reg, json{{"type", "kelvin_voigt"}, {"k", 1e6}, {"c", 500.0}});
+  EXPECT_EQ(direct->name(), "kelvin_voigt");
+  EXPECT_EQ(direct->force(0.001), 1000.0);
+  EXPECT_EQ(direct->force(-0.001), 0.0);
+  EXPECT_EQ(direct->dampingCoefficient(), 500.0);
+  const auto calibrated = createLawFromSpec(reg, json{{"type", "kelvin_voigt"}, {"k", 1e6}, {"e", 0.5}, {"m", 50.0}});
+  const double ln_e = std::log(0.5), xi = -ln_e / std::sqrt(std::numbers::pi * std::numbers::pi + ln_e * ln_e);
+  EXPECT_NEAR(calibrated->dampingCoefficient(), 2.0 * xi * std::sqrt(1e6 * 50.0), 1e-9);
+  EXPECT_EQ(createLawFromSpec(reg, json{{"type", "kelvin_voigt"}, {"k", 1e6}, {"e", 1.0}, {"m", 50.0}})
+                ->dampingCoefficient(),
+            0.0);
+  const std::pair<json, std::string> bad[] = {
+      {{{"k", 1e6}}, "/law/c"},                                 // neither c nor e
+      {{{"k", 1e6}, {"c", 5.0}, {"e", 0.5}}, "/law/e"},         // both
+      {{{"k", 1e6}, {"c", 5.0}, {"m", 5.0}}, "/law/m"},         // both
+      {{{"k", 1e6}, {"e", 0.0}, {"m", 5.0}}, "/law/e"},         // e out of (0, 1]
+      {{{"k", 1e6}, {"e", 1.2}, {"m", 5.0}}, "/law/e"},
+      {{{"k", 1e6}, {"e", 0.5}}, "/law/m"},                     // e without m
+      {{{"k", 1e6}, {"e", 0.5}, {"m", -1.0}}, "/law/m"},
+      {{{"k", -1.0}, {"e", 0.5}, {"m", 1.0}}, "/law/k"},
+      {{{"k", 0.0}, {"c", 1.0}}, "/law/k"},
+      {{{"k", 1e6}, {"c", -1.0}}, "/law/c"},
+      {{{"k", 1e6}, {"c", 1.0}, {"kc", 1.0}}, "/law/kc"},       // unknown parameter
+  };
+  for (const auto& [params, field] : bad) {
+    try {
+      (void)createLaw(reg, "kelvin_voigt", params, "scene.json", "/law/");
+      ADD_FAILURE() << params.dump();
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), field) << params.dump() << ": " << e.what();
+      EXPECT_EQ(e.source(), "scene.json");
+    }
+  }
+}
 
 }  // namespace
 }  // namespace abut::materials

@@ -1,0 +1,96 @@
+// `abut impact` (apps/cli/impact_command.cpp): the JSON it prints against the
+// Kelvin-Voigt closed form (abut's dashpot never pulls: the force-based separation of
+// Schwager & Poeschel 2007, materials/normal_law_kelvin_voigt.hpp), the text output,
+// and bad input (exit 2 naming the option and the value).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "apps/cli/command.hpp"
+#include "materials/normal_law_kelvin_voigt.hpp"
+#include "tests/support/cli_test.hpp"
+
+namespace abut::cli {
+namespace {
+
+using nlohmann::json;
+using std::numbers::pi;
+
+class ImpactCommand : public testing::CliTest {
+ protected:
+  ImpactCommand() : CliTest("abut-impact-command-test") {}
+};
+
+const std::string kKelvinVoigt = R"({"type": "kelvin_voigt", "k": 1e6, "e": 0.6, "m": 50})";
+
+TEST_F(ImpactCommand, JsonMatchesTheKelvinVoigtClosedForm) {
+  const Outcome r = Run({"impact", "--law", kKelvinVoigt, "--m1", "100", "--m2", "100", "--v0", "2", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(r.out);
+  for (const char* key : {"restitution", "contact_time", "peak_force", "max_penetration", "energy_lost", "dt",
+                          "estimated_error"})
+    ASSERT_TRUE(j[key].is_number()) << key;
+  // xi from e = 0.6 by the classical calibration, then the no-tension closed form.
+  const double xi = materials::KelvinVoigtLaw::dampingRatioForRestitution(0.6);
+  const double omega = std::sqrt(1e6 / 50.0), s = std::sqrt(1.0 - xi * xi);
+  const double phi = pi - std::atan2(2.0 * xi * s, 1.0 - 2.0 * xi * xi);
+  const double t_c = phi / (omega * s);
+  const double e = std::exp(-xi * omega * t_c) * std::abs(std::cos(phi) - xi / s * std::sin(phi));
+  const double err = j["estimated_error"].get<double>();
+  EXPECT_LT(err, 1e-4 * e);
+  EXPECT_NEAR(j["restitution"].get<double>(), e, 2.0 * err + 1e-9);
+  EXPECT_GT(j["restitution"].get<double>(), 0.6 + 0.01);  // not the target of the tension-allowed model
+  EXPECT_NEAR(j["contact_time"].get<double>(), t_c, 1e-4 * t_c);
+  EXPECT_NEAR(j["energy_lost"].get<double>(), 50.0 * (1.0 - e * e) * 4.0 / 2.0, 1e-3);
+  EXPECT_LE(j["dt"].get<double>(), pi / omega / 400.0);  // at least one halving from t_c / 200
+}
+
+TEST_F(ImpactCommand, PrintsTheResultAsText) {
+  const Outcome r = Run({"impact", "--law", R"({"type": "linear", "kc": 1e6})", "--m1", "100", "--m2", "100", "--v0",
+                         "1"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* word : {"restitution", "contact time", "peak force", "max penetration", "energy lost", "'linear'"})
+    EXPECT_NE(r.out.find(word), std::string::npos) << word << "\n" << r.out;
+}
+
+TEST_F(ImpactCommand, BadInputExitsTwoNamingTheOptionAndValue) {
+  const std::string law = R"({"type": "linear", "kc": 1e6})";
+  struct Case {
+    Args args;
+    std::string option, value;
+  };
+  const Case cases[] = {
+      {{"--law", law, "--m1", "0", "--m2", "1", "--v0", "1"}, "--m1", "0"},
+      {{"--law", law, "--m1", "1", "--m2", "-3", "--v0", "1"}, "--m2", "-3"},
+      {{"--law", law, "--m1", "1", "--m2", "1", "--v0", "0"}, "--v0", "0"},
+      {{"--law", law, "--m1", "1", "--m2", "1", "--v0", "fast"}, "--v0", "fast"},
+      {{"--law", "{not json", "--m1", "1", "--m2", "1", "--v0", "1"}, "--law", "{not json"},
+      {{"--law", R"({"type": "linear", "kc": -5})", "--m1", "1", "--m2", "1", "--v0", "1"}, "--law/kc", "-5"},
+      {{"--law", R"({"type": "nonesuch"})", "--m1", "1", "--m2", "1", "--v0", "1"}, "--law/type", "nonesuch"},
+      {{"--law", R"({"type": "kelvin_voigt", "k": 1e6, "e": 1.5, "m": 1})", "--m1", "1", "--m2", "1", "--v0", "1"},
+       "--law/e", "1.5"},
+      {{"--law", law, "--m1", "1", "--m2", "1"}, "--v0", "(missing)"},
+  };
+  for (const Case& c : cases) {
+    Args args = {"impact"};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const Outcome r = Run(args);
+    EXPECT_EQ(r.code, 2) << c.option << " " << r.err;
+    EXPECT_NE(r.err.find("'" + c.option + "'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("'" + c.value + "'"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+}
+
+TEST_F(ImpactCommand, IsListedInTheHelp) {
+  const Outcome r = Run({"--help"});
+  EXPECT_NE(r.out.find("impact"), std::string::npos);
+  const Outcome h = Run({"impact", "--help"});
+  EXPECT_EQ(h.code, 0);
+  EXPECT_NE(h.out.find("kelvin_voigt"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace abut::cli

@@ -43,7 +43,11 @@ TEST_F(ImpactCommand, JsonMatchesTheKelvinVoigtClosedForm) {
   EXPECT_NEAR(j["restitution"].get<double>(), e, 2.0 * err + 1e-9);
   EXPECT_GT(j["restitution"].get<double>(), 0.6 + 0.01);  // not the target of the tension-allowed model
   EXPECT_NEAR(j["contact_time"].get<double>(), t_c, 1e-4 * t_c);
-  EXPECT_NEAR(j["energy_lost"].get<double>(), 50.0 * (1.0 - e * e) * 4.0 / 2.0, 1e-3);
+  // Energy lost = m_r (1 - e^2) v0^2 / 2 (to 1e-5 of the 200 kJ, see two_mass_impact_test.cpp),
+  // and to the closed form's e within d(energy)/de = m_r e v0^2 times e's tolerance.
+  const double e_run = j["restitution"].get<double>();
+  EXPECT_NEAR(j["energy_lost"].get<double>(), 50.0 * (1.0 - e_run * e_run) * 4.0 / 2.0, 1e-5 * 200.0);
+  EXPECT_NEAR(j["energy_lost"].get<double>(), 50.0 * (1.0 - e * e) * 4.0 / 2.0, 50.0 * e * 4.0 * (2.0 * err + 1e-9) + 2e-3);
   EXPECT_LE(j["dt"].get<double>(), pi / omega / 400.0);  // at least one halving from t_c / 200
 }
 

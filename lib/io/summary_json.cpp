@@ -47,7 +47,9 @@ json summaryJson(const SceneResult& r) {
                      {"T", envelopeJson(p.T)},
                      {"penetration", envelopeJson(p.penetration)},
                      {"impacts", p.impacts},
-                     {"contact_time", Number(p.contact_time)}};
+                     {"contact_time", Number(p.contact_time)},
+                     {"impulse", Number(p.impulse)},
+                     {"fracture_time", Number(p.fracture_time)}};
   const TransientStatistics& st = r.stats;
   json rescued = json::object();
   for (int k = 0; k < contact::LcpRescueCounts::kMethods; ++k)

@@ -67,28 +67,44 @@ SparseVector directionRow(const SparseRowMatrix& D, const Vec3& w) {
   return row;
 }
 
-// Counts contact episodes and contact time of each pair from the committed steps.
+// Counts contact episodes, contact time and the impulse of each pair's normal force
+// (trapezoidal over the committed steps, sub-steps included), and notes when its
+// law first broke, from the committed steps.
 class PairTracker final : public Recorder {
  public:
-  PairTracker(std::vector<int> columns) : columns_(std::move(columns)), in_(columns_.size(), false),
-                                           impacts_(columns_.size(), 0), time_(columns_.size(), 0.0) {}
+  explicit PairTracker(std::vector<int> columns)
+      : columns_(std::move(columns)),
+        in_(columns_.size(), false),
+        impacts_(columns_.size(), 0),
+        time_(columns_.size(), 0.0),
+        impulse_(columns_.size(), 0.0),
+        last_force_(columns_.size(), 0.0),
+        fracture_time_(columns_.size(), std::nan("")) {}
   void Record(const StepSample& s) override {
     for (std::size_t j = 0; j < columns_.size(); ++j) {
-      const bool c = s.r && s.r->size() > columns_[j] && (*s.r)(columns_[j]) > 0.0;
+      const double force = s.r && s.r->size() > columns_[j] ? std::max(0.0, (*s.r)(columns_[j])) : 0.0;
+      const bool c = force > 0.0;
       if (in_[j]) time_[j] += s.t - last_t_;
       if (c && !in_[j]) ++impacts_[j];
+      impulse_[j] += 0.5 * (last_force_[j] + force) * (s.t - last_t_);
       in_[j] = c;
+      last_force_[j] = force;
+      if (s.contact_status && j < s.contact_status->size() && std::isnan(fracture_time_[j]) &&
+          (*s.contact_status)[j].normal == contact::NormalState::kBroken)
+        fracture_time_[j] = s.t;
     }
     last_t_ = s.t;
   }
   int impacts(std::size_t j) const { return impacts_[j]; }
   double contactTime(std::size_t j) const { return time_[j]; }
+  double impulse(std::size_t j) const { return impulse_[j]; }
+  double fractureTime(std::size_t j) const { return fracture_time_[j]; }
 
  private:
   std::vector<int> columns_;
   std::vector<bool> in_;
   std::vector<int> impacts_;
-  std::vector<double> time_;
+  std::vector<double> time_, impulse_, last_force_, fracture_time_;
   double last_t_ = 0.0;
 };
 
@@ -410,6 +426,8 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
       pr.penetration = envelopes[pairColumnName("pen", pr.name)];
       pr.impacts = tracker.impacts(j);
       pr.contact_time = tracker.contactTime(j);
+      pr.impulse = tracker.impulse(j);
+      pr.fracture_time = tracker.fractureTime(j);
       result.pairs.push_back(std::move(pr));
     }
   // The displacements are checked every step (divergence_limit), but a quantity

@@ -11,8 +11,9 @@
 // Every map it keeps (pair rows, B, roof and base rows) is sparse and built
 // without any n-sized dense intermediate, so preparing a row of N buildings and
 // each recorded step cost O(N), not O(N^2) (issue 6, city blocks).
-#include <chrono>
 #include <array>
+#include <chrono>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -50,6 +51,8 @@ struct PairResult {
   Envelope N, T, penetration;  // [kN, kN, m]; T along the first tangent, force on b
   int impacts = 0;             // separate contact episodes
   double contact_time = 0.0;   // [s]
+  double impulse = 0.0;        // [kN s] time integral of the normal force
+  double fracture_time = std::nan("");  // [s] when the normal law first broke; NaN: never
 };
 
 struct SceneResult {

@@ -10,7 +10,8 @@ namespace {
 
 constexpr const char* kStructureQuantities[] = {"Hx", "Hy", "Mz", "Ux", "Uy", "Rz"};
 constexpr const char* kStoreyQuantities[] = {"drift_x", "drift_y", "acc_x", "acc_y"};
-constexpr const char* kPairQuantities[] = {"N", "T", "penetration", "impacts", "contact_time"};
+constexpr const char* kPairQuantities[] = {"N",       "T", "penetration", "impacts", "contact_time",
+                                           "impulse", "fracture_time"};
 
 }  // namespace
 
@@ -32,6 +33,8 @@ std::vector<RunPeak> runPeaksOf(const SceneResult& result) {
     peaks.push_back({p.name + ".penetration", std::max(0.0, p.penetration.max), false});
     peaks.push_back({p.name + ".impacts", static_cast<double>(p.impacts), true});
     peaks.push_back({p.name + ".contact_time", p.contact_time, false});
+    peaks.push_back({p.name + ".impulse", p.impulse, false});
+    peaks.push_back({p.name + ".fracture_time", p.fracture_time, false});  // NaN (NULL): never broke
   }
   return peaks;
 }

@@ -3,7 +3,8 @@
 // (lib/batch): per structure "<structure>.Hx", ".Hy", ".Mz" (peak base forces, kN,
 // kNm) and ".Ux", ".Uy", ".Rz" (peak roof displacements, m, rad); per pair
 // "<pair>.N", ".T" (peak forces, kN), ".penetration" (largest, m, >= 0),
-// ".impacts" (count) and ".contact_time" (s); with OutputSpec::storey_peaks per
+// ".impacts" (count), ".contact_time" (s), ".impulse" (kN s) and ".fracture_time"
+// (s, NaN when the law never broke); with OutputSpec::storey_peaks per
 // storey k of a structure "<structure>.storey<k>.drift_x", ".drift_y" (peak
 // interstorey drift ratios) and ".acc_x", ".acc_y" (peak absolute floor
 // accelerations, m/s^2), after its roof columns. The values are those summary.json

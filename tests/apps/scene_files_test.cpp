@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <boost/math/quadrature/gauss.hpp>
 #include <cmath>
 #include <fmt/format.h>
 #include <iostream>
+#include <limits>
 #include <numbers>
 
 #include "apps/models/liolios_two_buildings.hpp"
@@ -226,6 +228,68 @@ TEST(TwoOscillatorsSceneFile, ConvergesToTheExactSolution) {
     errors.push_back({eA, eB, et});
   }
   for (int q = 0; q < 3; ++q) EXPECT_GE(errors[0][q] / errors[2][q], 8.0) << "quantity " << q;
+}
+
+// The impulse of the normal force (trapezoidal over the committed steps) against the
+// exact one, kc times the integral of the penetration over the closed phases of the
+// event-driven solution (30-point Gauss-Legendre per phase: the penetration is
+// analytic inside a phase, so the quadrature is exact to round-off). Houbolt's
+// O(dt^2) error must fall at least 8 times over two halvings.
+TEST(TwoOscillatorsSceneFile, ImpulseConvergesToTheExactOne) {
+  const testing::TwoOscillators model;
+  const ExactPoundingResult e = model.exact();
+  ExactPoundingOptions options;
+  const auto solver = ExactPoundingSolver::decayingSine(model.Md, model.Cd, model.Kd, model.iota,
+                                                        {{model.bN, model.gap, model.kc}});
+  double exact_impulse = 0.0;
+  for (std::size_t k = 0; k + 1 < e.events.size(); k += 2) {
+    ASSERT_TRUE(e.events[k].closing && !e.events[k + 1].closing);
+    const double t0 = e.events[k].t, t1 = e.events[k + 1].t;
+    const auto& rule = boost::math::quadrature::gauss<double, 30>::abscissa();
+    const auto& weights = boost::math::quadrature::gauss<double, 30>::weights();
+    std::vector<double> times;
+    std::vector<double> w;
+    for (std::size_t i = rule.size(); i-- > 0;) {  // the rule is symmetric: -x_i, then +x_i
+      if (rule[i] == 0.0) continue;
+      times.push_back(0.5 * (t0 + t1) - 0.5 * (t1 - t0) * rule[i]), w.push_back(weights[i]);
+    }
+    if (rule[0] == 0.0) times.push_back(0.5 * (t0 + t1)), w.push_back(weights[0]);
+    for (std::size_t i = rule[0] == 0.0 ? 1 : 0; i < rule.size(); ++i)
+      times.push_back(0.5 * (t0 + t1) + 0.5 * (t1 - t0) * rule[i]), w.push_back(weights[i]);
+    const auto states = solver.statesAt(times, options);
+    for (std::size_t i = 0; i < times.size(); ++i)
+      exact_impulse += 0.5 * (t1 - t0) * w[i] * model.kc * (model.bN.dot(states[i].head(2)) - model.gap);
+  }
+  ASSERT_GT(exact_impulse, 0.0);
+  std::vector<double> errors;
+  for (double dt : {1e-3, 5e-4, 2.5e-4}) {
+    const SceneResult r = RunScene(ReadSceneFile(kScenes + "two-oscillators.json", {{"/analysis/dt", dt}}));
+    errors.push_back(std::abs(r.pairs[0].impulse / exact_impulse - 1.0));
+    std::cout << fmt::format("dt {:.3e}: impulse {:.9g} kN s, exact {:.9g}, rel error {:.2e}\n", dt,
+                             r.pairs[0].impulse, exact_impulse, errors.back());
+  }
+  EXPECT_LT(errors[0], 0.02);
+  EXPECT_GE(errors[0] / errors[2], 8.0);
+}
+
+// A law with fracture memory breaks once: the run notes the time, a run that ends one
+// step earlier has no fracture.
+TEST(LioliosSceneFile, FractureTimeIsTheFirstStepWithABrokenPair) {
+  SceneOverrides o;
+  for (int j = 0; j < 2; ++j) {
+    o.push_back({fmt::format("/interfaces/0/pairs/{}/gap", j), 0.005});
+    o.push_back({fmt::format("/interfaces/0/pairs/{}/normal_law/fracture_memory", j), true});
+  }
+  o.push_back({"/output/history", false});
+  const SceneResult r = RunScene(ReadSceneFile(kScenes + "liolios-two-buildings.json", o));
+  double first = std::numeric_limits<double>::infinity();
+  for (const auto& p : r.pairs)
+    if (std::isfinite(p.fracture_time)) first = std::min(first, p.fracture_time);
+  ASSERT_TRUE(std::isfinite(first)) << "no pair broke";
+  EXPECT_GT(first, 0.0);
+  o.push_back({"/analysis/duration", std::floor(first / r.dt - 1e-9) * r.dt});  // the last grid time before it
+  const SceneResult before = RunScene(ReadSceneFile(kScenes + "liolios-two-buildings.json", o));
+  for (const auto& p : before.pairs) EXPECT_TRUE(std::isnan(p.fracture_time)) << p.name << " " << p.fracture_time;
 }
 
 }  // namespace

@@ -47,7 +47,8 @@ TEST(StudyPlan, ColumnsAreAxesStatusTimesThenPeaksWithTheirKinds) {
   const std::vector<std::string> expected = {"gap", "solver", "coupled", "status", "message", "wall_s", "analysis_s",
                                              "A.Hx", "A.Hy", "A.Mz", "A.Ux", "A.Uy", "A.Rz",
                                              "B.Hx", "B.Hy", "B.Mz", "B.Ux", "B.Uy", "B.Rz",
-                                             "AB.N", "AB.T", "AB.penetration", "AB.impacts", "AB.contact_time"};
+                                             "AB.N", "AB.T", "AB.penetration", "AB.impacts", "AB.contact_time",
+                                             "AB.impulse", "AB.fracture_time"};
   EXPECT_EQ(taskNames(plan), expected);
   EXPECT_EQ(plan.first_peak, 7u);
   EXPECT_EQ(plan.columns[0].kind, StudyColumn::Kind::kReal);

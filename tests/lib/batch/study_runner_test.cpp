@@ -5,6 +5,8 @@
 #include "lib/batch/study_runner.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <unistd.h>
 
 #include <filesystem>
@@ -71,6 +73,7 @@ TEST_F(StudyRunnerTest, RowsHoldThePeaksOfTheSingleRunBitForBit) {
       while (c < db.columns().size() && db.columns()[c].name != p.name) ++c;
       ASSERT_LT(c, db.columns().size()) << p.name;
       if (p.integer) EXPECT_EQ(std::get<long long>(row.values[c]), static_cast<long long>(p.value)) << p.name;
+      else if (std::isnan(p.value)) EXPECT_TRUE(std::holds_alternative<std::monostate>(row.values[c])) << p.name;  // NULL
       else EXPECT_EQ(std::get<double>(row.values[c]), p.value) << p.name << " of task " << row.task;
     }
   }
@@ -104,7 +107,8 @@ TEST_F(StudyRunnerTest, RecordStudiesHoldThePeaksOfTheSingleRunBitForBit) {
     for (const auto& p : peaks) {
       std::size_t c = 0;
       while (db.columns()[c].name != p.name) ++c;
-      if (!p.integer) EXPECT_EQ(std::get<double>(row.values[c]), p.value) << p.name << " of task " << row.task;
+      if (std::isnan(p.value)) EXPECT_TRUE(std::holds_alternative<std::monostate>(row.values[c])) << p.name;  // NULL
+      else if (!p.integer) EXPECT_EQ(std::get<double>(row.values[c]), p.value) << p.name << " of task " << row.task;
     }
   }
 }

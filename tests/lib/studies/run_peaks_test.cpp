@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <filesystem>
 
 #include "lib/io/scene_file.hpp"
@@ -38,7 +40,7 @@ TEST(RunPeaks, ValuesAreTheEnvelopePeaks) {
   const Scene scene = ReadSceneFile(kScenes + "two-oscillators.json", noHistory());
   const SceneResult r = RunScene(scene);
   const auto peaks = runPeaksOf(r);
-  ASSERT_EQ(peaks.size(), 2u * 6u + 5u);
+  ASSERT_EQ(peaks.size(), 2u * 6u + 7u);
   EXPECT_EQ(peaks[0].name, "A.Hx");
   EXPECT_EQ(peaks[0].value, r.structures[0].Hx.peak);
   EXPECT_EQ(peaks[9].name, "B.Ux");
@@ -52,7 +54,7 @@ TEST(RunPeaks, ValuesAreTheEnvelopePeaks) {
   // Uncoupled: no pair peaks, but the columns stay (empty cells).
   const Scene uncoupled = ReadSceneFile(kScenes + "two-oscillators.json", noHistory({{"/coupled", false}}));
   EXPECT_EQ(runPeaksOf(RunScene(uncoupled)).size(), 12u);
-  EXPECT_EQ(runPeakColumnsOf(uncoupled).size(), 17u);
+  EXPECT_EQ(runPeakColumnsOf(uncoupled).size(), 19u);
 }
 
 // Laws, gaps, ground motion, analysis: all may differ from the scene the structures were prepared from.
@@ -71,7 +73,8 @@ TEST(RunPeaks, ReusedStructuresRunBitForBitAsFreshOnes) {
   ASSERT_EQ(reused.size(), fresh.size());
   for (std::size_t i = 0; i < fresh.size(); ++i) {
     EXPECT_EQ(reused[i].name, fresh[i].name);
-    EXPECT_EQ(reused[i].value, fresh[i].value) << fresh[i].name;  // exact
+    if (!(std::isnan(reused[i].value) && std::isnan(fresh[i].value)))  // NaN: a fracture time of neither
+      EXPECT_EQ(reused[i].value, fresh[i].value) << fresh[i].name;  // exact
   }
   // and the changes did change the response
   EXPECT_NE(fresh[0].value, runPeaksOf(prepared.Run())[0].value);

@@ -37,7 +37,9 @@ json summaryJson(const SceneResult& r) {
                            {"drift_x", envelopeJson(st.drift_x)},
                            {"drift_y", envelopeJson(st.drift_y)},
                            {"acc_x", envelopeJson(st.acc_x)},
-                           {"acc_y", envelopeJson(st.acc_y)}});
+                           {"acc_y", envelopeJson(st.acc_y)},
+                           {"shear_x", envelopeJson(st.shear_x)},
+                           {"shear_y", envelopeJson(st.shear_y)}});
       structures[s.name]["storeys"] = storeys;
     }
   }

@@ -67,6 +67,32 @@ SparseVector directionRow(const SparseRowMatrix& D, const Vec3& w) {
   return row;
 }
 
+// The storey shear rows of a structure's storey (x and y, 1 x n each): minus the end
+// forces, at their lower node, of the elements whose span crosses the height z_cut
+// (the storey's mid-height), as the base shear takes minus the support reactions.
+void SetStoreyShearRows(const Domain& domain, const ReducedModel& model, const std::vector<ElementId>& elements,
+                        double z_cut, SparseVector& shear_x, SparseVector& shear_y) {
+  for (const ElementId e : elements) {
+    const auto& nodes = domain.element(e).nodes();
+    std::size_t lower = 0;
+    double z_min = 1e300, z_max = -1e300;
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      const double z = domain.node(nodes[k]).coordinates.z();
+      if (z < z_min) z_min = z, lower = k;
+      z_max = std::max(z_max, z);
+    }
+    if (!(z_min < z_cut && z_cut < z_max)) continue;
+    const SparseRowMatrix f = elementEndForceRows(domain, model, e);
+    const int nd = domain.element(e).dofsPerNode();
+    const auto at = [&](Dof d) {
+      const int i = dofIndex(nd, d);
+      return i >= 0 ? SparseVector(f.row(static_cast<Eigen::Index>(lower) * nd + i).transpose()) : SparseVector(f.cols());
+    };
+    shear_x -= at(Dof::kUx);
+    shear_y -= at(Dof::kUy);
+  }
+}
+
 // Counts contact episodes, contact time and the impulse of each pair's normal force
 // (trapezoidal over the committed steps, sub-steps included), and notes when its
 // law first broke, from the committed steps.
@@ -211,6 +237,9 @@ PreparedScene::PreparedScene(const Scene& scene) : scene_(scene) {
     levels[static_cast<std::size_t>(scene.domain.slabStructure(SlabId(k)).value)].emplace_back(slab.masterPoint().z(),
                                                                                              slab.masterNode());
   }
+  std::vector<std::vector<ElementId>> elements_of(ns);
+  for (int e = 0; e < scene.domain.numElements(); ++e)
+    elements_of[static_cast<std::size_t>(scene.domain.elementStructure(ElementId(e)).value)].push_back(ElementId(e));
   std::vector<std::vector<StoreyRows>> storey_rows(ns);
   for (std::size_t s = 0; s < ns; ++s) {
     std::sort(levels[s].begin(), levels[s].end(), [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -224,9 +253,10 @@ PreparedScene::PreparedScene(const Scene& scene) : scene_(scene) {
         return i >= 0 ? SparseVector(rows.row(i).transpose()) : SparseVector(n);
       };
       const int level = static_cast<int>(storey_rows[s].size()) + 1;
-      StoreyRows st{z, z - below_z, {}, {}, row(Dof::kUx), row(Dof::kUy), {}};
+      StoreyRows st{z, z - below_z, {}, {}, row(Dof::kUx), row(Dof::kUy), SparseVector(n), SparseVector(n), {}};
+      SetStoreyShearRows(scene.domain, model_, elements_of[s], 0.5 * (below_z + z), st.shear_x, st.shear_y);
       int q = 0;
-      for (const char* quantity : {"drift_x", "drift_y", "acc_x", "acc_y"})
+      for (const char* quantity : {"drift_x", "drift_y", "acc_x", "acc_y", "shear_x", "shear_y"})
         st.names[q++] = fmt::format("{}.storey{}.{}", model_.structures[s].name, level, quantity);
       if (!(st.height > 0.0))
         throw InputError("<api>", fmt::format("structure '{}'", model_.structures[s].name), fmt::format("{}", z),
@@ -378,6 +408,8 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
         all.push_back(ResponseQuantity::linear(st.names[1], "-", st.drift_y));
         all.push_back({st.names[2], "m/s^2", absolute(st.ux, ground_x)});
         all.push_back({st.names[3], "m/s^2", absolute(st.uy, ground_y)});
+        all.push_back(ResponseQuantity::linear(st.names[4], "kN", st.shear_x));
+        all.push_back(ResponseQuantity::linear(st.names[5], "kN", st.shear_y));
       }
   }
   EnvelopeRecorder envelopes(std::move(all));
@@ -413,7 +445,8 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
       for (std::size_t k = 0; k < (*storey_rows_)[s].size(); ++k) {
         const StoreyRows& rows = (*storey_rows_)[s][k];
         sr.storeys.push_back({static_cast<int>(k) + 1, rows.z, rows.height, envelopes[rows.names[0]],
-                              envelopes[rows.names[1]], envelopes[rows.names[2]], envelopes[rows.names[3]]});
+                              envelopes[rows.names[1]], envelopes[rows.names[2]], envelopes[rows.names[3]],
+                              envelopes[rows.names[4]], envelopes[rows.names[5]]});
       }
     result.structures.push_back(std::move(sr));
   }

@@ -34,6 +34,10 @@ struct StoreyResult {
   double z = 0.0, height = 0.0;  // [m] the slab master's height and the storey's
   Envelope drift_x, drift_y;   // [-] interstorey drift ratio: (u_k - u_{k-1}) / height, of the slab masters
   Envelope acc_x, acc_y;       // [m/s^2] absolute acceleration of the slab master (relative + ground)
+  // [kN] storey shear: the force the storey's elements carry across its mid-height,
+  // minus the sum of their end forces at their lower nodes ((K + G) u), with the sign
+  // of the base shear (storey 1 of a frame on its supports is Hx, Hy).
+  Envelope shear_x, shear_y;
 };
 
 struct StructureResult {
@@ -118,7 +122,8 @@ class PreparedScene {
     double z = 0.0, height = 0.0;
     SparseVector drift_x, drift_y;  // (u_k - u_{k-1}) / height
     SparseVector ux, uy;            // the slab master's translations
-    std::array<std::string, 4> names;  // "<structure>.storey<k>." drift_x, drift_y, acc_x, acc_y
+    SparseVector shear_x, shear_y;  // storey shear: minus the lower-end forces of the elements across mid-height
+    std::array<std::string, 6> names;  // "<structure>.storey<k>." drift_x, drift_y, acc_x, acc_y, shear_x, shear_y
   };
   // Per structure, by level; shared with the rebound copies (made once per structures).
   std::shared_ptr<const std::vector<std::vector<StoreyRows>>> storey_rows_;

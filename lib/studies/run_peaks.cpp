@@ -9,7 +9,7 @@ namespace abut::inline studies {
 namespace {
 
 constexpr const char* kStructureQuantities[] = {"Hx", "Hy", "Mz", "Ux", "Uy", "Rz"};
-constexpr const char* kStoreyQuantities[] = {"drift_x", "drift_y", "acc_x", "acc_y"};
+constexpr const char* kStoreyQuantities[] = {"drift_x", "drift_y", "acc_x", "acc_y", "shear_x", "shear_y"};
 constexpr const char* kPairQuantities[] = {"N",       "T", "penetration", "impacts", "contact_time",
                                            "impulse", "fracture_time"};
 
@@ -21,8 +21,8 @@ std::vector<RunPeak> runPeaksOf(const SceneResult& result) {
     const Envelope* e[] = {&s.Hx, &s.Hy, &s.Mz, &s.Ux, &s.Uy, &s.Rz};
     for (int i = 0; i < 6; ++i) peaks.push_back({s.name + "." + kStructureQuantities[i], e[i]->peak, false});
     for (const auto& st : s.storeys) {
-      const Envelope* q[] = {&st.drift_x, &st.drift_y, &st.acc_x, &st.acc_y};
-      for (int i = 0; i < 4; ++i)
+      const Envelope* q[] = {&st.drift_x, &st.drift_y, &st.acc_x, &st.acc_y, &st.shear_x, &st.shear_y};
+      for (int i = 0; i < 6; ++i)
         peaks.push_back({fmt::format("{}.storey{}.{}", s.name, st.level, kStoreyQuantities[i]), q[i]->peak, false});
     }
   }

@@ -6,8 +6,9 @@
 // ".impacts" (count), ".contact_time" (s), ".impulse" (kN s) and ".fracture_time"
 // (s, NaN when the law never broke); with OutputSpec::storey_peaks per
 // storey k of a structure "<structure>.storey<k>.drift_x", ".drift_y" (peak
-// interstorey drift ratios) and ".acc_x", ".acc_y" (peak absolute floor
-// accelerations, m/s^2), after its roof columns. The values are those summary.json
+// interstorey drift ratios), ".acc_x", ".acc_y" (peak absolute floor
+// accelerations, m/s^2) and ".shear_x", ".shear_y" (peak storey shears, kN), after
+// its roof columns. The values are those summary.json
 // reports for the same run (lib/io/summary_json.hpp), bit for bit.
 #include <string>
 #include <vector>

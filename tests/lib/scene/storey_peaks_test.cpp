@@ -68,5 +68,27 @@ TEST(StoreyPeaks, StoreysOfATallerBuildingGoUpAndTheOptionChangesNoOtherPeak) {
   for (std::size_t p = 0; p < on.pairs.size(); ++p) EXPECT_EQ(on.pairs[p].N.peak, off.pairs[p].N.peak);
 }
 
+
+// Storey shears of the row of three (1, 3 and 5 storeys, P-Delta on): storey 1 carries
+// the base shear (the same elements' forces, at the supports); uncoupled, undamped,
+// the frames massless, the top storey's shear is the top slab's mass times its
+// absolute acceleration at every step (Newton for the top floor), so their peaks agree.
+TEST(StoreyPeaks, StoreyShearsAreTheBaseShearAtTheBottomAndTheTopFloorsInertiaAtTheTop) {
+  const SceneResult r = RunScene(ReadSceneFile(kScenes + "row-of-three.json",
+                                               {{"/output/history", false},
+                                                {"/output/storeys", true},
+                                                {"/coupled", false},
+                                                {"/damping", {{"type", "none"}}},
+                                                {"/analysis/duration", 2.0}}));
+  for (const auto& s : r.structures) {
+    ASSERT_FALSE(s.storeys.empty()) << s.name;
+    EXPECT_NEAR(s.storeys.front().shear_x.peak, s.Hx.peak, 1e-9 * s.Hx.peak) << s.name;
+    EXPECT_NEAR(s.storeys.front().shear_y.peak, s.Hy.peak, 1e-9 * s.Hy.peak + 1e-9) << s.name;
+    const StoreyResult& top = s.storeys.back();
+    const double slab_mass = s.mass / static_cast<double>(s.storeys.size());  // equal slabs (80 or 100 t)
+    EXPECT_NEAR(top.shear_x.peak, slab_mass * top.acc_x.peak, 1e-6 * top.shear_x.peak) << s.name;
+  }
+}
+
 }  // namespace
 }  // namespace abut

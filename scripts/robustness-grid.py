@@ -47,7 +47,7 @@ def run(exe, name, doc, extra, tmp):
     with os.fdopen(fd, "w") as fh:
         json.dump(doc, fh)
     out = path[:-5] + "-out"
-    p = subprocess.run([exe, "run", path, "--out", out, "--no-progress"] + extra, capture_output=True, text=True)
+    p = subprocess.run([exe, "run", path, "--out", out, "--no-progress", "--no-plots"] + extra, capture_output=True, text=True)
     fallback = None
     if p.returncode == 0:
         try:

@@ -34,10 +34,12 @@
 
 #include "apps/cli/arguments.hpp"
 #include "apps/cli/command.hpp"
+#include "apps/cli/run_plots.hpp"
 #include "integrators/integrator_registry.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/core/logging.hpp"
 #include "lib/io/atomic_output.hpp"
+#include "lib/io/gnuplot.hpp"
 #include "lib/io/scene_file.hpp"
 #include "lib/io/scene_file_reader.hpp"
 #include "lib/io/summary_json.hpp"
@@ -54,11 +56,12 @@ namespace {
 void PrintHelp(std::ostream& out) {
   out << "usage: abut run SCENE.json --out DIR [--dt S | --tolerance TOL [--initial-dt S] [--max-halvings N]]\n"
          "                [--duration S] [--integrator NAME] [--step-control accept|locate]\n"
-         "                [--uncoupled] [--no-pdelta] [--no-progress]\n\n"
+         "                [--uncoupled] [--no-pdelta] [--no-progress] [--no-plots]\n\n"
          "Runs the scene file and writes DIR/summary.json (peaks and their times of the base\n"
          "forces Hx, Hy [kN], Mz [kNm] and roof displacements Ux, Uy [m], Rz [rad] of every\n"
          "structure, the periods, every pair's peak forces N, T [kN], penetration [m], impacts\n"
-         "and contact time [s], run statistics) and DIR/history.csv (time histories).\n"
+         "and contact time [s], run statistics) and DIR/history.csv (time histories), with the plots\n"
+         "roof-histories.png and pair-forces.png when gnuplot is installed.\n"
          "Nothing is written unless the run succeeds. The options override the scene file:\n\n"
          "  --out DIR            output folder (created; files in an existing one are replaced)\n"
          "  --dt S               time step [s], > 0\n"
@@ -79,7 +82,8 @@ void PrintHelp(std::ostream& out) {
          "  --uncoupled          ignore the interfaces (\"coupled\": false)\n"
          "  --no-pdelta          no geometric stiffness (\"pdelta\": false)\n"
          "  --no-progress        no progress bar (it is shown only on a terminal, never in CI; none with\n"
-         "                       --tolerance)\n\n"
+         "                       --tolerance)\n"
+         "  --no-plots           no PNG plots (they need gnuplot and a history)\n\n"
          "Exit codes: 0 success, 1 numerical failure, 2 bad input. Units: kN, m, s, t.\n";
 }
 
@@ -184,7 +188,7 @@ int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
   std::optional<double> dt, duration, tolerance, initial_dt;
   std::optional<int> max_halvings, max_steps, max_law_segments;
   std::optional<double> max_history_values;
-  bool uncoupled = false, no_pdelta = false, progress = true;
+  bool uncoupled = false, no_pdelta = false, progress = true, with_plots = true;
   for (Arguments cursor(args); cursor.Next();) {
     const std::string& a = cursor.current();
     if (a == "--help" || a == "-h") {
@@ -219,11 +223,13 @@ int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
       no_pdelta = true;
     } else if (a == "--no-progress") {
       progress = false;
+    } else if (a == "--no-plots") {
+      with_plots = false;
     } else if (!a.empty() && a[0] == '-') {
       throw InputError(kCommandLine, "argument", a,
                        "--out, --dt, --tolerance, --initial-dt, --max-halvings, --duration, --max-steps, "
                        "--max-history-values, --max-law-segments, --integrator, "
-                       "--step-control, --uncoupled, --no-pdelta, --no-progress or --help");
+                       "--step-control, --uncoupled, --no-pdelta, --no-progress, --no-plots or --help");
     } else if (scene_path) {
       throw InputError(kCommandLine, "argument", a, "one scene file (a second one was given)");
     } else {
@@ -312,10 +318,22 @@ int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
     result.history->WriteCsv(csv);
     output.Add("history.csv", csv.str());
   }
+  std::vector<std::string> plots;
+  if (result.history && with_plots) {  // gnuplot missing: one line on stderr, no plots
+    GnuplotPlotter plotter(&err);
+    if (auto png = plotter.Render(roofHistoryFigure(result))) {
+      output.Add("roof-histories.png", std::move(*png));
+      plots.emplace_back("roof-histories.png");
+      if (const auto pairs = pairForceFigure(result))
+        if (auto forces = plotter.Render(*pairs)) output.Add("pair-forces.png", std::move(*forces)), plots.emplace_back("pair-forces.png");
+    }
+  }
   output.Commit();
   PrintSummary(out, result);
   if (doubling) PrintStepDoubling(out, *doubling, doubling_options);
-  out << "wrote " << (output.folder() / "summary.json").string() << (result.history ? " and history.csv" : "") << "\n";
+  out << "wrote " << (output.folder() / "summary.json").string() << (result.history ? " and history.csv" : "");
+  for (const auto& plot : plots) out << ", " << plot;
+  out << "\n";
   return 0;
 }
 

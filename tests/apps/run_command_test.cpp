@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "apps/cli/command.hpp"
+#include "lib/io/gnuplot.hpp"
 #include "lib/io/scene_file.hpp"
 #include "lib/io/scene_file_reader.hpp"
 #include "lib/scene/scene_runner.hpp"
@@ -48,7 +49,18 @@ TEST_F(RunCommand, WritesTheSummaryAndHistoryOfTheScene) {
   ASSERT_EQ(r.code, 0) << r.err;
   ASSERT_TRUE(fs::exists(out / "summary.json"));
   ASSERT_TRUE(fs::exists(out / "history.csv"));
+  if (GnuplotPlotter(nullptr).available()) {  // the plots: PNG files (signature \x89PNG)
+    for (const char* png : {"roof-histories.png", "pair-forces.png"}) {
+      std::ifstream in(out / png, std::ios::binary);
+      char head[4] = {};
+      in.read(head, 4);
+      EXPECT_EQ(std::string(head + 1, 3), "PNG") << png;
+    }
+    EXPECT_NE(r.out.find("roof-histories.png, pair-forces.png"), std::string::npos) << r.out;
+  }
   const json s = ReadJson(out / "summary.json");
+  EXPECT_TRUE(s["pairs"]["AB"]["impulse"].get<double>() > 0.0);
+  EXPECT_TRUE(s["pairs"]["AB"]["fracture_time"].is_null());  // a linear law never breaks
   EXPECT_EQ(s["scene"], "two-oscillators");
   EXPECT_EQ(s["integrator"], "houbolt");
   EXPECT_EQ(s["dt"], 0.0005);
@@ -104,7 +116,9 @@ TEST_F(RunCommand, CommandLineOptionsOverrideTheScene) {
 TEST_F(RunCommand, ARerunReplacesTheFiles) {
   const fs::path out = root_ / "again";
   ASSERT_EQ(Run({"run", kOscillators, "--out", out.string(), "--duration", "0.2"}).code, 0);
-  ASSERT_EQ(Run({"run", kOscillators, "--out", out.string(), "--duration", "0.4"}).code, 0);
+  // With gnuplot the first run also wrote its plots; the second, without, leaves none behind.
+  if (GnuplotPlotter(nullptr).available()) EXPECT_TRUE(fs::exists(out / "roof-histories.png"));
+  ASSERT_EQ(Run({"run", kOscillators, "--out", out.string(), "--duration", "0.4", "--no-plots"}).code, 0);
   EXPECT_EQ(ReadJson(out / "summary.json")["statistics"]["steps"], 800);
   std::vector<std::string> entries;
   for (const auto& e : fs::directory_iterator(out)) entries.push_back(e.path().filename().string());

@@ -73,7 +73,7 @@ struct Outcome {
 // The arguments that keep every accepted run bounded (the limits are the options
 // under test too): a time-out then means a hang, not a long legitimate run.
 std::vector<std::string> RunArgs(const fs::path& scene, const fs::path& out) {
-  return {"run", scene.string(), "--out", out.string(), "--no-progress", "--max-steps", "200000",
+  return {"run", scene.string(), "--out", out.string(), "--no-progress", "--no-plots", "--max-steps", "200000",
           "--max-history-values", "4e6"};
 }
 

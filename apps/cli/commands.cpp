@@ -17,6 +17,7 @@ int RunLcp(const Args&, std::ostream&, std::ostream&);
 int RunImpactCommand(const Args&, std::ostream&, std::ostream&);
 int RunStudyCommand(const Args&, std::ostream&, std::ostream&);
 int RunFragilityCommand(const Args&, std::ostream&, std::ostream&);
+int RunDesignCommand(const Args&, std::ostream&, std::ostream&);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
@@ -26,6 +27,7 @@ const std::vector<Command>& commands() {
       {"run", "run a scene file (JSON): summary.json with the peaks, history.csv", &RunRun},
       {"study", "a parameter study: every run of a study file (records x scales x gaps ...) into SQLite", &RunStudyCommand},
       {"fragility", "a lognormal fragility fitted to a study's runs: median and beta of exceeding a limit", &RunFragilityCommand},
+      {"design", "interface design over a study: the smallest gap (or law parameter) keeping a response below a limit", &RunDesignCommand},
       {"impact", "impact test of a normal law: restitution, contact time, peak force of two masses", &RunImpactCommand},
       {"lcp", "solve a linear complementarity problem from a file (Siconos .dat or plain)", &RunLcp},
   };

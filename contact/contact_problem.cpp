@@ -179,9 +179,9 @@ void ContactProblem::CheckInputs(double time, const Vector& z_hat, const Matrix&
                        "a positive semidefinite compliance (diagonal >= 0)");
   for (int j = 0; j < interface_.numPairs(); ++j) {
     const auto& law = interface_.pair(PairId(j)).normalLaw();
-    if (rate == nullptr && !law.broken() && law.piecewise().numKinks() > 0 && law.dampingCoefficient() > 0.0)
+    if (rate == nullptr && !law.broken() && law.piecewise().numKinks() > 0 && law.hasDamping())
       throw InputError(source, fmt::format("pair {}: rate", interface_.pair(PairId(j)).name()), "none",
-                       fmt::format("a RateMap: the law '{}' has contact damping c_n = {}", law.name(),
+                       fmt::format("a RateMap: the law '{}' has contact damping (c_n = {} this step)", law.name(),
                                    law.dampingCoefficient()));
   }
   if (rate == nullptr) return;

@@ -26,6 +26,18 @@ PiecewiseLinearForm PiecewiseLinearForm::fromPoints(const std::vector<double>& d
   return form;
 }
 
+PiecewiseLinearForm PiecewiseLinearForm::powerLawSecants(double k, double n, double d_max, int segments) {
+  ABUT_ASSERT(k > 0.0 && n > 0.0 && d_max > 0.0 && segments >= 1, "k {}, n {}, d_max {}, {} segments", k, n, d_max,
+              segments);
+  const auto count = static_cast<size_t>(segments);
+  std::vector<double> d(count + 1), p(count + 1);
+  for (size_t j = 0; j <= count; ++j) {
+    d[j] = d_max * static_cast<double>(j) / segments;
+    p[j] = j == 0 ? 0.0 : k * std::pow(d[j], n);
+  }
+  return fromPoints(d, p, (p[count] - p[count - 1]) / (d[count] - d[count - 1]));
+}
+
 double PiecewiseLinearForm::force(double d) const {
   double p = 0.0;
   for (size_t i = 0; i < kinks.size() && d > kinks[i]; ++i) p += slope_changes[i] * (d - kinks[i]);

@@ -29,7 +29,18 @@
 //
 // Viscous contact damping (optional, c_n >= 0): the contact problem adds
 // c_n * zdot_N to the force of a pair while the elastic force p(d) > 0 (see
-// contact/contact_problem.hpp for the formulation). The law only carries c_n.
+// contact/contact_problem.hpp for the formulation). The law only carries c_n, the
+// coefficient FOR THE CURRENT STEP: like piecewise(), dampingCoefficient() describes the
+// committed state. A law may let c_n follow its state (e.g. c_n = chi d_n^n from the
+// committed penetration d_n, materials/normal_law_hunt_crossley.hpp): an explicit
+// per-step linearisation of a penetration-dependent dashpot, c_n(d) taken at the start
+// of the step. Such a law answers hasDamping() = true even while c_n = 0 (a fresh or
+// open pair): the coupling decides at set-up, from hasDamping(), whether the contact
+// problem needs the integrator's rate map (lib/analysis/contact_coupling.cpp), and a
+// damped interface is solved whole, every pair visited every step. So a damped law
+// may, on the first commit of an open step (d <= 0), return its damping to its value
+// at rest (the open pair forgets the penetration it had); further open steps change
+// nothing (tests/contracts/normal_law_contract.hpp).
 #include <memory>
 #include <string>
 #include <vector>
@@ -45,6 +56,10 @@ struct PiecewiseLinearForm {
   // the caller validates), continued beyond d_m with slope `slope_beyond`.
   [[nodiscard]] static PiecewiseLinearForm fromPoints(const std::vector<double>& d, const std::vector<double>& p,
                                                       double slope_beyond);
+  // The secant interpolation of k d^n through d_j = j d_max / N, j = 0..N, continued
+  // beyond d_max with the last secant slope (HertzLaw's linearisation for any exponent;
+  // the caller validates k > 0, n > 0, d_max > 0, N >= 1).
+  [[nodiscard]] static PiecewiseLinearForm powerLawSecants(double k, double n, double d_max, int segments);
 
   [[nodiscard]] int numKinks() const { return static_cast<int>(kinks.size()); }
   // p(d) by (1) [kN].
@@ -76,8 +91,11 @@ class NormalLaw {
   [[nodiscard]] bool broken() const { return doBroken(false); }
   // Would the trial state be broken after Commit()?
   [[nodiscard]] bool trialBroken() const { return doBroken(true); }
-  // Viscous contact damping coefficient c_n [kN s/m] (0: none).
+  // Viscous contact damping coefficient c_n [kN s/m] for the current step, from the
+  // committed state (0: none in this step).
   [[nodiscard]] double dampingCoefficient() const { return doDampingCoefficient(); }
+  // Can the law carry damping in some state (c_n > 0 now or later)? Default: c_n > 0 now.
+  [[nodiscard]] bool hasDamping() const { return doHasDamping(); }
 
   // Records the end-of-step penetration d [m] as the trial state. Throws InputError if not finite.
   void SetTrialPenetration(double d);
@@ -88,6 +106,7 @@ class NormalLaw {
   [[nodiscard]] virtual const PiecewiseLinearForm& doPiecewise() const = 0;
   [[nodiscard]] virtual bool doBroken(bool /*trial*/) const { return false; }
   [[nodiscard]] virtual double doDampingCoefficient() const { return 0.0; }
+  [[nodiscard]] virtual bool doHasDamping() const { return doDampingCoefficient() > 0.0; }
   virtual void DoSetTrialPenetration(double /*d*/) {}
   virtual void DoCommit() {}
   virtual void DoRevert() {}

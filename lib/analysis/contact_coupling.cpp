@@ -80,7 +80,7 @@ ContactCoupling::ContactCoupling(contact::Interface& interface, const contact::L
     columns_.push_back(interface_.column(PairId(j)));
     gap_.push_back(pair.gap());
     for (int k = 0; k <= pair.numTangents(); ++k) column_pair_.push_back(j);
-    needs_rate_ = needs_rate_ || pair.normalLaw().dampingCoefficient() > 0.0;
+    needs_rate_ = needs_rate_ || pair.normalLaw().hasDamping();  // (c_n may be 0 at the start)
   }
   // Damped interfaces are solved whole: the rate map is global (a simplification
   // that costs nothing for the few-pair scenes damping is used in).

@@ -14,10 +14,16 @@
 //    one slope change each, p(d) = sum k_i max(0, d - d_i) (recomputed here);
 //  * non-finite penetrations are rejected (InputError);
 //  * clone() keeps parameters and state, and the copy is independent;
+//  * hasDamping() is a property of the law (the same in every state) and true if
+//    dampingCoefficient() > 0 in any reachable state (the coupling asks it at set-up);
 //  * trial / commit / revert: piecewise(), force() and broken() describe the
 //    committed state only; Commit() accepts the trial, Revert() drops it;
 //  * an open pair (d <= 0) never changes the state (ContactCoupling does not visit
-//    open pairs of large interfaces).
+//    open pairs of large undamped interfaces), except that a law with damping
+//    (hasDamping()) may, on its first open commit, return dampingCoefficient() to its
+//    value at rest (the fresh law's): a penetration-dependent dashpot forgets the
+//    penetration (damped interfaces are solved whole, every pair visited every step);
+//    further open steps change nothing.
 // The law is driven through the penetrations probes(law): its kinks, points
 // between and around them, and up to twice the last kink (at least 1 mm), so
 // that memory such as fracture is reached. Each check is a predicate
@@ -216,18 +222,49 @@ template <class Make>
   return ::testing::AssertionSuccess();
 }
 
-// From every reachable state, a step that ends open (d <= 0) and is committed, or
-// only tried, changes nothing observable.
+// From every reachable state, a step that ends open (d <= 0) and is only tried changes
+// nothing observable; committed, it changes nothing but, for a law with damping, the
+// damping coefficient back to its value at rest; further open steps change nothing.
 template <class Make>
 ::testing::AssertionResult openPairKeepsItsState(Make make) {
+  const double rest_damping = make()->dampingCoefficient();
   for (auto& law : reachableStates(make)) {
     const std::vector<double> at = probes(*make());
-    const Snapshot before = snapshot(*law, at);
+    Snapshot expected = snapshot(*law, at);
+    bool first = true;
     for (double d : openPenetrations()) {
       law->SetTrialPenetration(d);
-      if (snapshot(*law, at) != before) return differs("a trial at d <= 0", before, snapshot(*law, at));
+      if (snapshot(*law, at) != expected) return differs("a trial at d <= 0", expected, snapshot(*law, at));
       law->Commit();
-      if (snapshot(*law, at) != before) return differs("a commit at d <= 0", before, snapshot(*law, at));
+      if (first && law->hasDamping()) expected.damping = rest_damping;
+      first = false;
+      if (snapshot(*law, at) != expected) return differs("a commit at d <= 0", expected, snapshot(*law, at));
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+// hasDamping() is the same in every reachable state (also with a trial pending) and
+// true when any of them has dampingCoefficient() > 0.
+template <class Make>
+::testing::AssertionResult dampingIsDeclared(Make make) {
+  const bool declared = make()->hasDamping();
+  for (auto& law : reachableStates(make)) {
+    for (double d : probes(*law)) {
+      auto tried = law->clone();
+      tried->SetTrialPenetration(d);
+      for (const NormalLaw* l : {law.get(), tried.get()}) {
+        if (l->hasDamping() != declared)
+          return ::testing::AssertionFailure() << "hasDamping() changed with the state: " << declared << " -> "
+                                               << l->hasDamping();
+        if (l->dampingCoefficient() > 0.0 && !declared)
+          return ::testing::AssertionFailure() << "dampingCoefficient() = " << l->dampingCoefficient()
+                                               << " > 0 in a state reached, but hasDamping() is false";
+      }
+      tried->Commit();
+      if (tried->dampingCoefficient() > 0.0 && !declared)
+        return ::testing::AssertionFailure() << "dampingCoefficient() = " << tried->dampingCoefficient()
+                                             << " > 0 after a commit at d = " << d << ", but hasDamping() is false";
     }
   }
   return ::testing::AssertionSuccess();
@@ -264,7 +301,10 @@ TYPED_TEST_P(NormalLawContract, OpenPairKeepsItsState) {
   EXPECT_TRUE(normal_law::openPairKeepsItsState(&TypeParam::make));
 }
 
+TYPED_TEST_P(NormalLawContract, DampingIsDeclared) { EXPECT_TRUE(normal_law::dampingIsDeclared(&TypeParam::make)); }
+
 REGISTER_TYPED_TEST_SUITE_P(NormalLawContract, NoTensionAndNoForceWhenOpen, ForceIsItsPiecewiseForm,
-                            RejectsNonFinitePenetrations, CloneKeepsState, TrialCommitRevert, OpenPairKeepsItsState);
+                            RejectsNonFinitePenetrations, CloneKeepsState, TrialCommitRevert, OpenPairKeepsItsState,
+                            DampingIsDeclared);
 
 }  // namespace abut::contracts

@@ -21,6 +21,14 @@
 //   "kelvin_voigt":     k (required), and c, or e (in (0, 1]) with the reduced mass m [t]:
 //                       c = 2 xi sqrt(k m), xi = -ln e / sqrt(pi^2 + ln^2 e)
 //                       (materials/normal_law_kelvin_voigt.hpp)
+//   "hunt_crossley":    k, d_max (required), n (1.5), segments (20), linearisation "committed" |
+//                       "extrapolated" ("committed"), and chi, or damping_model "hunt_crossley" |
+//                       "lankarani_nikravesh" | "flores" with a target e in (0, 1] and the impact
+//                       velocity v0 > 0 (materials/normal_law_hunt_crossley.hpp)
+//   "jankowski":        beta, m (reduced mass), d_max (required), segments (20), linearisation,
+//                       and xi, or a target e in (0, 1] (materials/normal_law_jankowski.hpp)
+//   "bilinear_impact":  k1 > k2 >= 0, delta_y (required), or the design from k_h, e in (0, 1],
+//                       delta_m and a (0.1) (materials/normal_law_bilinear_impact.hpp)
 // Built-in tangential laws:
 //   "coulomb":          f (required), stick "elastic" | "rigid" ("elastic"), kt (required for
 //                       elastic stick), tangents 1 | 2 (1), directions n_d (8, used when tangents = 2)

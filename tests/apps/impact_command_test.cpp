@@ -76,6 +76,23 @@ TEST_F(ImpactCommand, BadInputExitsTwoNamingTheOptionAndValue) {
       {{"--law", R"({"type": "kelvin_voigt", "k": 1e6, "e": 1.5, "m": 1})", "--m1", "1", "--m2", "1", "--v0", "1"},
        "--law/e", "1.5"},
       {{"--law", law, "--m1", "1", "--m2", "1"}, "--v0", "(missing)"},
+      // hunt_crossley: chi, n, e and v0 of the calibration, the damping model
+      {{"--law", R"({"type": "hunt_crossley", "k": 1e7, "d_max": 0.01, "chi": -2})", "--m1", "1", "--m2", "1", "--v0",
+        "1"},
+       "--law/chi", "-2"},
+      {{"--law", R"({"type": "hunt_crossley", "k": 1e7, "d_max": 0.01, "chi": 2, "n": 0.5})", "--m1", "1", "--m2", "1",
+        "--v0", "1"},
+       "--law/n", "0.5"},
+      {{"--law", R"({"type": "hunt_crossley", "k": 1e7, "d_max": 0.01, "damping_model": "flores", "e": 0, "v0": 1})",
+        "--m1", "1", "--m2", "1", "--v0", "1"},
+       "--law/e", "0"},
+      {{"--law",
+        R"({"type": "hunt_crossley", "k": 1e7, "d_max": 0.01, "damping_model": "hunt_crossley", "e": 0.5, "v0": -1})",
+        "--m1", "1", "--m2", "1", "--v0", "1"},
+       "--law/v0", "-1"},
+      {{"--law", R"({"type": "hunt_crossley", "k": 1e7, "d_max": 0.01, "damping_model": "hertz", "e": 0.5, "v0": 1})",
+        "--m1", "1", "--m2", "1", "--v0", "1"},
+       "--law/damping_model", "hertz"},
   };
   for (const Case& c : cases) {
     Args args = {"impact"};

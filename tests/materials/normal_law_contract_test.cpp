@@ -8,7 +8,10 @@
 #include <set>
 
 #include "materials/law_registry.hpp"
+#include "materials/normal_law_bilinear_impact.hpp"
 #include "materials/normal_law_hertz.hpp"
+#include "materials/normal_law_hunt_crossley.hpp"
+#include "materials/normal_law_jankowski.hpp"
 #include "materials/normal_law_kelvin_voigt.hpp"
 #include "materials/normal_law_linear_elastic.hpp"
 #include "materials/normal_law_piecewise_linear.hpp"
@@ -17,6 +20,9 @@ namespace abut::contracts {
 namespace {
 
 using materials::HertzLaw;
+using materials::BilinearImpactLaw;
+using materials::HuntCrossleyLaw;
+using materials::JankowskiLaw;
 using materials::KelvinVoigtLaw;
 using materials::LinearElasticLaw;
 using materials::NormalLaw;
@@ -33,6 +39,35 @@ struct Hertz {
 struct KelvinVoigt {
   static std::unique_ptr<NormalLaw> make() {
     return std::make_unique<KelvinVoigtLaw>(1e6, KelvinVoigtLaw::dampingForRestitution(1e6, 50.0, 0.6));
+  }
+};
+// Hertz k = 3.16e7 kN/m^1.5 in 12 secants to 5 mm, chi from Lankarani-Nikravesh at e = 0.6, v0 = 1 m/s
+// (c_n follows the committed penetration).
+template <HuntCrossleyLaw::Linearisation L>
+struct HuntCrossley {
+  static std::unique_ptr<NormalLaw> make() {
+    const double k = 3.16e7;
+    const double chi = k * HuntCrossleyLaw::hysteresisFactor(HuntCrossleyLaw::DampingModel::kLankaraniNikravesh, 0.6, 1.0);
+    return std::make_unique<HuntCrossleyLaw>(k, chi, 0.005, HuntCrossleyLaw::Options{.segments = 12, .linearisation = L});
+  }
+};
+using HuntCrossleyCommitted = HuntCrossley<HuntCrossleyLaw::Linearisation::kCommitted>;
+using HuntCrossleyExtrapolated = HuntCrossley<HuntCrossleyLaw::Linearisation::kExtrapolated>;
+// Jankowski's law, beta = 3.16e7 kN/m^1.5 in 12 secants to 5 mm, xi for e = 0.6, m = 50 t.
+template <JankowskiLaw::Linearisation L>
+struct Jankowski {
+  static std::unique_ptr<NormalLaw> make() {
+    return std::make_unique<JankowskiLaw>(3.16e7, JankowskiLaw::dampingRatioForRestitution(0.6), 50.0, 0.005,
+                                          JankowskiLaw::Options{.segments = 12, .linearisation = L});
+  }
+};
+using JankowskiCommitted = Jankowski<JankowskiLaw::Linearisation::kCommitted>;
+using JankowskiExtrapolated = Jankowski<JankowskiLaw::Linearisation::kExtrapolated>;
+// The bilinear impact law designed for k_h = 3.16e7 kN/m^1.5, e = 0.6, delta_m = 4 mm (delta_y = 0.4 mm).
+struct BilinearImpact {
+  static std::unique_ptr<NormalLaw> make() {
+    const auto d = BilinearImpactLaw::design(3.16e7, 0.6, 0.004);
+    return std::make_unique<BilinearImpactLaw>(d.k1, d.k2, d.delta_y);
   }
 };
 // The paper's crushing law (1125 kN at 0.6 mm, zero from 3 mm), holonomic.
@@ -52,13 +87,16 @@ struct PiecewiseExtended {
   }
 };
 
-using BuiltInLaws = ::testing::Types<Linear, Hertz, KelvinVoigt, Crushing, CrushingWithFractureMemory, PiecewiseExtended>;
+using BuiltInLaws = ::testing::Types<Linear, Hertz, KelvinVoigt, HuntCrossleyCommitted, HuntCrossleyExtrapolated,
+                                     JankowskiCommitted, JankowskiExtrapolated, BilinearImpact, Crushing,
+                                     CrushingWithFractureMemory, PiecewiseExtended>;
 INSTANTIATE_TYPED_TEST_SUITE_P(BuiltIn, NormalLawContract, BuiltInLaws);
 
 // A law registered as a built-in without a case above fails here.
 TEST(NormalLawContractCoverage, EveryBuiltInNameIsInstantiated) {
   const std::set<std::string> covered = {Linear::make()->name(), Hertz::make()->name(), KelvinVoigt::make()->name(),
-                                         Crushing::make()->name()};
+                                         HuntCrossleyCommitted::make()->name(), JankowskiCommitted::make()->name(),
+                                         BilinearImpact::make()->name(), Crushing::make()->name()};
   for (const std::string& name : materials::NormalLawRegistry::instance().names())
     if (name != "hertzdamp") {  // (the example's law registers itself)
       EXPECT_TRUE(covered.count(name)) << name;
@@ -70,7 +108,7 @@ TEST(NormalLawContractCoverage, EveryBuiltInNameIsInstantiated) {
 // A one-kink law with an arbitrary form and optional misbehaviour.
 class BrokenLaw final : public NormalLaw {
  public:
-  enum class Fault { kNone, kBreaksWhenOpen, kCommitsOnTrial, kForgetfulClone };
+  enum class Fault { kNone, kBreaksWhenOpen, kCommitsOnTrial, kForgetfulClone, kUndeclaredDamping };
   BrokenLaw(PiecewiseLinearForm form, Fault fault) : form_(std::move(form)), fault_(fault) {}
   std::string name() const override { return "broken"; }
   std::unique_ptr<NormalLaw> clone() const override {
@@ -81,6 +119,8 @@ class BrokenLaw final : public NormalLaw {
  private:
   const PiecewiseLinearForm& doPiecewise() const override { return form_; }
   bool doBroken(bool trial) const override { return trial ? trial_broken_ : broken_; }
+  // Damped once past the break point, with hasDamping() left at its default (c_n > 0 now).
+  double doDampingCoefficient() const override { return fault_ == Fault::kUndeclaredDamping && broken_ ? 10.0 : 0.0; }
   void DoSetTrialPenetration(double d) override {
     const bool past = d > kBreak || (fault_ == Fault::kBreaksWhenOpen && d < -1e-4);  // "separation breaks it"
     trial_broken_ = broken_ || past;
@@ -124,6 +164,11 @@ TEST(NormalLawContractCanFail, ALawWhoseTrialIsCommittedAtOnce) {
 
 TEST(NormalLawContractCanFail, ACloneThatForgetsTheState) {
   EXPECT_FALSE(normal_law::cloneKeepsState(&broken<BrokenLaw::Fault::kForgetfulClone>));
+}
+
+TEST(NormalLawContractCanFail, ALawWhoseDampingIsNotDeclared) {
+  EXPECT_TRUE(normal_law::dampingIsDeclared(&broken<BrokenLaw::Fault::kNone>));
+  EXPECT_FALSE(normal_law::dampingIsDeclared(&broken<BrokenLaw::Fault::kUndeclaredDamping>));
 }
 
 TEST(NormalLawContractCanFail, TensionAndAMisplacedFirstKink) {

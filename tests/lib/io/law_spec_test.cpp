@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <tuple>
 
 #include "lib/core/errors.hpp"
 #include "lib/io/law_spec.hpp"
@@ -181,6 +182,52 @@ TEST(LawRegistry, KelvinVoigtFromKAndCOrFromRestitution) {
     } catch (const InputError& e) {
       EXPECT_EQ(e.field(), field) << params.dump() << ": " << e.what();
       EXPECT_EQ(e.source(), "scene.json");
+    }
+  }
+}
+
+// "hunt_crossley" and "jankowski": chi / xi directly or from a target e (with v0 and a
+// damping_model for Hunt-Crossley); bad input names the field.
+TEST(LawRegistry, HuntCrossleyAndJankowskiFromTheirParametersOrFromRestitution) {
+  auto& reg = NormalLawRegistry::instance();
+  const auto direct = createLawFromSpec(reg, json{{"type", "hunt_crossley"}, {"k", 1e7}, {"d_max", 0.01}, {"chi", 2e6}});
+  EXPECT_EQ(direct->name(), "hunt_crossley");
+  EXPECT_TRUE(direct->hasDamping());
+  EXPECT_EQ(direct->dampingCoefficient(), 0.0);
+  const auto flores = createLawFromSpec(reg, json{{"type", "hunt_crossley"}, {"k", 1e7}, {"d_max", 0.01},
+                                                  {"damping_model", "flores"}, {"e", 0.5}, {"v0", 2.0}});
+  flores->SetTrialPenetration(0.004);
+  flores->Commit();
+  EXPECT_NEAR(flores->dampingCoefficient(), 1e7 * 8.0 * 0.5 / (5.0 * 0.5 * 2.0) * std::pow(0.004, 1.5), 1e-9);
+  const auto jk = createLawFromSpec(reg, json{{"type", "jankowski"}, {"beta", 1e7}, {"m", 50.0}, {"d_max", 0.01}, {"e", 0.5}});
+  EXPECT_EQ(jk->name(), "jankowski");
+  EXPECT_TRUE(jk->hasDamping());
+  const std::tuple<std::string, json, std::string> bad[] = {
+      {"hunt_crossley", {{"k", 1e7}, {"d_max", 0.01}}, "/law/chi"},  // neither chi nor a model
+      {"hunt_crossley", {{"k", 1e7}, {"d_max", 0.01}, {"chi", 1.0}, {"e", 0.5}}, "/law/e"},  // both
+      {"hunt_crossley", {{"k", 1e7}, {"d_max", 0.01}, {"chi", -1.0}}, "/law/chi"},
+      {"hunt_crossley", {{"k", 0.0}, {"d_max", 0.01}, {"chi", 1.0}}, "/law/k"},
+      {"hunt_crossley", {{"k", 1e7}, {"d_max", 0.0}, {"chi", 1.0}}, "/law/d_max"},
+      {"hunt_crossley", {{"k", 1e7}, {"d_max", 0.01}, {"chi", 1.0}, {"n", 4.0}}, "/law/n"},
+      {"hunt_crossley", {{"k", 1e7}, {"d_max", 0.01}, {"chi", 1.0}, {"segments", 0}}, "/law/segments"},
+      {"hunt_crossley", {{"k", 1e7}, {"d_max", 0.01}, {"chi", 1.0}, {"linearisation", "implicit"}}, "/law/linearisation"},
+      {"hunt_crossley", {{"k", 1e7}, {"d_max", 0.01}, {"damping_model", "x"}, {"e", 0.5}, {"v0", 1.0}}, "/law/damping_model"},
+      {"hunt_crossley", {{"k", 1e7}, {"d_max", 0.01}, {"damping_model", "flores"}, {"e", 0.0}, {"v0", 1.0}}, "/law/e"},
+      {"hunt_crossley", {{"k", 1e7}, {"d_max", 0.01}, {"damping_model", "flores"}, {"e", 1.5}, {"v0", 1.0}}, "/law/e"},
+      {"hunt_crossley", {{"k", 1e7}, {"d_max", 0.01}, {"damping_model", "flores"}, {"e", 0.5}, {"v0", 0.0}}, "/law/v0"},
+      {"hunt_crossley", {{"k", 1e7}, {"d_max", 0.01}, {"damping_model", "flores"}, {"e", 0.5}}, "/law/v0"},
+      {"jankowski", {{"beta", 1e7}, {"m", 50.0}, {"d_max", 0.01}}, "/law/xi"},
+      {"jankowski", {{"beta", 1e7}, {"m", 50.0}, {"d_max", 0.01}, {"e", -0.5}}, "/law/e"},
+      {"jankowski", {{"beta", 1e7}, {"m", 50.0}, {"d_max", 0.01}, {"xi", 0.2}, {"e", 0.5}}, "/law/e"},
+      {"jankowski", {{"beta", 1e7}, {"m", 0.0}, {"d_max", 0.01}, {"xi", 0.2}}, "/law/m"},
+      {"jankowski", {{"beta", -1.0}, {"m", 5.0}, {"d_max", 0.01}, {"xi", 0.2}}, "/law/beta"},
+  };
+  for (const auto& [name, params, field] : bad) {
+    try {
+      (void)createLaw(reg, name, params, "scene.json", "/law/");
+      ADD_FAILURE() << name << " " << params.dump();
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), field) << name << " " << params.dump() << ": " << e.what();
     }
   }
 }

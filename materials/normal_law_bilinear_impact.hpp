@@ -43,7 +43,7 @@ namespace abut::materials {
 class BilinearImpactLaw final : public NormalLaw {
  public:
   struct Design {
-    double k1, k2, delta_y;  // [kN/m], [kN/m], [m]
+    double k1, k2, delta_y;    // [kN/m], [kN/m], [m]
     double k_eff, dissipated;  // K_eff [kN/m], dE [kJ]
   };
   // Throws InputError(source, field_prefix + "k1" | "k2" | "delta_y", ...).

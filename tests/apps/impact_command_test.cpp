@@ -93,6 +93,12 @@ TEST_F(ImpactCommand, BadInputExitsTwoNamingTheOptionAndValue) {
       {{"--law", R"({"type": "hunt_crossley", "k": 1e7, "d_max": 0.01, "damping_model": "hertz", "e": 0.5, "v0": 1})",
         "--m1", "1", "--m2", "1", "--v0", "1"},
        "--law/damping_model", "hertz"},
+      {{"--law", R"({"type": "jankowski", "beta": 1e7, "m": 0.5, "d_max": 0.01, "e": 1.5})", "--m1", "1", "--m2", "1",
+        "--v0", "1"},
+       "--law/e", "1.5"},
+      {{"--law", R"({"type": "bilinear_impact", "k1": 1e6, "k2": 2e6, "delta_y": 0.001})", "--m1", "1", "--m2", "1",
+        "--v0", "1"},
+       "--law/k2", "2000000"},
   };
   for (const Case& c : cases) {
     Args args = {"impact"};

@@ -34,7 +34,7 @@ struct OdeImpact {
 // force(x, v, phase, x_max): the contact force [kN] >= 0; phase 0 while approaching (v > 0), 1 after;
 // x_max the largest penetration (0 in phase 0, the located turning point in phase 1).
 // t_scale: the expected contact time [s] (the first step and the bisection's unit).
-inline OdeImpact integrateImpact(const std::function<double(double, double, int, double)>& force, double m, double v0,
+inline OdeImpact IntegrateImpact(const std::function<double(double, double, int, double)>& force, double m, double v0,
                                  double t_scale, double tol = 1e-12) {
   namespace odeint = boost::numeric::odeint;
   using State = std::array<double, 2>;

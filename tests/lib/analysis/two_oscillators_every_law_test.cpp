@@ -44,7 +44,7 @@ struct Peaks {
   double uA, uB, force;
 };
 
-Peaks run(const std::string& name) {
+Peaks RunWithLaw(const std::string& name) {
   const testing::TwoOscillators s;
   contact::Interface iface("AB", 2);
   iface.AddPair("p", s.bN, s.gap,
@@ -67,8 +67,8 @@ Peaks run(const std::string& name) {
 class TwoOscillatorsWithLaw : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(TwoOscillatorsWithLaw, RunsAndGivesFinitePlausiblePeaks) {
-  static const Peaks linear = run("linear");
-  const Peaks p = run(GetParam());
+  static const Peaks linear = RunWithLaw("linear");
+  const Peaks p = RunWithLaw(GetParam());
   std::printf("%s: peak uA %.4e m, uB %.4e m, N %.4e kN (linear: %.4e, %.4e, %.4e)\n", GetParam().c_str(), p.uA, p.uB,
               p.force, linear.uA, linear.uB, linear.force);
   for (double x : {p.uA, p.uB, p.force}) ASSERT_TRUE(std::isfinite(x));

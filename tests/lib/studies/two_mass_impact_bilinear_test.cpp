@@ -64,19 +64,19 @@ TEST(BilinearImpactLaw, TheDesignedLoopDissipatesDeltaE) {
 
 TEST(BilinearImpactLaw, FollowsImpactMaterialsBranches) {
   const BilinearImpactLaw fresh(1e6, 2e5, 0.001);
-  EXPECT_DOUBLE_EQ(fresh.force(0.0005), 500.0);                          // K1
-  EXPECT_DOUBLE_EQ(fresh.force(0.003), 1000.0 + 2e5 * 0.002);            // upper line
+  EXPECT_DOUBLE_EQ(fresh.force(0.0005), 500.0);                // K1
+  EXPECT_DOUBLE_EQ(fresh.force(0.003), 1000.0 + 2e5 * 0.002);  // upper line
   BilinearImpactLaw law = fresh;
   law.SetTrialPenetration(0.003);
-  law.Commit();                                                          // d_a = 2 mm
+  law.Commit();  // d_a = 2 mm
   EXPECT_DOUBLE_EQ(law.offset(), 0.002);
-  EXPECT_DOUBLE_EQ(law.force(0.0025), 1400.0 - 1e6 * 0.0005);           // unloading along K1
-  EXPECT_DOUBLE_EQ(law.force(0.001), 2e5 * 0.001);                       // lower line
+  EXPECT_DOUBLE_EQ(law.force(0.0025), 1400.0 - 1e6 * 0.0005);  // unloading along K1
+  EXPECT_DOUBLE_EQ(law.force(0.001), 2e5 * 0.001);             // lower line
   law.SetTrialPenetration(0.001);
-  law.Commit();                                                          // on the lower line
+  law.Commit();  // on the lower line
   EXPECT_DOUBLE_EQ(law.offset(), 0.001);
   law.SetTrialPenetration(-0.001);
-  law.Commit();                                                          // open: nothing changes
+  law.Commit();  // open: nothing changes
   EXPECT_DOUBLE_EQ(law.offset(), 0.001);
 }
 

@@ -45,14 +45,14 @@ HuntCrossleyLaw makeLaw(double chi, double v0, Linearisation lin = Linearisation
 }
 
 // The ODE's e with the exact power law (secants = false) or the law's secants.
-testing_support::OdeImpact ode(const HuntCrossleyLaw& law, double v0, bool secants) {
+testing_support::OdeImpact SolveOde(const HuntCrossleyLaw& law, double v0, bool secants) {
   const double n = law.exponent();
   const auto force = [&](double x, double v, int, double) {
     if (x <= 0.0) return 0.0;
     const double elastic = secants ? law.piecewise().force(x) : law.exactForce(x);
     return std::max(0.0, elastic + law.chi() * std::pow(x, n) * v);
   };
-  return testing_support::integrateImpact(force, reducedMass(kM1, kM2), v0, contactTimeEstimate(law, kM1, kM2));
+  return testing_support::IntegrateImpact(force, reducedMass(kM1, kM2), v0, contactTimeEstimate(law, kM1, kM2));
 }
 
 void ExpectBalances(const ImpactResult& r, double v0) {
@@ -63,7 +63,9 @@ void ExpectBalances(const ImpactResult& r, double v0) {
 }
 
 const char* modelName(Model m) {
-  return m == Model::kHuntCrossley ? "hunt_crossley" : m == Model::kLankaraniNikravesh ? "lankarani_nikravesh" : "flores";
+  return m == Model::kHuntCrossley         ? "hunt_crossley"
+         : m == Model::kLankaraniNikravesh ? "lankarani_nikravesh"
+                                           : "flores";
 }
 
 TEST(HuntCrossleyLaw, DampingFollowsTheCommittedPenetration) {
@@ -99,14 +101,14 @@ TEST(HuntCrossleyLaw, HysteresisFactorsAreThePublishedFormulas) {
 }
 
 TEST(HuntCrossleyLaw, RejectsBadParametersNamingThem) {
-  const HuntCrossleyLaw::Options ok;
   for (const auto& [k, chi, d_max, n, segments, field] :
        {std::tuple{0.0, 1.0, 0.01, 1.5, 20, "k"}, std::tuple{1e7, -1.0, 0.01, 1.5, 20, "chi"},
         std::tuple{1e7, std::nan(""), 0.01, 1.5, 20, "chi"}, std::tuple{1e7, 1.0, 0.0, 1.5, 20, "d_max"},
         std::tuple{1e7, 1.0, 0.01, 0.9, 20, "n"}, std::tuple{1e7, 1.0, 0.01, 3.5, 20, "n"},
         std::tuple{1e7, 1.0, 0.01, 1.5, 0, "segments"}}) {
     try {
-      (void)HuntCrossleyLaw(k, chi, d_max, HuntCrossleyLaw::Options{.n = n, .segments = segments}, "scene.json", "/law/");
+      (void)HuntCrossleyLaw(k, chi, d_max, HuntCrossleyLaw::Options{.n = n, .segments = segments}, "scene.json",
+                            "/law/");
       ADD_FAILURE() << field;
     } catch (const InputError& e) {
       EXPECT_EQ(e.field(), std::string("/law/") + field) << e.what();
@@ -126,9 +128,10 @@ TEST(HuntCrossleyLaw, RejectsBadParametersNamingThem) {
 // < 1e-6 at the finest step.
 TEST(HuntCrossleyImpact, TheDampingLinearisationConvergesAtItsOrder) {
   const double chi = kK * HuntCrossleyLaw::hysteresisFactor(Model::kLankaraniNikravesh, 0.5, kV0);
-  for (const auto& [lin, order] : {std::pair{Linearisation::kCommitted, 1.0}, std::pair{Linearisation::kExtrapolated, 0.0}}) {
+  for (const auto& [lin, order] :
+       {std::pair{Linearisation::kCommitted, 1.0}, std::pair{Linearisation::kExtrapolated, 0.0}}) {
     const HuntCrossleyLaw law = makeLaw(chi, kV0, lin);
-    const double reference = ode(law, kV0, true).restitution;
+    const double reference = SolveOde(law, kV0, true).restitution;
     double dt = contactTimeEstimate(law, kM1, kM2) / 400.0;
     std::vector<double> err;
     for (int i = 0; i < 5; ++i, dt /= 2.0) err.push_back(MeasureImpact(law, kM1, kM2, kV0, dt).restitution - reference);
@@ -139,7 +142,9 @@ TEST(HuntCrossleyImpact, TheDampingLinearisationConvergesAtItsOrder) {
     for (std::size_t i = 1; i < err.size(); ++i) {
       const double p = std::log2(std::abs(err[i - 1] / err[i]));
       line += fmt::format(" {:.3f}", p);
-      if (i >= 2 && order > 0.0) EXPECT_NEAR(p, order, 0.1) << line;
+      if (i >= 2 && order > 0.0) {
+        EXPECT_NEAR(p, order, 0.1) << line;
+      }
     }
     fmt::print("{}\n", line);
     if (lin == Linearisation::kExtrapolated) {
@@ -157,7 +162,7 @@ TEST_P(HuntCrossleyCalibration, AbutMatchesTheOdeAndTheTableShowsWhatTheFormulaR
   const auto [model, target] = GetParam();
   const double chi = kK * HuntCrossleyLaw::hysteresisFactor(model, target, kV0);
   const HuntCrossleyLaw law = makeLaw(chi, kV0);
-  const double exact = ode(law, kV0, false).restitution, secant = ode(law, kV0, true).restitution;
+  const double exact = SolveOde(law, kV0, false).restitution, secant = SolveOde(law, kV0, true).restitution;
   const ImpactResult r = RunImpact(law, kM1, kM2, kV0);
   ASSERT_TRUE(r.converged);
   fmt::print("| {} | {} | {:.4f} | {:+.4f} | {:.6f} | {:.1e} | {:.1e} | {:.2e} |\n", modelName(model), target, exact,
@@ -191,7 +196,8 @@ TEST(HuntCrossleyImpact, RestitutionIsIndependentOfTheImpactVelocity) {
     EXPECT_NEAR(r.restitution, base.restitution, 2.0 * (r.estimated_error + base.estimated_error) + 1e-6) << v0;
     ExpectBalances(r, v0);
   }
-  const HuntCrossleyLaw fixed = makeLaw(kK * HuntCrossleyLaw::hysteresisFactor(Model::kLankaraniNikravesh, target, kV0), 4.0);
+  const HuntCrossleyLaw fixed =
+      makeLaw(kK * HuntCrossleyLaw::hysteresisFactor(Model::kLankaraniNikravesh, target, kV0), 4.0);
   const ImpactResult faster = RunImpact(fixed, kM1, kM2, 4.0);
   ASSERT_TRUE(faster.converged);
   EXPECT_LT(faster.restitution, base.restitution - 0.1);  // 4 times the dashpot speed: far more loss

@@ -41,13 +41,13 @@ JankowskiLaw makeLaw(double e, double v0, Linearisation lin = Linearisation::kEx
           JankowskiLaw::Options{.segments = kSegments, .linearisation = lin}};
 }
 
-testing_support::OdeImpact ode(const JankowskiLaw& law, double v0, bool secants) {
+testing_support::OdeImpact SolveOde(const JankowskiLaw& law, double v0, bool secants) {
   const auto force = [&](double x, double v, int phase, double) {
     if (x <= 0.0) return 0.0;
     const double elastic = secants ? law.piecewise().force(x) : law.exactForce(x);
     return std::max(0.0, elastic + (phase == 0 ? law.dashpotAt(x) * v : 0.0));
   };
-  return testing_support::integrateImpact(force, reducedMass(kM1, kM2), v0, contactTimeEstimate(law, kM1, kM2));
+  return testing_support::IntegrateImpact(force, reducedMass(kM1, kM2), v0, contactTimeEstimate(law, kM1, kM2));
 }
 
 void ExpectBalances(const ImpactResult& r, double v0) {
@@ -104,9 +104,10 @@ TEST(JankowskiLaw, RejectsBadParametersNamingThem) {
 // (2.5 times smaller errors than committed at equal dt). The last three are checked to
 // the asymptotic order +- 0.1.
 TEST(JankowskiImpact, TheDampingLinearisationConvergesAtItsOrder) {
-  for (const auto& [lin, order] : {std::pair{Linearisation::kCommitted, 1.0}, std::pair{Linearisation::kExtrapolated, 1.25}}) {
+  for (const auto& [lin, order] :
+       {std::pair{Linearisation::kCommitted, 1.0}, std::pair{Linearisation::kExtrapolated, 1.25}}) {
     const JankowskiLaw law = makeLaw(0.5, kV0, lin);
-    const double reference = ode(law, kV0, true).restitution;
+    const double reference = SolveOde(law, kV0, true).restitution;
     double dt = contactTimeEstimate(law, kM1, kM2) / 400.0;
     std::vector<double> err;
     for (int i = 0; i < 5; ++i, dt /= 2.0) err.push_back(MeasureImpact(law, kM1, kM2, kV0, dt).restitution - reference);
@@ -117,7 +118,9 @@ TEST(JankowskiImpact, TheDampingLinearisationConvergesAtItsOrder) {
     for (std::size_t i = 1; i < err.size(); ++i) {
       const double p = std::log2(std::abs(err[i - 1] / err[i]));
       line += fmt::format(" {:.3f}", p);
-      if (i >= 2 && order > 0.0) EXPECT_NEAR(p, order, 0.1) << line;
+      if (i >= 2 && order > 0.0) {
+        EXPECT_NEAR(p, order, 0.1) << line;
+      }
     }
     fmt::print("{}\n", line);
   }
@@ -128,7 +131,7 @@ class JankowskiCalibration : public ::testing::TestWithParam<double> {};
 TEST_P(JankowskiCalibration, AbutMatchesTheOdeAndTheTableShowsWhatTheFormulaReaches) {
   const double target = GetParam();
   const JankowskiLaw law = makeLaw(target, kV0);
-  const double exact = ode(law, kV0, false).restitution, secant = ode(law, kV0, true).restitution;
+  const double exact = SolveOde(law, kV0, false).restitution, secant = SolveOde(law, kV0, true).restitution;
   // RunImpact's stopping tolerance 1e-3 (not 1e-4): the order-5/4 convergence would go
   // on to dt ~ 4e-7 s at e = 0.2, where the momentum round-off passes 1e-5 (it grows as
   // 1 / dt^2 with this 40-segment law: 6.6e-7 at dt = 3.1e-6 s, 1.05e-5 at 7.8e-7 s).

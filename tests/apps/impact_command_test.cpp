@@ -92,7 +92,7 @@ TEST_F(ImpactCommand, BadInputExitsTwoNamingTheOptionAndValue) {
        "--law/v0", "-1"},
       {{"--law", R"({"type": "hunt_crossley", "k": 1e7, "d_max": 0.01, "damping_model": "hertz", "e": 0.5, "v0": 1})",
         "--m1", "1", "--m2", "1", "--v0", "1"},
-       "--law/damping_model", "hertz"},
+       "--law/damping_model", "\"hertz\""},  // (a string value is shown as JSON)
       {{"--law", R"({"type": "jankowski", "beta": 1e7, "m": 0.5, "d_max": 0.01, "e": 1.5})", "--m1", "1", "--m2", "1",
         "--v0", "1"},
        "--law/e", "1.5"},

@@ -91,6 +91,17 @@ TEST(HuntCrossleyLaw, DampingFollowsTheCommittedPenetration) {
   EXPECT_FALSE(makeLaw(0.0, kV0).hasDamping());
 }
 
+// c_n = 0 when the analysis is set up (no penetration yet): ContactCoupling must still give
+// the contact problem the rate map (it asks hasDamping(), not c_n > 0; without the map
+// ContactProblem::Solve throws InputError for a law with damping), and the damping acts.
+TEST(HuntCrossleyImpact, TheCouplingSetsUpTheRateMapAlthoughCnIsZeroAtTheStart) {
+  const HuntCrossleyLaw law = makeLaw(kK * HuntCrossleyLaw::hysteresisFactor(Model::kFlores, 0.5, kV0), kV0);
+  ASSERT_EQ(law.dampingCoefficient(), 0.0);
+  ImpactMeasurement m;
+  ASSERT_NO_THROW(m = MeasureImpact(law, kM1, kM2, kV0, contactTimeEstimate(law, kM1, kM2) / 400.0));
+  EXPECT_LT(m.restitution, 0.6);
+}
+
 TEST(HuntCrossleyLaw, HysteresisFactorsAreThePublishedFormulas) {
   const double e = 0.7, v0 = 2.0;
   EXPECT_DOUBLE_EQ(HuntCrossleyLaw::hysteresisFactor(Model::kHuntCrossley, e, v0), 3.0 * 0.3 / 4.0);

@@ -16,6 +16,7 @@ int RunRun(const Args&, std::ostream&, std::ostream&);
 int RunLcp(const Args&, std::ostream&, std::ostream&);
 int RunImpactCommand(const Args&, std::ostream&, std::ostream&);
 int RunStudyCommand(const Args&, std::ostream&, std::ostream&);
+int RunSpectrumCommand(const Args&, std::ostream&, std::ostream&);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
@@ -25,6 +26,7 @@ const std::vector<Command>& commands() {
       {"run", "run a scene file (JSON): summary.json with the peaks, history.csv", &RunRun},
       {"study", "a parameter study: every run of a study file (records x scales x gaps ...) into SQLite", &RunStudyCommand},
       {"impact", "impact test of a normal law: restitution, contact time, peak force of two masses", &RunImpactCommand},
+      {"spectrum", "elastic response spectrum of a record: Sa, Sv, Sd at 5 % (or any) damping, exact", &RunSpectrumCommand},
       {"lcp", "solve a linear complementarity problem from a file (Siconos .dat or plain)", &RunLcp},
   };
   return list;

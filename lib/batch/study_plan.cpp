@@ -55,6 +55,7 @@ StudyPlan PlanStudy(const Study& study, int jobs, CheckedScenes* keep) {
         }
         columns[t] = known->second.second;
         for (auto& c : pairPeakColumnsOf(*scene)) columns[t].push_back(std::move(c));
+        for (auto& c : groundPeakColumnsOf(*scene)) columns[t].push_back(std::move(c));
         if (keep != nullptr && on_model) keep->Keep(task, std::move(*scene));
       } catch (const InputError& e) {
         errors[t] = e;

@@ -50,10 +50,14 @@ class GroundMotion {
   std::string name_;
 };
 
+struct RecordScaling;  // lib/ground/record_scaling.hpp
+
 // A motion and the direction it acts along (see the file comment).
 struct GroundExcitation {
   std::shared_ptr<const GroundMotion> motion;
   Vec3 direction = Vec3::UnitX();
+  std::string file;                              // the record file it was read from ("" otherwise)
+  std::shared_ptr<const RecordScaling> scaling;  // how it was scaled to a target intensity (null: not)
 
   // d a_g(t) [m/s^2].
   Vec3 acceleration(double t) const { return direction * motion->acceleration(t); }

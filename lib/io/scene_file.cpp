@@ -12,6 +12,7 @@
 #include "lib/core/errors.hpp"
 #include "lib/ground/ground_motion_analytic_decaying_sine.hpp"
 #include "lib/ground/ground_motion_tabulated_acceleration.hpp"
+#include "lib/ground/record_scaling.hpp"
 #include "lib/io/ground_motion_io.hpp"
 #include "lib/io/json_parameters.hpp"
 #include "lib/io/law_spec.hpp"
@@ -167,10 +168,43 @@ void ReadFileOptions(ObjectReader& r, AccelerationFileOptions& o, const std::str
   o.name = r.string("name", default_name);
 }
 
+// "scale_to": {"pga": A} or {"sa": A, "period": T, "damping": zeta} [m/s^2, s]: the
+// record scaled so that its PGA or Sa(T, zeta) is A (lib/ground/record_scaling.hpp).
+ScaledRecord ReadScaleTo(ObjectReader& r, const TabulatedAcceleration& record) {
+  if (r.has("scale")) r.Fail("scale", "either \"scale\" or \"scale_to\", not both");
+  ObjectReader t = r.object("scale_to");
+  if (t.has("pga") == t.has("sa"))
+    FailAt(t.source(), t.pointer(), t.value(),
+           "{\"pga\": A} or {\"sa\": A, \"period\": T, \"damping\": zeta}: a target in m/s^2");
+  IntensityTarget target;
+  if (t.has("pga")) {
+    target.measure = IntensityTarget::Measure::kPga;
+    target.value = t.number("pga");
+    t.Check(target.value > 0.0, "pga", "a target peak ground acceleration > 0 [m/s^2]");
+  } else {
+    target.measure = IntensityTarget::Measure::kSa;
+    target.value = t.number("sa");
+    t.Check(target.value > 0.0, "sa", "a target pseudo-acceleration Sa(T, zeta) > 0 [m/s^2]");
+    target.period = t.number("period");
+    t.Check(target.period > 0.0, "period", "the period T > 0 [s] of the target Sa");
+    target.damping = t.number("damping", target.damping);
+    t.Check(target.damping >= 0.0 && target.damping < 1.0, "damping", "a damping ratio in [0, 1) (default 0.05)");
+  }
+  t.Finish("\"pga\", or \"sa\" with \"period\" and \"damping\"");
+  const double intensity = intensityOf(record, target);
+  if (!(intensity > 0.0) || !std::isfinite(target.value / intensity))
+    r.Fail("scale_to", fmt::format("a record whose {} is > 0 (this one's is {:g} m/s^2: it cannot be scaled)",
+                                   measureName(target.measure), intensity));
+  return scaledToTarget(record, target);
+}
+
 GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& folder, RecordCache* records) {
   const std::string type = r.choice("type", {"decaying_sine", "at2", "plain", "table"});
   std::shared_ptr<const GroundMotion> motion;
+  std::shared_ptr<TabulatedAcceleration> record;  // a recorded (tabulated) motion
+  std::string file;
   if (type == "decaying_sine") {
+    if (r.has("scale_to")) r.Fail("scale_to", "a recorded motion (at2, plain, table) to scale; not decaying_sine");
     AnalyticDecayingSine::Options o;
     o.u0 = r.number("u0", o.u0);
     o.decay = r.number("decay", o.decay);
@@ -185,10 +219,11 @@ GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& 
     const std::filesystem::path path = ResolveFile(r, folder);
     const std::string file_field = r.pointer("file");
     const json& file_value = r.value().at("file");
+    file = path.lexically_normal().string();
     if (type == "at2") {
       AccelerationFileOptions o;
       ReadFileOptions(r, o, path.filename().string());
-      motion = GuardInput(r.source(), file_field, file_value, [&] { return ReadAt2(path.string(), o, records); });
+      record = GuardInput(r.source(), file_field, file_value, [&] { return ReadAt2(path.string(), o, records); });
     } else {
       PlainFileOptions o;
       o.in_g = r.boolean("in_g", false);
@@ -199,10 +234,11 @@ GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& 
                             kMaxSampleStep));
       }
       ReadFileOptions(r, o, path.filename().string());
-      motion = GuardInput(r.source(), file_field, file_value, [&] { return ReadPlainMotion(path.string(), o); });
+      record = GuardInput(r.source(), file_field, file_value, [&] { return ReadPlainMotion(path.string(), o); });
     }
   } else {  // table
     TabulatedAcceleration::Options o;
+    if (r.has("scale") && r.has("scale_to")) r.Fail("scale", "either \"scale\" or \"scale_to\", not both");
     o.scale = r.number("scale", 1.0);
     o.leading_zero = r.boolean("leading_zero", false);
     o.name = r.string("name", "table");
@@ -213,7 +249,7 @@ GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& 
       const double dt = r.number("dt");
       r.Check(dt >= kMinSampleStep && dt <= kMaxSampleStep, "dt",
               fmt::format("a sampling step in [{:g}, {:g}] s", kMinSampleStep, kMaxSampleStep));
-      motion = GuardInput(r.source(), r.pointer("values"), r.value().at("values"),
+      record = GuardInput(r.source(), r.pointer("values"), r.value().at("values"),
                           [&] { return std::make_shared<TabulatedAcceleration>(dt, values, o); });
     } else {
       const std::vector<double> times = r.numbers("times", static_cast<int>(values.size()));
@@ -222,13 +258,23 @@ GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& 
           FailAt(r.source(), childPointer(r.pointer("times"), i), r.value().at("times")[i],
                  fmt::format("a time in [0, {:g}] s at least {:g} s after the previous one", kMaxRecordTime,
                              kMinSampleStep));
-      motion = GuardInput(r.source(), r.pointer("times"), r.value().at("times"),
+      record = GuardInput(r.source(), r.pointer("times"), r.value().at("times"),
                           [&] { return std::make_shared<TabulatedAcceleration>(times, values, o); });
     }
   }
+  std::shared_ptr<const RecordScaling> scaling;
+  if (record && r.has("scale_to")) {
+    const ScaledRecord scaled = ReadScaleTo(r, *record);
+    record = scaled.motion;
+    scaling = std::make_shared<const RecordScaling>(scaled.scaling);
+  }
+  if (record) motion = record;
   const Vec3 direction = ReadDirection(r);
   r.Finish();
-  return makeExcitation(motion, direction);
+  GroundExcitation excitation = makeExcitation(motion, direction);
+  excitation.file = file;
+  excitation.scaling = std::move(scaling);
+  return excitation;
 }
 
 // ------------------------------------------------------------------ analysis, output

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "lib/ground/record_scaling.hpp"
+
 namespace abut::inline io {
 
 using nlohmann::json;
@@ -12,6 +14,26 @@ json Number(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
 json envelopeJson(const Envelope& e) {
   return {{"peak", Number(e.peak)}, {"time", Number(e.time)}, {"max", Number(e.max)}, {"min", Number(e.min)}};
+}
+
+json groundMotionJson(const GroundMotionResult& g) {
+  json j = {{"name", g.name},
+            {"direction", {Number(g.direction.x()), Number(g.direction.y()), Number(g.direction.z())}},
+            {"pga", g.pga ? Number(*g.pga) : json(nullptr)}};
+  if (!g.file.empty()) j["file"] = g.file;
+  if (g.scaling) {
+    const RecordScaling& s = *g.scaling;
+    json target = {{"measure", measureName(s.target.measure)}, {"value", Number(s.target.value)}};
+    if (s.target.measure == IntensityTarget::Measure::kSa) {
+      target["period"] = Number(s.target.period);
+      target["damping"] = Number(s.target.damping);
+    }
+    j["scaling"] = {{"target", target},
+                    {"factor", Number(s.factor)},
+                    {"unscaled", Number(s.unscaled)},
+                    {"achieved", Number(s.achieved)}};
+  }
+  return j;
 }
 
 json summaryJson(const SceneResult& r) {
@@ -52,6 +74,8 @@ json summaryJson(const SceneResult& r) {
   json rescued = json::object();
   for (int k = 0; k < contact::LcpRescueCounts::kMethods; ++k)
     rescued[contact::LcpRescueCounts::name(k)] = st.lcp_rescues.by_method[static_cast<std::size_t>(k)];
+  json ground = json::array();
+  for (const auto& g : r.ground_motions) ground.push_back(groundMotionJson(g));
   return {{"scene", r.scene},
           {"integrator", r.integrator},
           {"dt", Number(r.dt)},
@@ -59,6 +83,7 @@ json summaryJson(const SceneResult& r) {
           {"units", {{"force", "kN"}, {"length", "m"}, {"time", "s"}, {"moment", "kNm"}, {"rotation", "rad"}}},
           {"structures", structures},
           {"pairs", pairs},
+          {"ground_motions", ground},
           {"statistics",
            {{"steps", st.steps},
             {"substeps", st.substeps},

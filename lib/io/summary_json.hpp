@@ -6,6 +6,9 @@
 //    "structures": {name: {"Hx": E, "Hy": E, "Mz": E, "Ux": E, "Uy": E, "Rz": E,
 //                          "periods": [s...], "centre": [x, y, z], "mass": t}},
 //    "pairs": {name: {"N": E, "T": E, "penetration": E, "impacts": n, "contact_time": s}},
+//    "ground_motions": [{"name", "file" (a record file), "direction": [dx, dy, dz], "pga": m/s^2 (null
+//                        for an analytic motion), "scaling" (scaled only): {"target": {"measure": "pga"
+//                        or "sa", "value": m/s^2, "period": s, "damping"}, "factor", "unscaled", "achieved"}}],
 //    "statistics": {"steps", "substeps", "trial_steps", "lcp_solves", "lcp_iterations",
 //                   "lcp_fallback": {"rescued_by": {"lemke": n, "murty": n, "bpp": n, "enum": n},
 //                                    "rescued": n, "step_splits": n},
@@ -30,5 +33,7 @@ namespace abut::inline io {
 
 nlohmann::json envelopeJson(const Envelope& envelope);
 nlohmann::json summaryJson(const SceneResult& result);
+// One entry of "ground_motions" (above).
+nlohmann::json groundMotionJson(const GroundMotionResult& motion);
 
 }  // namespace abut::io

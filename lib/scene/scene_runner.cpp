@@ -8,6 +8,8 @@
 #include "contact/lcp_solver_registry.hpp"
 #include "lib/analysis/contact_coupling.hpp"
 #include "lib/core/errors.hpp"
+#include "lib/ground/ground_motion_tabulated_acceleration.hpp"
+#include "lib/ground/response_spectrum.hpp"
 #include "lib/model/base_reactions.hpp"
 #include "lib/scene/step_size_check.hpp"
 
@@ -269,6 +271,15 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
   result.dt = spec.transient.dt;
   result.coupled = coupled && !rows_.empty();
   result.warnings = stepSizeWarningsFor(spec, result.coupled);
+  for (const auto& g : scene_.ground) {
+    GroundMotionResult& m = result.ground_motions.emplace_back();
+    m.name = g.motion->name();
+    m.file = g.file;
+    m.direction = g.direction;
+    if (const auto* record = dynamic_cast<const TabulatedAcceleration*>(g.motion.get()))
+      m.pga = peakGroundAcceleration(*record);
+    m.scaling = g.scaling;
+  }
 
   // Interface: fresh law instances for every run (their states evolve).
   // One contact interface holds the pairs of every interface spec; its name is

@@ -14,6 +14,7 @@
 #include <chrono>
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,12 +53,24 @@ struct PairResult {
   double contact_time = 0.0;   // [s]
 };
 
+// A ground motion of the scene as run: its name, the record file it was read from
+// ("" for an analytic or inline one), direction, peak ground acceleration (of a
+// tabulated record, after scaling) and how it was scaled to a target intensity
+// (null: not scaled; lib/ground/record_scaling.hpp).
+struct GroundMotionResult {
+  std::string name, file;
+  Vec3 direction = Vec3::UnitX();
+  std::optional<double> pga;  // [m/s^2]
+  std::shared_ptr<const RecordScaling> scaling;
+};
+
 struct SceneResult {
   std::string scene, integrator;
   double dt = 0.0;
   bool coupled = false;
   std::vector<StructureResult> structures;
   std::vector<PairResult> pairs;
+  std::vector<GroundMotionResult> ground_motions;  // in the scene's order
   // dt coarse against the contact periods or the shortest mode (lib/scene/step_size_check.hpp);
   // the caller reports them (log, summary.json "warnings").
   std::vector<std::string> warnings;

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "lib/ground/record_scaling.hpp"
+
 namespace abut::inline studies {
 
 namespace {
@@ -11,6 +13,7 @@ namespace {
 constexpr const char* kStructureQuantities[] = {"Hx", "Hy", "Mz", "Ux", "Uy", "Rz"};
 constexpr const char* kStoreyQuantities[] = {"drift_x", "drift_y", "acc_x", "acc_y"};
 constexpr const char* kPairQuantities[] = {"N", "T", "penetration", "impacts", "contact_time"};
+constexpr const char* kScalingQuantities[] = {"scale_factor", "pga", "target"};
 
 }  // namespace
 
@@ -33,6 +36,12 @@ std::vector<RunPeak> runPeaksOf(const SceneResult& result) {
     peaks.push_back({p.name + ".impacts", static_cast<double>(p.impacts), true});
     peaks.push_back({p.name + ".contact_time", p.contact_time, false});
   }
+  for (std::size_t k = 0; k < result.ground_motions.size(); ++k) {
+    const auto& g = result.ground_motions[k];
+    if (!g.scaling) continue;
+    const double values[] = {g.scaling->factor, g.pga.value_or(0.0), g.scaling->target.value};
+    for (int i = 0; i < 3; ++i) peaks.push_back({fmt::format("ground{}.{}", k, kScalingQuantities[i]), values[i], false});
+  }
   return peaks;
 }
 
@@ -53,6 +62,15 @@ std::vector<RunPeakColumn> structurePeakColumnsOf(const Domain& domain, bool sto
 std::vector<RunPeakColumn> runPeakColumnsOf(const Scene& scene) {
   std::vector<RunPeakColumn> columns = structurePeakColumnsOf(scene.domain, scene.output.storey_peaks);
   for (auto& c : pairPeakColumnsOf(scene)) columns.push_back(std::move(c));
+  for (auto& c : groundPeakColumnsOf(scene)) columns.push_back(std::move(c));
+  return columns;
+}
+
+std::vector<RunPeakColumn> groundPeakColumnsOf(const Scene& scene) {
+  std::vector<RunPeakColumn> columns;
+  for (std::size_t k = 0; k < scene.ground.size(); ++k)
+    if (scene.ground[k].scaling)
+      for (const char* q : kScalingQuantities) columns.push_back({fmt::format("ground{}.{}", k, q), false});
   return columns;
 }
 

@@ -6,7 +6,10 @@
 // ".impacts" (count) and ".contact_time" (s); with OutputSpec::storey_peaks per
 // storey k of a structure "<structure>.storey<k>.drift_x", ".drift_y" (peak
 // interstorey drift ratios) and ".acc_x", ".acc_y" (peak absolute floor
-// accelerations, m/s^2), after its roof columns. The values are those summary.json
+// accelerations, m/s^2), after its roof columns. Per ground motion k (0-based, as in
+// /ground_motions/<k>) scaled to a target intensity (lib/ground/record_scaling.hpp)
+// "ground<k>.scale_factor", ".pga" (of the scaled record, m/s^2) and ".target"
+// (the target PGA or Sa, m/s^2), after the pairs. The values are those summary.json
 // reports for the same run (lib/io/summary_json.hpp), bit for bit.
 #include <string>
 #include <vector>
@@ -27,7 +30,7 @@ struct RunPeakColumn {
   bool integer = false;
 };
 
-// The peaks of a result, in column order: structures, then pairs (none uncoupled).
+// The peaks of a result, in column order: structures, then pairs (none uncoupled), then scaled motions.
 [[nodiscard]] std::vector<RunPeak> runPeaksOf(const SceneResult& result);
 // The columns a run of `scene` has, in the same order, pairs included even when the
 // scene is uncoupled (their cells are then empty).
@@ -36,5 +39,7 @@ struct RunPeakColumn {
 // `storeys`: with the storey columns (one level per slab of a structure).
 [[nodiscard]] std::vector<RunPeakColumn> structurePeakColumnsOf(const Domain& domain, bool storeys);
 [[nodiscard]] std::vector<RunPeakColumn> pairPeakColumnsOf(const Scene& scene);
+// The scaled ground motions' columns.
+[[nodiscard]] std::vector<RunPeakColumn> groundPeakColumnsOf(const Scene& scene);
 
 }  // namespace abut::studies

@@ -50,7 +50,8 @@ class GroundMotion {
   std::string name_;
 };
 
-struct RecordScaling;  // lib/ground/record_scaling.hpp
+struct IntensityTarget;  // lib/ground/record_scaling.hpp
+struct RecordScaling;
 
 // A motion and the direction it acts along (see the file comment).
 struct GroundExcitation {
@@ -58,6 +59,9 @@ struct GroundExcitation {
   Vec3 direction = Vec3::UnitX();
   std::string file;                              // the record file it was read from ("" otherwise)
   std::shared_ptr<const RecordScaling> scaling;  // how it was scaled to a target intensity (null: not)
+  // A target at a structure's period (IntensityTarget::structure): `motion` is the
+  // record unscaled until the scene is prepared and the period known (null: none).
+  std::shared_ptr<const IntensityTarget> deferred_target;
 
   // d a_g(t) [m/s^2].
   Vec3 acceleration(double t) const { return direction * motion->acceleration(t); }

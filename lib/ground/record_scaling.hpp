@@ -20,6 +20,11 @@ struct IntensityTarget {
   double value = 0.0;     // [m/s^2] > 0
   double period = 0.0;    // [s] > 0, kSa only
   double damping = 0.05;  // in [0, 1), kSa only
+  // kSa at a structure's period: when `structure` is set, `period` is that of mode
+  // `mode` (1 = the fundamental) of the structure alone (K + G with P-Delta), known
+  // only once the scene is prepared (lib/scene/scene_runner.hpp resolves it).
+  std::string structure;
+  int mode = 1;
 };
 
 // "pga" or "sa".

@@ -168,9 +168,9 @@ void ReadFileOptions(ObjectReader& r, AccelerationFileOptions& o, const std::str
   o.name = r.string("name", default_name);
 }
 
-// "scale_to": {"pga": A} or {"sa": A, "period": T, "damping": zeta} [m/s^2, s]: the
-// record scaled so that its PGA or Sa(T, zeta) is A (lib/ground/record_scaling.hpp).
-ScaledRecord ReadScaleTo(ObjectReader& r, const TabulatedAcceleration& record) {
+// "scale_to": {"pga": A} or {"sa": A, "period": T | {"structure": S, "mode": k},
+// "damping": zeta} [m/s^2, s]: the target the record is scaled to (lib/ground/record_scaling.hpp).
+IntensityTarget ReadScaleTo(ObjectReader& r, const ModelNames& names) {
   if (r.has("scale")) r.Fail("scale", "either \"scale\" or \"scale_to\", not both");
   ObjectReader t = r.object("scale_to");
   if (t.has("pga") == t.has("sa"))
@@ -185,20 +185,27 @@ ScaledRecord ReadScaleTo(ObjectReader& r, const TabulatedAcceleration& record) {
     target.measure = IntensityTarget::Measure::kSa;
     target.value = t.number("sa");
     t.Check(target.value > 0.0, "sa", "a target pseudo-acceleration Sa(T, zeta) > 0 [m/s^2]");
-    target.period = t.number("period");
-    t.Check(target.period > 0.0, "period", "the period T > 0 [s] of the target Sa");
+    const json& period = t.required("period", "the period T > 0 [s] of the target Sa, or {\"structure\": S, \"mode\": k}");
+    if (period.is_object()) {
+      ObjectReader p = t.object("period");
+      target.structure = p.string("structure");
+      p.Check(names.structures.count(target.structure) > 0, "structure", "the name of a structure of the scene");
+      target.mode = p.integer("mode", 1);
+      p.Check(target.mode >= 1, "mode", "a mode number >= 1 (1: the structure's fundamental period)");
+      p.Finish("\"structure\" and \"mode\"");
+    } else {
+      target.period = t.number("period");
+      t.Check(target.period > 0.0, "period", "the period T > 0 [s] of the target Sa, or {\"structure\": S, \"mode\": k}");
+    }
     target.damping = t.number("damping", target.damping);
     t.Check(target.damping >= 0.0 && target.damping < 1.0, "damping", "a damping ratio in [0, 1) (default 0.05)");
   }
   t.Finish("\"pga\", or \"sa\" with \"period\" and \"damping\"");
-  const double intensity = intensityOf(record, target);
-  if (!(intensity > 0.0) || !std::isfinite(target.value / intensity))
-    r.Fail("scale_to", fmt::format("a record whose {} is > 0 (this one's is {:g} m/s^2: it cannot be scaled)",
-                                   measureName(target.measure), intensity));
-  return scaledToTarget(record, target);
+  return target;
 }
 
-GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& folder, RecordCache* records) {
+GroundExcitation ReadGroundMotion(ObjectReader& r, const ModelNames& names, const std::filesystem::path& folder,
+                                  RecordCache* records) {
   const std::string type = r.choice("type", {"decaying_sine", "at2", "plain", "table"});
   std::shared_ptr<const GroundMotion> motion;
   std::shared_ptr<TabulatedAcceleration> record;  // a recorded (tabulated) motion
@@ -263,10 +270,20 @@ GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& 
     }
   }
   std::shared_ptr<const RecordScaling> scaling;
+  std::shared_ptr<const IntensityTarget> deferred;
   if (record && r.has("scale_to")) {
-    const ScaledRecord scaled = ReadScaleTo(r, *record);
-    record = scaled.motion;
-    scaling = std::make_shared<const RecordScaling>(scaled.scaling);
+    const IntensityTarget target = ReadScaleTo(r, names);
+    if (!target.structure.empty()) {
+      deferred = std::make_shared<const IntensityTarget>(target);  // scaled once the period is known
+    } else {
+      const double intensity = intensityOf(*record, target);
+      if (!(intensity > 0.0) || !std::isfinite(target.value / intensity))
+        r.Fail("scale_to", fmt::format("a record whose {} is > 0 (this one's is {:g} m/s^2: it cannot be scaled)",
+                                       measureName(target.measure), intensity));
+      const ScaledRecord scaled = scaledToTarget(*record, target);
+      record = scaled.motion;
+      scaling = std::make_shared<const RecordScaling>(scaled.scaling);
+    }
   }
   if (record) motion = record;
   const Vec3 direction = ReadDirection(r);
@@ -274,6 +291,7 @@ GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& 
   GroundExcitation excitation = makeExcitation(motion, direction);
   excitation.file = file;
   excitation.scaling = std::move(scaling);
+  excitation.deferred_target = std::move(deferred);
   return excitation;
 }
 
@@ -490,7 +508,7 @@ Scene ParseDocument(const json& document, const std::string& source, const std::
   if (ground.empty()) root.Fail("ground_motions", "at least one ground motion");
   for (std::size_t k = 0; k < ground.size(); ++k) {
     ObjectReader g(ground[k], source, childPointer(root.pointer("ground_motions"), k));
-    scene.ground.push_back(ReadGroundMotion(g, folder, records));
+    scene.ground.push_back(ReadGroundMotion(g, names, folder, records));
   }
   {
     ObjectReader a = root.object("analysis");
@@ -548,7 +566,8 @@ InputError sceneFileError(const InputError& error, const std::string& path) {
         if (all[k].is_object() && all[k].value("name", std::string()) == m[1].str()) pointer = childPointer("/structures", k);
     } catch (const std::exception&) {
     }
-  } else if (field.rfind("interfaces[", 0) == 0 || field.rfind("analysis.", 0) == 0) {
+  } else if (field.rfind("interfaces[", 0) == 0 || field.rfind("ground_motions[", 0) == 0 ||
+             field.rfind("analysis.", 0) == 0) {
     pointer = "/" + std::regex_replace(field, item, "/$1");
     std::replace(pointer.begin(), pointer.end(), '.', '/');
   }

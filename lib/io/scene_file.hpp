@@ -81,7 +81,8 @@ Scene ReadSceneFile(const std::string& path, const SceneOverrides& overrides = {
 // An InputError the model layers raised (source "<api>") while preparing or
 // running a scene read from the file `path`, as one naming that file and the
 // field of the document: "structure 'B'" -> /structures/<k of B>,
-// "interfaces[0].pairs[1].a" -> /interfaces/0/pairs/1/a, anything else -> "/".
+// "interfaces[0].pairs[1].a" -> /interfaces/0/pairs/1/a, "ground_motions[0].scale_to.period.mode"
+// -> /ground_motions/0/scale_to/period/mode, anything else -> "/".
 InputError sceneFileError(const InputError& error, const std::string& path);
 
 // Runs f() (preparing or running the scene of file `path`), translating its

@@ -27,6 +27,10 @@ json groundMotionJson(const GroundMotionResult& g) {
     if (s.target.measure == IntensityTarget::Measure::kSa) {
       target["period"] = Number(s.target.period);
       target["damping"] = Number(s.target.damping);
+      if (!s.target.structure.empty()) {
+        target["structure"] = s.target.structure;
+        target["mode"] = s.target.mode;
+      }
     }
     j["scaling"] = {{"target", target},
                     {"factor", Number(s.factor)},

@@ -8,7 +8,8 @@
 //    "pairs": {name: {"N": E, "T": E, "penetration": E, "impacts": n, "contact_time": s}},
 //    "ground_motions": [{"name", "file" (a record file), "direction": [dx, dy, dz], "pga": m/s^2 (null
 //                        for an analytic motion), "scaling" (scaled only): {"target": {"measure": "pga"
-//                        or "sa", "value": m/s^2, "period": s, "damping"}, "factor", "unscaled", "achieved"}}],
+//                        or "sa", "value": m/s^2, "period": s, "damping", "structure" and "mode" when the
+//                        period is a structure's}, "factor", "unscaled", "achieved"}}],
 //    "statistics": {"steps", "substeps", "trial_steps", "lcp_solves", "lcp_iterations",
 //                   "lcp_fallback": {"rescued_by": {"lemke": n, "murty": n, "bpp": n, "enum": n},
 //                                    "rescued": n, "step_splits": n},

@@ -9,6 +9,7 @@
 #include "lib/analysis/contact_coupling.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/ground/ground_motion_tabulated_acceleration.hpp"
+#include "lib/ground/record_scaling.hpp"
 #include "lib/ground/response_spectrum.hpp"
 #include "lib/model/base_reactions.hpp"
 #include "lib/scene/step_size_check.hpp"
@@ -226,6 +227,7 @@ PreparedScene::PreparedScene(const Scene& scene) : scene_(scene) {
   storey_rows_ = std::make_shared<const std::vector<std::vector<StoreyRows>>>(std::move(storey_rows));
   for (const auto& rs : model_.structures) periods_.push_back(ModalAnalysis(model_, rs.id).periods);
   step_scales_ = std::make_shared<const StepSizeScales>(stepSizeScalesOf(*this, periods_));
+  ResolveGround();
 }
 
 PreparedScene::PreparedScene(const PreparedScene& same_structures, const Scene& scene)
@@ -256,6 +258,36 @@ PreparedScene::PreparedScene(const PreparedScene& same_structures, const Scene& 
   }
   ABUT_ASSERT(k == rows_.size(), "PreparedScene: the scene has fewer pairs than the prepared one");
   step_scales_ = std::make_shared<const StepSizeScales>(stepSizeScalesOf(*this, periods_));
+  ResolveGround();
+}
+
+void PreparedScene::ResolveGround() {
+  ground_ = scene_.ground;
+  for (std::size_t k = 0; k < ground_.size(); ++k) {
+    GroundExcitation& g = ground_[k];
+    if (!g.deferred_target) continue;
+    IntensityTarget target = *g.deferred_target;
+    const std::string field = fmt::format("ground_motions[{}].scale_to.period", k);
+    std::size_t s = 0;
+    while (s < model_.structures.size() && model_.structures[s].name != target.structure) ++s;
+    if (s == model_.structures.size())
+      throw InputError("<api>", field + ".structure", target.structure, "the name of a structure of the scene");
+    if (target.mode > periods_[s].size())
+      throw InputError("<api>", field + ".mode", fmt::format("{}", target.mode),
+                       fmt::format("a mode of structure '{}', which has {}", target.structure, periods_[s].size()));
+    target.period = periods_[s](target.mode - 1);
+    const auto* record = dynamic_cast<const TabulatedAcceleration*>(g.motion.get());
+    ABUT_ASSERT(record != nullptr, "PreparedScene: a deferred scaling target on a motion that is not a record");
+    const double intensity = intensityOf(*record, target);
+    if (!(intensity > 0.0) || !std::isfinite(target.value / intensity))
+      throw InputError("<api>", fmt::format("ground_motions[{}].scale_to", k), fmt::format("{:g}", intensity),
+                       fmt::format("a record whose Sa at T = {:g} s (mode {} of '{}') is > 0", target.period,
+                                   target.mode, target.structure));
+    ScaledRecord scaled = scaledToTarget(*record, target);
+    g.motion = scaled.motion;
+    g.scaling = std::make_shared<const RecordScaling>(scaled.scaling);
+    g.deferred_target = nullptr;
+  }
 }
 
 std::vector<std::string> PreparedScene::stepSizeWarningsFor(const AnalysisSpec& analysis, bool coupled) const {
@@ -271,7 +303,7 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
   result.dt = spec.transient.dt;
   result.coupled = coupled && !rows_.empty();
   result.warnings = stepSizeWarningsFor(spec, result.coupled);
-  for (const auto& g : scene_.ground) {
+  for (const auto& g : ground_) {
     GroundMotionResult& m = result.ground_motions.emplace_back();
     m.name = g.motion->name();
     m.file = g.file;
@@ -306,7 +338,7 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
   std::vector<DofBlock> blocks;
   for (const auto& s : model_.structures) blocks.push_back({s.range.offset, s.range.count, s.name});
   std::vector<GroundInput> ground;
-  for (const auto& g : scene_.ground) {
+  for (const auto& g : ground_) {
     Vector influence = Vector::Zero(n);
     if (g.direction.x() != 0.0) influence += g.direction.x() * model_.influenceVector(Dof::kUx);
     if (g.direction.y() != 0.0) influence += g.direction.y() * model_.influenceVector(Dof::kUy);
@@ -357,10 +389,10 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
     all = std::move(q);
   }
   if (scene_.output.storey_peaks) {
-    Vector ground_x(scene_.ground.size()), ground_y(scene_.ground.size());
-    for (std::size_t k = 0; k < scene_.ground.size(); ++k)
-      ground_x(static_cast<Eigen::Index>(k)) = scene_.ground[k].direction.x(),
-      ground_y(static_cast<Eigen::Index>(k)) = scene_.ground[k].direction.y();
+    Vector ground_x(ground_.size()), ground_y(ground_.size());
+    for (std::size_t k = 0; k < ground_.size(); ++k)
+      ground_x(static_cast<Eigen::Index>(k)) = ground_[k].direction.x(),
+      ground_y(static_cast<Eigen::Index>(k)) = ground_[k].direction.y();
     const auto absolute = [](SparseVector row, Vector ground) {
       return [row = std::move(row), ground = std::move(ground)](const StepSample& s) {
         if (s.a == nullptr) return 0.0;

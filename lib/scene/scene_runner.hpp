@@ -115,8 +115,15 @@ class PreparedScene {
   const std::vector<Vector>& periods() const { return periods_; }
   // The step-size warnings a run with these analysis settings would carry.
   std::vector<std::string> stepSizeWarningsFor(const AnalysisSpec& analysis, bool coupled) const;
+  // The scene's ground motions as run: a record with a target at a structure's period
+  // (GroundExcitation::deferred_target) scaled to it with that structure's periods.
+  const std::vector<GroundExcitation>& ground() const { return ground_; }
 
  private:
+  // ground_ from the scene's motions and periods_; InputError("<api>",
+  // "ground_motions[k].scale_to...") for a mode the structure lacks or a record of zeros.
+  void ResolveGround();
+
   const Scene& scene_;
   ReducedModel model_;
   SparseMatrix K_eff_;
@@ -133,6 +140,7 @@ class PreparedScene {
   // Per structure, by level; shared with the rebound copies (made once per structures).
   std::shared_ptr<const std::vector<std::vector<StoreyRows>>> storey_rows_;
   std::vector<Vector> periods_;
+  std::vector<GroundExcitation> ground_;
   std::shared_ptr<const StepSizeScales> step_scales_;  // shared: PreparedScene stays copyable
 };
 

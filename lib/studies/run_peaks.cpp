@@ -69,7 +69,7 @@ std::vector<RunPeakColumn> runPeakColumnsOf(const Scene& scene) {
 std::vector<RunPeakColumn> groundPeakColumnsOf(const Scene& scene) {
   std::vector<RunPeakColumn> columns;
   for (std::size_t k = 0; k < scene.ground.size(); ++k)
-    if (scene.ground[k].scaling)
+    if (scene.ground[k].scaling || scene.ground[k].deferred_target)
       for (const char* q : kScalingQuantities) columns.push_back({fmt::format("ground{}.{}", k, q), false});
   return columns;
 }

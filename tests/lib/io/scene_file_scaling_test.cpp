@@ -4,8 +4,10 @@
 // the file and the field.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 #include "lib/ground/ground_motion_tabulated_acceleration.hpp"
 #include "lib/ground/record_scaling.hpp"
@@ -173,6 +175,68 @@ TEST(SceneFileScalingBadInput, TargetsAndConflicts) {
   // A record of zeros has no intensity to scale.
   ExpectBadInput({{"type", "table"}, {"dt", 0.01}, {"values", {0, 0, 0}}, {"scale_to", {{"pga", 3.0}}}, {"direction", "x"}},
                  "/ground_motions/0/scale_to", "pga");
+}
+
+// "period": {"structure": "A", "mode": 1}: the target Sa at the structure's own T1,
+// taken from its modal analysis when the scene is prepared.
+TEST(SceneFileScaling, TargetAtAStructuresFundamentalPeriod) {
+  TempFolder dir("abut-scene-scaling-test");
+  // 5 % modal damping, the whole record and a fine step: the run's peak is Sd.
+  json doc = oscillatorDocument({{"type", "at2"},
+                                 {"file", kElCentro},
+                                 {"scale_to", {{"sa", 6.0}, {"period", {{"structure", "A"}}}}},
+                                 {"direction", "x"}});
+  doc["damping"] = {{"type", "modal"}, {"ratios", 0.05}};
+  doc["analysis"] = {{"integrator", "newmark"}, {"dt", 0.001}, {"duration", 32.0}};
+  const Scene s = read(doc, dir);
+  ASSERT_NE(s.ground[0].deferred_target, nullptr);
+  EXPECT_EQ(s.ground[0].scaling, nullptr);  // not before the periods are known
+  const PreparedScene prepared(s);
+  const double t1 = prepared.periods()[0](0);
+  EXPECT_NEAR(t1, 2 * std::numbers::pi * std::sqrt(100.0 / 40000.0), 1e-12);
+  ASSERT_NE(prepared.ground()[0].scaling, nullptr);
+  const RecordScaling& k = *prepared.ground()[0].scaling;
+  EXPECT_EQ(k.target.period, t1);
+  EXPECT_EQ(k.target.structure, "A");
+  const auto& scaled = dynamic_cast<const TabulatedAcceleration&>(*prepared.ground()[0].motion);
+  EXPECT_NEAR(spectralAcceleration(scaled, t1, 0.05), 6.0, 1e-9 * 6.0);
+  const SceneResult r = prepared.Run();
+  const json target = summaryJson(r)["ground_motions"][0]["scaling"]["target"];
+  EXPECT_EQ(target["structure"], "A");
+  EXPECT_EQ(target["mode"], 1);
+  EXPECT_EQ(target["period"].get<double>(), t1);
+  // The run felt the scaled record: the oscillator's peak displacement is Sd = Sa / omega^2
+  // to the integrator's error (Newmark average acceleration, dt = T1/314: period error
+  // 1e-5, peak sampled every step: 2e-4), and a run of the unscaled record is smaller by
+  // the factor.
+  const double sd = 6.0 / std::pow(2 * std::numbers::pi / t1, 2);
+  EXPECT_NEAR(r.structure("A").Ux.peak, sd, 2e-3 * sd);
+  doc["ground_motions"][0].erase("scale_to");
+  const Scene plain = read(doc, dir);
+  EXPECT_NEAR(r.structure("A").Ux.peak, k.factor * PreparedScene(plain).Run().structure("A").Ux.peak,
+              1e-9 * r.structure("A").Ux.peak);
+}
+
+TEST(SceneFileScalingBadInput, StructurePeriods) {
+  const auto with = [](const json& period) {
+    return json{{"type", "at2"}, {"file", kElCentro}, {"direction", "x"}, {"scale_to", {{"sa", 3.0}, {"period", period}}}};
+  };
+  ExpectBadInput(with({{"structure", "Z"}}), "/ground_motions/0/scale_to/period/structure", "Z");
+  ExpectBadInput(with({{"structure", "A"}, {"mode", 0}}), "/ground_motions/0/scale_to/period/mode", "0");
+  ExpectBadInput(with({{"structure", "A"}, {"modes", 1}}), "/ground_motions/0/scale_to/period/modes", "1");
+  // The oscillator has one mode: mode 2 is found out when the scene is prepared.
+  TempFolder dir("abut-scene-scaling-test");
+  const fs::path file = dir.path() / "scaled-scene.json";
+  std::ofstream(file) << oscillatorDocument(with({{"structure", "A"}, {"mode", 2}})).dump(2);
+  const Scene s = ReadSceneFile(file.string());
+  try {
+    (void)GuardSceneFile(file.string(), [&] { return PreparedScene(s).periods().size(); });
+    ADD_FAILURE() << "no InputError for mode 2";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), file.string()) << e.what();
+    EXPECT_EQ(e.field(), "/ground_motions/0/scale_to/period/mode") << e.what();
+    EXPECT_EQ(e.value(), "2");
+  }
 }
 
 }  // namespace

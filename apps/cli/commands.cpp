@@ -18,6 +18,7 @@ int RunImpactCommand(const Args&, std::ostream&, std::ostream&);
 int RunStudyCommand(const Args&, std::ostream&, std::ostream&);
 int RunFragilityCommand(const Args&, std::ostream&, std::ostream&);
 int RunDesignCommand(const Args&, std::ostream&, std::ostream&);
+int RunSpectrumCommand(const Args&, std::ostream&, std::ostream&);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
@@ -29,6 +30,7 @@ const std::vector<Command>& commands() {
       {"fragility", "a lognormal fragility fitted to a study's runs: median and beta of exceeding a limit", &RunFragilityCommand},
       {"design", "interface design over a study: the smallest gap (or law parameter) keeping a response below a limit", &RunDesignCommand},
       {"impact", "impact test of a normal law: restitution, contact time, peak force of two masses", &RunImpactCommand},
+      {"spectrum", "elastic response spectrum of a record: Sa, Sv, Sd at 5 % (or any) damping, exact", &RunSpectrumCommand},
       {"lcp", "solve a linear complementarity problem from a file (Siconos .dat or plain)", &RunLcp},
   };
   return list;

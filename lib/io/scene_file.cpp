@@ -12,6 +12,7 @@
 #include "lib/core/errors.hpp"
 #include "lib/ground/ground_motion_analytic_decaying_sine.hpp"
 #include "lib/ground/ground_motion_tabulated_acceleration.hpp"
+#include "lib/ground/record_scaling.hpp"
 #include "lib/io/ground_motion_io.hpp"
 #include "lib/io/json_parameters.hpp"
 #include "lib/io/law_spec.hpp"
@@ -167,10 +168,50 @@ void ReadFileOptions(ObjectReader& r, AccelerationFileOptions& o, const std::str
   o.name = r.string("name", default_name);
 }
 
-GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& folder, RecordCache* records) {
+// "scale_to": {"pga": A} or {"sa": A, "period": T | {"structure": S, "mode": k},
+// "damping": zeta} [m/s^2, s]: the target the record is scaled to (lib/ground/record_scaling.hpp).
+IntensityTarget ReadScaleTo(ObjectReader& r, const ModelNames& names) {
+  if (r.has("scale")) r.Fail("scale", "either \"scale\" or \"scale_to\", not both");
+  ObjectReader t = r.object("scale_to");
+  if (t.has("pga") == t.has("sa"))
+    FailAt(t.source(), t.pointer(), t.value(),
+           "{\"pga\": A} or {\"sa\": A, \"period\": T, \"damping\": zeta}: a target in m/s^2");
+  IntensityTarget target;
+  if (t.has("pga")) {
+    target.measure = IntensityTarget::Measure::kPga;
+    target.value = t.number("pga");
+    t.Check(target.value > 0.0, "pga", "a target peak ground acceleration > 0 [m/s^2]");
+  } else {
+    target.measure = IntensityTarget::Measure::kSa;
+    target.value = t.number("sa");
+    t.Check(target.value > 0.0, "sa", "a target pseudo-acceleration Sa(T, zeta) > 0 [m/s^2]");
+    const json& period = t.required("period", "the period T > 0 [s] of the target Sa, or {\"structure\": S, \"mode\": k}");
+    if (period.is_object()) {
+      ObjectReader p = t.object("period");
+      target.structure = p.string("structure");
+      p.Check(names.structures.count(target.structure) > 0, "structure", "the name of a structure of the scene");
+      target.mode = p.integer("mode", 1);
+      p.Check(target.mode >= 1, "mode", "a mode number >= 1 (1: the structure's fundamental period)");
+      p.Finish("\"structure\" and \"mode\"");
+    } else {
+      target.period = t.number("period");
+      t.Check(target.period > 0.0, "period", "the period T > 0 [s] of the target Sa, or {\"structure\": S, \"mode\": k}");
+    }
+    target.damping = t.number("damping", target.damping);
+    t.Check(target.damping >= 0.0 && target.damping < 1.0, "damping", "a damping ratio in [0, 1) (default 0.05)");
+  }
+  t.Finish("\"pga\", or \"sa\" with \"period\" and \"damping\"");
+  return target;
+}
+
+GroundExcitation ReadGroundMotion(ObjectReader& r, const ModelNames& names, const std::filesystem::path& folder,
+                                  RecordCache* records) {
   const std::string type = r.choice("type", {"decaying_sine", "at2", "plain", "table"});
   std::shared_ptr<const GroundMotion> motion;
+  std::shared_ptr<TabulatedAcceleration> record;  // a recorded (tabulated) motion
+  std::string file;
   if (type == "decaying_sine") {
+    if (r.has("scale_to")) r.Fail("scale_to", "a recorded motion (at2, plain, table) to scale; not decaying_sine");
     AnalyticDecayingSine::Options o;
     o.u0 = r.number("u0", o.u0);
     o.decay = r.number("decay", o.decay);
@@ -185,10 +226,11 @@ GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& 
     const std::filesystem::path path = ResolveFile(r, folder);
     const std::string file_field = r.pointer("file");
     const json& file_value = r.value().at("file");
+    file = path.lexically_normal().string();
     if (type == "at2") {
       AccelerationFileOptions o;
       ReadFileOptions(r, o, path.filename().string());
-      motion = GuardInput(r.source(), file_field, file_value, [&] { return ReadAt2(path.string(), o, records); });
+      record = GuardInput(r.source(), file_field, file_value, [&] { return ReadAt2(path.string(), o, records); });
     } else {
       PlainFileOptions o;
       o.in_g = r.boolean("in_g", false);
@@ -199,10 +241,11 @@ GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& 
                             kMaxSampleStep));
       }
       ReadFileOptions(r, o, path.filename().string());
-      motion = GuardInput(r.source(), file_field, file_value, [&] { return ReadPlainMotion(path.string(), o); });
+      record = GuardInput(r.source(), file_field, file_value, [&] { return ReadPlainMotion(path.string(), o); });
     }
   } else {  // table
     TabulatedAcceleration::Options o;
+    if (r.has("scale") && r.has("scale_to")) r.Fail("scale", "either \"scale\" or \"scale_to\", not both");
     o.scale = r.number("scale", 1.0);
     o.leading_zero = r.boolean("leading_zero", false);
     o.name = r.string("name", "table");
@@ -213,7 +256,7 @@ GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& 
       const double dt = r.number("dt");
       r.Check(dt >= kMinSampleStep && dt <= kMaxSampleStep, "dt",
               fmt::format("a sampling step in [{:g}, {:g}] s", kMinSampleStep, kMaxSampleStep));
-      motion = GuardInput(r.source(), r.pointer("values"), r.value().at("values"),
+      record = GuardInput(r.source(), r.pointer("values"), r.value().at("values"),
                           [&] { return std::make_shared<TabulatedAcceleration>(dt, values, o); });
     } else {
       const std::vector<double> times = r.numbers("times", static_cast<int>(values.size()));
@@ -222,13 +265,34 @@ GroundExcitation ReadGroundMotion(ObjectReader& r, const std::filesystem::path& 
           FailAt(r.source(), childPointer(r.pointer("times"), i), r.value().at("times")[i],
                  fmt::format("a time in [0, {:g}] s at least {:g} s after the previous one", kMaxRecordTime,
                              kMinSampleStep));
-      motion = GuardInput(r.source(), r.pointer("times"), r.value().at("times"),
+      record = GuardInput(r.source(), r.pointer("times"), r.value().at("times"),
                           [&] { return std::make_shared<TabulatedAcceleration>(times, values, o); });
     }
   }
+  std::shared_ptr<const RecordScaling> scaling;
+  std::shared_ptr<const IntensityTarget> deferred;
+  if (record && r.has("scale_to")) {
+    const IntensityTarget target = ReadScaleTo(r, names);
+    if (!target.structure.empty()) {
+      deferred = std::make_shared<const IntensityTarget>(target);  // scaled once the period is known
+    } else {
+      const double intensity = intensityOf(*record, target);
+      if (!(intensity > 0.0) || !std::isfinite(target.value / intensity))
+        r.Fail("scale_to", fmt::format("a record whose {} is > 0 (this one's is {:g} m/s^2: it cannot be scaled)",
+                                       measureName(target.measure), intensity));
+      const ScaledRecord scaled = scaledToTarget(*record, target);
+      record = scaled.motion;
+      scaling = std::make_shared<const RecordScaling>(scaled.scaling);
+    }
+  }
+  if (record) motion = record;
   const Vec3 direction = ReadDirection(r);
   r.Finish();
-  return makeExcitation(motion, direction);
+  GroundExcitation excitation = makeExcitation(motion, direction);
+  excitation.file = file;
+  excitation.scaling = std::move(scaling);
+  excitation.deferred_target = std::move(deferred);
+  return excitation;
 }
 
 // ------------------------------------------------------------------ analysis, output
@@ -444,7 +508,7 @@ Scene ParseDocument(const json& document, const std::string& source, const std::
   if (ground.empty()) root.Fail("ground_motions", "at least one ground motion");
   for (std::size_t k = 0; k < ground.size(); ++k) {
     ObjectReader g(ground[k], source, childPointer(root.pointer("ground_motions"), k));
-    scene.ground.push_back(ReadGroundMotion(g, folder, records));
+    scene.ground.push_back(ReadGroundMotion(g, names, folder, records));
   }
   {
     ObjectReader a = root.object("analysis");
@@ -502,7 +566,8 @@ InputError sceneFileError(const InputError& error, const std::string& path) {
         if (all[k].is_object() && all[k].value("name", std::string()) == m[1].str()) pointer = childPointer("/structures", k);
     } catch (const std::exception&) {
     }
-  } else if (field.rfind("interfaces[", 0) == 0 || field.rfind("analysis.", 0) == 0) {
+  } else if (field.rfind("interfaces[", 0) == 0 || field.rfind("ground_motions[", 0) == 0 ||
+             field.rfind("analysis.", 0) == 0) {
     pointer = "/" + std::regex_replace(field, item, "/$1");
     std::replace(pointer.begin(), pointer.end(), '.', '/');
   }

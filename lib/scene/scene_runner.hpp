@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,12 +60,24 @@ struct PairResult {
   double fracture_time = std::nan("");  // [s] when the normal law first broke; NaN: never
 };
 
+// A ground motion of the scene as run: its name, the record file it was read from
+// ("" for an analytic or inline one), direction, peak ground acceleration (of a
+// tabulated record, after scaling) and how it was scaled to a target intensity
+// (null: not scaled; lib/ground/record_scaling.hpp).
+struct GroundMotionResult {
+  std::string name, file;
+  Vec3 direction = Vec3::UnitX();
+  std::optional<double> pga;  // [m/s^2]
+  std::shared_ptr<const RecordScaling> scaling;
+};
+
 struct SceneResult {
   std::string scene, integrator;
   double dt = 0.0;
   bool coupled = false;
   std::vector<StructureResult> structures;
   std::vector<PairResult> pairs;
+  std::vector<GroundMotionResult> ground_motions;  // in the scene's order
   // dt coarse against the contact periods or the shortest mode (lib/scene/step_size_check.hpp);
   // the caller reports them (log, summary.json "warnings").
   std::vector<std::string> warnings;
@@ -109,8 +122,15 @@ class PreparedScene {
   const std::vector<Vector>& periods() const { return periods_; }
   // The step-size warnings a run with these analysis settings would carry.
   std::vector<std::string> stepSizeWarningsFor(const AnalysisSpec& analysis, bool coupled) const;
+  // The scene's ground motions as run: a record with a target at a structure's period
+  // (GroundExcitation::deferred_target) scaled to it with that structure's periods.
+  const std::vector<GroundExcitation>& ground() const { return ground_; }
 
  private:
+  // ground_ from the scene's motions and periods_; InputError("<api>",
+  // "ground_motions[k].scale_to...") for a mode the structure lacks or a record of zeros.
+  void ResolveGround();
+
   const Scene& scene_;
   ReducedModel model_;
   SparseMatrix K_eff_;
@@ -128,6 +148,7 @@ class PreparedScene {
   // Per structure, by level; shared with the rebound copies (made once per structures).
   std::shared_ptr<const std::vector<std::vector<StoreyRows>>> storey_rows_;
   std::vector<Vector> periods_;
+  std::vector<GroundExcitation> ground_;
   std::shared_ptr<const StepSizeScales> step_scales_;  // shared: PreparedScene stays copyable
 };
 

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "lib/ground/record_scaling.hpp"
+
 namespace abut::inline studies {
 
 namespace {
@@ -12,6 +14,7 @@ constexpr const char* kStructureQuantities[] = {"Hx", "Hy", "Mz", "Ux", "Uy", "R
 constexpr const char* kStoreyQuantities[] = {"drift_x", "drift_y", "acc_x", "acc_y", "shear_x", "shear_y"};
 constexpr const char* kPairQuantities[] = {"N",       "T", "penetration", "impacts", "contact_time",
                                            "impulse", "fracture_time"};
+constexpr const char* kScalingQuantities[] = {"scale_factor", "pga", "target"};
 
 }  // namespace
 
@@ -36,6 +39,12 @@ std::vector<RunPeak> runPeaksOf(const SceneResult& result) {
     peaks.push_back({p.name + ".impulse", p.impulse, false});
     peaks.push_back({p.name + ".fracture_time", p.fracture_time, false});  // NaN (NULL): never broke
   }
+  for (std::size_t k = 0; k < result.ground_motions.size(); ++k) {
+    const auto& g = result.ground_motions[k];
+    if (!g.scaling) continue;
+    const double values[] = {g.scaling->factor, g.pga.value_or(0.0), g.scaling->target.value};
+    for (int i = 0; i < 3; ++i) peaks.push_back({fmt::format("ground{}.{}", k, kScalingQuantities[i]), values[i], false});
+  }
   return peaks;
 }
 
@@ -56,6 +65,15 @@ std::vector<RunPeakColumn> structurePeakColumnsOf(const Domain& domain, bool sto
 std::vector<RunPeakColumn> runPeakColumnsOf(const Scene& scene) {
   std::vector<RunPeakColumn> columns = structurePeakColumnsOf(scene.domain, scene.output.storey_peaks);
   for (auto& c : pairPeakColumnsOf(scene)) columns.push_back(std::move(c));
+  for (auto& c : groundPeakColumnsOf(scene)) columns.push_back(std::move(c));
+  return columns;
+}
+
+std::vector<RunPeakColumn> groundPeakColumnsOf(const Scene& scene) {
+  std::vector<RunPeakColumn> columns;
+  for (std::size_t k = 0; k < scene.ground.size(); ++k)
+    if (scene.ground[k].scaling || scene.ground[k].deferred_target)
+      for (const char* q : kScalingQuantities) columns.push_back({fmt::format("ground{}.{}", k, q), false});
   return columns;
 }
 

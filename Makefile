@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build demo test asan install-test bench robustness fuzz study-example bench-study clean
+.PHONY: deps configure build demo test asan install-test bench robustness fuzz study-example fragility-example bench-study clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -53,6 +53,14 @@ fuzz: build
 study-example: build
 	./$(BUILD)/bin/abut study studies/liolios-gaps-records.json --out out/study-example
 	./$(BUILD)/bin/abut study plot out/study-example --y A.Hx,B.Hx,A.Mz,B.Mz --x gap
+
+# The fragility example (docs/earthquake-engineering.md): the paper's buildings under
+# the four records scaled to Sa(T1 of A) = 1 ... 8 m/s^2 at gaps 0 and 20 mm (80 runs),
+# and the IDA fragility of a pair penetration of 3 mm for each gap, with its plots.
+fragility-example: build
+	./$(BUILD)/bin/abut study studies/liolios-fragility.json --out out/fragility-example
+	for gap in 0 0.02; do ./$(BUILD)/bin/abut fragility out/fragility-example --measure "J-J y=36.75.penetration" \
+	  --limit 0.003 --intensity sa --record record --method ida --where gap=$$gap --out out/fragility-example/ida-gap-$$gap || exit 1; done
 
 # A study's per-run overhead and parallel efficiency (docs/benchmarks.md "Studies"):
 # 200 runs of the paper scene on 1, 2 and 4 threads and, when built with MPI,

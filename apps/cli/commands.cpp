@@ -18,6 +18,7 @@ int RunImpactCommand(const Args&, std::ostream&, std::ostream&);
 int RunStudyCommand(const Args&, std::ostream&, std::ostream&);
 int RunFragilityCommand(const Args&, std::ostream&, std::ostream&);
 int RunDesignCommand(const Args&, std::ostream&, std::ostream&);
+int RunIdaCommand(const Args&, std::ostream&, std::ostream&);
 int RunSpectrumCommand(const Args&, std::ostream&, std::ostream&);
 
 const std::vector<Command>& commands() {
@@ -27,6 +28,7 @@ const std::vector<Command>& commands() {
       {"accuracy", "period elongation, amplitude decay, spectral radius of an integrator", &RunAccuracy},
       {"run", "run a scene file (JSON): summary.json with the peaks, history.csv", &RunRun},
       {"study", "a parameter study: every run of a study file (records x scales x gaps ...) into SQLite", &RunStudyCommand},
+      {"ida", "incremental dynamic analysis by hunt and fill: each curve of a study up to its limit state", &RunIdaCommand},
       {"fragility", "a lognormal fragility fitted to a study's runs: median and beta of exceeding a limit", &RunFragilityCommand},
       {"design", "interface design over a study: the smallest gap (or law parameter) keeping a response below a limit", &RunDesignCommand},
       {"impact", "impact test of a normal law: restitution, contact time, peak force of two masses", &RunImpactCommand},

@@ -71,7 +71,8 @@ json summaryJson(const SceneResult& r) {
   }
   json pairs = json::object();
   for (const auto& p : r.pairs)
-    pairs[p.name] = {{"N", envelopeJson(p.N)},
+    pairs[p.name] = {{"gap", Number(p.gap)},
+                     {"N", envelopeJson(p.N)},
                      {"T", envelopeJson(p.T)},
                      {"penetration", envelopeJson(p.penetration)},
                      {"impacts", p.impacts},

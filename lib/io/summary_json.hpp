@@ -5,7 +5,8 @@
 //    "units": {"force": "kN", "length": "m", "time": "s", "moment": "kNm", "rotation": "rad"},
 //    "structures": {name: {"Hx": E, "Hy": E, "Mz": E, "Ux": E, "Uy": E, "Rz": E,
 //                          "periods": [s...], "centre": [x, y, z], "mass": t}},
-//    "pairs": {name: {"N": E, "T": E, "penetration": E, "impacts": n, "contact_time": s}},
+//    "pairs": {name: {"gap": m, "N": E, "T": E, "penetration": E, "impacts": n, "contact_time": s,
+//                     "impulse": kN s, "fracture_time": s or null}},
 //    "ground_motions": [{"name", "file" (a record file), "direction": [dx, dy, dz], "pga": m/s^2 (null
 //                        for an analytic motion), "scaling" (scaled only): {"target": {"measure": "pga"
 //                        or "sa", "value": m/s^2, "period": s, "damping", "structure" and "mode" when the

@@ -497,6 +497,7 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
     for (int j = 0; j < iface.numPairs(); ++j) {
       PairResult pr;
       pr.name = iface.pair(PairId(j)).name();
+      pr.gap = iface.pair(PairId(j)).gap();
       pr.N = envelopes[pairColumnName("N", pr.name)];
       pr.T = envelopes[pairColumnName("T", pr.name)];
       pr.penetration = envelopes[pairColumnName("pen", pr.name)];

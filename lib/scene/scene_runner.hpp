@@ -53,6 +53,7 @@ struct StructureResult {
 
 struct PairResult {
   std::string name;
+  double gap = 0.0;            // [m] the initial gap (input, reported with the results)
   Envelope N, T, penetration;  // [kN, kN, m]; T along the first tangent, force on b
   int impacts = 0;             // separate contact episodes
   double contact_time = 0.0;   // [s]

@@ -61,6 +61,7 @@ TEST_F(RunCommand, WritesTheSummaryAndHistoryOfTheScene) {
   const json s = ReadJson(out / "summary.json");
   EXPECT_TRUE(s["pairs"]["AB"]["impulse"].get<double>() > 0.0);
   EXPECT_TRUE(s["pairs"]["AB"]["fracture_time"].is_null());  // a linear law never breaks
+  EXPECT_EQ(s["pairs"]["AB"]["gap"], 0.005);  // the input, reported
   EXPECT_EQ(s["scene"], "two-oscillators");
   EXPECT_EQ(s["integrator"], "houbolt");
   EXPECT_EQ(s["dt"], 0.0005);

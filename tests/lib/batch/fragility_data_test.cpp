@@ -114,6 +114,21 @@ TEST_F(FragilityDataTest, FailedRunsAreLeftOutOrCountedAsExceeding) {
   EXPECT_NEAR(idaLimitIntensity(failing, 0.015, FailedRuns::kExclude).intensity, 0.5 + 2.0 / 3.0, 1e-12);
 }
 
+TEST_F(FragilityDataTest, AnEmptyStudyIsAnError) {
+  StudyIdentity id;
+  id.study_file = "empty.json", id.study_text = "{}", id.study_hash = "aa", id.scene_hash = "bb", id.task_count = 4;
+  const StudyDatabase db = StudyDatabase::Open(folder_.path() / "empty.sqlite", id,
+                                               {{"sa", Kind::kReal}, {"status", Kind::kText}, {"A.Ux", Kind::kReal}});
+  FragilityQuery q;
+  q.measure = "A.Ux", q.limit = 0.01, q.intensity = "sa";
+  try {
+    (void)fragilityStripes(db, q);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("a study with runs that match"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(FragilityDataTest, AnAxisLeftVaryingOrAMissingColumnIsNamed) {
   const StudyDatabase db = MakeStudy(false);
   const auto message = [&](FragilityQuery q, bool ida) {

@@ -1,5 +1,6 @@
 #include "integrators/generalized_alpha.hpp"
 
+#include <cmath>
 #include <fmt/format.h>
 
 #include "lib/core/errors.hpp"
@@ -76,6 +77,17 @@ void GeneralizedAlpha::DoSetHistory(const Matrix& h, double) {
   state_.u = h.col(0);
   state_.v = h.col(1);
   state_.a = h.col(2);
+}
+
+// Zienkiewicz & Xie (1991): u_{n+1} - u(t_{n+1}) = (beta - 1/6) dt^3 u''' + O(dt^4), and
+// a_{n+1} - a_n = dt u''' + O(dt^2). It vanishes for beta = 1/6 (the error is then
+// O(dt^4)): no estimate there.
+bool GeneralizedAlpha::doEstimatesLocalError() const { return std::abs(beta_ - 1.0 / 6.0) > 1e-3; }
+
+Vector GeneralizedAlpha::doLocalErrorEstimate(double dt, const Vector& u_next) const {
+  const double b = beta_;
+  const Vector a_next = (u_next - state_.u) / (b * dt * dt) - state_.v / (b * dt) - (0.5 / b - 1.0) * state_.a;
+  return (dt * dt * (b - 1.0 / 6.0)) * (a_next - state_.a);
 }
 
 }  // namespace abut::integrators

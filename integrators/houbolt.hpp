@@ -40,6 +40,10 @@
 // steps are taken, history() repeats u_n). state().v and .a are p' and p''
 // at t_n (they satisfy (1) exactly at every step).
 //
+// No local error estimate (estimatesLocalError() is false): adaptive step
+// control (TransientOptions, StepControl::kAdaptive) refuses Houbolt with an
+// InputError rather than restart its three-step history at every change of step.
+//
 // Reference: J. C. Houbolt, "A recurrence matrix solution for the dynamic response
 // of elastic aircraft", J. Aeronaut. Sci. 17 (1950) 540-550; K.-J. Bathe and
 // E. L. Wilson, "Stability and accuracy analysis of direct integration methods",

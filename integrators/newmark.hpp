@@ -52,6 +52,8 @@ class Newmark final : public TransientIntegrator {
   int doHistorySize() const override { return 3; }
   Matrix doHistory() const override;
   void DoSetHistory(const Matrix& h, double dt_past) override;
+  bool doEstimatesLocalError() const override;
+  Vector doLocalErrorEstimate(double dt, const Vector& u_next) const override;
 
   Options options_;
   mutable Vector work_;  // per-step work vector (no allocation once sized)

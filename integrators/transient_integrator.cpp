@@ -107,6 +107,20 @@ Vector TransientIntegrator::velocityAt(double dt, const Vector& u_next) const {
   return doVelocityAt(dt, u_next);
 }
 
+Vector TransientIntegrator::localErrorEstimate(double dt, const Vector& u_next) const {
+  RequireStarted("localErrorEstimate");
+  CheckStep("localErrorEstimate", dt);
+  CheckVector("localErrorEstimate", "u_next", u_next);
+  if (!doEstimatesLocalError())
+    throw InputError("<api>", where(*this, "localErrorEstimate"), name(),
+                     "an integrator with a local error estimate (newmark with beta != 1/6, generalized-alpha)");
+  return doLocalErrorEstimate(dt, u_next);
+}
+
+Vector TransientIntegrator::doLocalErrorEstimate(double, const Vector&) const {
+  throw InputError("<api>", where(*this, "localErrorEstimate"), name(), "an integrator with a local error estimate");
+}
+
 Matrix TransientIntegrator::history() const {
   RequireStarted("history");
   return doHistory();

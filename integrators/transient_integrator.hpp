@@ -85,6 +85,15 @@ class TransientIntegrator {
   // rate map of viscous contact damping (zdot = a1 z + B^T velocityAt(dt, 0)).
   Vector velocityAt(double dt, const Vector& u_next) const;
 
+  // Local error estimate of a step of size dt that would commit u_{n+1} = u_next:
+  // an estimate of u_{n+1} - u(t_n + dt), u the exact solution through the committed
+  // state (the a-posteriori estimate of adaptive stepping, TransientOptions
+  // kAdaptive). Only schemes with estimatesLocalError() give one; the others throw
+  // InputError. Newmark and generalized-alpha: the estimate of Zienkiewicz & Xie
+  // (1991) from the change of acceleration, e = dt^2 (beta - 1/6) (a_{n+1} - a_n).
+  bool estimatesLocalError() const { return doEstimatesLocalError(); }
+  Vector localErrorEstimate(double dt, const Vector& u_next) const;
+
   const State& state() const { return state_; }
   bool started() const { return started_; }
   virtual std::string name() const = 0;
@@ -113,6 +122,8 @@ class TransientIntegrator {
   virtual int doHistorySize() const = 0;
   virtual Matrix doHistory() const = 0;
   virtual void DoSetHistory(const Matrix& h, double dt_past) = 0;
+  virtual bool doEstimatesLocalError() const { return false; }
+  virtual Vector doLocalErrorEstimate(double dt, const Vector& u_next) const;
 
   void RequireStarted(const char* where) const;
   void CheckStep(const char* where, double dt) const;

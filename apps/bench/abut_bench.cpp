@@ -135,8 +135,9 @@ struct RunStats {
   TransientStatistics stats;
 };
 
+// control kAdaptive: dt is dt_max, `tolerance` the adaptive tolerance.
 RunStats RunOscillators(const Oscillators& o, const materials::NormalLaw& law, const std::string& integrator,
-                        double dt, StepControl control, double duration = 5.0) {
+                        double dt, StepControl control, double duration = 5.0, double tolerance = 1e-3) {
   contact::Interface iface("AB", 2);
   iface.AddPair("p", o.bN, o.gap, law.clone());
   static const auto solver = contact::makeLcpSolver("lemke");
@@ -145,7 +146,7 @@ RunStats RunOscillators(const Oscillators& o, const materials::NormalLaw& law, c
   auto integ = integrators::makeIntegrator(integrator);
   const integrators::SecondOrderSystem sys{&o.M, &o.C, &o.K};
   TransientAnalysis analysis(sys, {{0, 1, "A"}, {1, 1, "B"}}, {{paperGroundAcc, Vector::Ones(2)}}, B, &coupling,
-                             *integ, {.dt = dt, .duration = duration, .step_control = control});
+                             *integ, {.dt = dt, .duration = duration, .step_control = control, .tolerance = tolerance});
   PeakRecorder peaks;
   RunStats out;
   const double t0 = now();
@@ -460,6 +461,44 @@ json SectionOscillators(const Config& cfg, std::ostream& os) {
           {"opensees_without_recorders_ratio", opensees_quiet / t.cpu},
           {"ratio_to_newmark_8750", t.cpu / fixed_8750.cpu}};
     }
+  // Adaptive steps (issue 16): the largest tolerance TOL = 1e-2 / 2^k, k = 0 .. 10, whose every
+  // smaller one keeps the force and both displacements within 0.1 % (the robust
+  // criterion above), dt_max 5 ms, timed beside the fixed 8750-step Newmark run.
+  {
+    double robust_tol = 0.0;
+    for (int k = 10; k >= 0; --k) {
+      const double tol = std::ldexp(1e-2, -k);
+      const RunStats r = RunOscillators(o, law, "newmark", 0.005, StepControl::kAdaptive, 5.0, tol);
+      const double e = std::max({relErr(r.N, exact.peak_force[0]), relErr(r.uA, exact.peak_abs_u(0)),
+                                 relErr(r.uB, exact.peak_abs_u(1))});
+      if (e > 1e-3) break;
+      robust_tol = tol;
+    }
+    if (robust_tol == 0.0) {
+      os << "  0.1 % (force and displacements), newmark adaptive: not reached at tolerance 1e-2 / 2^10\n";
+    } else {
+      RunStats t;
+      t.cpu = MinTime(
+          [&] {
+            t = RunOscillators(o, law, "newmark", 0.005, StepControl::kAdaptive, 5.0, robust_tol);
+            return t.cpu;
+          },
+          0.1);
+      const RunStats fixed = TimedOscillators(o, law, "newmark", 5.0 / 8750, StepControl::kAccept, 0.1);
+      const double e = std::max({relErr(t.N, exact.peak_force[0]), relErr(t.uA, exact.peak_abs_u(0)),
+                                 relErr(t.uB, exact.peak_abs_u(1))});
+      const long taken = t.stats.steps + t.stats.substeps;
+      os << fmt::format("  0.1 % (force and displacements), newmark adaptive: tolerance {:.3g}, {} steps + {} rejected "
+                        "(dt {:.3g} to {:.3g} ms, {} factorizations), max error {:.2e}: {:.2f} ms analysis = {:.2f}x "
+                        "the fixed 8750-step Newmark run ({:.2f} ms, same run)\n",
+                        robust_tol, taken, t.stats.rejected_steps, 1e3 * t.stats.smallest_step,
+                        1e3 * t.stats.largest_step, t.stats.factorizations, e, 1e3 * t.cpu, t.cpu / fixed.cpu,
+                        1e3 * fixed.cpu);
+      out["robust_0.1pct"]["force_and_displacements"]["newmark adaptive"] = {
+          {"tolerance", robust_tol}, {"steps", taken}, {"rejected", t.stats.rejected_steps}, {"cpu", t.cpu},
+          {"max_error", e}, {"ratio_to_newmark_8750", t.cpu / fixed.cpu}};
+    }
+  }
   Plot(pts, "Two pounding oscillators (variant D): error vs CPU time",
        cfg.plot_dir + "/bench-two-oscillators.png");
   return out;

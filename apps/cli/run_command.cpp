@@ -6,6 +6,7 @@
 //   abut run scenes/liolios-two-buildings.json --out out/C-H-0 --dt 0.0005 --integrator newmark
 //   abut run scenes/liolios-two-buildings.json --out out/U0 --uncoupled --no-pdelta
 //   abut run scenes/two-oscillators.json --out out/osc-1e-3 --tolerance 1e-3 --initial-dt 0.002
+//   abut run scenes/two-oscillators.json --out out/osc-a1e-3 --adaptive 1e-3 --integrator newmark --dt 0.005
 //
 // DIR/summary.json (lib/io/summary_json.hpp) and DIR/history.csv are written only
 // when the run succeeds, and then all at once (lib/io/atomic_output.hpp): a bad
@@ -55,7 +56,7 @@ namespace {
 
 void PrintHelp(std::ostream& out) {
   out << "usage: abut run SCENE.json --out DIR [--dt S | --tolerance TOL [--initial-dt S] [--max-halvings N]]\n"
-         "                [--duration S] [--integrator NAME] [--step-control accept|locate]\n"
+         "                [--adaptive TOL] [--duration S] [--integrator NAME] [--step-control accept|locate|adaptive]\n"
          "                [--uncoupled] [--no-pdelta] [--no-progress] [--no-plots]\n\n"
          "Runs the scene file and writes DIR/summary.json (peaks and their times of the base\n"
          "forces Hx, Hy [kN], Mz [kNm] and roof displacements Ux, Uy [m], Rz [rad] of every\n"
@@ -69,6 +70,9 @@ void PrintHelp(std::ostream& out) {
          "                       per structure, N per pair) has an estimated error <= TOL, in (0, 1), relative\n"
          "                       to the largest peak of its kind (shears; torques, at least shears x 1 m; N);\n"
          "                       the outputs are those of that run, with the estimates (not with --dt)\n"
+         "  --adaptive TOL       adaptive steps in one run (\"step_control\": \"adaptive\", \"tolerance\": TOL,\n"
+         "                       docs/scene-format.md): local error control on the steps dt / 2^k, dt the largest;\n"
+         "                       newmark or generalized-alpha only (not with --tolerance)\n"
          "  --initial-dt S       with --tolerance: the first (coarsest) step dt0 [s] (default: the scene's dt)\n"
          "  --max-halvings N     with --tolerance: give up (exit 1, nothing written) after N halvings (default 12)\n"
          "  --duration S         analysis duration [s], > 0\n"
@@ -78,7 +82,7 @@ void PrintHelp(std::ostream& out) {
          "  --max-law-segments N refuse a normal law of more than N segments (default 500; \"max_law_segments\"\n"
          "                       in \"analysis\")\n"
       << "  --integrator NAME    " << integrators::integratorRegistry().list() << "\n" <<
-         "  --step-control C     accept (fixed steps) or locate (split steps at contact events)\n"
+         "  --step-control C     accept (fixed steps), locate (split steps at contact events) or adaptive\n"
          "  --uncoupled          ignore the interfaces (\"coupled\": false)\n"
          "  --no-pdelta          no geometric stiffness (\"pdelta\": false)\n"
          "  --no-progress        no progress bar (it is shown only on a terminal, never in CI; none with\n"
@@ -185,7 +189,7 @@ int stepDoublingHalvings(const Scene& scene, const StepDoublingOptions& options,
 
 int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
   std::optional<std::string> scene_path, out_dir, integrator, step_control, tolerance_text;
-  std::optional<double> dt, duration, tolerance, initial_dt;
+  std::optional<double> dt, duration, tolerance, initial_dt, adaptive;
   std::optional<int> max_halvings, max_steps, max_law_segments;
   std::optional<double> max_history_values;
   bool uncoupled = false, no_pdelta = false, progress = true, with_plots = true;
@@ -203,6 +207,8 @@ int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
     } else if (a == "--tolerance") {
       tolerance_text = cursor.Value();
       tolerance = parseNumber(a, *tolerance_text, {.min = 0.0, .max = 1.0, .min_open = true, .max_open = true});
+    } else if (a == "--adaptive") {
+      adaptive = parseNumber(a, cursor.Value(), {.min = 0.0, .max = 1.0, .min_open = true, .max_open = true});
     } else if (a == "--initial-dt") {
       initial_dt = parsePositive(a, cursor.Value(), "s");
     } else if (a == "--max-halvings") {
@@ -216,7 +222,7 @@ int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
     } else if (a == "--integrator") {
       integrator = parseChoice(a, cursor.Value(), integrators::integratorNames());
     } else if (a == "--step-control") {
-      step_control = parseChoice(a, cursor.Value(), {"accept", "locate"});
+      step_control = parseChoice(a, cursor.Value(), {"accept", "locate", "adaptive"});
     } else if (a == "--uncoupled") {
       uncoupled = true;
     } else if (a == "--no-pdelta") {
@@ -227,7 +233,7 @@ int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
       with_plots = false;
     } else if (!a.empty() && a[0] == '-') {
       throw InputError(kCommandLine, "argument", a,
-                       "--out, --dt, --tolerance, --initial-dt, --max-halvings, --duration, --max-steps, "
+                       "--out, --dt, --tolerance, --adaptive, --initial-dt, --max-halvings, --duration, --max-steps, "
                        "--max-history-values, --max-law-segments, --integrator, "
                        "--step-control, --uncoupled, --no-pdelta, --no-progress, --no-plots or --help");
     } else if (scene_path) {
@@ -241,6 +247,11 @@ int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
   if (tolerance && dt)
     throw InputError(kCommandLine, "--tolerance", *tolerance_text,
                      fmt::format("either --tolerance (dt chosen by step doubling) or --dt {:g}, not both", *dt));
+  if (tolerance && adaptive)
+    throw InputError(kCommandLine, "--adaptive", fmt::format("{:g}", *adaptive),
+                     "either --adaptive (adaptive steps in one run) or --tolerance (step doubling), not both");
+  if (adaptive && step_control && *step_control != "adaptive")
+    throw InputError(kCommandLine, "--step-control", *step_control, "none or adaptive with --adaptive");
   if (!tolerance && initial_dt)
     throw InputError(kCommandLine, "--initial-dt", fmt::format("{:g}", *initial_dt), "only with --tolerance");
   if (!tolerance && max_halvings)
@@ -249,7 +260,15 @@ int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
   // The scene, with the command line's overrides applied to the document.
   nlohmann::json document = LoadJsonFile(*scene_path);
   SceneOverrides overrides;
-  if (dt) overrides.push_back({"/analysis/dt", *dt});
+  // adaptive: --dt is the largest step (the scene's "dt_max" when it has one).
+  const bool dt_is_dt_max = (adaptive || step_control == "adaptive") && document.is_object() &&
+                            document.contains("analysis") && document["analysis"].is_object() &&
+                            document["analysis"].contains("dt_max");
+  if (dt) overrides.push_back({dt_is_dt_max ? "/analysis/dt_max" : "/analysis/dt", *dt});
+  if (adaptive) {
+    overrides.push_back({"/analysis/step_control", std::string("adaptive")});
+    overrides.push_back({"/analysis/tolerance", *adaptive});
+  }
   if (duration) overrides.push_back({"/analysis/duration", *duration});
   if (integrator) {
     // Options written for another integrator do not apply to this one.

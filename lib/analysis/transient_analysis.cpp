@@ -15,6 +15,21 @@ const SparseMatrix& emptyDamping(const integrators::SecondOrderSystem& s) {
   static const SparseMatrix empty;
   return s.C ? *s.C : empty;
 }
+
+StepLadderOptions ladderOptions(const TransientOptions& o) {
+  StepLadderOptions l;
+  l.dt_max = o.dt;
+  l.dt_min = o.dt_min > 0.0 ? o.dt_min : o.dt / 1024.0;
+  l.safety = o.safety;
+  return l;
+}
+
+// Every rung of kAdaptive stays in the factor cache, with room for the sizes of event sub-steps.
+EffectiveStiffness::Options stiffnessOptions(const TransientOptions& o, const StepLadder& ladder) {
+  EffectiveStiffness::Options s;
+  if (o.step_control == StepControl::kAdaptive) s.cache_capacity = ladder.rungs() + s.cache_capacity;
+  return s;
+}
 }  // namespace
 
 TransientAnalysis::TransientAnalysis(const integrators::SecondOrderSystem& system, std::vector<DofBlock> blocks,
@@ -27,7 +42,8 @@ TransientAnalysis::TransientAnalysis(const integrators::SecondOrderSystem& syste
       contact_(contact),
       integrator_(integrator),
       options_(options),
-      stiffness_(*system.M, emptyDamping(system), *system.K, std::move(blocks), B) {
+      ladder_(ladderOptions(options)),
+      stiffness_(*system.M, emptyDamping(system), *system.K, std::move(blocks), B, stiffnessOptions(options, ladder_)) {
   const int n = system_.size();
   if (!(options_.dt > 0.0) || !std::isfinite(options_.dt))
     throw InputError("<api>", "dt", std::to_string(options_.dt), "a time step > 0 [s]");
@@ -42,6 +58,16 @@ TransientAnalysis::TransientAnalysis(const integrators::SecondOrderSystem& syste
     throw InputError("<api>", "event_tolerance", std::to_string(options_.event_tolerance), "> 0 [s]");
   if (!(options_.event_dead_band >= 0.0) || !std::isfinite(options_.event_dead_band))
     throw InputError("<api>", "event_dead_band", std::to_string(options_.event_dead_band), "a length >= 0 [m]");
+  if (options_.step_control == StepControl::kAdaptive) {
+    if (!(options_.displacement_floor > 0.0) || !std::isfinite(options_.displacement_floor))
+      throw InputError("<api>", "displacement_floor", fmt::format("{}", options_.displacement_floor), "> 0 [m]");
+    if (!(options_.tolerance > 0.0 && options_.tolerance < 1.0))
+      throw InputError("<api>", "tolerance", fmt::format("{}", options_.tolerance), "a relative accuracy in (0, 1)");
+    if (!integrator_.estimatesLocalError())
+      throw InputError("<api>", "integrator", integrator_.name(),
+                       "an integrator with a local error estimate for adaptive step control (newmark with beta != "
+                       "1/6, generalized-alpha; houbolt's multistep history needs constant steps)");
+  }
   if (options_.max_lcp_step_splits < 0)
     throw InputError("<api>", "max_lcp_step_splits", std::to_string(options_.max_lcp_step_splits), "an integer >= 0");
   for (std::size_t k = 0; k < ground_.size(); ++k) {
@@ -54,7 +80,7 @@ TransientAnalysis::TransientAnalysis(const integrators::SecondOrderSystem& syste
     throw InputError("<api>", "contact columns", std::to_string(contact_->columns()),
                      fmt::format("the {} columns of B", B_.cols()));
   if (contact_) {
-    contact_->SetEventFunctionsWanted(options_.step_control == StepControl::kLocate);
+    contact_->SetEventFunctionsWanted(options_.step_control != StepControl::kAccept);
     std::vector<int> structure_of_dof(static_cast<std::size_t>(n), -1);
     const auto& blocks = stiffness_.blocks();
     for (std::size_t s = 0; s < blocks.size(); ++s)
@@ -192,9 +218,8 @@ double TransientAnalysis::LocateEvent(double h, double shortest, const Vector& p
   return hi;
 }
 
-bool TransientAnalysis::needsLocation(double h, const Trial& trial) const {
-  const double min_sub = options_.min_substep_fraction * options_.dt;
-  if (options_.step_control != StepControl::kLocate || !contact_ || trial.contact->status == status_committed_ ||
+bool TransientAnalysis::needsLocation(double h, const Trial& trial, double min_sub) const {
+  if (options_.step_control == StepControl::kAccept || !contact_ || trial.contact->status == status_committed_ ||
       !(h > 2.0 * min_sub))
     return false;
   // Only a transversal crossing is an event (see the header): status changes
@@ -215,7 +240,7 @@ bool TransientAnalysis::Advance(double h, bool to_grid, double t_grid, Trial& tr
     return to_grid;
   };
   TrialStep(h, trial);
-  if (!needsLocation(h, trial)) return commitWhole();
+  if (!needsLocation(h, trial, min_sub)) return commitWhole();
   const Vector phi0 = contact_->committedEventFunctions();
   const Vector phi1 = trial.contact->event_functions;
   double tau = LocateEvent(h, min_sub, phi0, phi1);
@@ -232,6 +257,65 @@ bool TransientAnalysis::Advance(double h, bool to_grid, double t_grid, Trial& tr
                                           "reduce dt or use fixed steps",
                                           options_.max_events_per_step, options_.dt));
   return false;
+}
+
+void TransientAnalysis::RunAdaptive(Trial& trial, Recorder& recorder) {
+  const double T = options_.duration;
+  const double fraction = options_.min_substep_fraction;
+  stats_.adaptive = true;
+  int rung = ladder_.lowest();  // from rest: start small
+  double scale = 0.0;           // the largest |u_i| committed so far
+  long committed = 0;
+  while (T - t_ > 1e-12 * T) {
+    ThrowIfInterrupted();
+    double h = ladder_.step(rung);
+    const double rest = T - t_;
+    const bool last = h >= rest * (1.0 - fraction);
+    if (last) h = rest;
+    bool event = false;
+    try {
+      TrialStep(h, trial);
+      const double min_sub = fraction * h;
+      if (needsLocation(h, trial, min_sub)) {
+        const Vector phi0 = contact_->committedEventFunctions();
+        const Vector phi1 = trial.contact->event_functions;
+        const double tau = std::max(LocateEvent(h, min_sub, phi0, phi1), std::min(min_sub, h));
+        if (h - tau >= min_sub) h = tau, event = true;
+        TrialStep(h, trial);  // LocateEvent left its last trial
+      }
+    } catch (const LcpNotSolvedError&) {
+      if (!options_.split_on_lcp_failure || rung >= ladder_.lowest()) throw;
+      ++rung;
+      ++stats_.lcp_step_splits;
+      continue;
+    }
+    const double u_scale = std::max({scale, trial.u.lpNorm<Eigen::Infinity>(), options_.displacement_floor});
+    const double error = integrator_.localErrorEstimate(h, trial.u).lpNorm<Eigen::Infinity>();
+    const double eta = error / (options_.tolerance * u_scale * h / T);
+    if (eta > 1.0 && rung < ladder_.lowest()) {
+      ++stats_.rejected_steps;
+      rung = ladder_.afterRejected(rung, eta);
+      continue;
+    }
+    if (eta > 1.0) ++stats_.steps_over_tolerance;
+    CommitStep(h, trial, recorder, true);
+    if (last && !event) t_ = T;
+    scale = std::max(scale, integrator_.state().u.lpNorm<Eigen::Infinity>());
+    if (event) {
+      ++stats_.substeps;
+      rung = std::min(ladder_.afterAccepted(rung, eta) + 2, ladder_.lowest());
+    } else {
+      ++stats_.steps;
+      if (!last) {
+        stats_.smallest_step = stats_.smallest_step > 0.0 ? std::min(stats_.smallest_step, h) : h;
+        stats_.largest_step = std::max(stats_.largest_step, h);
+      }
+      rung = ladder_.afterAccepted(rung, eta);
+    }
+    if (++committed > options_.max_steps)
+      throw DivergenceError(t_, fmt::format("more than max_steps = {} adaptive steps (tolerance {:g}, dt_min {:g} s)",
+                                            options_.max_steps, options_.tolerance, ladder_.step(ladder_.lowest())));
+  }
 }
 
 void TransientAnalysis::SetInitialVelocity(const Vector& v0) {
@@ -262,13 +346,20 @@ TransientStatistics TransientAnalysis::Run(Recorder& recorder) {
     StepSample sample{0.0, &s.u, &s.v, &s.a, &r_committed_, &z_committed_, &status_committed_, &ag0, true};
     recorder.Record(sample);
   }
+  Trial trial;
+  if (options_.step_control == StepControl::kAdaptive) {
+    RunAdaptive(trial, recorder);
+    recorder.Finish();
+    stats_.factorizations = stiffness_.factorizations();
+    stats_.factorization_seconds = stiffness_.factorizationSeconds();
+    return stats_;
+  }
   // A remainder shorter than min_substep_fraction * dt is not a step of its own
   // (Houbolt's cubic would see nearly coincident times): it joins the last step.
   const double ratio = options_.duration / options_.dt;
   long steps = std::lround(std::ceil(ratio - 1e-9));
   if (steps > 1 && ratio - std::floor(ratio) < options_.min_substep_fraction) steps = std::lround(std::floor(ratio));
   const double min_sub = options_.min_substep_fraction * options_.dt;
-  Trial trial;
   for (long k = 1; k <= steps; ++k) {
     ThrowIfInterrupted();  // SIGINT / SIGTERM: stop at this step boundary (lib/core/interrupt.hpp)
     const double t_grid = k == steps ? options_.duration : std::min(k * options_.dt, options_.duration);

@@ -36,6 +36,25 @@
 // there), so no step sees nearly coincident times. A true chatter (Zeno) still
 // stops with DivergenceError after max_events_per_step events in one step.
 //
+// kAdaptive (adaptive time stepping with local error control, one run): the step
+// moves on the ladder dt / 2^k of lib/analysis/step_ladder.hpp (dt is dt_max, the
+// lowest rung the smallest dt / 2^k >= Options::dt_min), each rung's K_hat
+// factorised once and kept (the factor cache holds every rung). Each step's
+// local error estimate e (TransientIntegrator::localErrorEstimate: Newmark and
+// generalized-alpha, from the change of acceleration) gives the error ratio
+// eta = |e|_inf / (tolerance U h / duration), U the largest |u_i| so far (at least
+// Options::displacement_floor: from rest the response is near zero, and its error
+// relative to itself would hold the steps at dt_min for no gain); eta > 1
+// rejects the step (retried a rung or more lower; counted) unless it is on the
+// lowest rung, eta <= 1 accepts it and the ladder picks the next rung (up by
+// at most one rung, a doubling, per step). Contact events are located as with
+// kLocate, but an event ends the step there (no remainder to a grid point) and
+// the next step starts two rungs lower and grows back. There is no grid: every
+// committed step is on_grid (history files sample at their interval from
+// whatever steps were taken), the last step is cut to end at the duration.
+// Integrators without an estimate (Houbolt: its three-step history would need a
+// restart at every change of step) are refused with InputError at construction.
+//
 // LCP fallback, last resort: when the contact model's LCP is not solved by any
 // method of its fallback chain (contact/lcp_fallback_chain.hpp; LcpNotSolvedError),
 // the step is split: the analysis retries with half the step, then continues
@@ -58,6 +77,7 @@
 #include "lib/analysis/effective_stiffness.hpp"
 #include "lib/analysis/recorder.hpp"
 #include "lib/analysis/step_contact.hpp"
+#include "lib/analysis/step_ladder.hpp"
 
 namespace abut::inline analysis {
 
@@ -67,10 +87,10 @@ struct GroundInput {
   Vector influence;  // reduced displacements of a unit rigid ground displacement
 };
 
-enum class StepControl { kAccept, kLocate };
+enum class StepControl { kAccept, kLocate, kAdaptive };
 
 struct TransientOptions {
-  double dt = 0.005;        // nominal step [s], > 0
+  double dt = 0.005;        // nominal step [s], > 0; kAdaptive: the largest step dt_max
   double duration = 5.0;    // [s], > 0
   StepControl step_control = StepControl::kAccept;
   double event_tolerance = 1e-9;  // [s] width of the bracket the event time is located to
@@ -80,6 +100,11 @@ struct TransientOptions {
   double divergence_limit = 1e3;  // [m, rad] |u| beyond it is a divergence
   bool split_on_lcp_failure = true;  // halve the step when no LCP method solves it (above)
   int max_lcp_step_splits = 12;      // halvings per nominal step before giving up (>= 0)
+  // kAdaptive only (see the file comment and lib/analysis/step_ladder.hpp):
+  double tolerance = 1e-3;  // relative accumulated local error, in (0, 1)
+  double dt_min = 0.0;      // [s] smallest step, in (0, dt]; 0: dt / 1024
+  double safety = 0.8;      // step-size safety factor in (0, 1]
+  double displacement_floor = 1e-4;  // [m, rad] > 0: the displacement scale U is at least this
   // More nominal steps (duration / dt) than this is refused before the run starts
   // (InputError): a dt of 1e-9 s or a duration of 5e9 s would run for ever.
   long max_steps = 10'000'000;
@@ -97,6 +122,12 @@ struct TransientStatistics {
   long lcp_iterations = 0;
   contact::LcpRescueCounts lcp_rescues;  // LCP solves rescued, per fallback method (trial steps included)
   long lcp_step_splits = 0;    // step halvings after an LCP no method solved
+  // kAdaptive: steps are the accepted ladder steps, substeps those a contact event ended.
+  bool adaptive = false;            // the run was kAdaptive
+  long rejected_steps = 0;          // steps retried lower for their error estimate
+  long steps_over_tolerance = 0;    // steps accepted on the lowest rung although eta > 1
+  double smallest_step = 0.0;       // [s] of the committed ladder steps (event-ended and the last cut step excluded)
+  double largest_step = 0.0;        // [s] likewise
   int factorizations = 0;
   double factorization_seconds = 0.0;  // wall time (steady clock) of the factorizations (with Phi, W) [s]
 };
@@ -130,7 +161,9 @@ class TransientAnalysis final {
   // trial, event location, commit. True when t_grid was reached.
   bool Advance(double h, bool to_grid, double t_grid, Trial& trial, Recorder& recorder, int& events);
   // Whether the trial's status change is a transversal crossing (an event to locate).
-  bool needsLocation(double h, const Trial& trial) const;
+  bool needsLocation(double h, const Trial& trial, double min_sub) const;
+  // The stepping loop of kAdaptive after the start (see the file comment).
+  void RunAdaptive(Trial& trial, Recorder& recorder);
   void Load(double t, Vector& f, Vector& ag) const;
   double LocateEvent(double h, double shortest, const Vector& phi0, const Vector& phi1);
   // Row i crosses transversally between phi_a and phi_b (opposite signs, both
@@ -145,6 +178,7 @@ class TransientAnalysis final {
   StepContact* contact_;
   integrators::TransientIntegrator& integrator_;
   TransientOptions options_;
+  StepLadder ladder_;  // kAdaptive's steps (built, unused, for the other controls)
   EffectiveStiffness stiffness_;
   TransientStatistics stats_;
   double t_ = 0.0;

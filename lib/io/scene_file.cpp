@@ -266,13 +266,33 @@ void ReadAnalysis(ObjectReader& a, AnalysisSpec& spec) {
     spec.integrator_options = ReadFactoryOptions(
         a, "integrator_options", [&](const ParameterSet& o) { return integrators::makeIntegrator(spec.integrator, o); });
   TransientOptions& t = spec.transient;
-  t.dt = a.number("dt");
-  a.Check(t.dt > 0.0, "dt", "a time step > 0 [s]");
+  const std::string control = a.choice("step_control", {"accept", "locate", "adaptive"}, "accept");
+  t.step_control = control == "accept" ? StepControl::kAccept
+                   : control == "locate" ? StepControl::kLocate
+                                         : StepControl::kAdaptive;
+  // adaptive: "dt_max" names the largest step (the ladder's top), "dt" is taken as it when dt_max is absent.
+  const char* dt_key = t.step_control == StepControl::kAdaptive && a.has("dt_max") ? "dt_max" : "dt";
+  t.dt = a.number(dt_key);
+  a.Check(t.dt > 0.0, dt_key, "a time step > 0 [s]");
   t.duration = a.number("duration");
   a.Check(t.duration > 0.0, "duration", "a duration > 0 [s]");
-  a.Check(t.dt <= t.duration, "dt", "a time step no longer than the duration");
-  t.step_control = a.choice("step_control", {"accept", "locate"}, "accept") == "accept" ? StepControl::kAccept
-                                                                                         : StepControl::kLocate;
+  a.Check(t.dt <= t.duration, dt_key, "a time step no longer than the duration");
+  if (t.step_control == StepControl::kAdaptive) {
+    t.tolerance = a.number("tolerance", t.tolerance);
+    a.Check(t.tolerance > 0.0 && t.tolerance < 1.0, "tolerance", "a relative accuracy in (0, 1)");
+    t.dt_min = a.number("dt_min", t.dt / 1024.0);
+    a.Check(t.dt_min > 0.0 && t.dt_min <= t.dt, "dt_min", "a smallest step in (0, dt_max] [s]");
+    t.safety = a.number("safety", t.safety);
+    a.Check(t.safety > 0.0 && t.safety <= 1.0, "safety", "a step-size safety factor in (0, 1]");
+    t.displacement_floor = a.number("displacement_floor", t.displacement_floor);
+    a.Check(t.displacement_floor > 0.0, "displacement_floor", "a displacement scale > 0 [m]");
+  }
+  if (t.step_control == StepControl::kAdaptive)
+    a.Check(integrators::makeIntegrator(spec.integrator, spec.integrator_options)->estimatesLocalError(), "step_control",
+            fmt::format("\"accept\" or \"locate\" with integrator \"{}\": adaptive steps need a local error "
+                        "estimate (newmark with beta != 1/6, generalized-alpha; houbolt's multistep history needs "
+                        "constant steps)",
+                        spec.integrator));
   t.event_tolerance = a.number("event_tolerance", t.event_tolerance);
   a.Check(t.event_tolerance > 0.0, "event_tolerance", "an event-time tolerance > 0 [s]");
   t.event_dead_band = a.number("event_dead_band", t.event_dead_band);
@@ -341,7 +361,8 @@ void CheckRunSize(const json& document, const std::string& source, const Scene& 
       }
     }
   const OutputSpec& o = scene.output;
-  if (o.record_history && !evenHistoryInterval(o.history_interval, t.dt))
+  // adaptive steps have no grid: the rows are the first steps at or after each multiple of the interval.
+  if (o.record_history && t.step_control != StepControl::kAdaptive && !evenHistoryInterval(o.history_interval, t.dt))
     FailAt(source, "/output/history_interval", at("/output/history_interval", o.history_interval),
            fmt::format("0, at most dt or a whole multiple of dt = {:g} s (else the rows are unevenly spaced)", t.dt));
   if (!(historyValues(scene, t.dt, structures) <= o.max_history_values))

@@ -56,6 +56,20 @@ json summaryJson(const SceneResult& r) {
   json rescued = json::object();
   for (int k = 0; k < contact::LcpRescueCounts::kMethods; ++k)
     rescued[contact::LcpRescueCounts::name(k)] = st.lcp_rescues.by_method[static_cast<std::size_t>(k)];
+  json statistics = {{"steps", st.steps},
+                     {"substeps", st.substeps},
+                     {"trial_steps", st.trial_steps},
+                     {"lcp_solves", st.lcp_solves},
+                     {"lcp_iterations", st.lcp_iterations},
+                     {"lcp_fallback", {{"rescued_by", rescued}, {"rescued", st.lcp_rescues.total()},
+                                       {"step_splits", st.lcp_step_splits}}},
+                     {"factorizations", st.factorizations}};
+  if (st.adaptive)
+    statistics["adaptive"] = {{"steps_taken", st.steps + st.substeps},
+                              {"rejected_steps", st.rejected_steps},
+                              {"steps_over_tolerance", st.steps_over_tolerance},
+                              {"smallest_dt", Number(st.smallest_step)},
+                              {"largest_dt", Number(st.largest_step)}};
   return {{"scene", r.scene},
           {"integrator", r.integrator},
           {"dt", Number(r.dt)},
@@ -63,15 +77,7 @@ json summaryJson(const SceneResult& r) {
           {"units", {{"force", "kN"}, {"length", "m"}, {"time", "s"}, {"moment", "kNm"}, {"rotation", "rad"}}},
           {"structures", structures},
           {"pairs", pairs},
-          {"statistics",
-           {{"steps", st.steps},
-            {"substeps", st.substeps},
-            {"trial_steps", st.trial_steps},
-            {"lcp_solves", st.lcp_solves},
-            {"lcp_iterations", st.lcp_iterations},
-            {"lcp_fallback", {{"rescued_by", rescued}, {"rescued", st.lcp_rescues.total()},
-                              {"step_splits", st.lcp_step_splits}}},
-            {"factorizations", st.factorizations}}},
+          {"statistics", statistics},
           {"cpu_seconds", Number(r.cpu_seconds)},
           {"warnings", r.warnings}};
 }

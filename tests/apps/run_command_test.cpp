@@ -168,6 +168,43 @@ TEST_F(RunCommand, BadArgumentsAreExitTwo) {
   EXPECT_NE(help.out.find("--step-control"), std::string::npos);
 }
 
+// --adaptive: one run with local error control; summary.json reports the steps and
+// their range, the peak force is as close to a fine fixed-step run as the tolerance
+// asks (measured: 3e-4 at 1e-3), Houbolt is refused with exit 2, and so is --adaptive
+// beside --tolerance.
+TEST_F(RunCommand, AdaptiveRunsOnceAndReportsItsSteps) {
+  const fs::path out = root_ / "adaptive";
+  const Outcome r = Run({"run", kOscillators, "--out", out.string(), "--duration", "1.5", "--adaptive", "1e-3",
+                         "--integrator", "newmark", "--dt", "0.005", "--no-plots"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json s = ReadJson(out / "summary.json");
+  const json& a = s["statistics"]["adaptive"];
+  ASSERT_TRUE(a.is_object()) << s["statistics"].dump();
+  EXPECT_EQ(a["steps_taken"].get<long>(), s["statistics"]["steps"].get<long>() + s["statistics"]["substeps"].get<long>());
+  EXPECT_GT(s["statistics"]["substeps"].get<long>(), 0);  // the contact events end steps
+  EXPECT_DOUBLE_EQ(a["largest_dt"].get<double>(), 0.005);
+  EXPECT_LT(a["smallest_dt"].get<double>(), 0.005 / 8);
+  EXPECT_GE(a["rejected_steps"].get<long>(), 0);
+  const Outcome fine = Run({"run", kOscillators, "--out", (root_ / "fine").string(), "--duration", "1.5", "--dt",
+                            "0.0001", "--integrator", "newmark", "--no-plots"});
+  ASSERT_EQ(fine.code, 0) << fine.err;
+  const double n_fine = ReadJson(root_ / "fine" / "summary.json")["pairs"]["AB"]["N"]["peak"].get<double>();
+  const double n = s["pairs"]["AB"]["N"]["peak"].get<double>();
+  EXPECT_LT(std::abs(n / n_fine - 1.0), 2e-3) << n << " vs " << n_fine;
+  EXPECT_LT(a["steps_taken"].get<long>(), 15000 / 4);  // a quarter of the 0.1 ms run's steps
+
+  const Outcome houbolt = Run({"run", kOscillators, "--out", (root_ / "h").string(), "--adaptive", "1e-3"});
+  EXPECT_EQ(houbolt.code, 2);
+  EXPECT_NE(houbolt.err.find("step_control"), std::string::npos) << houbolt.err;
+  EXPECT_NE(houbolt.err.find("houbolt"), std::string::npos) << houbolt.err;
+  const Outcome both = Run({"run", kOscillators, "--out", (root_ / "b").string(), "--adaptive", "1e-3",
+                            "--tolerance", "1e-3", "--integrator", "newmark"});
+  EXPECT_EQ(both.code, 2);
+  EXPECT_NE(both.err.find("--adaptive"), std::string::npos) << both.err;
+  EXPECT_FALSE(fs::exists(root_ / "h"));
+  EXPECT_FALSE(fs::exists(root_ / "b"));
+}
+
 // --tolerance: step doubling from --initial-dt 16 ms (T_A = 0.31 s, so dt0/T ~ 0.05:
 // coarse enough that the estimate matters; 2 ms history rows: every halving of
 // 16 ms divides them evenly, 20 ms would not at 1.25 ms) on the first 1.5 s, which

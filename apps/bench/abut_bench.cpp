@@ -461,13 +461,13 @@ json SectionOscillators(const Config& cfg, std::ostream& os) {
           {"opensees_without_recorders_ratio", opensees_quiet / t.cpu},
           {"ratio_to_newmark_8750", t.cpu / fixed_8750.cpu}};
     }
-  // Adaptive steps (issue 16): the largest tolerance TOL = 1e-2 / 2^k, k = 0 .. 10, whose every
+  // Adaptive steps (issue 16): the largest tolerance TOL = 0.32 / 2^k, k = 0 .. 15, whose every
   // smaller one keeps the force and both displacements within 0.1 % (the robust
   // criterion above), dt_max 5 ms, timed beside the fixed 8750-step Newmark run.
   {
     double robust_tol = 0.0;
-    for (int k = 10; k >= 0; --k) {
-      const double tol = std::ldexp(1e-2, -k);
+    for (int k = 15; k >= 0; --k) {
+      const double tol = std::ldexp(0.32, -k);
       const RunStats r = RunOscillators(o, law, "newmark", 0.005, StepControl::kAdaptive, 5.0, tol);
       const double e = std::max({relErr(r.N, exact.peak_force[0]), relErr(r.uA, exact.peak_abs_u(0)),
                                  relErr(r.uB, exact.peak_abs_u(1))});
@@ -475,7 +475,7 @@ json SectionOscillators(const Config& cfg, std::ostream& os) {
       robust_tol = tol;
     }
     if (robust_tol == 0.0) {
-      os << "  0.1 % (force and displacements), newmark adaptive: not reached at tolerance 1e-2 / 2^10\n";
+      os << "  0.1 % (force and displacements), newmark adaptive: not reached at tolerance 0.32 / 2^15\n";
     } else {
       RunStats t;
       t.cpu = MinTime(

@@ -182,7 +182,11 @@ TEST_F(RunCommand, AdaptiveRunsOnceAndReportsItsSteps) {
   ASSERT_TRUE(a.is_object()) << s["statistics"].dump();
   EXPECT_EQ(a["steps_taken"].get<long>(), s["statistics"]["steps"].get<long>() + s["statistics"]["substeps"].get<long>());
   EXPECT_GT(s["statistics"]["substeps"].get<long>(), 0);  // the contact events end steps
-  EXPECT_DOUBLE_EQ(a["largest_dt"].get<double>(), 0.005);
+  for (const char* key : {"largest_dt", "smallest_dt"}) {  // rungs 5 ms / 2^k
+    const double k = std::log2(0.005 / a[key].get<double>());
+    EXPECT_NEAR(k, std::round(k), 1e-9) << key;
+  }
+  EXPECT_LE(a["largest_dt"].get<double>(), 0.005);
   EXPECT_LT(a["smallest_dt"].get<double>(), 0.005 / 8);
   EXPECT_GE(a["rejected_steps"].get<long>(), 0);
   const Outcome fine = Run({"run", kOscillators, "--out", (root_ / "fine").string(), "--duration", "1.5", "--dt",

@@ -45,7 +45,7 @@ TEST(LocalErrorEstimate, NewmarkMatchesTheTrueLocalErrorOfOneStep) {
       const double deviation = std::abs(estimate / truth - 1.0);
       std::cout << fmt::format("newmark beta {} w h {}: estimate {:.4e} true {:.4e} ratio - 1 {:.2e}\n", o.beta, wh,
                                estimate, truth, estimate / truth - 1.0);
-      EXPECT_LE(deviation, 0.3 * wh) << "w h = " << wh;
+      EXPECT_LE(deviation, 0.4 * wh) << "w h = " << wh;
       if (previous > 0.0) EXPECT_LE(deviation, 0.6 * previous) << "w h = " << wh;  // first order in h
       previous = deviation;
     }

@@ -484,7 +484,9 @@ json SectionOscillators(const Config& cfg, std::ostream& os) {
             return t.cpu;
           },
           0.1);
-      const RunStats fixed = TimedOscillators(o, law, "newmark", 5.0 / 8750, StepControl::kAccept, 0.1);
+      // The machine's state moves: the faster of the two timings of the fixed run in this process.
+      RunStats fixed = TimedOscillators(o, law, "newmark", 5.0 / 8750, StepControl::kAccept, 0.1);
+      fixed.cpu = std::min(fixed.cpu, fixed_8750.cpu);
       const double e = std::max({relErr(t.N, exact.peak_force[0]), relErr(t.uA, exact.peak_abs_u(0)),
                                  relErr(t.uB, exact.peak_abs_u(1))});
       const long taken = t.stats.steps + t.stats.substeps;

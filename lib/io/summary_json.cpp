@@ -85,6 +85,20 @@ json summaryJson(const SceneResult& r) {
     rescued[contact::LcpRescueCounts::name(k)] = st.lcp_rescues.by_method[static_cast<std::size_t>(k)];
   json ground = json::array();
   for (const auto& g : r.ground_motions) ground.push_back(groundMotionJson(g));
+  json statistics = {{"steps", st.steps},
+                     {"substeps", st.substeps},
+                     {"trial_steps", st.trial_steps},
+                     {"lcp_solves", st.lcp_solves},
+                     {"lcp_iterations", st.lcp_iterations},
+                     {"lcp_fallback", {{"rescued_by", rescued}, {"rescued", st.lcp_rescues.total()},
+                                       {"step_splits", st.lcp_step_splits}}},
+                     {"factorizations", st.factorizations}};
+  if (st.adaptive)
+    statistics["adaptive"] = {{"steps_taken", st.steps + st.substeps},
+                              {"rejected_steps", st.rejected_steps},
+                              {"steps_over_tolerance", st.steps_over_tolerance},
+                              {"smallest_dt", Number(st.smallest_step)},
+                              {"largest_dt", Number(st.largest_step)}};
   return {{"scene", r.scene},
           {"integrator", r.integrator},
           {"dt", Number(r.dt)},
@@ -93,15 +107,7 @@ json summaryJson(const SceneResult& r) {
           {"structures", structures},
           {"pairs", pairs},
           {"ground_motions", ground},
-          {"statistics",
-           {{"steps", st.steps},
-            {"substeps", st.substeps},
-            {"trial_steps", st.trial_steps},
-            {"lcp_solves", st.lcp_solves},
-            {"lcp_iterations", st.lcp_iterations},
-            {"lcp_fallback", {{"rescued_by", rescued}, {"rescued", st.lcp_rescues.total()},
-                              {"step_splits", st.lcp_step_splits}}},
-            {"factorizations", st.factorizations}}},
+          {"statistics", statistics},
           {"cpu_seconds", Number(r.cpu_seconds)},
           {"warnings", r.warnings}};
 }

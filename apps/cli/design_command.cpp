@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
@@ -21,6 +22,7 @@
 #include "lib/batch/interface_design.hpp"
 #include "lib/core/errors.hpp"
 #include "lib/io/atomic_output.hpp"
+#include "lib/io/gnuplot.hpp"
 #include "lib/io/scene_file.hpp"
 #include "lib/studies/gap_sweep.hpp"
 
@@ -36,8 +38,9 @@ void PrintHelp(std::ostream& out) {
          "goal \"below\": the smallest value from which on the worst measure over the study's runs stays\n"
          "<= limit (scan, then bisection); goal \"minimise\": the value of the smallest worst measure (scan,\n"
          "then Brent's minimiser). Each evaluation is a study run into DIR/evaluation-<k>; DIR/design.json\n"
-         "holds the result. A failed run counts as exceeding. For a gap, the code separation rules\n"
-         "ABS, SRSS and DDC of the runs uncoupled are reported beside the design.\n\n"
+         "holds the result and DIR/design.png (gnuplot) the response against the variable. A failed run\n"
+         "counts as exceeding. For a gap, the code separation rules ABS, SRSS and DDC of the runs\n"
+         "uncoupled are reported beside the design.\n\n"
          "  --out DIR   output folder\n"
          "  --jobs N    worker threads per evaluation (default: the number of cores)\n"
          "  --json      print design.json\n\n"
@@ -65,6 +68,48 @@ nlohmann::json codeRulesJson(const Study& study) {
     }
   }
   return {{"abs", abs}, {"srss", srss}, {"ddc", ddc}, {"no_contact_uncoupled", exact}};
+}
+
+// The worst response against the variable: the evaluations (scan and refinement), the
+// limit, the design and, for a gap, the code rules.
+Figure designFigure(const DesignResult& r, const nlohmann::json& result) {
+  std::vector<DesignEvaluation> sorted = r.evaluations;
+  std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.value < b.value; });
+  PlotPanel p;
+  p.title = fmt::format("worst {} over the study's runs", r.spec.measure);
+  p.xlabel = r.spec.name;
+  p.ylabel = r.spec.measure;
+  p.key = "top right";
+  PlotSeries line, scan, refine;
+  line.title = "", line.color = "#1f4e9c", line.width = 1.0;
+  scan.title = "scan", scan.style = "points", scan.point_size = 1.2, scan.color = "#1f4e9c";
+  refine.title = r.spec.goal == DesignSpec::Goal::kBelow ? "bisection" : "Brent", refine.style = "points";
+  refine.point_size = 0.8, refine.color = "#d62728";
+  for (const auto& e : sorted) {
+    if (!std::isfinite(e.response)) continue;  // a failed run: no point
+    line.x.push_back(e.value), line.y.push_back(e.response);
+    (e.scan ? scan : refine).x.push_back(e.value);
+    (e.scan ? scan : refine).y.push_back(e.response);
+  }
+  p.series = {line, scan};
+  if (!refine.x.empty()) p.series.push_back(refine);
+  if (r.spec.goal == DesignSpec::Goal::kBelow) {
+    PlotSeries limit;
+    limit.title = fmt::format("limit {:g}", r.spec.limit), limit.color = "#555555", limit.dash = 2;
+    limit.x = {r.spec.low, r.spec.high}, limit.y = {r.spec.limit, r.spec.limit};
+    p.series.push_back(limit);
+  }
+  if (r.value) p.markers.push_back({*r.value, fmt::format("design {:.4g}", *r.value), "#2ca02c"});
+  if (result.contains("code_rules"))
+    for (const char* rule : {"abs", "srss", "ddc"}) {
+      const double x = result["code_rules"][rule].get<double>();
+      if (x >= r.spec.low && x <= r.spec.high) p.markers.push_back({x, rule, "#888888", 3, 0.5});
+    }
+  Figure f;
+  f.title = fmt::format("abut design: {} ({})", r.spec.name, result["goal"].get<std::string>());
+  f.width = 1100, f.height = 650;
+  f.panels.push_back(std::move(p));
+  return f;
 }
 
 }  // namespace
@@ -116,6 +161,9 @@ int RunDesignCommand(const Args& args, std::ostream& out, std::ostream& err) {
   if (r.spec.goal == DesignSpec::Goal::kBelow) result["limit"] = r.spec.limit;
   if (designsGaps(r.spec.pointer)) result["code_rules"] = codeRulesJson(design.study);
   WriteFileAtomically(std::filesystem::path(*dir) / "design.json", result.dump(2) + "\n");
+  GnuplotPlotter plotter(&err);  // gnuplot missing: one line on stderr, no plot
+  if (const auto png = plotter.Render(designFigure(r, result)))
+    WriteFileAtomically(std::filesystem::path(*dir) / "design.png", *png);
 
   if (as_json) {
     out << result.dump(2) << "\n";

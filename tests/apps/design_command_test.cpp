@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "lib/io/gnuplot.hpp"
 #include "lib/io/study_database.hpp"
 #include "tests/support/cli_test.hpp"
 
@@ -44,6 +45,7 @@ TEST_F(DesignCommandTest, SmallestGapWithoutImpactsIsTheUncoupledLargestApproach
   ASSERT_EQ(r.code, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j, json::parse(std::ifstream(root_ / "out" / "design.json")));
+  if (GnuplotPlotter(nullptr).available()) EXPECT_TRUE(fs::is_regular_file(root_ / "out" / "design.png"));
   const double design = j["value"].get<double>(), exact = j["code_rules"]["no_contact_uncoupled"].get<double>();
   EXPECT_GT(exact, 0.01);
   EXPECT_NEAR(design, exact, 1e-6);  // the bisection's tolerance

@@ -21,13 +21,17 @@ demo: build
 
 # The whole test suite.
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) $(CTEST_ARGS)
 
 # Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (Debug build).
 # -O1 keeps Eigen-heavy tests fast enough, -g1 (line tables) is all the reports
-# need and compiles 1.4x faster than -g; the apps and their tests are left out.
+# need and compiles 1.4x faster than -g; the apps and their tests are left out, and so
+# are the long numerical sweeps that `make test` runs in release (the robustness subset,
+# the impact laws' calibration tables and velocity scans: 2 of the 4 minutes of the
+# sanitized tests, no code path the other sanitized tests do not take).
+ASAN_EXCLUDE = RobustnessMatrix|Calibration\.|RestitutionIsIndependentOfTheImpactVelocity
 asan:
-	@$(MAKE) --no-print-directory test BUILD=build-asan CMAKE_FLAGS="-DABUT_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG='-g1 -O1' -DABUT_BUILD_APPS=OFF"
+	@$(MAKE) --no-print-directory test BUILD=build-asan CMAKE_FLAGS="-DABUT_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG='-g1 -O1' -DABUT_BUILD_APPS=OFF" CTEST_ARGS="-E '$(ASAN_EXCLUDE)'"
 
 # Installs into a temporary prefix and builds the out-of-tree model script against it.
 install-test: build

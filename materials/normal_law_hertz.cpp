@@ -21,14 +21,7 @@ HertzLaw::HertzLaw(double kh, double d_max, const Options& options, const std::s
   if (!std::isfinite(options.damping) || options.damping < 0.0)
     throw InputError(source, field_prefix + "damping", fmt::format("{}", options.damping),
                      "a finite contact damping coefficient c_n >= 0 [kN s/m]");
-  const int n = options.segments;
-  std::vector<double> d(static_cast<size_t>(n) + 1), p(d.size());
-  for (int j = 0; j <= n; ++j) {
-    d[static_cast<size_t>(j)] = d_max * j / n;
-    p[static_cast<size_t>(j)] = exactForce(d[static_cast<size_t>(j)]);
-  }
-  const double last_slope = (p[static_cast<size_t>(n)] - p[static_cast<size_t>(n) - 1]) / (d[static_cast<size_t>(n)] - d[static_cast<size_t>(n) - 1]);
-  form_ = PiecewiseLinearForm::fromPoints(d, p, last_slope);
+  form_ = PiecewiseLinearForm::powerLawSecants(kh, 1.5, d_max, options.segments);  // the chords of k d^1.5
 }
 
 double HertzLaw::exactForce(double d) const { return d > 0.0 ? kh_ * d * std::sqrt(d) : 0.0; }

@@ -28,6 +28,20 @@ find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
+# Start-up: resolving libsqlite3.so's symbols (Debian links it with -z now) was about a
+# sixth of the dynamic loading of every abut process, most of which never open a
+# study database. Debian's libsqlite3-dev also ships the archive (position-independent
+# code), which is linked instead when present.
+option(ABUT_STATIC_SQLITE "Link SQLite's static archive when the system has one" ON)
+set(ABUT_SQLITE_LINK SQLite::SQLite3)
+if(ABUT_STATIC_SQLITE)
+  get_filename_component(_sqlite_dir "${SQLite3_LIBRARY}" DIRECTORY)
+  if(EXISTS "${_sqlite_dir}/libsqlite3.a")
+    set(ABUT_SQLITE_LINK "${_sqlite_dir}/libsqlite3.a" ${CMAKE_DL_LIBS} m)
+    message(STATUS "abut: SQLite linked statically (${_sqlite_dir}/libsqlite3.a)")
+  endif()
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(ABUT_SANITIZE)

@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build demo test asan install-test bench robustness fuzz study-example fragility-example bench-study clean
+.PHONY: deps configure build demo test asan install-test bench robustness fuzz study-example fragility-example bench-study bench-process clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -71,6 +71,10 @@ fragility-example: build
 # mpirun -np 1, 2, 4 (the table printed by scripts/bench-study.sh).
 bench-study: build
 	bash scripts/bench-study.sh $(BUILD)
+
+# Whole-process times and instruction counts of small runs (start-up, parsing, output).
+bench-process: build
+	python3 scripts/bench-process.py $(BUILD)
 
 bench: build
 	@cmake --build $(BUILD) -j $(JOBS) --target abut_bench lcp_gbench study_gbench

@@ -223,8 +223,9 @@ struct PaperPeaks {
 };
 const char* kTable1Names[] = {"HxA", "HyA", "MzA", "HxB", "HyB", "MzB"};
 
+// control kAdaptive: dt is dt_max, `tolerance` the adaptive tolerance.
 PaperPeaks RunPaper(const std::string& integrator, double dt, StepControl control, double budget,
-                    const std::string& lcp = "lemke") {
+                    const std::string& lcp = "lemke", double tolerance = 1e-3) {
   models::LioliosSettings settings;
   settings.integrator = integrator;
   settings.dt = dt;
@@ -232,6 +233,7 @@ PaperPeaks RunPaper(const std::string& integrator, double dt, StepControl contro
   settings.lcp_solver = lcp;
   Scene scene = models::buildLioliosScene(models::lioliosCaseById("C-H-0"), settings);
   scene.output.record_history = false;
+  scene.analysis.transient.tolerance = tolerance;
   const PreparedScene prepared(scene);
   PaperPeaks out;
   out.cpu = MinTime(
@@ -574,6 +576,46 @@ json SectionPaper(const Config& cfg, std::ostream& os) {
     if (p.dt == 1e-3)
       os << fmt::format("  {:<18} {:<6} dt 1e-3: {:.3f} us/step\n", p.integrator, p.control, p.us_per_step);
   Plot(pts, "Paper scene C-H-0: error vs CPU time", cfg.plot_dir + "/bench-paper-scene.png");
+
+  // Issue 16's goal: all six Table-1 peaks within 0.1 % of the reference in under
+  // 5 ms of analysis. Adaptive Newmark at TOL = 0.32 / 2^k, dt_max 5 ms; "robust" is
+  // the largest TOL whose every smaller TOL tried also passes (as in section (e)).
+  os << "\n(g) Paper scene, adaptive Newmark (dt_max 5 ms; max error of the six peaks and N):\n";
+  struct Adaptive {
+    double tol, err, err6, cpu;
+    PaperPeaks r;
+  };
+  std::vector<Adaptive> runs;
+  for (int k = 0; k <= (cfg.quick ? 8 : 12); ++k) {
+    const double tol = 0.32 / std::pow(2.0, k);
+    Adaptive a{tol, 0, 0, 0, {}};
+    try {
+      a.r = RunPaper("newmark", 5e-3, StepControl::kAdaptive, cfg.quick ? 0.02 : 0.1, "lemke", tol);
+    } catch (const std::exception& e) {
+      os << fmt::format("  tol {:<9.3g} failed: {}\n", tol, e.what());
+      continue;
+    }
+    for (int i = 0; i < 6; ++i) a.err6 = std::max(a.err6, relErr(a.r.table1[i], ref.table1[i]));
+    a.err = std::max(a.err6, relErr(a.r.pair_force, ref.pair_force));
+    a.cpu = a.r.cpu;
+    os << fmt::format("  tol {:<9.3g} steps {:>6} + {:>3} rejected  max err {:.2e} (six peaks {:.2e})  {:.2f} ms\n",
+                      tol, a.r.stats.steps + a.r.stats.substeps, a.r.stats.rejected_steps, a.err, a.err6,
+                      1e3 * a.cpu);
+    out["adaptive"].push_back({{"tolerance", tol}, {"max_rel_error", a.err}, {"max_rel_error_table1", a.err6},
+                               {"cpu_s", a.cpu}, {"steps", a.r.stats.steps + a.r.stats.substeps},
+                               {"rejected", a.r.stats.rejected_steps}});
+    runs.push_back(a);
+  }
+  std::size_t robust = runs.size();
+  for (std::size_t i = runs.size(); i-- > 0;) {
+    if (runs[i].err6 > 1e-3) break;
+    robust = i;
+  }
+  if (robust < runs.size())
+    os << fmt::format("  0.1 % on the six peaks, robustly: tol {:.3g}, {:.2f} ms analysis (goal < 5 ms)\n",
+                      runs[robust].tol, 1e3 * runs[robust].cpu);
+  else
+    os << "  0.1 % on the six peaks: not reached robustly on this grid\n";
   return out;
 }
 

@@ -8,7 +8,8 @@
 //   abut run scenes/two-oscillators.json --out out/osc-1e-3 --tolerance 1e-3 --initial-dt 0.002
 //   abut run scenes/two-oscillators.json --out out/osc-a1e-3 --adaptive 1e-3 --integrator newmark --dt 0.005
 //
-// DIR/summary.json (lib/io/summary_json.hpp) and DIR/history.csv are written only
+// DIR/summary.json (lib/io/summary_json.hpp) and, when asked for (scene "output":
+// {"history": true} or --history), DIR/history.csv are written only
 // when the run succeeds, and then all at once (lib/io/atomic_output.hpp): a bad
 // scene or a numerical failure leaves DIR untouched (not even created).
 //
@@ -57,12 +58,13 @@ namespace {
 void PrintHelp(std::ostream& out) {
   out << "usage: abut run SCENE.json --out DIR [--dt S | --tolerance TOL [--initial-dt S] [--max-halvings N]]\n"
          "                [--adaptive TOL] [--duration S] [--integrator NAME] [--step-control accept|locate|adaptive]\n"
-         "                [--uncoupled] [--no-pdelta] [--no-progress] [--no-plots]\n\n"
+         "                [--uncoupled] [--no-pdelta] [--no-progress] [--no-plots] [--history | --no-history]\n\n"
          "Runs the scene file and writes DIR/summary.json (peaks and their times of the base\n"
          "forces Hx, Hy [kN], Mz [kNm] and roof displacements Ux, Uy [m], Rz [rad] of every\n"
          "structure, the periods, every pair's peak forces N, T [kN], penetration [m], impacts\n"
-         "and contact time [s], run statistics) and DIR/history.csv (time histories), with the plots\n"
-         "roof-histories.png and pair-forces.png when gnuplot is installed.\n"
+         "and contact time [s], run statistics) and, when the scene asks for it (\"output\": {\"history\": true})\n"
+         "or --history, DIR/history.csv (time histories) with the plots roof-histories.png and\n"
+         "pair-forces.png (when gnuplot is installed).\n"
          "Nothing is written unless the run succeeds. The options override the scene file:\n\n"
          "  --out DIR            output folder (created; files in an existing one are replaced)\n"
          "  --dt S               time step [s], > 0\n"
@@ -87,7 +89,10 @@ void PrintHelp(std::ostream& out) {
          "  --no-pdelta          no geometric stiffness (\"pdelta\": false)\n"
          "  --no-progress        no progress bar (it is shown only on a terminal, never in CI; none with\n"
          "                       --tolerance)\n"
-         "  --no-plots           no PNG plots (they need gnuplot and a history)\n\n"
+         "  --no-plots           no PNG plots (they need gnuplot and a history)\n"
+         "  --history            record history.csv (\"output\": {\"history\": true}; off by default: the summary\n"
+         "                       alone is what most runs need, and writing the history can cost more than the run)\n"
+         "  --no-history         no history.csv, whatever the scene asks\n\n"
          "Exit codes: 0 success, 1 numerical failure, 2 bad input. Units: kN, m, s, t.\n";
 }
 
@@ -193,6 +198,7 @@ int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
   std::optional<int> max_halvings, max_steps, max_law_segments;
   std::optional<double> max_history_values;
   bool uncoupled = false, no_pdelta = false, progress = true, with_plots = true;
+  std::optional<bool> history;
   for (Arguments cursor(args); cursor.Next();) {
     const std::string& a = cursor.current();
     if (a == "--help" || a == "-h") {
@@ -231,11 +237,14 @@ int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
       progress = false;
     } else if (a == "--no-plots") {
       with_plots = false;
+    } else if (a == "--history" || a == "--no-history") {
+      history = a == "--history";
     } else if (!a.empty() && a[0] == '-') {
       throw InputError(kCommandLine, "argument", a,
                        "--out, --dt, --tolerance, --adaptive, --initial-dt, --max-halvings, --duration, --max-steps, "
                        "--max-history-values, --max-law-segments, --integrator, "
-                       "--step-control, --uncoupled, --no-pdelta, --no-progress, --no-plots or --help");
+                       "--step-control, --uncoupled, --no-pdelta, --no-progress, --no-plots, --history, --no-history or "
+                       "--help");
     } else if (scene_path) {
       throw InputError(kCommandLine, "argument", a, "one scene file (a second one was given)");
     } else {
@@ -280,6 +289,10 @@ int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
   if (step_control) overrides.push_back({"/analysis/step_control", *step_control});
   if (max_steps) overrides.push_back({"/analysis/max_steps", *max_steps});
   if (max_history_values) overrides.push_back({"/output/max_history_values", *max_history_values});
+  if (history) {
+    if (document.is_object() && !document.contains("output")) document["output"] = nlohmann::json::object();
+    overrides.push_back({"/output/history", *history});
+  }
   if (max_law_segments) overrides.push_back({"/analysis/max_law_segments", *max_law_segments});
   if (uncoupled) overrides.push_back({"/coupled", false});
   if (no_pdelta) overrides.push_back({"/pdelta", false});

@@ -7,10 +7,6 @@
 #include <string>
 
 #include "lib/core/errors.hpp"
-
-#if ABUT_WITH_MPI
-#include <mpi.h>
-
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -21,11 +17,11 @@
 #include <ostream>
 #include <thread>
 
+#include "lib/batch/mpi_transport.hpp"
 #include "lib/batch/study_progress.hpp"
 #include "lib/batch/study_rows.hpp"
 #include "lib/batch/study_task.hpp"
 #include "lib/core/interrupt.hpp"
-#endif
 
 namespace abut::inline batch {
 
@@ -46,26 +42,11 @@ MpiLaunch detectMpiLaunch() {
   return {};
 }
 
-#if !ABUT_WITH_MPI
-
-bool mpiAvailable() { return false; }
-
-MpiStudySummary RunStudyOnMpi(const std::string&, const std::filesystem::path&, const StudyRunOptions&, std::ostream&,
-                              const MpiLaunch& launch) {
-  throw InputError("<environment>", launch.variable, std::to_string(launch.processes),
-                   "a single process: this abut was built without MPI, so under mpirun every rank would run the "
-                   "whole study (install libopenmpi-dev and rebuild, or run shards with --task I --of N)");
-}
-
-#else
-
-bool mpiAvailable() { return true; }
+bool mpiAvailable() { return loadMpiTransport() != nullptr; }
 
 namespace {
 
-constexpr int kTagResult = 1;  // worker -> rank 0: a result (or an empty "ready")
-constexpr int kTagTask = 2;    // rank 0 -> worker: a task index, or kStop
-constexpr long long kStop = -1;
+constexpr long long kStop = -1;  // the task that tells a worker to stop
 
 std::string encode(const StudyTaskResult& r) {
   nlohmann::json peaks = nlohmann::json::array();
@@ -87,7 +68,6 @@ StudyTaskResult decode(const std::string& bytes) {
   return r;
 }
 
-void SendTask(int rank, long long task) { MPI_Send(&task, 1, MPI_LONG_LONG, rank, kTagTask, MPI_COMM_WORLD); }
 
 // A worker rank: says it is ready, then runs the tasks rank 0 sends (up to
 // kInFlight queued, so it never waits for the next one) and answers each with its
@@ -95,21 +75,19 @@ void SendTask(int rank, long long task) { MPI_Send(&task, 1, MPI_LONG_LONG, rank
 // result waited (in Open MPI's progress loop, on this rank's core) until rank 0's
 // dispatcher, which polls every half millisecond, took it; the worker now goes on
 // with its next run and completes the send before the one after.
-StudyRunSummary Worker(const Study& study) {
+StudyRunSummary Worker(const Study& study, const AbutMpiTransport& mpi) {
   StudyRunSummary summary;
   StudyTaskRunner runner(study);
   std::string payload;  // empty: "ready", or a run that was interrupted
   std::string sending;  // the payload in flight (MPI reads it until its send completes)
-  MPI_Request send = MPI_REQUEST_NULL;
   const auto post = [&] {
-    MPI_Wait(&send, MPI_STATUS_IGNORE);
+    mpi.wait_result_send();
     sending.swap(payload);
-    MPI_Isend(sending.data(), static_cast<int>(sending.size()), MPI_BYTE, 0, kTagResult, MPI_COMM_WORLD, &send);
+    mpi.isend_result(sending.data(), static_cast<int>(sending.size()));
   };
   post();
   while (true) {
-    long long task = kStop;
-    MPI_Recv(&task, 1, MPI_LONG_LONG, 0, kTagTask, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    const long long task = mpi.recv_task();
     if (task == kStop) break;
     payload.clear();
     try {
@@ -122,7 +100,7 @@ StudyRunSummary Worker(const Study& study) {
     }
     post();
   }
-  MPI_Wait(&send, MPI_STATUS_IGNORE);
+  mpi.wait_result_send();
   summary.preparations = runner.preparations();
   summary.reuses = runner.reuses();
   return summary;
@@ -191,20 +169,18 @@ class LocalWorker {
 };
 
 // Answers every worker's next message with kStop (after a failure before any run).
-void StopWorkers(int ranks) {
+void StopWorkers(const AbutMpiTransport& mpi, int ranks) {
   for (int k = 1; k < ranks; ++k) {
-    MPI_Status status;
-    MPI_Probe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &status);
-    int bytes = 0;
-    MPI_Get_count(&status, MPI_BYTE, &bytes);
+    int source = 0, bytes = 0;
+    mpi.probe_result(&source, &bytes);
     std::string ignored(static_cast<std::size_t>(bytes), '\0');
-    MPI_Recv(ignored.data(), bytes, MPI_BYTE, status.MPI_SOURCE, kTagResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    SendTask(status.MPI_SOURCE, kStop);
+    mpi.recv_result(source, ignored.data(), bytes);
+    mpi.send_task(source, kStop);
   }
 }
 
 StudyRunSummary Dispatcher(const Study& study, const std::filesystem::path& dir, const StudyRunOptions& options,
-                           std::ostream& log, int ranks) {
+                           std::ostream& log, const AbutMpiTransport& mpi, int ranks) {
   const auto start = std::chrono::steady_clock::now();
   StudyRunSummary summary;
   CheckedScenes checked(study.taskCount());  // for the local worker's runs
@@ -222,7 +198,7 @@ StudyRunSummary Dispatcher(const Study& study, const std::filesystem::path& dir,
     summary.tasks = static_cast<std::int64_t>(pendingTasks(study.taskCount(), options.shard, options.shards, {}).size());
     summary.skipped = summary.tasks - static_cast<std::int64_t>(pending.size());
   } catch (...) {
-    StopWorkers(ranks);
+    StopWorkers(mpi, ranks);
     throw;
   }
   if (options.progress && summary.skipped > 0)
@@ -247,21 +223,16 @@ StudyRunSummary Dispatcher(const Study& study, const std::filesystem::path& dir,
   std::string buffer;
   while (remote_active > 0 || local_queued > 0) {
     bool progressed = false;
-    int flag = 0;
-    MPI_Status status;
-    MPI_Iprobe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &flag, &status);
-    if (flag != 0) {
-      const int source = status.MPI_SOURCE;
-      int bytes = 0;
-      MPI_Get_count(&status, MPI_BYTE, &bytes);
+    int source = 0, bytes = 0;
+    if (mpi.iprobe_result(&source, &bytes) != 0) {
       buffer.assign(static_cast<std::size_t>(bytes), '\0');
-      MPI_Recv(buffer.data(), bytes, MPI_BYTE, source, kTagResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      mpi.recv_result(source, buffer.data(), bytes);
       int& q = queued[static_cast<std::size_t>(source)];
       if (!buffer.empty()) write(decode(buffer));
       if (q > 0) --q;  // a result (or an interrupted run); the first message is "ready"
-      for (; q < kInFlight && more(); ++q) SendTask(source, pending[next++]);
+      for (; q < kInFlight && more(); ++q) mpi.send_task(source, pending[next++]);
       if (q == 0) {
-        SendTask(source, kStop);
+        mpi.send_task(source, kStop);
         q = -1;
         --remote_active;
       }
@@ -292,14 +263,21 @@ StudyRunSummary Dispatcher(const Study& study, const std::filesystem::path& dir,
 
 MpiStudySummary RunStudyOnMpi(const std::string& study_file, const std::filesystem::path& dir,
                               const StudyRunOptions& options, std::ostream& log, const MpiLaunch& launch) {
-  int provided = 0;
-  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
-  struct Finalize {
-    ~Finalize() { MPI_Finalize(); }
-  } finalize;
+  std::string why;
+  const AbutMpiTransport* loaded = loadMpiTransport(&why);
+  if (loaded == nullptr)
+    throw InputError("<environment>", launch.variable, std::to_string(launch.processes),
+                     fmt::format("a single process: this abut cannot use MPI ({}), so under mpirun every rank would "
+                                 "run the whole study (install libopenmpi-dev and rebuild, or run shards with --task I "
+                                 "--of N)",
+                                 why));
+  const AbutMpiTransport& mpi = *loaded;
   MpiStudySummary result;
-  MPI_Comm_size(MPI_COMM_WORLD, &result.ranks);
-  MPI_Comm_rank(MPI_COMM_WORLD, &result.rank);
+  mpi.init(&result.ranks, &result.rank);
+  struct Finalize {
+    const AbutMpiTransport& mpi;
+    ~Finalize() { mpi.finalize(); }
+  } finalize{mpi};
   if (result.ranks != launch.processes)
     throw InputError("<environment>", launch.variable, std::to_string(launch.processes),
                      fmt::format("as many processes as MPI_COMM_WORLD has ({}): this abut's MPI is not the one of the "
@@ -308,7 +286,7 @@ MpiStudySummary RunStudyOnMpi(const std::string& study_file, const std::filesyst
   // Every rank reads the study: a bad file is the same error on all of them, before any message.
   const Study study = ReadStudyFile(study_file);
   try {
-    result.study = result.rank == 0 ? Dispatcher(study, dir, options, log, result.ranks) : Worker(study);
+    result.study = result.rank == 0 ? Dispatcher(study, dir, options, log, mpi, result.ranks) : Worker(study, mpi);
   } catch (const InputError&) {
     throw;  // rank 0 told the workers to stop before any run
   } catch (const Interrupted&) {
@@ -316,11 +294,9 @@ MpiStudySummary RunStudyOnMpi(const std::string& study_file, const std::filesyst
   } catch (const std::exception& e) {
     // Rank 0 failed in the middle (e.g. the disk is full): the workers wait for it.
     log << "abut: error on rank " << result.rank << ": " << e.what() << "\n";
-    MPI_Abort(MPI_COMM_WORLD, 1);
+    mpi.abort(1);
   }
   return result;
 }
-
-#endif
 
 }  // namespace abut::batch

@@ -27,7 +27,8 @@ struct MpiLaunch {
 };
 
 [[nodiscard]] MpiLaunch detectMpiLaunch();
-// Whether this build has MPI (CMake option ABUT_WITH_MPI, on when Open MPI is found).
+// Whether MPI can be used: the build has it (CMake option ABUT_WITH_MPI, on when Open
+// MPI is found) and its module loads (lib/batch/mpi_transport.hpp).
 [[nodiscard]] bool mpiAvailable();
 
 // Initialises MPI, runs the study on all ranks and finalises MPI. On rank 0 the

@@ -1,10 +1,10 @@
 #include "lib/recorders/history_recorder.hpp"
 
-#include <fmt/format.h>
-
+#include <charconv>
 #include <cmath>
-#include <iterator>
 #include <ostream>
+#include <string>
+#include <system_error>
 
 #include "lib/core/errors.hpp"
 
@@ -21,18 +21,15 @@ void HistoryRecorder::Record(const StepSample& sample) {
   if (sample.t + 5e-10 < next_) return;
   next_ = (interval_ > 0.0) ? (std::floor((sample.t + 5e-10) / interval_) + 1.0) * interval_ : sample.t;
   times_.push_back(sample.t);
-  std::vector<double> row;
-  row.reserve(quantities_.size());
-  for (const auto& q : quantities_) row.push_back(q.value(sample));
-  rows_.push_back(std::move(row));
+  for (const auto& q : quantities_) values_.push_back(q.value(sample));
 }
 
 std::vector<double> HistoryRecorder::column(const std::string& name) const {
   for (std::size_t i = 0; i < quantities_.size(); ++i)
     if (quantities_[i].name == name) {
       std::vector<double> c;
-      c.reserve(rows_.size());
-      for (const auto& r : rows_) c.push_back(r[i]);
+      c.reserve(times_.size());
+      for (std::size_t k = 0; k < times_.size(); ++k) c.push_back(value(k, i));
       return c;
     }
   throw InputError("<api>", "history column", name, "the name of a recorded quantity");
@@ -52,18 +49,34 @@ std::string csvField(const std::string& text) {
 }  // namespace
 
 void HistoryRecorder::WriteCsv(std::ostream& out) const {
-  // Formatted in place into one buffer, written a megabyte at a time: a string and a
-  // stream insertion per value were about half of a small scene's whole process.
+  // Formatted in place into one buffer, written a megabyte at a time. The numbers go
+  // through std::to_chars, which prints exactly what printf's %.6f / %.9g would
+  // (the C locale) at a fraction of fmt's cost per value: the format string of
+  // fmt::format_to was parsed again for every value, half of a small scene's process.
   constexpr std::size_t kFlushBytes = std::size_t{1} << 20;
-  fmt::memory_buffer buffer;
-  const auto text = std::back_inserter(buffer);
-  fmt::format_to(text, "t [s]");
-  for (const auto& q : quantities_) fmt::format_to(text, ",{}", csvField(q.name + " [" + q.unit + "]"));
-  buffer.push_back('\n');
-  for (std::size_t k = 0; k < rows_.size(); ++k) {
-    fmt::format_to(text, "{:.6f}", times_[k]);
-    for (double v : rows_[k]) fmt::format_to(text, ",{:.9g}", v);
-    buffer.push_back('\n');
+  static constexpr std::size_t kMaxNumber = 32;  // "-1.23456789e-308" and more fit
+  std::string buffer;
+  buffer.reserve(kFlushBytes + 2 * kMaxNumber * (quantities_.size() + 1));
+  buffer += "t [s]";
+  for (const auto& q : quantities_) {
+    buffer += ',';
+    buffer += csvField(q.name + " [" + q.unit + "]");
+  }
+  buffer += '\n';
+  const auto append = [&buffer](double v, std::chars_format format, int precision) {
+    char digits[kMaxNumber];
+    const auto [end, ec] = std::to_chars(digits, digits + kMaxNumber, v, format, precision);
+    ABUT_ASSERT(ec == std::errc(), "history value {} does not fit {} characters", v, kMaxNumber);
+    buffer.append(digits, end);
+  };
+  const std::size_t n = quantities_.size();
+  for (std::size_t k = 0; k < times_.size(); ++k) {
+    append(times_[k], std::chars_format::fixed, 6);
+    for (std::size_t i = 0; i < n; ++i) {
+      buffer += ',';
+      append(values_[k * n + i], std::chars_format::general, 9);
+    }
+    buffer += '\n';
     if (buffer.size() >= kFlushBytes) {
       out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
       buffer.clear();

@@ -5,6 +5,7 @@
 // e.g. "t [s],HxA [kN],N AB [kN]" (a header field with a comma or a quote is
 // quoted as RFC 4180 says). Sub-steps inserted at contact events are not sampled
 // (the columns stay equally spaced).
+#include <cstddef>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -21,8 +22,8 @@ class HistoryRecorder final : public Recorder {
 
   const std::vector<ResponseQuantity>& quantities() const { return quantities_; }
   const std::vector<double>& times() const { return times_; }
-  // rows()[k][i]: quantity i at times()[k].
-  const std::vector<std::vector<double>>& rows() const { return rows_; }
+  // value(k, i): quantity i at times()[k] (k < times().size()).
+  double value(std::size_t k, std::size_t i) const { return values_[k * quantities_.size() + i]; }
   std::vector<double> column(const std::string& name) const;
 
   void WriteCsv(std::ostream& out) const;
@@ -32,7 +33,7 @@ class HistoryRecorder final : public Recorder {
   double interval_;
   double next_ = 0.0;
   std::vector<double> times_;
-  std::vector<std::vector<double>> rows_;
+  std::vector<double> values_;  // row after row, quantities_.size() per row: no allocation per sample
 };
 
 }  // namespace abut::recorders

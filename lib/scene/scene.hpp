@@ -75,7 +75,9 @@ struct AnalysisSpec {
 
 struct OutputSpec {
   double history_interval = 0.002;  // [s], 0 or <= dt = every step, else a multiple of dt
-  bool record_history = true;
+  // Off unless asked for: most runs need only the envelopes, and for a small scene
+  // recording and writing every sample costs more than the analysis.
+  bool record_history = false;
   // Per structure and slab level (rigid slabs by height): the peak interstorey drift
   // ratios and absolute floor accelerations (StructureResult::storeys). Off by
   // default: four more quantities per storey and step.

@@ -219,6 +219,7 @@ TEST(GapSweep, PairDisplacementsFollowTheRigidSlab) {
   s.dt = 0.005;
   s.history_interval = 0.0;
   Scene scene = models::buildLioliosScene(models::lioliosCaseById("C-H-0"), s);
+  scene.output.record_history = true;
   const PreparedScene prepared(scene);
   SceneResult u;  // the uncoupled run the separation made, its history at every step
   const auto sep = UncoupledSeparation(prepared, &u);

@@ -43,6 +43,29 @@ class RunCommand : public testing::CliTest {
   static json ReadJson(const fs::path& p) { return LoadJsonFile(p.string()); }
 };
 
+// History is written only when asked for: by the scene ("output": {"history": true},
+// as the shipped scenes do) or by --history; --no-history overrides the scene.
+TEST_F(RunCommand, WritesHistoryOnlyWhenAskedFor) {
+  json doc = LoadJsonFile(kOscillators);
+  doc.erase("output");
+  const fs::path bare = root_ / "bare.json";
+  std::ofstream(bare) << doc.dump(2);
+  const auto files = [&](const std::vector<std::string>& extra, const std::string& scene, const std::string& name) {
+    const fs::path out = root_ / name;
+    std::vector<std::string> args = {"run", scene, "--out", out.string(), "--duration", "0.2", "--no-plots"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const Outcome r = Run(args);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(out / "summary.json")) << name;
+    return fs::exists(out / "history.csv");
+  };
+  EXPECT_FALSE(files({}, bare.string(), "bare"));
+  EXPECT_TRUE(files({"--history"}, bare.string(), "bare-history"));
+  EXPECT_TRUE(files({}, kOscillators, "shipped"));
+  EXPECT_FALSE(files({"--no-history"}, kOscillators, "shipped-no-history"));
+  EXPECT_FALSE(ReadSceneFile(bare.string()).output.record_history);
+}
+
 TEST_F(RunCommand, WritesTheSummaryAndHistoryOfTheScene) {
   const fs::path out = root_ / "osc";
   const Outcome r = Run({"run", kOscillators, "--out", out.string(), "--duration", "1.5"});

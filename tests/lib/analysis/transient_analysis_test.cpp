@@ -36,7 +36,7 @@ double maxError(const std::string& integrator, double dt) {
   const auto exact = ExactPoundingSolver::decayingSine(o.Md, o.Cd, o.Kd, Vector::Ones(2), {})
                          .statesAt(history.times(), ExactPoundingOptions{.duration = 2.0});
   double err = 0.0;
-  for (std::size_t k = 0; k < exact.size(); ++k) err = std::max(err, std::abs(history.rows()[k][0] - exact[k](0)));
+  for (std::size_t k = 0; k < exact.size(); ++k) err = std::max(err, std::abs(history.value(k, 0) - exact[k](0)));
   return err;
 }
 

@@ -510,20 +510,22 @@ TEST(SceneFileBadInput, RunsBeyondTheStepLimitAreRefused) {
 TEST(SceneFileBadInput, HistoryIntervalIsAMultipleOfDt) {
   // 2.5 ms at dt = 1 ms gave rows 3 ms and 2 ms apart by turns.
   json doc = oscillatorsDocument();
-  doc["output"] = {{"history_interval", 0.0025}};
+  doc["output"] = {{"history", true}, {"history_interval", 0.0025}};
   ExpectBadInput(doc, "/output/history_interval", "0.0025");
   for (double ok : {0.0, 0.0005, 0.001, 0.003, 0.1}) {
-    doc["output"] = {{"history_interval", ok}};
+    doc["output"] = {{"history", true}, {"history_interval", ok}};
     EXPECT_NO_THROW((void)ParseScene(doc, "s.json", ".")) << ok;
   }
   doc["output"] = {{"history_interval", 0.0025}, {"history", false}};  // no history: nothing to space
+  EXPECT_NO_THROW((void)ParseScene(doc, "s.json", "."));
+  doc["output"] = {{"history_interval", 0.0025}};  // history is off unless asked for
   EXPECT_NO_THROW((void)ParseScene(doc, "s.json", "."));
 }
 
 TEST(SceneFileBadInput, HistoryBeyondItsLimitIsRefused) {
   // 0.5 s every 2 ms: 251 rows x (t, ag, 6 x 2 structures, 3 x 1 pair) = 251 x 17 = 4267 values.
   json doc = oscillatorsDocument();
-  doc["output"] = {{"max_history_values", 4266}};
+  doc["output"] = {{"history", true}, {"max_history_values", 4266}};
   try {
     (void)ParseScene(doc, "s.json", ".");
     ADD_FAILURE();

@@ -71,6 +71,7 @@ TEST(RunSize, HistoryColumnsCountPairsOnlyWhenCoupled) {
 
 TEST(RunSize, HistoryValuesAreRowsTimesColumnsOrNone) {
   Scene s = twoStructures();
+  s.output.record_history = true;
   EXPECT_EQ(historyValues(s, 0.0005), 501.0 * 20.0);
   s.output.record_history = false;
   EXPECT_EQ(historyValues(s, 0.0005), 0.0);

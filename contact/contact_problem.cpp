@@ -18,6 +18,10 @@ struct ContactProblem::Workspace {
   Workspace(const Interface& interface, const LcpFallbackChain::Options& fallback) : lcp(interface), chain(fallback) {}
   // Per-step flags (per pair).
   std::vector<bool> eligible, in_lcp, damped;
+  // Tension (laws that allow it, c_n > 0): such pairs, the engaged ones (normal force
+  // free, eliminated), the released ones (engaged, then d <= 0: never engaged again this step).
+  std::vector<bool> pulls, engaged, released;
+  bool any_tension = false;
   LcpBuilder lcp;
   NormalBlockCheck check;  // verdict of the current structure (cached with it)
   ActiveSetCache active_set;
@@ -55,24 +59,31 @@ void ContactProblem::SolveSet(double time, const Vector& z_hat, const Matrix& W,
                               const RateMap* rate) {
   Workspace& ws = *ws_;
   ws.r.setZero(interface_.numColumns());
-  ws.lcp.Collect(ws.in_lcp, ws.damped);
+  if (ws.any_tension)
+    ws.lcp.Collect(ws.in_lcp, ws.damped, ws.engaged);
+  else
+    ws.lcp.Collect(ws.in_lcp, ws.damped);
   const int n = ws.lcp.order();
-  if (n == 0) {
+  if (n == 0 && !ws.lcp.anyEngaged()) {
     result_.lcp_size = 0;
     return;
   }
-  const double a1 = ws.lcp.anyDamped() ? rate->a1 : 0.0;
+  const double a1 = (ws.lcp.anyDamped() || ws.lcp.anyEngaged()) && rate != nullptr ? rate->a1 : 0.0;
   const bool rebuilt = ws.lcp.Gather(time, z_hat, W, a1);
   if (rebuilt) {
     ws.active_set.Invalidate();
-    ws.check = options_.check_p_matrix ? checkNormalBlock(ws.lcp, options_.p_exact_max) : NormalBlockCheck{};
+    ws.check = options_.check_p_matrix && n > 0 ? checkNormalBlock(ws.lcp, options_.p_exact_max) : NormalBlockCheck{};
   }
   ws.lcp.FormQ(a1, rate != nullptr ? &rate->zdot_offset : nullptr);
   result_.lcp_size = n;
-  CheckUniqueness(time, W, rebuilt);
-  SetWarmStart();
-  SolveLcp(time, solver);
-  KeepWarmStart();
+  if (n > 0) {
+    CheckUniqueness(time, W, rebuilt);
+    SetWarmStart();
+    SolveLcp(time, solver);
+    KeepWarmStart();
+  } else {
+    ws.sol.v.resize(0);  // only engaged pairs: their forces are the elimination's (no LCP)
+  }
   ws.lcp.Forces(ws.sol.v, ws.r);
 }
 
@@ -211,16 +222,30 @@ bool ContactProblem::SelectPairs(const Vector& z_hat, const RateMap* rate) {
   ws.eligible.assign(np, false);
   ws.in_lcp.assign(np, false);
   ws.damped.assign(np, false);
+  ws.any_tension = false;
   bool any_damping = false;
   for (size_t j = 0; j < np; ++j) {
     const ContactPair& pair = interface_.pair(PairId(static_cast<int>(j)));
     const auto& law = pair.normalLaw();
     ws.eligible[j] = !law.broken() && law.piecewise().numKinks() > 0;
     if (!ws.eligible[j]) continue;
-    any_damping = any_damping || (rate != nullptr && law.dampingCoefficient() > 0.0);
     const int c = interface_.column(PairId(static_cast<int>(j)));
     const bool was_contact = committed_status_[j].normal == NormalState::kContact;
     ws.in_lcp[j] = !options_.screen_pairs || was_contact || z_hat[c] - pair.gap() > 0.0;
+    if (rate == nullptr || !(law.dampingCoefficient() > 0.0)) continue;
+    if (!law.allowsTension()) {
+      any_damping = true;
+    } else {
+      if (!ws.any_tension) {
+        ws.pulls.assign(np, false);
+        ws.engaged.assign(np, false);
+        ws.released.assign(np, false);
+        ws.any_tension = true;
+      }
+      CheckTensionLaw(PairId(static_cast<int>(j)));
+      ws.pulls[j] = true;
+      ws.engaged[j] = was_contact;  // (in the LCP: was_contact)
+    }
   }
   return any_damping;
 }
@@ -256,8 +281,8 @@ void ContactProblem::SolveDamped(double time, const Vector& z_hat, const Matrix&
   };
   bool any = false;
   for (int j = 0; j < interface_.numPairs(); ++j) {
-    if (!ws.in_lcp[static_cast<size_t>(j)] || interface_.pair(PairId(j)).normalLaw().dampingCoefficient() <= 0.0)
-      continue;
+    const auto& law = interface_.pair(PairId(j)).normalLaw();
+    if (!ws.in_lcp[static_cast<size_t>(j)] || law.dampingCoefficient() <= 0.0 || law.allowsTension()) continue;
     if (elasticForce(j) > 0.0) ws.damped[static_cast<size_t>(j)] = any = true;
   }
   while (any) {
@@ -270,6 +295,50 @@ void ContactProblem::SolveDamped(double time, const Vector& z_hat, const Matrix&
       }
     }
   }
+}
+
+// The engaged set of the tension pairs: release the engaged ones that end with
+// d <= 0, engage the others (not released this step) that end with d > 0, re-solve
+// while it changes. Each pair enters at most once and leaves at most once, so at most
+// 2 x #tension pairs + 1 solves of the step (each the screened, damped solve).
+void ContactProblem::SolveTension(double time, const Vector& z_hat, const Matrix& W, const LcpSolver& solver,
+                                  const RateMap* rate, bool any_damping) {
+  Workspace& ws = *ws_;
+  const int np = interface_.numPairs();
+  for (int round = 0;; ++round) {
+    bool changed = false;
+    for (int j = 0; j < np; ++j) {
+      const auto k = static_cast<size_t>(j);
+      if (!ws.pulls[k] || !ws.in_lcp[k]) continue;
+      const double d = ws.z[interface_.column(PairId(j))] - interface_.pair(PairId(j)).gap();
+      if (ws.engaged[k] && !(d > 0.0)) {
+        ws.engaged[k] = false;
+        ws.released[k] = changed = true;
+      } else if (!ws.engaged[k] && !ws.released[k] && d > 0.0) {
+        ws.engaged[k] = changed = true;
+      }
+    }
+    if (!changed) return;
+    if (round > 2 * np)  // internal invariant (see above); never silently
+      throw NumericalError(fmt::format("t = {:.6g} s: interface '{}': the engaged set of the tension pairs did not "
+                                       "settle in {} solves",
+                                       time, interface_.name(), round + 1));
+    std::fill(ws.damped.begin(), ws.damped.end(), false);
+    SolveScreened(time, z_hat, W, solver, rate);
+    if (any_damping) SolveDamped(time, z_hat, W, solver, rate);
+  }
+}
+
+// A law allowing tension must be a linear spring (one kink at 0, slope > 0): the
+// elimination uses p = S_0 d + c_n zdot_N.
+void ContactProblem::CheckTensionLaw(PairId id) const {
+  const ContactPair& pair = interface_.pair(id);
+  const auto& form = pair.normalLaw().piecewise();
+  if (form.numKinks() != 1 || form.kinks[0] != 0.0 || !(form.slope_changes[0] > 0.0))
+    throw InputError(fmt::format("<api> ContactProblem({})", interface_.name()),
+                     fmt::format("pair {}: normal_law", pair.name()),
+                     fmt::format("'{}' allowing tension with {} kinks", pair.normalLaw().name(), form.numKinks()),
+                     "a law allowing tension with one kink at d = 0 and a slope > 0 (a linear spring)");
 }
 
 // Per-pair results, the laws' trial states and the status (contact/pair_classifier.hpp).
@@ -289,7 +358,7 @@ void ContactProblem::FinishPairs(const Matrix& W) {
     pr.penetration = ws.z[c] - pair.gap();
     pr.z_t = ws.z.segment(c + 1, nt);
     pr.in_lcp = ws.in_lcp[static_cast<size_t>(j)];
-    pr.damped = ws.damped[static_cast<size_t>(j)];
+    pr.damped = ws.damped[static_cast<size_t>(j)] || (ws.any_tension && ws.engaged[static_cast<size_t>(j)]);
     pr.stability_margin = stabilityMargin(pair.normalLaw().piecewise(), W(c, c));
     if (pr.in_lcp) ++result.pairs_in_lcp;
     // s = z_T - C_T q_T: the stick equation (q_T = 0 when open: the slip follows z_T).
@@ -308,6 +377,7 @@ const ContactProblem::Result& ContactProblem::Solve(double time, const Vector& z
   const bool any_damping = SelectPairs(z_hat, rate);
   SolveScreened(time, z_hat, W, solver, rate);
   if (any_damping) SolveDamped(time, z_hat, W, solver, rate);
+  if (ws_->any_tension) SolveTension(time, z_hat, W, solver, rate, any_damping);
   FinishPairs(W);
   return result_;
 }

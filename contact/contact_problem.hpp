@@ -54,6 +54,37 @@
 //  force only for that step; no damping force ever acts at d <= 0 or past fracture.
 //  Damping is OFF in the reference scenes.
 //
+//  tension (a law with allowsTension(), the classical Kelvin-Voigt of
+//  materials/normal_law_kelvin_voigt.hpp, and c_n > 0): the dashpot may pull, so
+//  such a pair's force is NOT complementary to anything while it penetrates:
+//     d > 0 at the end of the step:  p = S_0 d + c_n zdot_N, of either sign (mu free),
+//     d <= 0:                        p = 0,
+//  with S_0 the law's slope (one kink at 0: a linear spring; InputError otherwise;
+//  frictionless, contact/interface.hpp). An ENGAGED pair (d > 0) is a mixed-LCP row
+//  with a free multiplier, eliminated exactly like rigid stick's free q_T: with
+//  zdot_N = a1 z_N + o its equality is z_N = C_N p + g_N, C_N = 1 / (S_0 + c_n a1),
+//  g_N = C_N (S_0 g - c_n o), and it joins the stick equations
+//     (C_X + W_XX) r_X = z_hat_X - o_X - W_X,rest p_rest - E sigma      (X: q_T and engaged p)
+//  (contact/lcp_builder.hpp); it has no LCP variable (an LCP of order 0 when only
+//  engaged pairs are in contact). A pair not engaged is an ordinary undamped pair
+//  (its lambda rows), which gives p = 0 when it ends with d <= 0. The engaged set
+//  comes from a finite active-set iteration: (1) engage the pairs in contact at the
+//  last commit and solve; (2) release every engaged pair that ends with d <= 0,
+//  engage every other pair (not released in this step) that ends with d > 0, and
+//  re-solve while the set changes. A pair enters at most once and leaves at most
+//  once per step, so the step takes at most 2 x #tension pairs + 1 solves (a bound
+//  checked: NumericalError, never silently). Starting from the committed contacts
+//  matters at separation: the pull keeps d > 0 longer than the elastic force alone
+//  would, so a pair in contact is tried engaged first. The set-valued case is the
+//  same as for damping: a pair that closes within the step so fast that its engaged
+//  dashpot pushes it out again (d <= 0 engaged, d > 0 not) is released and gets its
+//  elastic force only for that step. Each re-solve is the whole screened (and, for
+//  the other pairs, damped) solve. Event location: the normal event function of the
+//  kink d_0 = 0 is phi = d (lib/analysis/contact_coupling.hpp), so the step control
+//  ends the contact at the d = 0 crossing (for the no-tension law the contact ends
+//  where the total force vanishes, with d > 0 still). Pairs without tension never
+//  enter this iteration (no cost for them).
+//
 // Scaling: the mu variables and the friction rows are divided by the pair's
 // stiffness scale max_r |S_r|, so every variable and row is a length, and the
 // whole LCP by the largest |q_i|, so that the solvers' relative tolerances are
@@ -171,14 +202,14 @@ class ContactProblem {
   };
 
   struct PairResult {
-    double p = 0.0;            // normal force [kN] (elastic + damping), >= 0 up to round-off
+    double p = 0.0;            // normal force [kN] (elastic + damping), >= 0 up to round-off (< 0: a tension pair pulling)
     Vector q_t;                // tangential force(s) [kN] (size n_t)
     double penetration = 0.0;  // d = z_N - g at t_{n+1} [m]
     Vector z_t;                // tangential relative displacement at t_{n+1} [m]
     Vector slip;               // trial slip [m] (size n_t)
     PairStatus status;
     bool in_lcp = false;        // the pair entered the LCP (else r = 0 for it)
-    bool damped = false;        // contact damping acted this step
+    bool damped = false;        // contact damping acted this step (mu, or an engaged tension pair)
     double stability_margin = 1.0;  // min over softening segments of 1 + W_NN,jj S_r (1 if none)
   };
 
@@ -234,9 +265,12 @@ class ContactProblem {
   // Step parts of Solve(), in order.
   void CheckInputs(double time, const Vector& z_hat, const Matrix& W, const RateMap* rate) const;
   void ResetResult();
-  bool SelectPairs(const Vector& z_hat, const RateMap* rate);  // true: a pair has contact damping
+  bool SelectPairs(const Vector& z_hat, const RateMap* rate);  // true: a pair has contact damping (without tension)
   void SolveScreened(double time, const Vector& z_hat, const Matrix& W, const LcpSolver& solver, const RateMap* rate);
   void SolveDamped(double time, const Vector& z_hat, const Matrix& W, const LcpSolver& solver, const RateMap* rate);
+  void SolveTension(double time, const Vector& z_hat, const Matrix& W, const LcpSolver& solver, const RateMap* rate,
+                    bool any_damping);
+  void CheckTensionLaw(PairId id) const;
   void FinishPairs(const Matrix& W);
   // Solves the LCP of the pairs flagged in ws.in_lcp (ws.damped: with damping);
   // the global forces go to ws.r.

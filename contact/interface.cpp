@@ -60,6 +60,10 @@ PairId Interface::AddPair(std::string name, const SparseVector& b_n, const Spars
   if (tangential && tangential->numTangents() != bt.cols())
     throw InputError("<api>", field("tangential_law"), fmt::format("{} tangents", tangential->numTangents()),
                      fmt::format("{} tangents (the columns of b_t)", bt.cols()));
+  // A pulling normal force has no Coulomb cone (|q_T| <= f p < 0): refused here, not mid-run.
+  if (normal->allowsTension() && tangential && tangential->coefficient() > 0.0)
+    throw InputError("<api>", field("tangential_law"), fmt::format("{} (f = {})", tangential->name(), tangential->coefficient()),
+                     fmt::format("no friction (f = 0) with the normal law '{}' allowing tension", normal->name()));
   const int n_cols = 1 + static_cast<int>(bt.cols());
   nonzeros_ += bn.nonZeros() + bt.nonZeros();
   index_.emplace(name, numPairs());

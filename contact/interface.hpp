@@ -80,7 +80,8 @@ class Interface {
   // for: an empty or duplicate name, b_n not of size ndof or zero or non-finite, b_t
   // not ndof x {0,1,2} or non-finite, a non-finite gap, a null normal law, a
   // tangential law missing when n_t > 0 (or given when n_t = 0) or with another
-  // number of tangents. Cost O(nonzeros of the rows) (O(ndof) for the dense overloads).
+  // number of tangents, or a frictional (f > 0) tangential law with a normal law that
+  // allows tension (materials/normal_law.hpp). Cost O(nonzeros of the rows) (O(ndof) for the dense overloads).
   PairId AddPair(std::string name, const SparseVector& b_n, const SparseMatrix& b_t, double gap,
                  std::unique_ptr<materials::NormalLaw> normal, std::unique_ptr<materials::TangentialLaw> tangential);
   PairId AddPair(std::string name, const Vector& b_n, const Matrix& b_t, double gap,

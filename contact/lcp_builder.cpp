@@ -11,11 +11,12 @@
 
 namespace abut::contact {
 
-void LcpBuilder::Collect(const std::vector<bool>& in_lcp, const std::vector<bool>& damped) {
+void LcpBuilder::Collect(const std::vector<bool>& in_lcp, const std::vector<bool>& damped,
+                         const std::vector<bool>& engaged) {
   blocks_.clear();
   F_.clear();
   n_ = 0;
-  any_mu_ = false;
+  any_mu_ = any_engaged_ = false;
   for (int j = 0; j < interface_.numPairs(); ++j) {
     if (!in_lcp[static_cast<size_t>(j)]) continue;
     const ContactPair& pair = interface_.pair(PairId(j));
@@ -26,8 +27,12 @@ void LcpBuilder::Collect(const std::vector<bool>& in_lcp, const std::vector<bool
     b.kinks = form.numKinks();
     b.kappa = std::max(form.maxAbsSlope(), std::numeric_limits<double>::min());
     b.lambda0 = n_;
+    if (!engaged.empty() && engaged[static_cast<size_t>(j)]) {
+      b.engaged = any_engaged_ = true;
+      b.kinks = 0;
+    }
     n_ += b.kinks;
-    if (damped[static_cast<size_t>(j)]) {
+    if (!b.engaged && damped[static_cast<size_t>(j)]) {
       b.mu = n_++;
       any_mu_ = true;
     }
@@ -58,7 +63,9 @@ void LcpBuilder::BuildKey(double a1) {
     const ContactPair& pair = interface_.pair(PairId(b.pair));
     const auto& form = pair.normalLaw().piecewise();
     key.push_back(static_cast<double>(b.pair));
-    key.push_back(b.mu >= 0 ? pair.normalLaw().dampingCoefficient() : -1.0);
+    // c_n (damped), -2 - c_n (engaged: <= -2), -1 (neither).
+    const double c = pair.normalLaw().dampingCoefficient();
+    key.push_back(b.mu >= 0 ? c : (b.engaged ? -2.0 - c : -1.0));
     key.insert(key.end(), form.kinks.begin(), form.kinks.end());
     key.insert(key.end(), form.slope_changes.begin(), form.slope_changes.end());
     if (b.n_t > 0) {
@@ -79,7 +86,7 @@ bool LcpBuilder::Gather(double time, const Vector& z_hat, const Matrix& W, doubl
     for (int a = 0; a < nF; ++a) WFF_(a, b) = W(F_[static_cast<size_t>(a)], F_[static_cast<size_t>(b)]);
   zF_.resize(nF);
   for (int a = 0; a < nF; ++a) zF_[a] = z_hat[F_[static_cast<size_t>(a)]];
-  BuildKey(any_mu_ ? a1 : 0.0);
+  BuildKey(any_mu_ || any_engaged_ ? a1 : 0.0);
   const bool hit = cached_ && key_.size() == cached_key_.size() &&
                    std::equal(key_.begin(), key_.end(), cached_key_.begin(), [](double x, double y) {
                      return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
@@ -122,10 +129,15 @@ void LcpBuilder::ForceColumns() {
   for (const PairBlock& b : blocks_) {
     const ContactPair& pair = interface_.pair(PairId(b.pair));
     const auto& form = pair.normalLaw().piecewise();
-    if (b.mu >= 0)
+    if (b.engaged) {
+      // Eliminated with the tangential rows: compliance 1 / (S_0 + c_n a1), no P entries.
+      T_.push_back(b.fN);
+      c_t_[nT++] = 1.0 / (form.slope_changes[0] + pair.normalLaw().dampingCoefficient() * key_[0]);
+    } else if (b.mu >= 0) {
       P_(b.fN, b.mu) = 1.0;
-    else
+    } else {
       for (int i = 0; i < b.kinks; ++i) P_(b.fN, b.lambda0 + i) = form.slope_changes[static_cast<size_t>(i)];
+    }
     if (b.n_t == 0) continue;
     const auto& law = *pair.tangentialLaw();
     const Matrix& E = law.directions();
@@ -157,7 +169,8 @@ void LcpBuilder::StickElimination(double time) {
   if (!(rcond > 1e-13))
     throw NumericalError(fmt::format(
         "t = {:.6g} s: the stick equations (C_T + W_TT) q_T = ... of the frictional pairs are singular "
-        "(reciprocal condition {:.3g}); with rigid stick the tangential rows of B must be independent",
+        "(reciprocal condition {:.3g}); with rigid stick the tangential rows of B must be independent (the "
+        "normal rows of engaged tension pairs are eliminated with them)",
         time, rcond));
   Z_.noalias() = lu_.solve(rhs_);  // RT, reusing Z's storage
   for (int a = 0; a < nT; ++a) R_.row(T_[static_cast<size_t>(a)]) = Z_.row(a);
@@ -165,6 +178,7 @@ void LcpBuilder::StickElimination(double time) {
 
 // lambda_0 - (z_N - g);  lambda_i - lambda_{i-1} + (d_i - d_{i-1})  [m]
 void LcpBuilder::NormalLawRows(const PairBlock& b) {
+  if (b.engaged) return;  // no variables: its force is eliminated
   const int l0 = b.lambda0;
   M_(l0, l0) += 1.0;
   M_.row(l0) -= Z_.row(b.fN);
@@ -201,7 +215,8 @@ void LcpBuilder::CoulombRows(const PairBlock& b) {
 }
 
 void LcpBuilder::FormQ(double a1, const Vector* zdot_offset) {
-  // r0: the stick elimination of the committed slips; z0 = z_F - W_FF r0.
+  // r0: the stick elimination of the committed slips (and of the engaged pairs'
+  // offsets g_N); z0 = z_F - W_FF r0. Rows in the order of T_ (ForceColumns).
   const int nF = static_cast<int>(F_.size());
   r0_.setZero(nF);
   const int nT = static_cast<int>(T_.size());
@@ -209,6 +224,13 @@ void LcpBuilder::FormQ(double a1, const Vector* zdot_offset) {
     rhs0_.resize(nT);
     int a = 0;
     for (const PairBlock& b : blocks_) {
+      if (b.engaged) {
+        const ContactPair& pair = interface_.pair(PairId(b.pair));
+        const double s0 = pair.normalLaw().piecewise().slope_changes[0];
+        const double c = pair.normalLaw().dampingCoefficient();
+        const double o = zdot_offset != nullptr ? (*zdot_offset)[b.col] : 0.0;
+        rhs0_[a++] = zF_[b.fN] - (s0 * pair.gap() - c * o) / (s0 + c * a1);
+      }
       if (b.n_t == 0) continue;
       const Vector& slip = interface_.pair(PairId(b.pair)).tangentialLaw()->slip();
       for (int t = 0; t < b.n_t; ++t, ++a) rhs0_[a] = zF_[b.fT + t] - slip[t];
@@ -223,7 +245,7 @@ void LcpBuilder::FormQ(double a1, const Vector* zdot_offset) {
     const ContactPair& pair = interface_.pair(PairId(b.pair));
     const auto& form = pair.normalLaw().piecewise();
     const int l0 = b.lambda0;
-    q_[l0] = -(z0_[b.fN] - pair.gap());
+    if (b.kinks > 0) q_[l0] = -(z0_[b.fN] - pair.gap());
     for (int i = 1; i < b.kinks; ++i)
       q_[l0 + i] = form.kinks[static_cast<size_t>(i)] - form.kinks[static_cast<size_t>(i) - 1];
     if (b.mu >= 0) {
@@ -239,7 +261,7 @@ void LcpBuilder::FormQ(double a1, const Vector* zdot_offset) {
     }
   }
   qs_ = row_scale_.cwiseProduct(q_);
-  const double qmax = qs_.lpNorm<Eigen::Infinity>();
+  const double qmax = n_ > 0 ? qs_.lpNorm<Eigen::Infinity>() : 0.0;
   L_ = qmax > 0.0 ? qmax : 1.0;
   qs_ /= L_;
 }

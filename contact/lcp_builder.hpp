@@ -10,9 +10,16 @@
 //                                            lambda_i - lambda_{i-1} + (d_i - d_{i-1}).
 //   contact damping (damped pairs)     variable mu;  force column p = mu (replaces the above);
 //                                      row  mu - (sum_i k_i lambda_i + c_n zdot_N).
+//   engaged tension pair (a law that   no variables; its normal force p is eliminated with the
+//   allows tension, d > 0: contact/    tangential ones, from its equality p = S_0 (z_N - g) + c_n zdot_N,
+//   contact_problem.hpp)               zdot_N = a1 z_N + o:  C_N p + (W r)_N = z_hat_N - g_N,
+//                                      C_N = 1 / (S_0 + c_n a1), g_N = C_N (S_0 g - c_n o).
 //   Coulomb law (f > 0), faces e_k     variables sigma_k;  slip columns E sigma of the
 //                                      stick equations (C_T + W_TT) q_T = z_T - s_n - W_TN p - E sigma;
 //                                      rows  h f p - e_k^T q_T.
+// The eliminated rows X (tangential forces and engaged normal forces) solve
+//   (C_X + W_XX) r_X = z_hat_X - o_X - W_X,rest P v - E sigma
+// (o_X the committed slips s_n or the offsets g_N), one LU per structure.
 //
 // The unknown forces r_F (normal and tangential forces of the pairs in the LCP,
 // the global columns F) are affine in the variables: r_F = R v + r0 (r0 from
@@ -45,6 +52,7 @@ struct PairBlock {
   int lambda0 = -1;  // first lambda variable
   int kinks = 0;
   int mu = -1;       // damping variable, -1 if undamped
+  bool engaged = false;  // tension pair with its normal force eliminated (kinks = 0, mu = -1)
   int sigma0 = -1;   // first friction variable
   int faces = 0;
   int fN = -1;       // index of p_j in the unknown forces r_F
@@ -59,11 +67,16 @@ class LcpBuilder {
   // `interface` must outlive the builder.
   explicit LcpBuilder(const Interface& interface) : interface_(interface) {}
 
-  // The variables of the pairs flagged in `in_lcp` (id order); `damped` pairs get mu.
-  void Collect(const std::vector<bool>& in_lcp, const std::vector<bool>& damped);
+  // The variables of the pairs flagged in `in_lcp` (id order); `damped` pairs get mu;
+  // `engaged` pairs (empty: none; frictionless, one-kink laws, checked by the caller)
+  // have their normal force eliminated (no variables).
+  void Collect(const std::vector<bool>& in_lcp, const std::vector<bool>& damped,
+               const std::vector<bool>& engaged = {});
   [[nodiscard]] int order() const { return n_; }
   [[nodiscard]] const std::vector<PairBlock>& blocks() const { return blocks_; }
   [[nodiscard]] bool anyDamped() const { return any_mu_; }
+  // An engaged pair is in the set (its force is nonzero even when order() == 0).
+  [[nodiscard]] bool anyEngaged() const { return any_engaged_; }
 
   // W_FF, z_F of this step and, on a key change, the structure. Returns true
   // when the structure was rebuilt. Throws NumericalError (with `time`) for a
@@ -101,7 +114,7 @@ class LcpBuilder {
   std::vector<int> F_;  // global columns of the unknown forces r_F
   std::vector<int> T_;  // tangential rows of r_F
   int n_ = 0;
-  bool any_mu_ = false;
+  bool any_mu_ = false, any_engaged_ = false;
   std::vector<double> key_, cached_key_;
   bool cached_ = false;
   long assemblies_ = 0;

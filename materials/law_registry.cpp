@@ -49,12 +49,14 @@ std::unique_ptr<NormalLaw> MakeHertz(LawParameters& p) {
 }
 
 // k, and c directly or from a target restitution e and the reduced mass m (one way only).
+// "tension": the classical variant (the dashpot may pull while d > 0).
 std::unique_ptr<NormalLaw> MakeKelvinVoigt(LawParameters& p) {
   const double k = p.number("k");
+  const KelvinVoigtLaw::Options o{.tension = p.boolean("tension", false)};
   if (p.has("c")) {
     for (const char* other : {"e", "m"})
       p.Check(!p.has(other), other, "either c, or e with the reduced mass m, not both (c is given)");
-    return std::make_unique<KelvinVoigtLaw>(k, p.number("c"), p.source(), p.prefix());
+    return std::make_unique<KelvinVoigtLaw>(k, p.number("c"), o, p.source(), p.prefix());
   }
   if (!p.has("e")) p.Fail("c", "(missing)", "a dashpot c [kN s/m], or a target restitution e with the reduced mass m [t]");
   const double e = p.number("e");
@@ -62,7 +64,8 @@ std::unique_ptr<NormalLaw> MakeKelvinVoigt(LawParameters& p) {
   const double m = p.number("m");
   p.Check(std::isfinite(m) && m > 0.0, "m", "the reduced mass m1 m2 / (m1 + m2) > 0 [t] the restitution is calibrated for");
   p.Check(std::isfinite(k) && k > 0.0, "k", "a finite contact stiffness > 0 [kN/m]");
-  return std::make_unique<KelvinVoigtLaw>(k, KelvinVoigtLaw::dampingForRestitution(k, m, e), p.source(), p.prefix());
+  return std::make_unique<KelvinVoigtLaw>(k, KelvinVoigtLaw::dampingForRestitution(k, m, e), o, p.source(),
+                                          p.prefix());
 }
 
 // The target restitution e in (0, 1] and impact speed v0 > 0 a damping is calibrated for.
@@ -164,7 +167,9 @@ void RegisterBuiltins(Registry<NormalLaw>& r) {
   r.Add("piecewise_linear", "points [[d, p], ...] from [0, 0], beyond the last: hold or extend", MakePiecewiseLinear);
   r.Add("linear", "linear elastic spring kc [kN/m]", MakeLinear);
   r.Add("hertz", "Hertz kh d^1.5 in secant segments up to d_max", MakeHertz);
-  r.Add("kelvin_voigt", "Kelvin-Voigt spring k [kN/m] and dashpot c, or c from a restitution e and reduced mass m",
+  r.Add("kelvin_voigt",
+        "Kelvin-Voigt spring k [kN/m] and dashpot c, or c from a restitution e and reduced mass m; tension: the "
+        "dashpot may pull while d > 0 (classical, default false)",
         MakeKelvinVoigt);
   r.Add("hunt_crossley",
         "Hunt-Crossley k d^n + chi d^n d' (n 1.5, in secant segments up to d_max), chi or damping_model with e and v0",

@@ -41,6 +41,16 @@
 // may, on the first commit of an open step (d <= 0), return its damping to its value
 // at rest (the open pair forgets the penetration it had); further open steps change
 // nothing (tests/contracts/normal_law_contract.hpp).
+//
+// Tension through the dashpot (optional, allowsTension(); the classical Kelvin-Voigt
+// model, materials/normal_law_kelvin_voigt.hpp): the elastic force (1) is never
+// negative, but while the END-OF-STEP penetration d > 0 the total force
+// S_0 d + c_n zdot_N may be (the dashpot pulls); the contact ends when d returns to 0,
+// and the force is 0 for d <= 0. The contact problem supports it for one-kink laws
+// (kinks {0}, slope S_0 > 0: a linear spring) on frictionless pairs (a pulling force
+// has no Coulomb cone; contact/interface.cpp refuses the pair); it matters only
+// while c_n > 0. Like hasDamping(), allowsTension() is a property of the law, the
+// same in every state.
 #include <memory>
 #include <string>
 #include <vector>
@@ -96,6 +106,8 @@ class NormalLaw {
   [[nodiscard]] double dampingCoefficient() const { return doDampingCoefficient(); }
   // Can the law carry damping in some state (c_n > 0 now or later)? Default: c_n > 0 now.
   [[nodiscard]] bool hasDamping() const { return doHasDamping(); }
+  // May the dashpot pull while d > 0 (above)? Default: no (the force is max(0, p + c_n zdot_N)).
+  [[nodiscard]] bool allowsTension() const { return doAllowsTension(); }
 
   // Records the end-of-step penetration d [m] as the trial state. Throws InputError if not finite.
   void SetTrialPenetration(double d);
@@ -107,6 +119,7 @@ class NormalLaw {
   [[nodiscard]] virtual bool doBroken(bool /*trial*/) const { return false; }
   [[nodiscard]] virtual double doDampingCoefficient() const { return 0.0; }
   [[nodiscard]] virtual bool doHasDamping() const { return doDampingCoefficient() > 0.0; }
+  [[nodiscard]] virtual bool doAllowsTension() const { return false; }
   virtual void DoSetTrialPenetration(double /*d*/) {}
   virtual void DoCommit() {}
   virtual void DoRevert() {}

@@ -9,7 +9,11 @@
 namespace abut::materials {
 
 KelvinVoigtLaw::KelvinVoigtLaw(double k, double c, const std::string& source, const std::string& field_prefix)
-    : k_(k), c_(c) {
+    : KelvinVoigtLaw(k, c, Options{}, source, field_prefix) {}
+
+KelvinVoigtLaw::KelvinVoigtLaw(double k, double c, const Options& options, const std::string& source,
+                               const std::string& field_prefix)
+    : k_(k), c_(c), options_(options) {
   if (!std::isfinite(k) || k <= 0.0)
     throw InputError(source, field_prefix + "k", fmt::format("{}", k), "a finite contact stiffness > 0 [kN/m]");
   if (!std::isfinite(c) || c < 0.0)

@@ -17,10 +17,12 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <tuple>
 
 #include "contact/lcp_solver_registry.hpp"
 #include "lib/core/errors.hpp"
 #include "materials/normal_law_hertz.hpp"
+#include "materials/normal_law_kelvin_voigt.hpp"
 #include "materials/normal_law_linear_elastic.hpp"
 #include "materials/normal_law_piecewise_linear.hpp"
 #include "materials/tangential_law_coulomb_friction.hpp"
@@ -30,6 +32,7 @@ namespace {
 
 using materials::CoulombFriction;
 using materials::HertzLaw;
+using materials::KelvinVoigtLaw;
 using materials::LinearElasticLaw;
 using materials::NormalLaw;
 using materials::PiecewiseLinearLaw;
@@ -718,6 +721,132 @@ TEST(ContactProblem, ContactDampingActsOnlyInContact) {
   }
   EXPECT_GT(damped, 5);
   EXPECT_GT(clipped, 0);  // a fast separation clips the force to zero
+}
+
+// Tension allowed (materials/normal_law_kelvin_voigt.hpp, contact_problem.hpp "tension"):
+// an engaged pair (d > 0 at the end of the step) carries p = k d + c zdot of either sign,
+// a pair ending with d <= 0 none; the elimination is exact, so the fixed point
+// d = z_hat - w p holds to rounding (kRel of the force scale, as above).
+TEST(ContactProblem, TensionPairPullsWhilePenetratingAndCarriesNothingOpen) {
+  const double k = 1e6, c = 2e3, w = 5e-7;
+  Interface itf = identityInterface(one(std::make_unique<KelvinVoigtLaw>(k, c, KelvinVoigtLaw::Options{.tension = true})));
+  ContactProblem cp(itf);
+  const Matrix W = Matrix::Constant(1, 1, w);
+  ContactProblem::RateMap rate;
+  rate.a1 = 2.0 / 0.005;  // Newmark average acceleration, dt = 5 ms
+  int engaged = 0, pulls = 0, released = 0;
+  for (double zh : {-1e-3, 1e-6, 5e-4, 1e-3, 2e-3}) {
+    for (double off : {-2.0, -0.5, 0.0, 0.3, 1.0}) {
+      rate.zdot_offset = Vector::Constant(1, off);
+      const auto res = cp.Solve(0.0, Vector::Constant(1, zh), W, enumeration(), &rate);
+      const double p = res.r[0], d = res.pairs[0].penetration, zdot = rate.a1 * res.z[0] + off;
+      EXPECT_NEAR(d, zh - w * p, 1e-18);
+      if (res.pairs[0].damped) {
+        ++engaged;
+        EXPECT_GT(d, 0.0);
+        EXPECT_NEAR(p, k * d + c * zdot, kRel * 1e4) << zh << " " << off;
+        pulls += p < 0.0;
+      } else {
+        // Open, or released (engaged it would end open: its elastic force only, this step).
+        EXPECT_NEAR(p, k * std::max(d, 0.0), kRel * 1e4) << zh << " " << off;
+        released += d > 0.0;
+      }
+      if (d <= 0.0) {
+        EXPECT_EQ(p, 0.0);
+      }
+      cp.Revert();
+    }
+  }
+  EXPECT_GT(engaged, 5);
+  EXPECT_GT(pulls, 0);
+  EXPECT_GT(released, 0);  // a fast approach (zh = 1e-6, zdot > 0)
+  // Separation: with zh < 0 the elastic force alone leaves the pair open, the pull keeps
+  // it closed, d = (zh - w c off) / (1 + w (k + c a1)) > 0. Tried engaged only when it was in
+  // contact at the last commit (the iteration's start; a fresh pair is tried elastic first).
+  const double zh = -1e-6, off = -0.5;
+  rate.zdot_offset = Vector::Constant(1, off);
+  const double d_pull = (zh - w * c * off) / (1.0 + w * (k + c * rate.a1));
+  ASSERT_GT(d_pull, 0.0);
+  const auto fresh = cp.Solve(0.0, Vector::Constant(1, zh), W, enumeration(), &rate);
+  EXPECT_EQ(fresh.r[0], 0.0);
+  cp.Revert();
+  rate.zdot_offset = Vector::Constant(1, 1.0);
+  (void)cp.Solve(0.0, Vector::Constant(1, 1e-3), W, enumeration(), &rate);
+  cp.Commit();
+  rate.zdot_offset = Vector::Constant(1, off);
+  const auto held = cp.Solve(0.0, Vector::Constant(1, zh), W, enumeration(), &rate);
+  EXPECT_TRUE(held.pairs[0].damped);
+  EXPECT_NEAR(held.pairs[0].penetration, d_pull, kRel * std::abs(d_pull) + 1e-18);
+  EXPECT_LT(held.r[0], 0.0);
+  EXPECT_EQ(held.lcp_size, 0);  // only an engaged pair: no LCP, the elimination alone
+}
+
+// An engaged tension pair coupled to an ordinary one through W: the answer is the fixed
+// point of z = z_hat - W r and both laws, for every solver.
+TEST(ContactProblem, TensionPairCoupledToAnOrdinaryPairIsAFixedPoint) {
+  const double k = 1e6, c = 3e3;
+  std::vector<PairSpec> specs;
+  specs.push_back({std::make_unique<KelvinVoigtLaw>(k, c, KelvinVoigtLaw::Options{.tension = true}), nullptr, 0.0});
+  specs.push_back({crushing(), nullptr, 0.0});
+  Interface itf = identityInterface(std::move(specs));
+  Matrix W(2, 2);
+  W << 6e-7, 2e-7, 2e-7, 4e-7;
+  ContactProblem::RateMap rate;
+  rate.a1 = 2.0 / 0.002;
+  for (const char* name : {"lemke", "murty", "bpp", "enum"}) {
+    const auto solver = makeLcpSolver(name);
+    ContactProblem cp(itf);
+    for (const auto& [zh0, zh1, off] : {std::tuple{1e-3, 5e-4, -1.0}, std::tuple{4e-4, 1e-3, -0.3},
+                                        std::tuple{2e-3, 2e-4, 0.5}}) {
+      rate.zdot_offset = Vector::Constant(2, off);
+      const Vector zh = (Vector(2) << zh0, zh1).finished();
+      const auto res = cp.Solve(0.0, zh, W, *solver, &rate);
+      const Vector z = zh - W * res.r;
+      EXPECT_LT((z - res.z).norm(), 1e-18) << name;
+      ASSERT_TRUE(res.pairs[0].damped) << name << " " << zh0;
+      EXPECT_NEAR(res.r[0], k * z[0] + c * (rate.a1 * z[0] + off), kRel * 1e4) << name;
+      EXPECT_NEAR(res.r[1], itf.pair(PairId(1)).normalLaw().force(z[1]), kRel * 1e4) << name;
+      cp.Revert();
+    }
+  }
+}
+
+// A law allowing tension must be a linear spring (one kink at 0); friction with it is refused.
+class TensionCrushing final : public NormalLaw {
+ public:
+  std::string name() const override { return "tension_crushing"; }
+  std::unique_ptr<NormalLaw> clone() const override { return std::make_unique<TensionCrushing>(*this); }
+
+ private:
+  const materials::PiecewiseLinearForm& doPiecewise() const override { return form_; }
+  double doDampingCoefficient() const override { return 100.0; }
+  bool doAllowsTension() const override { return true; }
+  materials::PiecewiseLinearForm form_ = PiecewiseLinearLaw::crushing(kFc, kD1, kD2).piecewise();
+};
+
+TEST(ContactProblem, TensionRequiresALinearSpringWithoutFriction) {
+  Interface itf = identityInterface(one(std::make_unique<TensionCrushing>()));
+  ContactProblem cp(itf);
+  ContactProblem::RateMap rate{.a1 = 400.0, .zdot_offset = Vector::Zero(1)};
+  try {
+    (void)cp.Solve(0.0, Vector::Constant(1, 1e-3), Matrix::Constant(1, 1, 1e-7), enumeration(), &rate);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "pair pair0: normal_law") << e.what();
+  }
+  Interface frictional("f", 2);
+  try {
+    frictional.AddPair("a", Vector::Unit(2, 0), Matrix(Vector::Unit(2, 1)), 0.0,
+                       std::make_unique<KelvinVoigtLaw>(1e6, 10.0, KelvinVoigtLaw::Options{.tension = true}),
+                       coulomb(0.4, 1e6));
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.field().find("tangential_law"), std::string::npos) << e.what();
+  }
+  frictional.AddPair("b", Vector::Unit(2, 0), Matrix(Vector::Unit(2, 1)), 0.0,
+                     std::make_unique<KelvinVoigtLaw>(1e6, 10.0, KelvinVoigtLaw::Options{.tension = true}),
+                     coulomb(0.0, 1e6));  // f = 0: no friction, accepted
+  EXPECT_EQ(frictional.numPairs(), 1);
 }
 
 // ------------------------------------------------------------------ state and status

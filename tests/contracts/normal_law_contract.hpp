@@ -23,7 +23,11 @@
 //    (hasDamping()) may, on its first open commit, return dampingCoefficient() to its
 //    value at rest (the fresh law's): a penetration-dependent dashpot forgets the
 //    penetration (damped interfaces are solved whole, every pair visited every step);
-//    further open steps change nothing.
+//    further open steps change nothing;
+//  * allowsTension() is a property of the law (the same in every state, also in a
+//    clone), and a law that allows tension is a linear spring (one kink at d = 0 with a
+//    slope > 0) in every unbroken state: the contact problem eliminates its force as
+//    S_0 d + c_n zdot_N (contact/contact_problem.hpp).
 // The law is driven through the penetrations probes(law): its kinks, points
 // between and around them, and up to twice the last kink (at least 1 mm), so
 // that memory such as fracture is reached. Each check is a predicate
@@ -270,6 +274,31 @@ template <class Make>
   return ::testing::AssertionSuccess();
 }
 
+// allowsTension() is the same in every reachable state (also with a trial pending and
+// in a clone); when true, every such state's form is one kink at 0 with a slope > 0
+// (or empty: broken).
+template <class Make>
+::testing::AssertionResult tensionIsDeclared(Make make) {
+  const bool declared = make()->allowsTension();
+  for (auto& law : reachableStates(make)) {
+    for (double d : probes(*law)) {
+      auto tried = law->clone();
+      tried->SetTrialPenetration(d);
+      for (const NormalLaw* l : {law.get(), tried.get()}) {
+        if (l->allowsTension() != declared)
+          return ::testing::AssertionFailure() << "allowsTension() changed with the state: " << declared << " -> "
+                                               << l->allowsTension();
+        const PiecewiseLinearForm& f = l->piecewise();
+        // (an empty form: broken, it never enters the contact problem)
+        if (declared && !f.kinks.empty() && (f.kinks.size() != 1 || f.kinks[0] != 0.0 || !(f.slope_changes[0] > 0.0)))
+          return ::testing::AssertionFailure() << "allowsTension() with a form of " << f.kinks.size()
+                                               << " kinks (a linear spring, one kink at 0 with a slope > 0, expected)";
+      }
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
 }  // namespace normal_law
 
 template <class Case>
@@ -303,8 +332,10 @@ TYPED_TEST_P(NormalLawContract, OpenPairKeepsItsState) {
 
 TYPED_TEST_P(NormalLawContract, DampingIsDeclared) { EXPECT_TRUE(normal_law::dampingIsDeclared(&TypeParam::make)); }
 
+TYPED_TEST_P(NormalLawContract, TensionIsDeclared) { EXPECT_TRUE(normal_law::tensionIsDeclared(&TypeParam::make)); }
+
 REGISTER_TYPED_TEST_SUITE_P(NormalLawContract, NoTensionAndNoForceWhenOpen, ForceIsItsPiecewiseForm,
                             RejectsNonFinitePenetrations, CloneKeepsState, TrialCommitRevert, OpenPairKeepsItsState,
-                            DampingIsDeclared);
+                            DampingIsDeclared, TensionIsDeclared);
 
 }  // namespace abut::contracts

@@ -41,6 +41,13 @@ struct KelvinVoigt {
     return std::make_unique<KelvinVoigtLaw>(1e6, KelvinVoigtLaw::dampingForRestitution(1e6, 50.0, 0.6));
   }
 };
+// The same, classical: the dashpot may pull while d > 0.
+struct KelvinVoigtTension {
+  static std::unique_ptr<NormalLaw> make() {
+    return std::make_unique<KelvinVoigtLaw>(1e6, KelvinVoigtLaw::dampingForRestitution(1e6, 50.0, 0.6),
+                                            KelvinVoigtLaw::Options{.tension = true});
+  }
+};
 // Hertz k = 3.16e7 kN/m^1.5 in 12 secants to 5 mm, chi from Lankarani-Nikravesh at e = 0.6, v0 = 1 m/s
 // (c_n follows the committed penetration).
 template <HuntCrossleyLaw::Linearisation L>
@@ -87,7 +94,7 @@ struct PiecewiseExtended {
   }
 };
 
-using BuiltInLaws = ::testing::Types<Linear, Hertz, KelvinVoigt, HuntCrossleyCommitted, HuntCrossleyExtrapolated,
+using BuiltInLaws = ::testing::Types<Linear, Hertz, KelvinVoigt, KelvinVoigtTension, HuntCrossleyCommitted, HuntCrossleyExtrapolated,
                                      JankowskiCommitted, JankowskiExtrapolated, BilinearImpact, Crushing,
                                      CrushingWithFractureMemory, PiecewiseExtended>;
 INSTANTIATE_TYPED_TEST_SUITE_P(BuiltIn, NormalLawContract, BuiltInLaws);
@@ -108,7 +115,8 @@ TEST(NormalLawContractCoverage, EveryBuiltInNameIsInstantiated) {
 // A one-kink law with an arbitrary form and optional misbehaviour.
 class BrokenLaw final : public NormalLaw {
  public:
-  enum class Fault { kNone, kBreaksWhenOpen, kCommitsOnTrial, kForgetfulClone, kUndeclaredDamping };
+  enum class Fault { kNone, kBreaksWhenOpen, kCommitsOnTrial, kForgetfulClone, kUndeclaredDamping, kTensionOnceBroken,
+                     kTension };
   BrokenLaw(PiecewiseLinearForm form, Fault fault) : form_(std::move(form)), fault_(fault) {}
   std::string name() const override { return "broken"; }
   std::unique_ptr<NormalLaw> clone() const override {
@@ -121,6 +129,10 @@ class BrokenLaw final : public NormalLaw {
   bool doBroken(bool trial) const override { return trial ? trial_broken_ : broken_; }
   // Damped once past the break point, with hasDamping() left at its default (c_n > 0 now).
   double doDampingCoefficient() const override { return fault_ == Fault::kUndeclaredDamping && broken_ ? 10.0 : 0.0; }
+  // kTensionOnceBroken: the property changes with the state; kTension: declared for any form.
+  bool doAllowsTension() const override {
+    return fault_ == Fault::kTension || (fault_ == Fault::kTensionOnceBroken && broken_);
+  }
   void DoSetTrialPenetration(double d) override {
     const bool past = d > kBreak || (fault_ == Fault::kBreaksWhenOpen && d < -1e-4);  // "separation breaks it"
     trial_broken_ = broken_ || past;
@@ -169,6 +181,18 @@ TEST(NormalLawContractCanFail, ACloneThatForgetsTheState) {
 TEST(NormalLawContractCanFail, ALawWhoseDampingIsNotDeclared) {
   EXPECT_TRUE(normal_law::dampingIsDeclared(&broken<BrokenLaw::Fault::kNone>));
   EXPECT_FALSE(normal_law::dampingIsDeclared(&broken<BrokenLaw::Fault::kUndeclaredDamping>));
+}
+
+TEST(NormalLawContractCanFail, ALawWhoseTensionIsNotAPropertyOrNotALinearSpring) {
+  EXPECT_TRUE(normal_law::tensionIsDeclared(&broken<BrokenLaw::Fault::kNone>));
+  EXPECT_TRUE(normal_law::tensionIsDeclared(&broken<BrokenLaw::Fault::kTension>));  // linear: allowed
+  EXPECT_FALSE(normal_law::tensionIsDeclared(&broken<BrokenLaw::Fault::kTensionOnceBroken>));
+  EXPECT_NONFATAL_FAILURE(EXPECT_TRUE(normal_law::tensionIsDeclared(&broken<BrokenLaw::Fault::kTensionOnceBroken>)),
+                          "changed with the state");
+  const auto two_kinks = [] {
+    return std::make_unique<BrokenLaw>(PiecewiseLinearForm{{0.0, 0.001}, {1e6, -5e5}}, BrokenLaw::Fault::kTension);
+  };
+  EXPECT_FALSE(normal_law::tensionIsDeclared(two_kinks));
 }
 
 TEST(NormalLawContractCanFail, TensionAndAMisplacedFirstKink) {

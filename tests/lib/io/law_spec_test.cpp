@@ -174,6 +174,8 @@ TEST(LawRegistry, KelvinVoigtFromKAndCOrFromRestitution) {
       {{{"k", 0.0}, {"c", 1.0}}, "/law/k"},
       {{{"k", 1e6}, {"c", -1.0}}, "/law/c"},
       {{{"k", 1e6}, {"c", 1.0}, {"kc", 1.0}}, "/law/kc"},       // unknown parameter
+      {{{"k", 1e6}, {"c", 1.0}, {"tension", "yes"}}, "/law/tension"},  // not a boolean
+      {{{"k", 1e6}, {"c", 1.0}, {"tension", 1}}, "/law/tension"},
   };
   for (const auto& [params, field] : bad) {
     try {
@@ -182,6 +184,36 @@ TEST(LawRegistry, KelvinVoigtFromKAndCOrFromRestitution) {
     } catch (const InputError& e) {
       EXPECT_EQ(e.field(), field) << params.dump() << ": " << e.what();
       EXPECT_EQ(e.source(), "scene.json");
+    }
+  }
+}
+
+// "tension": the classical Kelvin-Voigt (the dashpot may pull while d > 0); default false.
+// The same elastic force and dashpot either way; only allowsTension() differs. Other laws
+// have no such parameter (InputError naming it).
+TEST(LawRegistry, KelvinVoigtTensionIsABooleanOption) {
+  auto& reg = NormalLawRegistry::instance();
+  const auto plain = createLawFromSpec(reg, json{{"type", "kelvin_voigt"}, {"k", 1e6}, {"c", 500.0}});
+  EXPECT_FALSE(plain->allowsTension());
+  for (const bool tension : {false, true}) {
+    const auto law = createLawFromSpec(reg, json{{"type", "kelvin_voigt"}, {"k", 1e6}, {"c", 500.0}, {"tension", tension}});
+    EXPECT_EQ(law->allowsTension(), tension);
+    EXPECT_EQ(dynamic_cast<const KelvinVoigtLaw&>(*law).tension(), tension);
+    EXPECT_EQ(law->force(0.001), 1000.0);
+    EXPECT_EQ(law->force(-0.001), 0.0);
+    EXPECT_EQ(law->dampingCoefficient(), 500.0);
+  }
+  const auto calibrated =
+      createLawFromSpec(reg, json{{"type", "kelvin_voigt"}, {"k", 1e6}, {"e", 0.5}, {"m", 50.0}, {"tension", true}});
+  EXPECT_TRUE(calibrated->allowsTension());
+  EXPECT_EQ(calibrated->dampingCoefficient(), KelvinVoigtLaw::dampingForRestitution(1e6, 50.0, 0.5));
+  for (const auto& [type, params] : {std::pair<std::string, json>{"linear", {{"kc", 1e6}, {"tension", true}}},
+                                     std::pair<std::string, json>{"hertz", {{"kh", 1e7}, {"d_max", 0.01}, {"tension", true}}}}) {
+    try {
+      (void)createLaw(reg, type, params, "scene.json", "/law/");
+      ADD_FAILURE() << type;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "/law/tension") << type << ": " << e.what();
     }
   }
 }

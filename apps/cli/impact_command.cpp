@@ -3,6 +3,7 @@
 //
 // Sample runs:
 //   abut impact --law '{"type": "kelvin_voigt", "k": 1e6, "e": 0.6, "m": 50}' --m1 100 --m2 100 --v0 1
+//   abut impact --law '{"type": "kelvin_voigt", "k": 1e6, "e": 0.6, "m": 50, "tension": true}' --m1 100 --m2 100 --v0 1
 //   abut impact --law '{"type": "hertz", "kh": 2.5e7, "d_max": 0.01, "segments": 200}' --m1 100 --m2 100 --v0 1 --json
 //
 // Exit codes: 0 success, 1 numerical failure (not converged), 2 bad input.
@@ -30,7 +31,8 @@ void PrintHelp(std::ostream& out) {
          "average acceleration, events located) at dt0 = t_c/200 (t_c = pi sqrt(m_r / k0), k0 the law's\n"
          "initial stiffness, m_r = m1 m2 / (m1 + m2)), dt0/2, ... until two successive runs' restitution,\n"
          "contact time and peak force differ by less than TOL relative (default 1e-4). Prints (with --json: one JSON object)\n"
-         "restitution e = (v2' - v1') / v0, contact_time [s] (while the force is > 0), peak_force [kN],\n"
+         "restitution e = (v2' - v1') / v0, contact_time [s] (while the force is > 0; for a law allowing\n"
+         "tension, e.g. kelvin_voigt with \"tension\": true, while the penetration is > 0), peak_force [kN],\n"
          "max_penetration [m], energy_lost [kJ] (kinetic energy before minus after), dt [s] of the\n"
          "finest run and estimated_error = |e(dt) - e(2 dt)|.\n\n"
          "  --law JSON       a normal law as a scene file's \"normal_law\" writes it, e.g.\n"

@@ -99,6 +99,14 @@ ImpactMeasurement MeasureImpact(const materials::NormalLaw& law, double m1, doub
       const double slope = (rec.p[last] - rec.p[last - 1]) / (rec.t[last] - rec.t[last - 1]);
       t_end = std::min(rec.t[last + 1], rec.t[last] - rec.p[last] / slope);
     }
+    if (law.allowsTension()) {
+      // The dashpot pulls at the end (p < 0): the contact lasts while d = z > 0, up to
+      // its zero crossing (a step end, located), interpolated between the samples around it.
+      std::size_t k = 0;
+      for (std::size_t i = 0; i < rec.z.size(); ++i)
+        if (rec.z[i] > 0.0) k = i;
+      t_end = rec.t[k] + rec.z[k] * (rec.t[k + 1] - rec.t[k]) / (rec.z[k] - rec.z[k + 1]);
+    }
     m.contact_time = t_end;
     return m;
   }

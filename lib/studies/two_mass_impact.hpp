@@ -10,7 +10,10 @@
 //
 // Measured (measureImpact, one step dt): the contact lasts while the pair's normal force
 // is positive: from t = 0 to the force's zero crossing, extrapolated linearly from the
-// last two loaded samples; after it the masses fly apart at constant velocities v1', v2':
+// last two loaded samples (for a law allowing tension, materials/normal_law.hpp, whose
+// dashpot pulls at the end: while the penetration d > 0, to its zero crossing, which
+// event location puts at a step end); after it the masses fly apart at constant
+// velocities v1', v2':
 //   restitution  e = (v2' - v1') / v0
 //   energy lost  m1 v0^2 / 2 - (m1 v1'^2 + m2 v2'^2) / 2          [kJ]
 //   momentum     (m1 v1' + m2 v2') / (m1 v0) - 1                   (a check: ~ round-off)

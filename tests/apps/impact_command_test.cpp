@@ -51,6 +51,23 @@ TEST_F(ImpactCommand, JsonMatchesTheKelvinVoigtClosedForm) {
   EXPECT_LE(j["dt"].get<double>(), pi / omega / 400.0);  // at least one halving from t_c / 200
 }
 
+// "tension": true: the classical Kelvin-Voigt, whose e is the calibration's target (0.6)
+// and t_c = pi / omega_d (tolerances as above; t_c: see
+// tests/lib/studies/two_mass_impact_kelvin_voigt_tension_test.cpp).
+TEST_F(ImpactCommand, JsonWithTensionMatchesTheClassicalClosedForm) {
+  const std::string law = R"({"type": "kelvin_voigt", "k": 1e6, "e": 0.6, "m": 50, "tension": true})";
+  const Outcome r = Run({"impact", "--law", law, "--m1", "100", "--m2", "100", "--v0", "2", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(r.out);
+  const double xi = materials::KelvinVoigtLaw::dampingRatioForRestitution(0.6);
+  const double omega_d = std::sqrt(1e6 / 50.0) * std::sqrt(1.0 - xi * xi);
+  const double err = j["estimated_error"].get<double>();
+  EXPECT_LT(err, 1e-4 * 0.6);
+  EXPECT_NEAR(j["restitution"].get<double>(), 0.6, 2.0 * err);
+  EXPECT_NEAR(j["contact_time"].get<double>(), pi / omega_d, 2e-4 * pi / omega_d);
+  EXPECT_NEAR(j["energy_lost"].get<double>(), 50.0 * (1.0 - 0.36) * 4.0 / 2.0, 50.0 * 0.6 * 4.0 * 2.0 * err + 2e-3);
+}
+
 TEST_F(ImpactCommand, PrintsTheResultAsText) {
   const Outcome r = Run({"impact", "--law", R"({"type": "linear", "kc": 1e6})", "--m1", "100", "--m2", "100", "--v0",
                          "1"});
@@ -75,6 +92,11 @@ TEST_F(ImpactCommand, BadInputExitsTwoNamingTheOptionAndValue) {
       {{"--law", R"({"type": "nonesuch"})", "--m1", "1", "--m2", "1", "--v0", "1"}, "--law/type", "nonesuch"},
       {{"--law", R"({"type": "kelvin_voigt", "k": 1e6, "e": 1.5, "m": 1})", "--m1", "1", "--m2", "1", "--v0", "1"},
        "--law/e", "1.5"},
+      {{"--law", R"({"type": "kelvin_voigt", "k": 1e6, "c": 100, "tension": "yes"})", "--m1", "1", "--m2", "1", "--v0",
+        "1"},
+       "--law/tension", "\"yes\""},
+      {{"--law", R"({"type": "linear", "kc": 1e6, "tension": true})", "--m1", "1", "--m2", "1", "--v0", "1"},
+       "--law/tension", "true"},
       {{"--law", law, "--m1", "1", "--m2", "1"}, "--v0", "(missing)"},
       // hunt_crossley: chi, n, e and v0 of the calibration, the damping model
       {{"--law", R"({"type": "hunt_crossley", "k": 1e7, "d_max": 0.01, "chi": -2})", "--m1", "1", "--m2", "1", "--v0",

@@ -2,7 +2,9 @@
 // ground motion, 5 s) run with every registered normal law: each run must finish, pound
 // (a positive peak force), and give finite, plausible peaks: within a factor 2 of the
 // linear law's (k_c = 1e6 kN/m) for the displacements; a law added to the registry without
-// a case here fails the coverage test.
+// a case here fails the coverage test. A case is a registered name, or "<name>:<variant>"
+// for a variant of it (kelvin_voigt:tension, the dashpot pulling while d > 0: its peak
+// force is the largest pull or push, checked like the others).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -32,6 +34,7 @@ const std::map<std::string, json>& lawCases() {
       {"piecewise_linear", {{"points", {{0.0, 0.0}, {0.001, 1000.0}}}, {"beyond", "extend"}}},
       {"hertz", {{"kh", 3.16e7}, {"d_max", 0.01}}},
       {"kelvin_voigt", {{"k", 1e6}, {"e", 0.6}, {"m", 75.0}}},
+      {"kelvin_voigt:tension", {{"k", 1e6}, {"e", 0.6}, {"m", 75.0}, {"tension", true}}},
       {"hunt_crossley",
        {{"k", 3.16e7}, {"d_max", 0.01}, {"damping_model", "lankarani_nikravesh"}, {"e", 0.6}, {"v0", 0.3}}},
       {"jankowski", {{"beta", 3.16e7}, {"m", 75.0}, {"d_max", 0.01}, {"e", 0.6}}},
@@ -47,8 +50,9 @@ struct Peaks {
 Peaks RunWithLaw(const std::string& name) {
   const testing::TwoOscillators s;
   contact::Interface iface("AB", 2);
+  const std::string type = name.substr(0, name.find(':'));
   iface.AddPair("p", s.bN, s.gap,
-                io::createLaw(materials::NormalLawRegistry::instance(), name, lawCases().at(name), "test", "/law/"));
+                io::createLaw(materials::NormalLawRegistry::instance(), type, lawCases().at(name), "test", "/law/"));
   const auto solver = contact::makeLcpSolver("lemke");
   ContactCoupling coupling(iface, *solver);
   const SparseMatrix B = iface.B();
@@ -81,8 +85,8 @@ TEST_P(TwoOscillatorsWithLaw, RunsAndGivesFinitePlausiblePeaks) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryLaw, TwoOscillatorsWithLaw,
-                         ::testing::Values("linear", "piecewise_linear", "hertz", "kelvin_voigt", "hunt_crossley",
-                                           "jankowski", "bilinear_impact"));
+                         ::testing::Values("linear", "piecewise_linear", "hertz", "kelvin_voigt",
+                                           "kelvin_voigt:tension", "hunt_crossley", "jankowski", "bilinear_impact"));
 
 TEST(TwoOscillatorsWithLawCoverage, EveryBuiltInNormalLawHasACase) {
   for (const std::string& name : materials::NormalLawRegistry::instance().names())

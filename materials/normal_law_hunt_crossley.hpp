@@ -8,7 +8,7 @@
 // vanishes at d = 0, so the force is continuous at impact and at separation. abut's
 // dashpot never pulls (mu = max(0, p_el + c_n zdot_N), contact/contact_problem.hpp):
 // the total force is max(0, k d^n (1 + alpha d')), which only matters when the
-// rebound speed exceeds 1 / alpha (Flores' chi at a target e < 3/8; docs/impact-laws.md).
+// rebound speed exceeds 1 / alpha (Flores' chi at a target e < 3/8; docs/impact-laws/hunt_crossley.md).
 //
 // chi directly, or from a target coefficient of restitution e in (0, 1] and the
 // impact velocity v0 > 0 it is calibrated for (hysteresisFactor below):
@@ -19,7 +19,7 @@
 //                                                          (Multibody Syst. Dyn. 25, 357-375)
 // The three derive from an energy balance over a Hertz cycle approximated for e near 1;
 // they reach their target only approximately (the achieved e, measured against an
-// independent integration of m x'' + chi x^n x' + k x^n = 0, is in docs/impact-laws.md).
+// independent integration of m x'' + chi x^n x' + k x^n = 0, is in docs/impact-laws/hunt_crossley.md).
 // With chi proportional to k / v0, e depends on e_target alone, not on v0, k or the masses
 // (dimensional analysis of the single-impact ODE: e is a function of alpha v0).
 //
@@ -37,7 +37,7 @@
 //    dashpot force, so e converges at FIRST order in dt; kExtrapolated's coefficient is
 //    O(dt^2) off while the steps are equal (second order; a step split by event
 //    location or step control makes that step's extrapolation first order again).
-//    Measured in tests/lib/studies/two_mass_impact_test.cpp and docs/impact-laws.md.
+//    Measured in tests/lib/studies/two_mass_impact_test.cpp and docs/impact-laws/hunt_crossley.md.
 //  * a pair that opens (a committed d <= 0) forgets its penetration: c_n = 0 again
 //    (normal_law.hpp: hasDamping() is true whenever chi > 0, so the coupling visits it).
 #include <string>

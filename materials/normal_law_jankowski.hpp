@@ -11,7 +11,7 @@
 // beta [kN/m^1.5] > 0, m = m1 m2 / (m1 + m2) [t] > 0 the reduced mass, and xi >= 0
 // directly or from a target coefficient of restitution e in (0, 1] (Jankowski's
 // formula, an approximate energy balance: the e reached is measured against an
-// independent integration of the ODE in docs/impact-laws.md). c ~ d^(1/4) d' scales like
+// independent integration of the ODE in docs/impact-laws/jankowski.md). c ~ d^(1/4) d' scales like
 // the spring (x ~ v0^(4/5)), so e does not depend on v0.
 //
 // Linearisation in abut (as materials/normal_law_hunt_crossley.hpp):

@@ -2,7 +2,7 @@
 // of lib/studies/two_mass_impact.hpp, against an independent integration of the
 // single-impact ODE m x'' + max(0, k x^n + chi x^n x') = 0 (tests/support/impact_ode.hpp,
 // Dormand-Prince 5(4) at 1e-12): the restitution each calibration formula achieves at
-// its target (the table of docs/impact-laws.md is printed here), the convergence order
+// its target (the table of docs/impact-laws/hunt_crossley.md is printed here), the convergence order
 // of the per-step damping linearisation, e independent of v0, and the energy and
 // momentum balances.
 //

@@ -5,7 +5,7 @@
 //     m x'' + beta x^1.5 + c(x) x' = 0 while x' > 0,   m x'' + beta x^1.5 = 0 after,
 //     c(x) = 2 xi sqrt(beta sqrt(x) m).
 // The ODE with the exact beta x^1.5 gives the MODEL's e for each target (the table of
-// docs/impact-laws.md is printed here); with the law's secants it is abut's elastic force,
+// docs/impact-laws/jankowski.md is printed here); with the law's secants it is abut's elastic force,
 // and abut must agree with it within 2 x its estimated error + 1e-6 (as in
 // two_mass_impact_hunt_crossley_test.cpp), and with the exact one within that plus
 // twice the secant effect. Also: the convergence order of the linearisations, e

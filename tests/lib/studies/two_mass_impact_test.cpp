@@ -1,9 +1,11 @@
 // The impact test of lib/studies/two_mass_impact.hpp against the closed forms of the
-// standard impact laws (docs/impact-laws.md; the tables there are this file's output,
-// printed by each test):
+// standard impact laws (docs/impact-laws/linear.md, hertz.md and kelvin_voigt.md; the
+// tables there are this file's output, printed by each test):
 //   linear undamped:  e = 1, t_c = pi / omega, F = v0 sqrt(k m_r), delta = v0 / omega
-//   Kelvin-Voigt:     abut's dashpot never pulls, so the closed form is the force-based
-//                     separation of Schwager & Poeschel (2007) (kelvinVoigtNoTension);
+//   Kelvin-Voigt:     without tension (the default) the dashpot never pulls, so the closed
+//                     form is the force-based separation of Schwager & Poeschel (2007)
+//                     (kelvinVoigtNoTension); "tension": true is tested against the classical
+//                     form in two_mass_impact_kelvin_voigt_tension_test.cpp;
 //                     the classical tension-allowed e = exp(-pi xi / sqrt(1 - xi^2)),
 //                     t_c = pi / omega_d is shown to be a different model
 //   Hertz undamped:   delta = (5 m_r v0^2 / (4 k))^(2/5), F = k delta^1.5,

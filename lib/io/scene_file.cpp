@@ -96,6 +96,9 @@ PairSpec ReadPair(ObjectReader& r, const ModelNames& names) {
     if (p.tangential_law->numTangents() != static_cast<int>(p.tangents.size()))
       r.Fail("tangential_law", fmt::format("a law for {} tangent(s), as many as \"tangents\" (coulomb: \"tangents\": {})",
                                            p.tangents.size(), p.tangents.size()));
+    if (p.normal_law->allowsTension() && p.tangential_law->coefficient() > 0.0)
+      r.Fail("tangential_law", "no friction (f = 0) with a normal law allowing tension (\"tension\": true): a pulling "
+                               "normal force has no Coulomb cone");
   } else if (r.has("tangential_law")) {
     r.Fail("tangential_law", "no tangential law: the pair has no \"tangents\" (frictionless)");
   }

@@ -353,6 +353,13 @@ TEST(SceneFileBadInput, ReferencesAndGeometry) {
   doc = oscillatorsDocument();
   doc["interfaces"][0]["pairs"][0]["tangential_law"] = {{"type", "coulomb"}, {"f", 0.4}, {"kt", 1e6}};
   ExpectBadInput(doc, "/interfaces/0/pairs/0/tangential_law", "coulomb");
+  // Friction with a normal law allowing tension: a pulling force has no Coulomb cone.
+  doc = oscillatorsDocument();
+  auto& pair = doc["interfaces"][0]["pairs"][0];
+  pair["normal_law"] = {{"type", "kelvin_voigt"}, {"k", 1e6}, {"c", 100.0}, {"tension", true}};
+  pair["tangents"] = {{0, 1, 0}};
+  pair["tangential_law"] = {{"type", "coulomb"}, {"f", 0.4}, {"kt", 1e6}};
+  ExpectBadInput(doc, "/interfaces/0/pairs/0/tangential_law", "coulomb");
   doc = oscillatorsDocument();
   doc["structures"][0]["nodes"][1]["fix"] = {"uz"};  // a 3-DOF node has no uz
   ExpectBadInput(doc, "/structures/0/nodes/1/fix/0", "uz");

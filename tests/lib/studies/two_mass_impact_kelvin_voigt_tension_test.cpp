@@ -17,7 +17,7 @@
 // varies with where the contact ends in a step, below: the margin of 2). t_c: the end of
 // contact is a located event (d = 0 at a step end, to 1e-9 s), second order (below), and
 // settled to the stopping test's 1e-4 relative: checked to 2e-4 relative (measured
-// 1e-8 ... 4e-7).
+// 6e-9 ... 4e-7).
 // Energy lost = m_r (1 - e^2) v0^2 / 2 follows from momentum conservation; checked with
 // the e measured to 1e-5 of the initial kinetic energy (as in two_mass_impact_test.cpp).
 #include <gtest/gtest.h>

@@ -1,7 +1,8 @@
 // `abut impact` (apps/cli/impact_command.cpp): the JSON it prints against the
-// Kelvin-Voigt closed form (abut's dashpot never pulls: the force-based separation of
-// Schwager & Poeschel 2007, materials/normal_law_kelvin_voigt.hpp), the text output,
-// and bad input (exit 2 naming the option and the value).
+// Kelvin-Voigt closed forms (by default the dashpot never pulls: the force-based
+// separation of Schwager & Poeschel 2007; with "tension": true the classical
+// e = target, t_c = pi / omega_d; materials/normal_law_kelvin_voigt.hpp), the text
+// output, and bad input (exit 2 naming the option and the value).
 #include <gtest/gtest.h>
 
 #include <cmath>

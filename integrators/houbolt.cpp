@@ -69,11 +69,12 @@ Houbolt::Weights Houbolt::weightsFor(double dt) const {
 
 void Houbolt::DoStart(const Vector&) {
   steps_ = 0;
+  predictor_ready_ = false;
   t0_ = state_.t;
   v0_ = state_.v;
   a0_ = state_.a;
-  t_ = {state_.t, state_.t, state_.t};
-  u_ = {state_.u, state_.u, state_.u};
+  t_ = {state_.t, state_.t, state_.t, state_.t};
+  u_ = {state_.u, state_.u, state_.u, state_.u};
 }
 
 EffectiveCoefficients Houbolt::doCoefficients(double dt) const {
@@ -105,14 +106,51 @@ void Houbolt::DoCommit(double dt, const Vector& u_next, const Vector&) {
     state_.v += w.w1[j] * (*w.known[j].x);
     state_.a += w.w2[j] * (*w.known[j].x);
   }
-  std::swap(u_[2], u_[1]);  // the oldest buffer is reused for u_{n+1}
+  std::swap(u_[3], u_[2]);  // the oldest buffer is reused for u_{n+1}
+  std::swap(u_[2], u_[1]);
   std::swap(u_[1], u_[0]);
   u_[0] = u_next;
+  t_[3] = t_[2];
   t_[2] = t_[1];
   t_[1] = t_[0];
   t_[0] += dt;
   state_.u = u_next;
   ++steps_;
+  predictor_ready_ = true;
+}
+
+// Milne's device (header): e = C_c / (C_c + C_p) (u_c - u_p), u_p the previous step's
+// cubic at t_{n+1}, both constants from the actual nodes.
+Vector Houbolt::doLocalErrorEstimate(double dt, const Vector& u_next) const {
+  if (!predictor_ready_) return Vector::Zero(u_next.size());
+  const double t_next = t_[0] + dt;
+  // The previous step's cubic: the data it interpolated (t_[0], u_[0] = u_n is its new point).
+  std::array<Datum, 4> data;
+  if (steps_ == 1) {
+    data = {{{t0_, 0, &u_[1]}, {t0_, 1, &v0_}, {t0_, 2, &a0_}, {t_[0], 0, &u_[0]}}};
+  } else if (steps_ == 2) {
+    data = {{{t0_, 0, &u_[2]}, {t0_, 1, &v0_}, {t_[1], 0, &u_[1]}, {t_[0], 0, &u_[0]}}};
+  } else {
+    data = {{{t_[3], 0, &u_[3]}, {t_[2], 0, &u_[2]}, {t_[1], 0, &u_[1]}, {t_[0], 0, &u_[0]}}};
+  }
+  Eigen::Matrix4d A;
+  double c_p = 1.0;
+  for (int j = 0; j < 4; ++j) {
+    const double s = (data[j].t - t_next) / dt;
+    for (int m = 0; m < 4; ++m) A(j, m) = monomialDerivative(m, data[j].order, s);
+    c_p *= t_next - data[j].t;
+  }
+  const Eigen::FullPivLU<Eigen::Matrix4d> lu(A);
+  if (!lu.isInvertible())
+    throw NumericalError(fmt::format("houbolt: coincident times in the predictor cubic at t = {:.9g} s", t_next));
+  const Eigen::Matrix4d Ainv = lu.inverse();
+  // u_p = c_0 of the cubic in s = (t - t_{n+1})/dt: row 0 of A^-1 on d_j = dt^order x_j.
+  Vector difference = u_next;
+  for (int j = 0; j < 4; ++j) difference -= (Ainv(0, j) * std::pow(dt, data[j].order)) * (*data[j].x);
+  const Weights w = weightsFor(dt);
+  const double d1 = t_next - w.known[0].t, d2 = t_next - w.known[1].t, d3 = t_next - w.known[2].t;
+  const double c_c = 2.0 * (d1 * d2 + d1 * d3 + d2 * d3) / w.a0;
+  return (c_c / (c_c + c_p)) * difference;
 }
 
 Vector Houbolt::doVelocityAt(double dt, const Vector& u_next) const {
@@ -139,7 +177,10 @@ void Houbolt::DoSetHistory(const Matrix& h, double dt_past) {
     u_[j] = h.col(j);
     t_[j] = state_.t - j * dt_past;
   }
+  u_[3] = u_[2];  // not known: the estimate waits for the next step (predictor_ready_)
+  t_[3] = state_.t - 3 * dt_past;
   steps_ = 2;
+  predictor_ready_ = false;
   // v, a at t_n from the quadratic through the three points (BDF2-like, O(dt^2)).
   state_.u = u_[0];
   state_.v = (3.0 * u_[0] - 4.0 * u_[1] + u_[2]) / (2.0 * dt_past);

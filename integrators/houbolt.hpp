@@ -35,14 +35,46 @@
 // (order 4 at a fixed number of steps) and the global error constant with and
 // without the start-up.
 //
-// State (history()): (u_n, u_{n-1}, u_{n-2}); SetHistory(h, dt) places them at
+// State (history()): (u_n, u_{n-1}, u_{n-2}) (u_{n-3} is kept too, for the
+// estimate's predictor, but is not state); SetHistory(h, dt) places them at
 // t_n, t_n - dt, t_n - 2 dt and ends the start-up (during the start-up, before two
 // steps are taken, history() repeats u_n). state().v and .a are p' and p''
 // at t_n (they satisfy (1) exactly at every step).
 //
-// No local error estimate (estimatesLocalError() is false): adaptive step
-// control (TransientOptions, StepControl::kAdaptive) refuses Houbolt with an
-// InputError rather than restart its three-step history at every change of step.
+// Local error estimate (estimatesLocalError(), adaptive step control) from the
+// scheme's own polynomial, by Milne's device. Let y be the exact solution through
+// the committed history and D = y''''/24 (near t_{n+1}).
+//   Corrector (the step itself): the cubic p interpolates y with the error
+//   E(t) = y[nodes, t] w(t), w(t) = prod over its four nodes (t - t_j), so
+//   p''(t_{n+1}) = y'' - D w''(t_{n+1}) + O(h^3); the equation of motion puts the
+//   error a0 e = D w''(t_{n+1}) on u_{n+1} (a0 ~ 2/h^2 dominates C and K):
+//       u_c - y(t_{n+1}) = C_c D,   C_c = w''(t_{n+1}) / a0 = 2 (d1 d2 + d1 d3 + d2 d3) / a0,
+//   d_j = t_{n+1} - t_j over the three known nodes, a0 the weight of u_{n+1} in
+//   p''(t_{n+1}) (coefficients(dt).a0). Equal steps: d = h, 2h, 3h, a0 = 2/h^2,
+//   C_c = 11 h^4 (the difference formula 2u_{n+1} - 5u_n + 4u_{n-1} - u_{n-2} =
+//   h^2 u''_{n+1} - (11/12) h^4 u'''' + O(h^5), divided by its leading 2:
+//   e = (11/24) h^4 u'''').
+//   Predictor: the previous step's cubic (through u_{n-3}, u_{n-2}, u_{n-1}, u_n; in
+//   the start-up the previous step's start-up cubic with its v0, a0 data)
+//   extrapolated to t_{n+1}:
+//       u_p - y(t_{n+1}) = -C_p D,   C_p = prod over its four nodes (t_{n+1} - t_j),
+//   equal steps C_p = 24 h^4 (u_p = 4u_n - 6u_{n-1} + 4u_{n-2} - u_{n-3}).
+// Hence u_c - u_p = (C_c + C_p) D and
+//       e = u_c - y(t_{n+1}) ~ C_c / (C_c + C_p) (u_c - u_p),   11/35 at equal steps,
+// both constants from the actual times (any spacing; a confluent node counts once
+// per datum). The neglected terms (y''''' over the spread of the nodes, C and K
+// against a0 M) are O(h) relative: the estimate / true local error -> 1 as O(h),
+// the local error itself being O(h^4) (tests/integrators/local_error_estimate_test.cpp).
+// The first step after Start() or SetHistory() has no previous cubic:
+// localErrorEstimateAvailable() is false and the estimate zero (the adaptive
+// controller takes that step on its lowest rung, dt_min, and does not grow from it).
+// A rejected step commits nothing, so the history does not advance.
+// The controller weighs e as a velocity error (localErrorMeasure() kVelocity): the
+// history carries a perturbation e of u_{n+1} on as a lasting velocity error 2 e / h
+// (the double root z = 1 of 2 z^3 - 5 z^2 + 4 z - 1: it grows by 2e per step), and
+// for an oscillation (frequency omega, amplitude U, V = omega U) the systematic
+// e = (11/24) h^4 u'''' changes the phase by e / (h V) = (11/24) (omega h)^3 per step,
+// Houbolt's period elongation (11/24) (omega h)^2 per radian.
 //
 // Reference: J. C. Houbolt, "A recurrence matrix solution for the dynamic response
 // of elastic aircraft", J. Aeronaut. Sci. 17 (1950) 540-550; K.-J. Bathe and
@@ -104,12 +136,17 @@ class Houbolt final : public TransientIntegrator {
   int doHistorySize() const override { return 3; }
   Matrix doHistory() const override;
   void DoSetHistory(const Matrix& h, double dt_past) override;
+  bool doEstimatesLocalError() const override { return true; }
+  Vector doLocalErrorEstimate(double dt, const Vector& u_next) const override;
+  bool doLocalErrorEstimateAvailable() const override { return predictor_ready_; }
+  LocalErrorMeasure doLocalErrorMeasure() const override { return LocalErrorMeasure::kVelocity; }
 
   int steps_ = 0;
+  bool predictor_ready_ = false;   // a step was committed since Start() / SetHistory()
   double t0_ = 0.0;
   Vector v0_, a0_;                 // initial velocity and acceleration (start-up data)
-  std::array<double, 3> t_{};      // t_n, t_{n-1}, t_{n-2}
-  std::array<Vector, 3> u_;        // u_n, u_{n-1}, u_{n-2} (u_{n-1}, u_{n-2} valid once taken)
+  std::array<double, 4> t_{};      // t_n, t_{n-1}, t_{n-2}, t_{n-3}
+  std::array<Vector, 4> u_;        // u_n, u_{n-1}, u_{n-2}, u_{n-3} (the older ones valid once taken)
 };
 
 }  // namespace abut::integrators

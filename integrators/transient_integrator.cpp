@@ -113,7 +113,7 @@ Vector TransientIntegrator::localErrorEstimate(double dt, const Vector& u_next) 
   CheckVector("localErrorEstimate", "u_next", u_next);
   if (!doEstimatesLocalError())
     throw InputError("<api>", where(*this, "localErrorEstimate"), name(),
-                     "an integrator with a local error estimate (newmark with beta != 1/6, generalized-alpha)");
+                     "an integrator with a local error estimate (houbolt, newmark with beta != 1/6, generalized-alpha)");
   return doLocalErrorEstimate(dt, u_next);
 }
 

@@ -91,8 +91,26 @@ class TransientIntegrator {
   // kAdaptive). Only schemes with estimatesLocalError() give one; the others throw
   // InputError. Newmark and generalized-alpha: the estimate of Zienkiewicz & Xie
   // (1991) from the change of acceleration, e = dt^2 (beta - 1/6) (a_{n+1} - a_n).
+  // Houbolt: Milne's device on its own cubic against the previous step's cubic
+  // extrapolated (integrators/houbolt.hpp).
   bool estimatesLocalError() const { return doEstimatesLocalError(); }
   Vector localErrorEstimate(double dt, const Vector& u_next) const;
+  // Whether the next step has an estimate (only asked of schemes with
+  // estimatesLocalError()): false while a multistep scheme lacks the history its
+  // estimate needs (Houbolt's first step after Start() or SetHistory()); the
+  // estimate is then zero and the step size must be chosen without it.
+  bool localErrorEstimateAvailable() const { return doLocalErrorEstimateAvailable(); }
+  // What the adaptive controller weighs the estimate e against
+  // (lib/analysis/transient_analysis.hpp): the phase error a step adds to an
+  // oscillation of amplitude U and velocity amplitude V = omega U is about
+  //   kDisplacement, one-step schemes (Newmark, generalized-alpha): |e| / U (their
+  //     velocity error of the step is omega dt times smaller than e / dt; Newmark's
+  //     period elongation (omega dt)^2 / 12 per radian is its e = dt^3 u''' / 12 over U);
+  //   kVelocity, Houbolt: |e| / (dt V) (its multistep history carries e on as a
+  //     lasting velocity error; its period elongation (11/24) (omega dt)^2 per radian
+  //     is its e = (11/24) dt^4 u'''' over dt V).
+  enum class LocalErrorMeasure { kDisplacement, kVelocity };
+  LocalErrorMeasure localErrorMeasure() const { return doLocalErrorMeasure(); }
 
   const State& state() const { return state_; }
   bool started() const { return started_; }
@@ -124,6 +142,8 @@ class TransientIntegrator {
   virtual void DoSetHistory(const Matrix& h, double dt_past) = 0;
   virtual bool doEstimatesLocalError() const { return false; }
   virtual Vector doLocalErrorEstimate(double dt, const Vector& u_next) const;
+  virtual bool doLocalErrorEstimateAvailable() const { return true; }
+  virtual LocalErrorMeasure doLocalErrorMeasure() const { return LocalErrorMeasure::kDisplacement; }
 
   void RequireStarted(const char* where) const;
   void CheckStep(const char* where, double dt) const;

@@ -1,7 +1,9 @@
 #include "integrators/houbolt.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fmt/format.h>
 
 #include "lib/core/errors.hpp"
@@ -146,7 +148,23 @@ Vector Houbolt::doLocalErrorEstimate(double dt, const Vector& u_next) const {
   const Eigen::Matrix4d Ainv = lu.inverse();
   // u_p = c_0 of the cubic in s = (t - t_{n+1})/dt: row 0 of A^-1 on d_j = dt^order x_j.
   Vector difference = u_next;
-  for (int j = 0; j < 4; ++j) difference -= (Ainv(0, j) * std::pow(dt, data[j].order)) * (*data[j].x);
+  Vector rounding = u_next.cwiseAbs();
+  for (int j = 0; j < 4; ++j) {
+    const double weight = Ainv(0, j) * std::pow(dt, data[j].order);
+    difference -= weight * (*data[j].x);
+    rounding += std::abs(weight) * data[j].x->cwiseAbs();
+  }
+  // u_c - u_p is a fourth difference of the data: its part below the rounding of its
+  // terms (and of the solve that gave u_c) is noise, not truncation error. Left in,
+  // it would hold the controller on its lowest rungs (the criterion |e| <= tol V h^2 / T
+  // shrinks as h^2 while the noise does not); so each component is reduced by
+  // kRoundOff eps (|u_c| + sum_j |w_j x_j|), kRoundOff = 8 (measured noise: a few eps).
+  constexpr double kRoundOff = 8.0;
+  rounding *= kRoundOff * std::numeric_limits<double>::epsilon();
+  for (Eigen::Index i = 0; i < difference.size(); ++i) {
+    const double magnitude = std::max(0.0, std::abs(difference(i)) - rounding(i));
+    difference(i) = std::copysign(magnitude, difference(i));
+  }
   const Weights w = weightsFor(dt);
   const double d1 = t_next - w.known[0].t, d2 = t_next - w.known[1].t, d3 = t_next - w.known[2].t;
   const double c_c = 2.0 * (d1 * d2 + d1 * d3 + d2 * d3) / w.a0;

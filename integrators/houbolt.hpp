@@ -68,7 +68,10 @@
 // The first step after Start() or SetHistory() has no previous cubic:
 // localErrorEstimateAvailable() is false and the estimate zero (the adaptive
 // controller takes that step on its lowest rung, dt_min, and does not grow from it).
-// A rejected step commits nothing, so the history does not advance.
+// Rounding: each component of u_c - u_p is reduced by 8 eps (|u_c| + sum |w_j x_j|),
+// the rounding level of that difference of nearly equal numbers (at the smallest
+// steps it would otherwise pass the criterion |e| <= tol V h^2 / T and hold the
+// controller there). A rejected step commits nothing, so the history does not advance.
 // The controller weighs e as a velocity error (localErrorMeasure() kVelocity): the
 // history carries a perturbation e of u_{n+1} on as a lasting velocity error 2 e / h
 // (the double root z = 1 of 2 z^3 - 5 z^2 + 4 z - 1: it grows by 2e per step), and

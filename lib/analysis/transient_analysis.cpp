@@ -65,8 +65,10 @@ TransientAnalysis::TransientAnalysis(const integrators::SecondOrderSystem& syste
       throw InputError("<api>", "tolerance", fmt::format("{}", options_.tolerance), "a relative accuracy in (0, 1)");
     if (!integrator_.estimatesLocalError())
       throw InputError("<api>", "integrator", integrator_.name(),
-                       "an integrator with a local error estimate for adaptive step control (newmark with beta != "
-                       "1/6, generalized-alpha; houbolt's multistep history needs constant steps)");
+                       "an integrator with a local error estimate for adaptive step control (houbolt, newmark "
+                       "with beta != 1/6, generalized-alpha)");
+    if (!(options_.velocity_floor > 0.0) || !std::isfinite(options_.velocity_floor))
+      throw InputError("<api>", "velocity_floor", fmt::format("{}", options_.velocity_floor), "> 0 [m/s]");
   }
   if (options_.max_lcp_step_splits < 0)
     throw InputError("<api>", "max_lcp_step_splits", std::to_string(options_.max_lcp_step_splits), "an integer >= 0");
@@ -265,9 +267,15 @@ void TransientAnalysis::RunAdaptive(Trial& trial, Recorder& recorder) {
   stats_.adaptive = true;
   int rung = ladder_.lowest();  // from rest: start small
   double scale = 0.0;           // the largest |u_i| committed so far
+  double v_scale = 0.0;         // the largest |u'_i| committed so far (kVelocity)
+  const bool velocity_measure =
+      integrator_.localErrorMeasure() == integrators::TransientIntegrator::LocalErrorMeasure::kVelocity;
   long committed = 0;
   while (T - t_ > 1e-12 * T) {
     ThrowIfInterrupted();
+    // A step without an estimate (Houbolt's first) is taken on the lowest rung and not grown from.
+    const bool estimated = integrator_.localErrorEstimateAvailable();
+    if (!estimated) rung = ladder_.lowest();
     double h = ladder_.step(rung);
     const double rest = T - t_;
     const bool last = h >= rest * (1.0 - fraction);
@@ -290,8 +298,11 @@ void TransientAnalysis::RunAdaptive(Trial& trial, Recorder& recorder) {
       continue;
     }
     const double u_scale = std::max({scale, trial.u.lpNorm<Eigen::Infinity>(), options_.displacement_floor});
-    const double error = integrator_.localErrorEstimate(h, trial.u).lpNorm<Eigen::Infinity>();
-    const double eta = error / (options_.tolerance * u_scale * h / T);
+    const double error = estimated ? integrator_.localErrorEstimate(h, trial.u).lpNorm<Eigen::Infinity>() : 0.0;
+    // kVelocity (Houbolt): the step's phase error is |e| / (h V), not |e| / U (TransientIntegrator::localErrorMeasure).
+    const double eta = velocity_measure
+                           ? error / h / (options_.tolerance * std::max(v_scale, options_.velocity_floor) * h / T)
+                           : error / (options_.tolerance * u_scale * h / T);
     if (eta > 1.0 && rung < ladder_.lowest()) {
       ++stats_.rejected_steps;
       rung = ladder_.afterRejected(rung, eta);
@@ -301,6 +312,7 @@ void TransientAnalysis::RunAdaptive(Trial& trial, Recorder& recorder) {
     CommitStep(h, trial, recorder, true);
     if (last && !event) t_ = T;
     scale = std::max(scale, integrator_.state().u.lpNorm<Eigen::Infinity>());
+    if (velocity_measure) v_scale = std::max(v_scale, integrator_.state().v.lpNorm<Eigen::Infinity>());
     if (event) {
       ++stats_.substeps;
       rung = std::min(ladder_.afterAccepted(rung, eta) + 2, ladder_.lowest());
@@ -310,7 +322,7 @@ void TransientAnalysis::RunAdaptive(Trial& trial, Recorder& recorder) {
         stats_.smallest_step = stats_.smallest_step > 0.0 ? std::min(stats_.smallest_step, h) : h;
         stats_.largest_step = std::max(stats_.largest_step, h);
       }
-      rung = ladder_.afterAccepted(rung, eta);
+      if (estimated) rung = ladder_.afterAccepted(rung, eta);
     }
     if (++committed > options_.max_steps)
       throw DivergenceError(t_, fmt::format("more than max_steps = {} adaptive steps (tolerance {:g}, dt_min {:g} s)",

@@ -41,19 +41,28 @@
 // lowest rung the smallest dt / 2^k >= Options::dt_min), each rung's K_hat
 // factorised once and kept (the factor cache holds every rung). Each step's
 // local error estimate e (TransientIntegrator::localErrorEstimate: Newmark and
-// generalized-alpha, from the change of acceleration) gives the error ratio
-// eta = |e|_inf / (tolerance U h / duration), U the largest |u_i| so far (at least
-// Options::displacement_floor: from rest the response is near zero, and its error
-// relative to itself would hold the steps at dt_min for no gain); eta > 1
-// rejects the step (retried a rung or more lower; counted) unless it is on the
-// lowest rung, eta <= 1 accepts it and the ladder picks the next rung (up by
-// at most one rung, a doubling, per step). Contact events are located as with
+// generalized-alpha from the change of acceleration, Houbolt from its cubic against
+// the previous step's) gives the error ratio
+//   one-step schemes (localErrorMeasure() kDisplacement):  eta = |e|_inf / (tolerance U h / duration),
+//   Houbolt (kVelocity):                     eta = (|e|_inf / h) / (tolerance V h / duration),
+// U the largest |u_i| so far (at least Options::displacement_floor: from rest the
+// response is near zero, and its error relative to itself would hold the steps at
+// dt_min for no gain), V the largest |u'_i| so far (at least
+// Options::velocity_floor). Either way eta ~ h^2 and the phase error the step adds
+// to an oscillation is about eta tolerance h / duration, so the run's phase error
+// stays below the tolerance. eta > 1
+// rejects the step (retried a rung or more lower; counted; nothing committed, so
+// a multistep history does not advance) unless it is on the lowest rung, eta <= 1
+// accepts it and the ladder picks the next rung (up by at most one rung, a
+// doubling, per step). A step whose integrator has no estimate yet
+// (localErrorEstimateAvailable() false: Houbolt's first step) is taken on the
+// lowest rung and the next stays there. Contact events are located as with
 // kLocate, but an event ends the step there (no remainder to a grid point) and
 // the next step starts two rungs lower and grows back. There is no grid: every
 // committed step is on_grid (history files sample at their interval from
 // whatever steps were taken), the last step is cut to end at the duration.
-// Integrators without an estimate (Houbolt: its three-step history would need a
-// restart at every change of step) are refused with InputError at construction.
+// Integrators without an estimate (newmark with beta = 1/6) are refused with
+// InputError at construction.
 //
 // LCP fallback, last resort: when the contact model's LCP is not solved by any
 // method of its fallback chain (contact/lcp_fallback_chain.hpp; LcpNotSolvedError),
@@ -105,6 +114,8 @@ struct TransientOptions {
   double dt_min = 0.0;      // [s] smallest step, in (0, dt]; 0: dt / 1024
   double safety = 0.8;      // step-size safety factor in (0, 1]
   double displacement_floor = 1e-4;  // [m, rad] > 0: the displacement scale U is at least this
+  double velocity_floor = 1e-2;      // [m/s, rad/s] > 0: Houbolt's velocity scale V is at least this
+                                     // (displacement_floor x 100 rad/s)
   // More nominal steps (duration / dt) than this is refused before the run starts
   // (InputError): a dt of 1e-9 s or a duration of 5e9 s would run for ever.
   long max_steps = 10'000'000;

@@ -350,12 +350,13 @@ void ReadAnalysis(ObjectReader& a, AnalysisSpec& spec) {
     a.Check(t.safety > 0.0 && t.safety <= 1.0, "safety", "a step-size safety factor in (0, 1]");
     t.displacement_floor = a.number("displacement_floor", t.displacement_floor);
     a.Check(t.displacement_floor > 0.0, "displacement_floor", "a displacement scale > 0 [m]");
+    t.velocity_floor = a.number("velocity_floor", t.velocity_floor);
+    a.Check(t.velocity_floor > 0.0, "velocity_floor", "a velocity scale > 0 [m/s]");
   }
   if (t.step_control == StepControl::kAdaptive)
     a.Check(integrators::makeIntegrator(spec.integrator, spec.integrator_options)->estimatesLocalError(), "step_control",
             fmt::format("\"accept\" or \"locate\" with integrator \"{}\": adaptive steps need a local error "
-                        "estimate (newmark with beta != 1/6, generalized-alpha; houbolt's multistep history needs "
-                        "constant steps)",
+                        "estimate (houbolt, newmark with beta != 1/6, generalized-alpha)",
                         spec.integrator));
   t.event_tolerance = a.number("event_tolerance", t.event_tolerance);
   a.Check(t.event_tolerance > 0.0, "event_tolerance", "an event-time tolerance > 0 [s]");

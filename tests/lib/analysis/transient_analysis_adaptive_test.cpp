@@ -74,6 +74,11 @@ TransientOptions adaptive(double tolerance, double dt_max = 0.005) {
 // Measured (newmark; generalized-alpha alike), errors N, uA, uB and steps taken:
 //   1e-2: 1.5e-4 1.2e-4 4.4e-5   2087      1e-3: 1.7e-4 2.2e-5 7.6e-7   6128
 //   1e-4: 2.7e-5 3.8e-6 4.1e-7  19127      1e-5: 1.8e-6 3.6e-7 4.4e-8  61399
+// Houbolt (Milne's estimate, its velocity criterion; integrators/houbolt.hpp):
+//   1e-2: 1.2e-4 1.4e-4 4.0e-6   4777      1e-3: 1.6e-5 1.8e-5 1.7e-6  15254
+//   1e-4: 4.7e-6 1.8e-6 3.6e-7  42641      1e-5: 4.4e-7 3.9e-7 8.1e-8  98691
+// (2.3x to 1.6x Newmark's steps, errors 0.01 to 0.1 of TOL: its criterion is the
+// stricter on the stiff contact mode).
 // The criterion (the local errors add up to at most TOL U) is conservative: the
 // errors are 0.015 to 0.27 of TOL. At 1e-2 the 5 ms dt_max and the sampling of the
 // force peak at the step ends dominate, so the force error first falls from 1e-3 on
@@ -81,7 +86,7 @@ TransientOptions adaptive(double tolerance, double dt_max = 0.005) {
 // every decade and by at least 10x over two (measured 17x to 157x).
 TEST(AdaptiveStepping, TrueErrorsFallWithTheToleranceAndStayWithinHalfOfIt) {
   const std::vector<double> tolerances = {1e-2, 1e-3, 1e-4, 1e-5};
-  for (const char* integ : {"newmark", "generalized-alpha"}) {
+  for (const char* integ : {"newmark", "generalized-alpha", "houbolt"}) {
     SCOPED_TRACE(integ);
     std::vector<Outcome> runs;
     for (const double tol : tolerances) {
@@ -91,7 +96,16 @@ TEST(AdaptiveStepping, TrueErrorsFallWithTheToleranceAndStayWithinHalfOfIt) {
                                integ, tol, r.eN, r.eA, r.eB, r.stats.steps, r.stats.substeps, r.stats.rejected_steps,
                                r.stats.factorizations, r.stats.smallest_step, r.stats.largest_step);
       EXPECT_LE(r.worst(), 0.5 * tol) << "tolerance " << tol;
-      EXPECT_EQ(r.stats.steps_over_tolerance, 0);
+      if (std::string(integ) == "houbolt") {
+        // Houbolt's criterion weighs the contact mode's phase against the velocity
+        // scale (TransientIntegrator::localErrorMeasure): from 1e-3 on it asks for steps
+        // below dt_min during the contacts (measured 0, 44, 58, 5192 steps accepted over
+        // tolerance on the lowest rung, 5 % of the steps at 1e-5), the errors stay 0.01
+        // to 0.1 of TOL.
+        EXPECT_LE(r.stats.steps_over_tolerance, r.stats.steps / 10);
+      } else {
+        EXPECT_EQ(r.stats.steps_over_tolerance, 0);
+      }
       runs.push_back(r);
     }
     for (std::size_t k = 2; k < runs.size(); ++k) {
@@ -145,7 +159,7 @@ TEST(AdaptiveStepping, StepsAreRungsOfTheLadderFactorisedOnce) {
 }
 
 TEST(AdaptiveStepping, IntegratorsWithoutAnEstimateAreRefused) {
-  for (const char* integ : {"houbolt", "newmark-linear"}) EXPECT_THROW((void)RunOscillators(integ, adaptive(1e-3)), InputError) << integ;
+  EXPECT_THROW((void)RunOscillators("newmark-linear", adaptive(1e-3)), InputError);
   EXPECT_THROW((void)RunOscillators("newmark", adaptive(0.0)), InputError);
   TransientOptions o = adaptive(1e-3);
   o.dt_min = 0.01;  // above dt_max

@@ -463,24 +463,26 @@ json SectionOscillators(const Config& cfg, std::ostream& os) {
     }
   // Adaptive steps (issue 16): the largest tolerance TOL = 0.32 / 2^k, k = 0 .. 15, whose every
   // smaller one keeps the force and both displacements within 0.1 % (the robust
-  // criterion above), dt_max 5 ms, timed beside the fixed 8750-step Newmark run.
-  {
+  // criterion above), dt_max 5 ms, timed beside the fixed 8750-step Newmark run; Newmark
+  // (Zienkiewicz-Xie estimate) and Houbolt (Milne's device on its cubic).
+  for (const char* integ : {"newmark", "houbolt"}) {
     double robust_tol = 0.0;
     for (int k = 15; k >= 0; --k) {
       const double tol = std::ldexp(0.32, -k);
-      const RunStats r = RunOscillators(o, law, "newmark", 0.005, StepControl::kAdaptive, 5.0, tol);
+      const RunStats r = RunOscillators(o, law, integ, 0.005, StepControl::kAdaptive, 5.0, tol);
       const double e = std::max({relErr(r.N, exact.peak_force[0]), relErr(r.uA, exact.peak_abs_u(0)),
                                  relErr(r.uB, exact.peak_abs_u(1))});
       if (e > 1e-3) break;
       robust_tol = tol;
     }
     if (robust_tol == 0.0) {
-      os << "  0.1 % (force and displacements), newmark adaptive: not reached at tolerance 0.32 / 2^15\n";
+      os << fmt::format("  0.1 % (force and displacements), {} adaptive: not reached at tolerance 0.32 / 2^15\n",
+                        integ);
     } else {
       RunStats t;
       t.cpu = MinTime(
           [&] {
-            t = RunOscillators(o, law, "newmark", 0.005, StepControl::kAdaptive, 5.0, robust_tol);
+            t = RunOscillators(o, law, integ, 0.005, StepControl::kAdaptive, 5.0, robust_tol);
             return t.cpu;
           },
           0.1);
@@ -490,13 +492,13 @@ json SectionOscillators(const Config& cfg, std::ostream& os) {
       const double e = std::max({relErr(t.N, exact.peak_force[0]), relErr(t.uA, exact.peak_abs_u(0)),
                                  relErr(t.uB, exact.peak_abs_u(1))});
       const long taken = t.stats.steps + t.stats.substeps;
-      os << fmt::format("  0.1 % (force and displacements), newmark adaptive: tolerance {:.3g}, {} steps + {} rejected "
+      os << fmt::format("  0.1 % (force and displacements), {} adaptive: tolerance {:.3g}, {} steps + {} rejected "
                         "(dt {:.3g} to {:.3g} ms, {} factorizations), max error {:.2e}: {:.2f} ms analysis = {:.2f}x "
                         "the fixed 8750-step Newmark run ({:.2f} ms, same run)\n",
-                        robust_tol, taken, t.stats.rejected_steps, 1e3 * t.stats.smallest_step,
+                        integ, robust_tol, taken, t.stats.rejected_steps, 1e3 * t.stats.smallest_step,
                         1e3 * t.stats.largest_step, t.stats.factorizations, e, 1e3 * t.cpu, t.cpu / fixed.cpu,
                         1e3 * fixed.cpu);
-      out["robust_0.1pct"]["force_and_displacements"]["newmark adaptive"] = {
+      out["robust_0.1pct"]["force_and_displacements"][fmt::format("{} adaptive", integ)] = {
           {"tolerance", robust_tol}, {"steps", taken}, {"rejected", t.stats.rejected_steps}, {"cpu", t.cpu},
           {"max_error", e}, {"ratio_to_newmark_8750", t.cpu / fixed.cpu}};
     }

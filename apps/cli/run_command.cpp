@@ -5,21 +5,28 @@
 //   abut run scenes/two-oscillators.json --out out/two-oscillators
 //   abut run scenes/liolios-two-buildings.json --out out/C-H-0 --dt 0.0005 --integrator newmark
 //   abut run scenes/liolios-two-buildings.json --out out/U0 --uncoupled --no-pdelta
-//   abut run scenes/two-oscillators.json --out out/osc-1e-3 --tolerance 1e-3 --initial-dt 0.002
+//   abut run scenes/two-oscillators.json --out out/osc-1e-3 --tolerance 1e-3
+//   abut run scenes/two-oscillators.json --out out/osc-d1e-3 --tolerance 1e-3 --tolerance-method doubling --initial-dt 0.002
 //   abut run scenes/two-oscillators.json --out out/osc-a1e-3 --adaptive 1e-3 --integrator newmark --dt 0.005
 //
 // DIR/summary.json (lib/io/summary_json.hpp) and DIR/history.csv are written only
 // when the run succeeds, and then all at once (lib/io/atomic_output.hpp): a bad
 // scene or a numerical failure leaves DIR untouched (not even created).
 //
-// With --tolerance the step is chosen by step doubling (lib/studies/step_doubling.hpp):
-// runs at dt0, dt0/2, dt0/4, ... until the estimated relative error of every peak
-// (Hx, Hy, Mz per structure, N per pair) is within the tolerance, relative to the
-// scale of the peak's kind (lib/studies/step_doubling.hpp errorScales); the outputs are
-// those of that finest run (its own SceneResult, history included), and the
-// estimates go with them (printed, and "step_doubling" in summary.json). Not
-// reaching the tolerance within --max-halvings is a numerical failure: nothing is
-// written.
+// With --tolerance TOL every peak (Hx, Hy, Mz per structure, N per pair) is to have
+// an estimated relative error within TOL, relative to the scale of the peak's kind
+// (lib/studies/step_doubling.hpp errorScales), by one of two methods:
+//   adaptive (the default, --tolerance-method adaptive): adaptive steps with local
+//     error control (StepControl::kAdaptive) at the tolerance TOL and at TOL / 4, the
+//     estimate per peak a third of their difference (lib/studies/adaptive_tolerance.hpp;
+//     moving down by 4 while some estimate exceeds TOL); the outputs are those of the
+//     finer run, the estimates "adaptive_tolerance" in summary.json;
+//   doubling (--tolerance-method doubling): step doubling (lib/studies/step_doubling.hpp),
+//     runs at dt0, dt0/2, dt0/4, ... until every estimate is within TOL; the outputs
+//     are those of that finest run, the estimates "step_doubling" in summary.json.
+// Either way the outputs are those of the finest run (its own SceneResult, history
+// included) and the estimates are printed. Not reaching the tolerance within
+// --max-halvings is a numerical failure: nothing is written.
 // Exit codes: 0 success, 1 numerical failure, 2 bad input.
 #include <algorithm>
 #include <cmath>
@@ -48,6 +55,7 @@
 #include "lib/recorders/progress_recorder.hpp"
 #include "lib/scene/run_size.hpp"
 #include "lib/scene/scene_runner.hpp"
+#include "lib/studies/adaptive_tolerance.hpp"
 #include "lib/studies/step_doubling.hpp"
 
 namespace abut::cli {
@@ -55,8 +63,9 @@ namespace abut::cli {
 namespace {
 
 void PrintHelp(std::ostream& out) {
-  out << "usage: abut run SCENE.json --out DIR [--dt S | --tolerance TOL [--initial-dt S] [--max-halvings N]]\n"
-         "                [--adaptive TOL] [--duration S] [--integrator NAME] [--step-control accept|locate|adaptive]\n"
+  out << "usage: abut run SCENE.json --out DIR [--dt S | --tolerance TOL [--tolerance-method adaptive|doubling]\n"
+         "                [--initial-dt S] [--max-halvings N]] [--adaptive TOL] [--duration S] [--integrator NAME]\n"
+         "                [--step-control accept|locate|adaptive]\n"
          "                [--uncoupled] [--no-pdelta] [--no-progress] [--no-plots]\n\n"
          "Runs the scene file and writes DIR/summary.json (peaks and their times of the base\n"
          "forces Hx, Hy [kN], Mz [kNm] and roof displacements Ux, Uy [m], Rz [rad] of every\n"
@@ -66,15 +75,20 @@ void PrintHelp(std::ostream& out) {
          "Nothing is written unless the run succeeds. The options override the scene file:\n\n"
          "  --out DIR            output folder (created; files in an existing one are replaced)\n"
          "  --dt S               time step [s], > 0\n"
-         "  --tolerance TOL      choose dt by step doubling: dt0, dt0/2, ... until every peak (Hx, Hy, Mz\n"
-         "                       per structure, N per pair) has an estimated error <= TOL, in (0, 1), relative\n"
-         "                       to the largest peak of its kind (shears; torques, at least shears x 1 m; N);\n"
-         "                       the outputs are those of that run, with the estimates (not with --dt)\n"
+         "  --tolerance TOL      every peak (Hx, Hy, Mz per structure, N per pair) with an estimated error <= TOL,\n"
+         "                       in (0, 1), relative to the largest peak of its kind (shears; torques, at least\n"
+         "                       shears x 1 m; N); the outputs are those of the finest run, with the estimates\n"
+         "                       (not with --dt). The method:\n"
+         "  --tolerance-method M adaptive (default): adaptive steps at the local-error tolerance TOL and TOL/4,\n"
+         "                       the estimate a third of their difference (moving down by 4 while it exceeds TOL);\n"
+         "                       doubling: fixed steps dt0, dt0/2, ... (step doubling) until every estimate <= TOL\n"
          "  --adaptive TOL       adaptive steps in one run (\"step_control\": \"adaptive\", \"tolerance\": TOL,\n"
          "                       docs/scene-format.md): local error control on the steps dt / 2^k, dt the largest;\n"
-         "                       newmark or generalized-alpha only (not with --tolerance)\n"
-         "  --initial-dt S       with --tolerance: the first (coarsest) step dt0 [s] (default: the scene's dt)\n"
-         "  --max-halvings N     with --tolerance: give up (exit 1, nothing written) after N halvings (default 12)\n"
+         "                       no error estimate (not with --tolerance)\n"
+         "  --initial-dt S       with --tolerance: doubling: the first (coarsest) step dt0 [s]; adaptive: the\n"
+         "                       largest step dt_max [s] (default: the scene's dt, or dt_max)\n"
+         "  --max-halvings N     with --tolerance: give up (exit 1, nothing written) after N halvings of dt or\n"
+         "                       refinements of the tolerance by 4 (default 12)\n"
          "  --duration S         analysis duration [s], > 0\n"
          "  --max-steps N        refuse a run of more than N steps (default 10000000; \"max_steps\" in \"analysis\")\n"
          "  --max-history-values N  refuse a history of more than N rows x columns (default 2e7;\n"
@@ -93,16 +107,35 @@ void PrintHelp(std::ostream& out) {
 
 // Peaks whose scale is this small are reported but not part of the step-doubling
 // criterion (StepDoublingOptions::absolute_floor).
-bool belowFloor(double scale, const StepDoublingOptions& options) { return scale <= options.absolute_floor; }
+bool belowFloor(double scale, double absolute_floor) { return scale <= absolute_floor; }
+
+// The "peaks" array of both methods: name, peak, scale, estimated_error (null below the floor).
+nlohmann::json peaksJson(const std::vector<std::string>& names, const std::vector<double>& values,
+                         const std::vector<double>& scales, const std::vector<double>& estimated_error,
+                         double absolute_floor) {
+  nlohmann::json peaks = nlohmann::json::array();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    peaks.push_back({{"name", names[i]},
+                     {"peak", values[i]},
+                     {"scale", scales[i]},
+                     {"estimated_error", belowFloor(scales[i], absolute_floor) ? nlohmann::json(nullptr)
+                                                                              : nlohmann::json(estimated_error[i])}});
+  return peaks;
+}
+
+// The per-peak table of both methods.
+void PrintPeakEstimates(std::ostream& out, const std::vector<std::string>& names, const std::vector<double>& values,
+                        const std::vector<double>& scales, const std::vector<double>& estimated_error,
+                        double absolute_floor) {
+  out << fmt::format("{:<16}{:>16}{:>16}{:>18}\n", "peak", "value", "scale", "estimated error");
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out << fmt::format("{:<16}{:>16.6g}{:>16.6g}{:>18}\n", names[i], values[i], scales[i],
+                       belowFloor(scales[i], absolute_floor) ? std::string("(not checked)")
+                                                             : fmt::format("{:.3e}", estimated_error[i]));
+}
 
 nlohmann::json stepDoublingJson(const StepDoublingResult& d, const StepDoublingOptions& options) {
-  nlohmann::json peaks = nlohmann::json::array();
-  for (std::size_t i = 0; i < d.names.size(); ++i)
-    peaks.push_back({{"name", d.names[i]},
-                     {"peak", d.peaks[i]},
-                     {"scale", d.scales[i]},
-                     {"estimated_error", belowFloor(d.scales[i], options) ? nlohmann::json(nullptr)
-                                                                          : nlohmann::json(d.estimated_error[i])}});
+  const nlohmann::json peaks = peaksJson(d.names, d.peaks, d.scales, d.estimated_error, options.absolute_floor);
   return {{"tolerance", options.tolerance},
           {"order", options.order},
           {"initial_dt", options.initial_dt},
@@ -116,11 +149,27 @@ nlohmann::json stepDoublingJson(const StepDoublingResult& d, const StepDoublingO
 void PrintStepDoubling(std::ostream& out, const StepDoublingResult& d, const StepDoublingOptions& options) {
   out << fmt::format("step doubling: dt = {:g} s chosen (tried {:g} s), max estimated error {:.3e} <= tolerance {:g}\n",
                      d.dt, fmt::join(d.dts, ", "), d.max_estimated_error, options.tolerance);
-  out << fmt::format("{:<16}{:>16}{:>16}{:>18}\n", "peak", "value", "scale", "estimated error");
-  for (std::size_t i = 0; i < d.names.size(); ++i)
-    out << fmt::format("{:<16}{:>16.6g}{:>16.6g}{:>18}\n", d.names[i], d.peaks[i], d.scales[i],
-                       belowFloor(d.scales[i], options) ? std::string("(not checked)")
-                                                        : fmt::format("{:.3e}", d.estimated_error[i]));
+  PrintPeakEstimates(out, d.names, d.peaks, d.scales, d.estimated_error, options.absolute_floor);
+}
+
+nlohmann::json adaptiveToleranceJson(const AdaptiveToleranceResult& a, const AdaptiveToleranceOptions& options) {
+  return {{"method", "adaptive"},
+          {"tolerance", options.tolerance},
+          {"refinement", options.refinement},
+          {"tolerances", a.tolerances},
+          {"run_tolerance", a.tolerances.back()},
+          {"steps", a.steps},
+          {"converged", a.converged},
+          {"max_estimated_error", a.max_estimated_error},
+          {"peaks", peaksJson(a.names, a.peaks, a.scales, a.estimated_error, options.absolute_floor)}};
+}
+
+void PrintAdaptiveTolerance(std::ostream& out, const AdaptiveToleranceResult& a, const AdaptiveToleranceOptions& options) {
+  out << fmt::format("adaptive steps: local-error tolerance {:g} reported (runs at {:g} with {} steps, rejected "
+                     "included), max estimated error {:.3e} <= tolerance {:g}\n",
+                     a.tolerances.back(), fmt::join(a.tolerances, ", "), fmt::join(a.steps, ", "),
+                     a.max_estimated_error, options.tolerance);
+  PrintPeakEstimates(out, a.names, a.peaks, a.scales, a.estimated_error, options.absolute_floor);
 }
 
 // A short human-readable account of the run.
@@ -188,7 +237,7 @@ int stepDoublingHalvings(const Scene& scene, const StepDoublingOptions& options,
 }  // namespace
 
 int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
-  std::optional<std::string> scene_path, out_dir, integrator, step_control, tolerance_text;
+  std::optional<std::string> scene_path, out_dir, integrator, step_control, tolerance_text, tolerance_method;
   std::optional<double> dt, duration, tolerance, initial_dt, adaptive;
   std::optional<int> max_halvings, max_steps, max_law_segments;
   std::optional<double> max_history_values;
@@ -207,6 +256,8 @@ int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
     } else if (a == "--tolerance") {
       tolerance_text = cursor.Value();
       tolerance = parseNumber(a, *tolerance_text, {.min = 0.0, .max = 1.0, .min_open = true, .max_open = true});
+    } else if (a == "--tolerance-method") {
+      tolerance_method = parseChoice(a, cursor.Value(), {"adaptive", "doubling"});
     } else if (a == "--adaptive") {
       adaptive = parseNumber(a, cursor.Value(), {.min = 0.0, .max = 1.0, .min_open = true, .max_open = true});
     } else if (a == "--initial-dt") {
@@ -233,7 +284,7 @@ int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
       with_plots = false;
     } else if (!a.empty() && a[0] == '-') {
       throw InputError(kCommandLine, "argument", a,
-                       "--out, --dt, --tolerance, --adaptive, --initial-dt, --max-halvings, --duration, --max-steps, "
+                       "--out, --dt, --tolerance, --tolerance-method, --adaptive, --initial-dt, --max-halvings, --duration, --max-steps, "
                        "--max-history-values, --max-law-segments, --integrator, "
                        "--step-control, --uncoupled, --no-pdelta, --no-progress, --no-plots or --help");
     } else if (scene_path) {
@@ -246,10 +297,17 @@ int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
   if (!out_dir) throw InputError(kCommandLine, "--out", "(missing)", "an output folder: --out DIR");
   if (tolerance && dt)
     throw InputError(kCommandLine, "--tolerance", *tolerance_text,
-                     fmt::format("either --tolerance (dt chosen by step doubling) or --dt {:g}, not both", *dt));
+                     fmt::format("either --tolerance (the steps chosen to it) or --dt {:g}, not both", *dt));
   if (tolerance && adaptive)
     throw InputError(kCommandLine, "--adaptive", fmt::format("{:g}", *adaptive),
-                     "either --adaptive (adaptive steps in one run) or --tolerance (step doubling), not both");
+                     "either --adaptive (adaptive steps in one run) or --tolerance (with an error estimate), not both");
+  if (!tolerance && tolerance_method)
+    throw InputError(kCommandLine, "--tolerance-method", *tolerance_method, "only with --tolerance");
+  const bool adaptive_tolerance = tolerance && tolerance_method.value_or("adaptive") == "adaptive";
+  if (adaptive_tolerance && step_control && *step_control != "adaptive")
+    throw InputError(kCommandLine, "--step-control", *step_control,
+                     "none or adaptive with --tolerance (method adaptive; --tolerance-method doubling takes "
+                     "accept or locate)");
   if (adaptive && step_control && *step_control != "adaptive")
     throw InputError(kCommandLine, "--step-control", *step_control, "none or adaptive with --adaptive");
   if (!tolerance && initial_dt)
@@ -261,13 +319,18 @@ int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
   nlohmann::json document = LoadJsonFile(*scene_path);
   SceneOverrides overrides;
   // adaptive: --dt is the largest step (the scene's "dt_max" when it has one).
-  const bool dt_is_dt_max = (adaptive || step_control == "adaptive") && document.is_object() &&
+  const bool dt_is_dt_max = (adaptive || adaptive_tolerance || step_control == "adaptive") && document.is_object() &&
                             document.contains("analysis") && document["analysis"].is_object() &&
                             document["analysis"].contains("dt_max");
   if (dt) overrides.push_back({dt_is_dt_max ? "/analysis/dt_max" : "/analysis/dt", *dt});
   if (adaptive) {
     overrides.push_back({"/analysis/step_control", std::string("adaptive")});
     overrides.push_back({"/analysis/tolerance", *adaptive});
+  }
+  if (adaptive_tolerance) {
+    overrides.push_back({"/analysis/step_control", std::string("adaptive")});
+    overrides.push_back({"/analysis/tolerance", *tolerance});
+    if (initial_dt) overrides.push_back({dt_is_dt_max ? "/analysis/dt_max" : "/analysis/dt", *initial_dt});
   }
   if (duration) overrides.push_back({"/analysis/duration", *duration});
   if (integrator) {
@@ -291,7 +354,25 @@ int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
   SceneResult result;
   std::optional<StepDoublingResult> doubling;
   StepDoublingOptions doubling_options;
-  if (tolerance) {
+  std::optional<AdaptiveToleranceResult> refined;
+  AdaptiveToleranceOptions refined_options;
+  if (adaptive_tolerance) {
+    refined_options.tolerance = *tolerance;
+    if (max_halvings) refined_options.max_refinements = *max_halvings;
+    // `result` is the SceneResult of the finer run, the one reported (its own history).
+    refined = GuardSceneFile(*scene_path, [&] { return RunSceneAdaptiveToTolerance(scene, refined_options, &result); });
+    if (!refined->converged) {
+      const auto& e = refined->estimated_error;
+      const auto worst = static_cast<std::size_t>(std::max_element(e.begin(), e.end()) - e.begin());
+      throw NumericalError(fmt::format(
+          "adaptive steps did not reach --tolerance {:g} within {} refinements (local-error tolerances {:g}): best "
+          "estimated error {:.3e}{} at tolerance {:g}; try a larger --max-halvings or --tolerance, or "
+          "--tolerance-method doubling",
+          refined_options.tolerance, refined_options.max_refinements, fmt::join(refined->tolerances, ", "),
+          refined->max_estimated_error, worst < refined->names.size() ? " (peak " + refined->names[worst] + ")" : "",
+          refined->tolerances.back()));
+    }
+  } else if (tolerance) {
     doubling_options.tolerance = *tolerance;
     doubling_options.initial_dt = initial_dt ? *initial_dt : scene.analysis.transient.dt;
     if (max_halvings) doubling_options.max_halvings = *max_halvings;
@@ -331,6 +412,7 @@ int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
   nlohmann::json summary = summaryJson(result);
   summary["scene_file"] = *scene_path;
   if (doubling) summary["step_doubling"] = stepDoublingJson(*doubling, doubling_options);
+  if (refined) summary["adaptive_tolerance"] = adaptiveToleranceJson(*refined, refined_options);
   output.Add("summary.json", summary.dump(2) + "\n");
   if (result.history) {
     std::ostringstream csv;
@@ -350,6 +432,7 @@ int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
   output.Commit();
   PrintSummary(out, result);
   if (doubling) PrintStepDoubling(out, *doubling, doubling_options);
+  if (refined) PrintAdaptiveTolerance(out, *refined, refined_options);
   out << "wrote " << (output.folder() / "summary.json").string() << (result.history ? " and history.csv" : "");
   for (const auto& plot : plots) out << ", " << plot;
   out << "\n";

@@ -83,6 +83,23 @@ StepDoublingResult RunToTolerance(const PeakFunction& peaks, const std::vector<s
   return res;
 }
 
+std::vector<double> scenePeaks(const SceneResult& r, std::vector<std::string>* names, std::vector<PeakKind>* kinds) {
+  std::vector<double> q;
+  for (const auto& s : r.structures) {
+    for (const Envelope* e : {&s.Hx, &s.Hy, &s.Mz}) {
+      q.push_back(e->peak);
+      if (names) names->push_back(e->name.empty() ? s.name : e->name);
+      if (kinds) kinds->push_back(e == &s.Mz ? PeakKind::kTorque : PeakKind::kShear);
+    }
+  }
+  for (const auto& p : r.pairs) {
+    q.push_back(p.N.peak);
+    if (names) names->push_back(pairColumnName("N", p.name));
+    if (kinds) kinds->push_back(PeakKind::kNormalForce);
+  }
+  return q;
+}
+
 StepDoublingResult RunSceneToTolerance(Scene& scene, const StepDoublingOptions& options, SceneResult* result) {
   const PreparedScene prepared(scene);
   std::vector<std::string> names;
@@ -93,22 +110,8 @@ StepDoublingResult RunSceneToTolerance(Scene& scene, const StepDoublingOptions& 
     if (!first.empty() && dt == options.initial_dt) return first;
     scene.analysis.transient.dt = dt;
     last = prepared.Run();
-    std::vector<double> q;
     const bool name_them = names.empty();
-    for (const auto& s : last.structures) {
-      for (const Envelope* e : {&s.Hx, &s.Hy, &s.Mz}) {
-        q.push_back(e->peak);
-        if (name_them) {
-          names.push_back(e->name.empty() ? s.name : e->name);
-          kinds.push_back(e == &s.Mz ? PeakKind::kTorque : PeakKind::kShear);
-        }
-      }
-    }
-    for (const auto& p : last.pairs) {
-      q.push_back(p.N.peak);
-      if (name_them) names.push_back(pairColumnName("N", p.name)), kinds.push_back(PeakKind::kNormalForce);
-    }
-    return q;
+    return scenePeaks(last, name_them ? &names : nullptr, name_them ? &kinds : nullptr);
   };
   // One run names the peaks; RunToTolerance repeats it as its first run.
   first = peaks(options.initial_dt);

@@ -78,6 +78,10 @@ using PeakFunction = std::function<std::vector<double>(double dt)>;
 StepDoublingResult RunToTolerance(const PeakFunction& peaks, const std::vector<std::string>& names,
                                   const StepDoublingOptions& options, const ScaleFunction& scales = nullptr);
 
+// The peaks of a scene run in the order above (each structure's Hx, Hy, Mz, then each
+// pair's N), with their names and kinds appended to `names`, `kinds` when not null.
+std::vector<double> scenePeaks(const SceneResult& r, std::vector<std::string>* names, std::vector<PeakKind>* kinds);
+
 // The scene's analysis dt is overwritten with the step chosen; `result` (optional)
 // receives the SceneResult of that run.
 StepDoublingResult RunSceneToTolerance(Scene& scene, const StepDoublingOptions& options,

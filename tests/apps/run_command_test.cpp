@@ -171,7 +171,8 @@ TEST_F(RunCommand, BadArgumentsAreExitTwo) {
 
 // --adaptive: one run with local error control; summary.json reports the steps and
 // their range, the peak force is as close to a fine fixed-step run as the tolerance
-// asks (measured: 3e-4 at 1e-3), Houbolt is refused with exit 2, and so is --adaptive
+// asks (measured: 3e-4 at 1e-3); Houbolt (the scene's integrator) runs adaptively
+// too, newmark-linear (no estimate) is refused with exit 2, and so is --adaptive
 // beside --tolerance.
 TEST_F(RunCommand, AdaptiveRunsOnceAndReportsItsSteps) {
   const fs::path out = root_ / "adaptive";
@@ -198,10 +199,18 @@ TEST_F(RunCommand, AdaptiveRunsOnceAndReportsItsSteps) {
   EXPECT_LT(std::abs(n / n_fine - 1.0), 2e-3) << n << " vs " << n_fine;
   EXPECT_LT(a["steps_taken"].get<long>(), 15000 / 4);  // a quarter of the 0.1 ms run's steps
 
-  const Outcome houbolt = Run({"run", kOscillators, "--out", (root_ / "h").string(), "--adaptive", "1e-3"});
-  EXPECT_EQ(houbolt.code, 2);
-  EXPECT_NE(houbolt.err.find("step_control"), std::string::npos) << houbolt.err;
-  EXPECT_NE(houbolt.err.find("houbolt"), std::string::npos) << houbolt.err;
+  const Outcome houbolt = Run({"run", kOscillators, "--out", (root_ / "hb").string(), "--duration", "1.5",
+                                "--adaptive", "1e-3", "--dt", "0.005", "--no-plots"});
+  ASSERT_EQ(houbolt.code, 0) << houbolt.err;
+  const json hs = ReadJson(root_ / "hb" / "summary.json");
+  EXPECT_EQ(hs["integrator"], "houbolt");
+  EXPECT_TRUE(hs["statistics"]["adaptive"].is_object());
+  EXPECT_LT(std::abs(hs["pairs"]["AB"]["N"]["peak"].get<double>() / n_fine - 1.0), 2e-3);
+  const Outcome linear = Run({"run", kOscillators, "--out", (root_ / "h").string(), "--adaptive", "1e-3",
+                              "--integrator", "newmark-linear"});
+  EXPECT_EQ(linear.code, 2);
+  EXPECT_NE(linear.err.find("step_control"), std::string::npos) << linear.err;
+  EXPECT_NE(linear.err.find("newmark-linear"), std::string::npos) << linear.err;
   const Outcome both = Run({"run", kOscillators, "--out", (root_ / "b").string(), "--adaptive", "1e-3",
                             "--tolerance", "1e-3", "--integrator", "newmark"});
   EXPECT_EQ(both.code, 2);
@@ -210,7 +219,7 @@ TEST_F(RunCommand, AdaptiveRunsOnceAndReportsItsSteps) {
   EXPECT_FALSE(fs::exists(root_ / "b"));
 }
 
-// --tolerance: step doubling from --initial-dt 16 ms (T_A = 0.31 s, so dt0/T ~ 0.05:
+// --tolerance --tolerance-method doubling: step doubling from --initial-dt 16 ms (T_A = 0.31 s, so dt0/T ~ 0.05:
 // coarse enough that the estimate matters; 2 ms history rows: every halving of
 // 16 ms divides them evenly, 20 ms would not at 1.25 ms) on the first 1.5 s, which
 // hold the three impacts of the oscillators.
@@ -218,7 +227,7 @@ TEST_F(RunCommand, ToleranceChoosesTheStepAndReportsTheEstimatedError) {
   constexpr double kTolerance = 1e-2, kInitialDt = 0.016, kDuration = 1.5;
   const fs::path out = root_ / "tol";
   const Outcome r = Run({"run", kOscillators, "--out", out.string(), "--duration", "1.5", "--tolerance", "1e-2",
-                         "--initial-dt", "0.016"});
+                         "--tolerance-method", "doubling", "--initial-dt", "0.016"});
   ASSERT_EQ(r.code, 0) << r.err;
   const json s = ReadJson(out / "summary.json");
   const json& d = s["step_doubling"];
@@ -297,9 +306,78 @@ TEST_F(RunCommand, ToleranceChoosesTheStepAndReportsTheEstimatedError) {
   // An initial step whose halvings would space the history rows unevenly (2 ms rows
   // at 1.25 ms) is refused before any run.
   const Outcome uneven = Run({"run", kOscillators, "--out", (root_ / "uneven").string(), "--duration", "1.5",
-                              "--tolerance", "1e-2", "--initial-dt", "0.02"});
+                              "--tolerance", "1e-2", "--tolerance-method", "doubling", "--initial-dt", "0.02"});
   EXPECT_EQ(uneven.code, 2) << uneven.err;
   EXPECT_NE(uneven.err.find("history_interval 0.002 s evenly (0.00125 s does not)"), std::string::npos) << uneven.err;
+}
+
+// --tolerance (method adaptive, the default): adaptive runs at 1e-2 and 2.5e-3 (the
+// scene's Houbolt, its dt 0.5 ms the largest step; --initial-dt 5 ms here), the
+// outputs those of the finer run, an estimate per peak in the format of step
+// doubling's; the estimate is within the tolerance, and the peak force agrees with
+// step doubling's (the check of the estimate) within their two estimates.
+TEST_F(RunCommand, ToleranceByAdaptiveStepsReportsAnEstimatePerPeak) {
+  constexpr double kTolerance = 1e-2;
+  const fs::path out = root_ / "adaptive-tol";
+  const Outcome r = Run({"run", kOscillators, "--out", out.string(), "--duration", "1.5", "--tolerance", "1e-2",
+                         "--initial-dt", "0.005"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json s = ReadJson(out / "summary.json");
+  EXPECT_FALSE(s.contains("step_doubling"));
+  const json& a = s["adaptive_tolerance"];
+  ASSERT_TRUE(a.is_object()) << s.dump(2);
+  EXPECT_EQ(a["method"], "adaptive");
+  EXPECT_EQ(a["converged"], true);
+  EXPECT_EQ(a["tolerance"].get<double>(), kTolerance);
+  EXPECT_EQ(a["tolerances"].get<std::vector<double>>(), (std::vector<double>{kTolerance, kTolerance / 4}));
+  EXPECT_EQ(a["run_tolerance"].get<double>(), kTolerance / 4);
+  ASSERT_EQ(a["steps"].size(), 2u);
+  EXPECT_GT(a["steps"][1].get<long>(), a["steps"][0].get<long>());  // the finer run takes more steps
+  EXPECT_LE(a["max_estimated_error"].get<double>(), kTolerance);
+  // The reported run's steps: statistics.adaptive of the finer run.
+  const json& st = s["statistics"]["adaptive"];
+  ASSERT_TRUE(st.is_object());
+  EXPECT_EQ(st["steps_taken"].get<long>() + st["rejected_steps"].get<long>(), a["steps"][1].get<long>());
+  EXPECT_LE(st["largest_dt"].get<double>(), 0.005);
+  const std::vector<std::string> names = {"HxA", "HyA", "MzA", "HxB", "HyB", "MzB", "N AB"};
+  ASSERT_EQ(a["peaks"].size(), names.size());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    EXPECT_EQ(a["peaks"][i]["name"], names[i]);
+    EXPECT_LE(a["peaks"][i]["estimated_error"].get<double>(), kTolerance) << names[i];
+  }
+  const double n = s["pairs"]["AB"]["N"]["peak"].get<double>();
+  EXPECT_EQ(a["peaks"][6]["peak"].get<double>(), n);
+  const double n_estimate = a["peaks"][6]["estimated_error"].get<double>();
+  EXPECT_GT(n_estimate, 0.0);
+  EXPECT_NE(r.out.find("adaptive steps: local-error tolerance 0.0025 reported (runs at 0.01, 0.0025"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find(fmt::format("{:.3e}", n_estimate)), std::string::npos) << r.out;
+
+  // The history is that of the finer run: the same file as one adaptive run at 2.5e-3.
+  const Scene finer = ReadSceneFile(kOscillators, {{"/analysis/duration", 1.5},
+                                                   {"/analysis/dt", 0.005},
+                                                   {"/analysis/step_control", "adaptive"},
+                                                   {"/analysis/tolerance", kTolerance / 4}});
+  std::ostringstream expected_csv;
+  RunScene(finer).history->WriteCsv(expected_csv);
+  std::ifstream csv(out / "history.csv");
+  std::stringstream written;
+  written << csv.rdbuf();
+  EXPECT_EQ(written.str(), expected_csv.str());
+
+  // Step doubling (from 16 ms, as above) on the same scene: the two peak forces agree
+  // within the sum of their estimates (x 3, the margin of the doubling test above).
+  const fs::path d_out = root_ / "doubling-tol";
+  const Outcome d = Run({"run", kOscillators, "--out", d_out.string(), "--duration", "1.5", "--tolerance", "1e-2",
+                         "--tolerance-method", "doubling", "--initial-dt", "0.016"});
+  ASSERT_EQ(d.code, 0) << d.err;
+  const json ds = ReadJson(d_out / "summary.json");
+  const double n_d = ds["pairs"]["AB"]["N"]["peak"].get<double>();
+  const double d_estimate = ds["step_doubling"]["peaks"][6]["estimated_error"].get<double>();
+  std::printf("adaptive N %.4f kN (estimate %.3e), doubling N %.4f kN (estimate %.3e), apart %.3e\n", n, n_estimate,
+              n_d, d_estimate, std::abs(n - n_d) / n_d);
+  EXPECT_LE(std::abs(n - n_d) / n_d, 3.0 * (n_estimate + d_estimate));
 }
 
 // A target that cannot take the output is exit 2, naming the path, before any
@@ -338,7 +416,7 @@ TEST_F(RunCommand, ToleranceNotReachedIsExitOneAndWritesNothing) {
   // 1e-7 is out of reach of two halvings of 20 ms (the estimate is ~5e-3 at 1.25 ms).
   const fs::path out = root_ / "parent" / "unconverged";
   const Outcome r = Run({"run", kOscillators, "--out", out.string(), "--duration", "1.5", "--tolerance", "1e-7",
-                         "--initial-dt", "0.02", "--max-halvings", "2"});
+                         "--tolerance-method", "doubling", "--initial-dt", "0.02", "--max-halvings", "2"});
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_NE(r.err.find("did not reach --tolerance 1e-07 within 2 halvings (dts 0.02, 0.01, 0.005 s)"),
             std::string::npos)
@@ -361,12 +439,16 @@ TEST_F(RunCommand, BadToleranceArgumentsAreExitTwoAndNameTheOptionAndValue) {
       {{"--tolerance", "abc"}, "'--tolerance' has value 'abc'; expected a number in (0, 1)"},
       {{"--tolerance"}, "'--tolerance' has value '(missing)'; expected a value after --tolerance"},
       {{"--tolerance", "1e-2", "--dt", "0.001"},
-       "'--tolerance' has value '1e-2'; expected either --tolerance (dt chosen by step doubling) or --dt 0.001"},
+       "'--tolerance' has value '1e-2'; expected either --tolerance (the steps chosen to it) or --dt 0.001"},
       {{"--dt", "0.001", "--tolerance", "1e-2"}, "or --dt 0.001, not both"},
       {{"--initial-dt", "0.01"}, "'--initial-dt' has value '0.01'; expected only with --tolerance"},
       {{"--tolerance", "1e-2", "--initial-dt", "0"}, "'--initial-dt' has value '0'; expected a number > 0 [s]"},
       {{"--tolerance", "1e-2", "--max-halvings", "0"}, "'--max-halvings' has value '0'; expected an integer >= 1"},
       {{"--max-halvings", "3"}, "'--max-halvings' has value '3'; expected only with --tolerance"},
+      {{"--tolerance-method", "doubling"}, "'--tolerance-method' has value 'doubling'; expected only with --tolerance"},
+      {{"--tolerance", "1e-2", "--tolerance-method", "halving"}, "'--tolerance-method' has value 'halving'"},
+      {{"--tolerance", "1e-2", "--step-control", "locate"},
+       "'--step-control' has value 'locate'; expected none or adaptive with --tolerance (method adaptive"},
   };
   for (const auto& c : cases) {
     Args args = {"run", base, "--out", out.string()};
@@ -379,6 +461,7 @@ TEST_F(RunCommand, BadToleranceArgumentsAreExitTwoAndNameTheOptionAndValue) {
   const Outcome help = Run({"run", "--help"});
   EXPECT_NE(help.out.find("--tolerance TOL"), std::string::npos);
   EXPECT_NE(help.out.find("--initial-dt S"), std::string::npos);
+  EXPECT_NE(help.out.find("--tolerance-method"), std::string::npos);
 }
 
 // ---------------------------------------------------------------- bad input (issue 11, section 2)
@@ -387,13 +470,15 @@ TEST_F(RunCommand, AnInitialDtBeyondTheDurationIsRefused) {
   // --initial-dt 100 on a 5 s scene picked dt = 25 s (every run one step, estimated
   // error 0) and reported HxA = 350.6 kN instead of 447.7.
   const fs::path out = root_ / "coarse";
-  const Outcome r = Run({"run", kOscillators, "--out", out.string(), "--tolerance", "0.01", "--initial-dt", "100"});
+  const Outcome r = Run({"run", kOscillators, "--out", out.string(), "--tolerance", "0.01", "--tolerance-method",
+                         "doubling", "--initial-dt", "100"});
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("'--initial-dt' has value '100'; expected a first step of at most a tenth of the duration 5 s"),
             std::string::npos)
       << r.err;
   // Within the duration but past half the shortest fundamental period (T_A = 0.31 s).
-  const Outcome p = Run({"run", kOscillators, "--out", out.string(), "--tolerance", "0.01", "--initial-dt", "0.3"});
+  const Outcome p = Run({"run", kOscillators, "--out", out.string(), "--tolerance", "0.01", "--tolerance-method",
+                         "doubling", "--initial-dt", "0.3"});
   EXPECT_EQ(p.code, 2) << p.err;
   EXPECT_NE(p.err.find("half the shortest fundamental period"), std::string::npos) << p.err;
   EXPECT_FALSE(fs::exists(out));

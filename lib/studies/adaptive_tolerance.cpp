@@ -1,0 +1,93 @@
+#include "lib/studies/adaptive_tolerance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "lib/core/errors.hpp"
+
+namespace abut::inline studies {
+
+AdaptiveToleranceResult RunAdaptiveToTolerance(const PeakFunction& peaks, const std::vector<std::string>& names,
+                                               const AdaptiveToleranceOptions& o, const ScaleFunction& scale_of) {
+  const std::string src = "<api> AdaptiveToleranceOptions";
+  if (!(o.tolerance > 0.0 && o.tolerance < 1.0))
+    throw InputError(src, "tolerance", fmt::format("{}", o.tolerance), "a relative accuracy in (0, 1)");
+  if (!(o.refinement > 1.0) || !std::isfinite(o.refinement))
+    throw InputError(src, "refinement", fmt::format("{}", o.refinement), "a tolerance ratio > 1");
+  if (o.max_refinements < 1) throw InputError(src, "max_refinements", fmt::format("{}", o.max_refinements), ">= 1");
+  if (!(o.absolute_floor >= 0.0)) throw InputError(src, "absolute_floor", fmt::format("{}", o.absolute_floor), ">= 0");
+  const auto checked = [&](std::vector<double> q) {
+    if (q.size() != names.size())
+      throw InputError(src, "peaks", fmt::format("{} values", q.size()), fmt::format("{} (names)", names.size()));
+    return q;
+  };
+  AdaptiveToleranceResult res;
+  res.names = names;
+  double tol = o.tolerance;
+  std::vector<double> coarse = checked(peaks(tol));
+  res.tolerances.push_back(tol);
+  for (int k = 1; k <= o.max_refinements; ++k) {
+    tol /= o.refinement;
+    const std::vector<double> fine = checked(peaks(tol));
+    res.tolerances.push_back(tol);
+    std::vector<double> scales(fine.size());
+    if (scale_of) {
+      scales = scale_of(fine);
+      if (scales.size() != fine.size())
+        throw InputError(src, "scales", fmt::format("{} values", scales.size()), fmt::format("{} (peaks)", fine.size()));
+    } else {
+      for (std::size_t i = 0; i < fine.size(); ++i) scales[i] = std::abs(fine[i]);
+    }
+    std::vector<double> est(fine.size(), 0.0);
+    for (std::size_t i = 0; i < fine.size(); ++i)
+      if (scales[i] > o.absolute_floor) est[i] = std::abs(fine[i] - coarse[i]) / (o.refinement - 1.0) / scales[i];
+    res.peaks = fine;
+    res.scales = scales;
+    res.estimated_error = est;
+    res.max_estimated_error = est.empty() ? 0.0 : *std::max_element(est.begin(), est.end());
+    if (res.max_estimated_error <= o.tolerance) {
+      res.converged = true;
+      return res;
+    }
+    coarse = fine;
+  }
+  return res;
+}
+
+AdaptiveToleranceResult RunSceneAdaptiveToTolerance(Scene& scene, const AdaptiveToleranceOptions& options,
+                                                    SceneResult* result) {
+  if (scene.analysis.transient.step_control != StepControl::kAdaptive)
+    throw InputError("<api>", "scene.analysis.step_control", "not adaptive",
+                     "\"adaptive\" for RunSceneAdaptiveToTolerance");
+  const PreparedScene prepared(scene);
+  std::vector<std::string> names;
+  std::vector<PeakKind> kinds;
+  SceneResult last;
+  std::vector<long> steps;
+  const auto peaks = [&](double tol) {
+    scene.analysis.transient.tolerance = tol;
+    last = prepared.Run();
+    steps.push_back(last.stats.steps + last.stats.substeps + last.stats.rejected_steps);
+    const bool name_them = names.empty();
+    return scenePeaks(last, name_them ? &names : nullptr, name_them ? &kinds : nullptr);
+  };
+  // The first run names the peaks (RunAdaptiveToTolerance needs them before it runs).
+  std::vector<double> first = peaks(options.tolerance);
+  const std::vector<std::string> fixed_names = names;
+  bool first_pending = true;
+  const auto reuse_first = [&](double tol) {
+    if (first_pending) {
+      first_pending = false;
+      return first;
+    }
+    return peaks(tol);
+  };
+  AdaptiveToleranceResult res = RunAdaptiveToTolerance(
+      reuse_first, fixed_names, options, [&kinds](const std::vector<double>& q) { return errorScales(kinds, q); });
+  res.steps = steps;
+  if (result) *result = std::move(last);  // the last run is the finest, the one reported
+  return res;
+}
+
+}  // namespace abut::studies

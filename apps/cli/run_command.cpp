@@ -17,8 +17,9 @@
 // an estimated relative error within TOL, relative to the scale of the peak's kind
 // (lib/studies/step_doubling.hpp errorScales), by one of two methods:
 //   adaptive (the default, --tolerance-method adaptive): adaptive steps with local
-//     error control (StepControl::kAdaptive) at the tolerance TOL and at TOL / 4, the
-//     estimate per peak a third of their difference (lib/studies/adaptive_tolerance.hpp;
+//     error control (StepControl::kAdaptive) at the tolerance TOL and at TOL / 4 (with
+//     dt_max and dt_min halved: every step halved), the estimate per peak a third of
+//     their difference (lib/studies/adaptive_tolerance.hpp;
 //     moving down by 4 while some estimate exceeds TOL); the outputs are those of the
 //     finer run, the estimates "adaptive_tolerance" in summary.json;
 //   doubling (--tolerance-method doubling): step doubling (lib/studies/step_doubling.hpp),
@@ -79,8 +80,9 @@ void PrintHelp(std::ostream& out) {
          "                       in (0, 1), relative to the largest peak of its kind (shears; torques, at least\n"
          "                       shears x 1 m; N); the outputs are those of the finest run, with the estimates\n"
          "                       (not with --dt). The method:\n"
-         "  --tolerance-method M adaptive (default): adaptive steps at the local-error tolerance TOL and TOL/4,\n"
-         "                       the estimate a third of their difference (moving down by 4 while it exceeds TOL);\n"
+         "  --tolerance-method M adaptive (default): adaptive steps at the local-error tolerance TOL and TOL/4\n"
+         "                       (dt_max halved), the estimate a third of their difference (moving down while it\n"
+         "                       exceeds TOL);\n"
          "                       doubling: fixed steps dt0, dt0/2, ... (step doubling) until every estimate <= TOL\n"
          "  --adaptive TOL       adaptive steps in one run (\"step_control\": \"adaptive\", \"tolerance\": TOL,\n"
          "                       docs/scene-format.md): local error control on the steps dt / 2^k, dt the largest;\n"
@@ -159,16 +161,17 @@ nlohmann::json adaptiveToleranceJson(const AdaptiveToleranceResult& a, const Ada
           {"tolerances", a.tolerances},
           {"run_tolerance", a.tolerances.back()},
           {"steps", a.steps},
+          {"dt_max", a.dt_max},
           {"converged", a.converged},
           {"max_estimated_error", a.max_estimated_error},
           {"peaks", peaksJson(a.names, a.peaks, a.scales, a.estimated_error, options.absolute_floor)}};
 }
 
 void PrintAdaptiveTolerance(std::ostream& out, const AdaptiveToleranceResult& a, const AdaptiveToleranceOptions& options) {
-  out << fmt::format("adaptive steps: local-error tolerance {:g} reported (runs at {:g} with {} steps, rejected "
-                     "included), max estimated error {:.3e} <= tolerance {:g}\n",
-                     a.tolerances.back(), fmt::join(a.tolerances, ", "), fmt::join(a.steps, ", "),
-                     a.max_estimated_error, options.tolerance);
+  out << fmt::format("adaptive steps: local-error tolerance {:g} reported (runs at {:g} with dt_max {:g} s and {} "
+                     "steps, rejected included), max estimated error {:.3e} <= tolerance {:g}\n",
+                     a.tolerances.back(), fmt::join(a.tolerances, ", "), fmt::join(a.dt_max, ", "),
+                     fmt::join(a.steps, ", "), a.max_estimated_error, options.tolerance);
   PrintPeakEstimates(out, a.names, a.peaks, a.scales, a.estimated_error, options.absolute_floor);
 }
 

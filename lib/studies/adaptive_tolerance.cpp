@@ -65,8 +65,19 @@ AdaptiveToleranceResult RunSceneAdaptiveToTolerance(Scene& scene, const Adaptive
   std::vector<PeakKind> kinds;
   SceneResult last;
   std::vector<long> steps;
+  std::vector<double> dt_max;
+  const double dt0 = scene.analysis.transient.dt;
+  const double dt_min0 = scene.analysis.transient.dt_min > 0.0 ? scene.analysis.transient.dt_min : dt0 / 1024.0;
   const auto peaks = [&](double tol) {
+    // Refinement k: TOL / r^k, and the ladder's ends dt_max, dt_min scaled by r^(-k/2)
+    // like the steps the controller settles on, so that also where dt_max caps the
+    // steps (a smooth stretch) every step of the finer run is the coarse one halved (r = 4).
+    const double k = std::log(options.tolerance / tol) / std::log(options.refinement);
+    const double shrink = std::pow(options.refinement, -0.5 * k);
     scene.analysis.transient.tolerance = tol;
+    scene.analysis.transient.dt = dt0 * shrink;
+    scene.analysis.transient.dt_min = dt_min0 * shrink;
+    dt_max.push_back(scene.analysis.transient.dt);
     last = prepared.Run();
     steps.push_back(last.stats.steps + last.stats.substeps + last.stats.rejected_steps);
     const bool name_them = names.empty();
@@ -86,6 +97,7 @@ AdaptiveToleranceResult RunSceneAdaptiveToTolerance(Scene& scene, const Adaptive
   AdaptiveToleranceResult res = RunAdaptiveToTolerance(
       reuse_first, fixed_names, options, [&kinds](const std::vector<double>& q) { return errorScales(kinds, q); });
   res.steps = steps;
+  res.dt_max = dt_max;
   if (result) *result = std::move(last);  // the last run is the finest, the one reported
   return res;
 }

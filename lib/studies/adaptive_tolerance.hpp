@@ -14,7 +14,12 @@
 //
 //     e(TOL / r) = Q(TOL / r) - Q*  ~  (Q(TOL / r) - Q(TOL)) / (r - 1)           (1)
 //
-// (the (Q(h/2) - Q(h)) / 3 of step doubling at r = 4). The results reported are
+// (the (Q(h/2) - Q(h)) / 3 of step doubling at r = 4). The scene's runs also scale
+// the ladder's ends dt_max and dt_min by r^(-1/2) per refinement: where dt_max caps
+// the steps (a smooth stretch; abut's scenes give a dt of 0.5 ms) a run at TOL / 4
+// alone would repeat the coarse steps there and its difference would miss their
+// error (measured on the two oscillators at dt_max 0.5 ms: the force estimate 4.7x
+// optimistic), with the ends scaled every step is halved. The results reported are
 // those of the finer run, the estimates (1) relative to the peak's scale S (the
 // scene rule errorScales of step_doubling.hpp). When some estimate exceeds TOL the
 // pair moves one refinement down (TOL / r against TOL / r^2, ...), at most
@@ -50,6 +55,7 @@ struct AdaptiveToleranceResult {
   double max_estimated_error = 0.0;
   std::vector<double> tolerances;       // every run's local-error tolerance, coarse to fine
   std::vector<long> steps;              // steps taken (+ rejected) per run (RunSceneAdaptiveToTolerance)
+  std::vector<double> dt_max;           // [s] the largest step of each run (RunSceneAdaptiveToTolerance)
   bool converged = false;               // the tolerance was reached within max_refinements
 };
 
@@ -60,8 +66,8 @@ AdaptiveToleranceResult RunAdaptiveToTolerance(const PeakFunction& peaks, const 
                                                const AdaptiveToleranceOptions& options,
                                                const ScaleFunction& scales = nullptr);
 
-// The scene's analysis must be kAdaptive (its dt the largest step); its tolerance is
-// overwritten with the finest run's. `result` (optional) receives the SceneResult
+// The scene's analysis must be kAdaptive (its dt the largest step); its tolerance,
+// dt and dt_min are overwritten with the finest run's. `result` (optional) receives the SceneResult
 // of that run.
 AdaptiveToleranceResult RunSceneAdaptiveToTolerance(Scene& scene, const AdaptiveToleranceOptions& options,
                                                     SceneResult* result = nullptr);

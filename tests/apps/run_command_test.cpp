@@ -312,7 +312,7 @@ TEST_F(RunCommand, ToleranceChoosesTheStepAndReportsTheEstimatedError) {
 }
 
 // --tolerance (method adaptive, the default): adaptive runs at 1e-2 and 2.5e-3 (the
-// scene's Houbolt, its dt 0.5 ms the largest step; --initial-dt 5 ms here), the
+// scene's Houbolt; the largest step --initial-dt 5 ms, then 2.5 ms), the
 // outputs those of the finer run, an estimate per peak in the format of step
 // doubling's; the estimate is within the tolerance, and the peak force agrees with
 // step doubling's (the check of the estimate) within their two estimates.
@@ -338,7 +338,8 @@ TEST_F(RunCommand, ToleranceByAdaptiveStepsReportsAnEstimatePerPeak) {
   const json& st = s["statistics"]["adaptive"];
   ASSERT_TRUE(st.is_object());
   EXPECT_EQ(st["steps_taken"].get<long>() + st["rejected_steps"].get<long>(), a["steps"][1].get<long>());
-  EXPECT_LE(st["largest_dt"].get<double>(), 0.005);
+  EXPECT_LE(st["largest_dt"].get<double>(), 0.0025);
+  EXPECT_EQ(a["dt_max"].get<std::vector<double>>(), (std::vector<double>{0.005, 0.0025}));
   const std::vector<std::string> names = {"HxA", "HyA", "MzA", "HxB", "HyB", "MzB", "N AB"};
   ASSERT_EQ(a["peaks"].size(), names.size());
   for (std::size_t i = 0; i < names.size(); ++i) {
@@ -349,14 +350,16 @@ TEST_F(RunCommand, ToleranceByAdaptiveStepsReportsAnEstimatePerPeak) {
   EXPECT_EQ(a["peaks"][6]["peak"].get<double>(), n);
   const double n_estimate = a["peaks"][6]["estimated_error"].get<double>();
   EXPECT_GT(n_estimate, 0.0);
-  EXPECT_NE(r.out.find("adaptive steps: local-error tolerance 0.0025 reported (runs at 0.01, 0.0025"),
+  EXPECT_NE(r.out.find("adaptive steps: local-error tolerance 0.0025 reported (runs at 0.01, 0.0025 with dt_max "
+                       "0.005, 0.0025 s"),
             std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find(fmt::format("{:.3e}", n_estimate)), std::string::npos) << r.out;
 
   // The history is that of the finer run: the same file as one adaptive run at 2.5e-3.
   const Scene finer = ReadSceneFile(kOscillators, {{"/analysis/duration", 1.5},
-                                                   {"/analysis/dt", 0.005},
+                                                   {"/analysis/dt", 0.0025},
+                                                   {"/analysis/dt_min", 0.005 / 2048},
                                                    {"/analysis/step_control", "adaptive"},
                                                    {"/analysis/tolerance", kTolerance / 4}});
   std::ostringstream expected_csv;

@@ -135,22 +135,33 @@ Vector Houbolt::doLocalErrorEstimate(double dt, const Vector& u_next) const {
   } else {
     data = {{{t_[3], 0, &u_[3]}, {t_[2], 0, &u_[2]}, {t_[1], 0, &u_[1]}, {t_[0], 0, &u_[0]}}};
   }
-  Eigen::Matrix4d A;
-  double c_p = 1.0;
-  for (int j = 0; j < 4; ++j) {
-    const double s = (data[j].t - t_next) / dt;
-    for (int m = 0; m < 4; ++m) A(j, m) = monomialDerivative(m, data[j].order, s);
-    c_p *= t_next - data[j].t;
+  // The predictor's weights depend only on the phase, dt and the past step sizes: kept
+  // and reused like weightsFor's (a constant step repeats them).
+  const int phase = std::min(steps_, 3);
+  const double h1 = t_[0] - t_[1], h2 = phase >= 2 ? t_[1] - t_[2] : 0.0, h3 = phase >= 3 ? t_[2] - t_[3] : 0.0;
+  const double same = 1e-9 * dt;
+  if (!(predictor_memo_.phase == phase && predictor_memo_.dt == dt && std::abs(predictor_memo_.h1 - h1) <= same &&
+        std::abs(predictor_memo_.h2 - h2) <= same && std::abs(predictor_memo_.h3 - h3) <= same)) {
+    Eigen::Matrix4d A;
+    double c_p = 1.0;
+    for (int j = 0; j < 4; ++j) {
+      const double s = (data[j].t - t_next) / dt;
+      for (int m = 0; m < 4; ++m) A(j, m) = monomialDerivative(m, data[j].order, s);
+      c_p *= t_next - data[j].t;
+    }
+    const Eigen::FullPivLU<Eigen::Matrix4d> lu(A);
+    if (!lu.isInvertible())
+      throw NumericalError(fmt::format("houbolt: coincident times in the predictor cubic at t = {:.9g} s", t_next));
+    const Eigen::Matrix4d Ainv = lu.inverse();
+    predictor_memo_ = {phase, dt, h1, h2, h3, {}, c_p};
+    // u_p = c_0 of the cubic in s = (t - t_{n+1})/dt: row 0 of A^-1 on d_j = dt^order x_j.
+    for (int j = 0; j < 4; ++j) predictor_memo_.weights[j] = Ainv(0, j) * std::pow(dt, data[j].order);
   }
-  const Eigen::FullPivLU<Eigen::Matrix4d> lu(A);
-  if (!lu.isInvertible())
-    throw NumericalError(fmt::format("houbolt: coincident times in the predictor cubic at t = {:.9g} s", t_next));
-  const Eigen::Matrix4d Ainv = lu.inverse();
-  // u_p = c_0 of the cubic in s = (t - t_{n+1})/dt: row 0 of A^-1 on d_j = dt^order x_j.
+  const double c_p = predictor_memo_.c_p;
   Vector difference = u_next;
   Vector rounding = u_next.cwiseAbs();
   for (int j = 0; j < 4; ++j) {
-    const double weight = Ainv(0, j) * std::pow(dt, data[j].order);
+    const double weight = predictor_memo_.weights[j];
     difference -= weight * (*data[j].x);
     rounding += std::abs(weight) * data[j].x->cwiseAbs();
   }

@@ -129,6 +129,14 @@ class Houbolt final : public TransientIntegrator {
     Weights weights;
   };
   mutable Memo memo_;
+  // The estimate's predictor (doLocalErrorEstimate): weights on its four data and C_p.
+  struct PredictorMemo {
+    int phase = -1;
+    double dt = 0.0, h1 = 0.0, h2 = 0.0, h3 = 0.0;
+    std::array<double, 4> weights{};
+    double c_p = 0.0;
+  };
+  mutable PredictorMemo predictor_memo_;
   mutable Vector mass_part_, damp_part_;  // effectiveLoad work vectors
 
   void DoStart(const Vector& f0) override;

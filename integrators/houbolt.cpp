@@ -169,7 +169,7 @@ Vector Houbolt::doLocalErrorEstimate(double dt, const Vector& u_next) const {
   // terms (and of the solve that gave u_c) is noise, not truncation error. Left in,
   // it would hold the controller on its lowest rungs (the criterion |e| <= tol V h^2 / T
   // shrinks as h^2 while the noise does not); so each component is reduced by
-  // kRoundOff eps (|u_c| + sum_j |w_j x_j|), kRoundOff = 8 (measured noise: a few eps).
+  // kRoundOff eps (|u_c| + sum_j |w_j x_j|), kRoundOff = 8 (a margin over the rounding of the sum and the solve).
   constexpr double kRoundOff = 8.0;
   rounding *= kRoundOff * std::numeric_limits<double>::epsilon();
   for (Eigen::Index i = 0; i < difference.size(); ++i) {

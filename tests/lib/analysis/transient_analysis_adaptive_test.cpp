@@ -76,7 +76,7 @@ TransientOptions adaptive(double tolerance, double dt_max = 0.005) {
 //   1e-4: 2.7e-5 3.8e-6 4.1e-7  19127      1e-5: 1.8e-6 3.6e-7 4.4e-8  61399
 // Houbolt (Milne's estimate, its velocity criterion; integrators/houbolt.hpp):
 //   1e-2: 1.2e-4 1.4e-4 4.0e-6   4777      1e-3: 1.6e-5 1.8e-5 1.7e-6  15254
-//   1e-4: 4.7e-6 1.8e-6 3.6e-7  42641      1e-5: 4.4e-7 3.9e-7 8.1e-8  98691
+//   1e-4: 4.9e-6 2.0e-6 4.0e-7  42634      1e-5: 9.5e-7 1.7e-7 5.4e-8  98707
 // (2.3x to 1.6x Newmark's steps, errors 0.01 to 0.1 of TOL: its criterion is the
 // stricter on the stiff contact mode).
 // The criterion (the local errors add up to at most TOL U) is conservative: the
@@ -92,16 +92,16 @@ TEST(AdaptiveStepping, TrueErrorsFallWithTheToleranceAndStayWithinHalfOfIt) {
     for (const double tol : tolerances) {
       const Outcome r = RunOscillators(integ, adaptive(tol));
       std::cout << fmt::format("{} tol {:.0e}: N {:.2e} uA {:.2e} uB {:.2e}, steps {} (+{} at events), {} rejected, "
-                               "{} factorizations, dt {:.3g} to {:.3g} s\n",
+                               "{} over tolerance, {} factorizations, dt {:.3g} to {:.3g} s\n",
                                integ, tol, r.eN, r.eA, r.eB, r.stats.steps, r.stats.substeps, r.stats.rejected_steps,
+                               r.stats.steps_over_tolerance,
                                r.stats.factorizations, r.stats.smallest_step, r.stats.largest_step);
       EXPECT_LE(r.worst(), 0.5 * tol) << "tolerance " << tol;
       if (std::string(integ) == "houbolt") {
         // Houbolt's criterion weighs the contact mode's phase against the velocity
-        // scale (TransientIntegrator::localErrorMeasure): from 1e-3 on it asks for steps
-        // below dt_min during the contacts (measured 0, 44, 58, 5192 steps accepted over
-        // tolerance on the lowest rung, 5 % of the steps at 1e-5), the errors stay 0.01
-        // to 0.1 of TOL.
+        // scale (TransientIntegrator::localErrorMeasure): it asks for steps below dt_min
+        // during the contacts (measured 11, 44, 58, 5188 steps accepted over tolerance on
+        // the lowest rung, 5 % of the steps at 1e-5), the errors stay 0.01 to 0.1 of TOL.
         EXPECT_LE(r.stats.steps_over_tolerance, r.stats.steps / 10);
       } else {
         EXPECT_EQ(r.stats.steps_over_tolerance, 0);

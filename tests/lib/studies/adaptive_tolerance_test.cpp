@@ -77,8 +77,8 @@ std::vector<double> OscillatorPeaks(const std::string& integrator, double tol, d
 // 4 ms, as tests/lib/studies/step_doubling_test.cpp), the check of it: the adaptive
 // and the doubling peaks agree within 3x the sum of their estimates (measured: the
 // difference is step doubling's own error, its run being the coarser). Measured true
-// error / estimate (TOL 1e-2, 1e-3, 1e-4; N, uA, uB): houbolt 1.11 1.03 0.69, 0.80 1.07
-// 1.19, 0.20 1.26 1.25; newmark 3.81 1.02 0.29, 4.56 0.68 0.75, 1.42 0.62 1.22: Newmark's
+// error / estimate (TOL 1e-2, 1e-3, 1e-4; N, uA, uB): houbolt 1.11 1.03 0.69, 1.05 0.91
+// 0.99, 0.77 0.85 1.05; newmark 3.81 1.02 0.29, 4.56 0.68 0.75, 1.42 0.62 1.22: Newmark's
 // force peak, sampled at the step ends, converges erratically (as with fixed steps,
 // step_doubling_test.cpp), so its estimate is up to 4.6x optimistic; the true errors
 // stay within 0.1 TOL (measured at most 0.102 TOL).

@@ -82,7 +82,10 @@
 // Reference: J. C. Houbolt, "A recurrence matrix solution for the dynamic response
 // of elastic aircraft", J. Aeronaut. Sci. 17 (1950) 540-550; K.-J. Bathe and
 // E. L. Wilson, "Stability and accuracy analysis of direct integration methods",
-// Earthquake Eng. Struct. Dyn. 1 (1973) 283-291.
+// Earthquake Eng. Struct. Dyn. 1 (1973) 283-291; Milne's device: W. E. Milne,
+// Numerical Solution of Differential Equations (1953); E. Hairer, S. P. Norsett,
+// G. Wanner, Solving Ordinary Differential Equations I, III.7 (variable-step
+// predictor-corrector error estimates).
 #include <array>
 #include <vector>
 

@@ -1,6 +1,5 @@
 #include "materials/normal_law_hunt_crossley.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -16,15 +15,9 @@ HuntCrossleyLaw::HuntCrossleyLaw(double k, double chi, double d_max, const Optio
   if (!std::isfinite(chi) || chi < 0.0)
     throw InputError(source, field_prefix + "chi", fmt::format("{}", chi),
                      "a finite dashpot factor chi >= 0 [kN s/m^(n+1)]");
-  if (!std::isfinite(d_max) || d_max <= 0.0)
-    throw InputError(source, field_prefix + "d_max", fmt::format("{}", d_max),
-                     "a finite largest linearised penetration > 0 [m]");
   if (!std::isfinite(options.n) || options.n < 1.0 || options.n > 3.0)
     throw InputError(source, field_prefix + "n", fmt::format("{}", options.n), "an exponent in [1, 3] (1.5: Hertz)");
-  if (options.segments < 1 || options.segments > 100000)
-    throw InputError(source, field_prefix + "segments", fmt::format("{}", options.segments),
-                     "an integer number of linear segments in 1..100000");
-  form_ = PiecewiseLinearForm::powerLawSecants(k, options.n, d_max, options.segments);
+  form_ = checkedPowerLawSecants(k, options.n, d_max, options.segments, source, field_prefix);
 }
 
 double HuntCrossleyLaw::hysteresisFactor(DampingModel model, double e, double v0) {
@@ -44,13 +37,7 @@ double HuntCrossleyLaw::exactForce(double d) const { return d > 0.0 ? k_ * std::
 double HuntCrossleyLaw::dashpotAt(double d) const { return d > 0.0 ? chi_ * std::pow(d, options_.n) : 0.0; }
 
 double HuntCrossleyLaw::doDampingCoefficient() const {
-  if (options_.linearisation == Linearisation::kCommitted) return dashpotAt(committed_.d);
-  return dashpotAt(std::max(0.0, 2.0 * committed_.d - committed_.d_before));
-}
-
-void HuntCrossleyLaw::DoSetTrialPenetration(double d) {
-  // Open: the pair forgets its penetration (the next contact starts undamped).
-  trial_ = d > 0.0 ? History{d, committed_.d} : History{};
+  return dashpotAt(history_.linearisationPoint(options_.linearisation));
 }
 
 }  // namespace abut::materials

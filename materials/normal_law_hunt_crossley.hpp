@@ -28,7 +28,8 @@
 //    (PiecewiseLinearForm::powerLawSecants, as materials/normal_law_hertz.hpp for n = 1.5):
 //    choose d_max above the largest penetration expected;
 //  * the dashpot, per step, as a linear dashpot c_n with an explicit coefficient from
-//    the COMMITTED state (the contact problem's c_n is constant within a step):
+//    the COMMITTED state (the contact problem's c_n is constant within a step;
+//    materials/penetration_dashpot.hpp):
 //      kCommitted:   c_n = chi d_n^n                       (d_n the start-of-step penetration)
 //      kExtrapolated: c_n = chi max(0, 2 d_n - d_{n-1})^n   (the end-of-step penetration
 //                    extrapolated from the last two committed ones, for constant steps)
@@ -43,13 +44,14 @@
 #include <string>
 
 #include "materials/normal_law.hpp"
+#include "materials/penetration_dashpot.hpp"
 
 namespace abut::materials {
 
 class HuntCrossleyLaw final : public NormalLaw {
  public:
   enum class DampingModel { kHuntCrossley, kLankaraniNikravesh, kFlores };
-  enum class Linearisation { kCommitted, kExtrapolated };
+  using Linearisation = DashpotLinearisation;
   struct Options {
     double n = 1.5;     // exponent, in [1, 3]
     int segments = 20;  // N >= 1 (at most 100000)
@@ -75,22 +77,17 @@ class HuntCrossleyLaw final : public NormalLaw {
   [[nodiscard]] double maxPenetration() const { return d_max_; }
 
  private:
-  // The committed penetrations d_n and d_{n-1}; both 0 while open.
-  struct History {
-    double d = 0.0, d_before = 0.0;
-  };
-
   [[nodiscard]] const PiecewiseLinearForm& doPiecewise() const override { return form_; }
   [[nodiscard]] double doDampingCoefficient() const override;
   [[nodiscard]] bool doHasDamping() const override { return chi_ > 0.0; }
-  void DoSetTrialPenetration(double d) override;
-  void DoCommit() override { committed_ = trial_; }
-  void DoRevert() override { trial_ = committed_; }
+  void DoSetTrialPenetration(double d) override { history_.SetTrial(d); }
+  void DoCommit() override { history_.Commit(); }
+  void DoRevert() override { history_.Revert(); }
 
   double k_, chi_, d_max_;
   Options options_;
   PiecewiseLinearForm form_;
-  History committed_, trial_;
+  PenetrationHistory history_;  // d_n, d_{n-1}
 };
 
 }  // namespace abut::materials

@@ -1,6 +1,5 @@
 #include "materials/normal_law_jankowski.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <numbers>
@@ -20,13 +19,7 @@ JankowskiLaw::JankowskiLaw(double beta, double xi, double reduced_mass, double d
   if (!std::isfinite(reduced_mass) || reduced_mass <= 0.0)
     throw InputError(source, field_prefix + "m", fmt::format("{}", reduced_mass),
                      "the reduced mass m1 m2 / (m1 + m2) > 0 [t]");
-  if (!std::isfinite(d_max) || d_max <= 0.0)
-    throw InputError(source, field_prefix + "d_max", fmt::format("{}", d_max),
-                     "a finite largest linearised penetration > 0 [m]");
-  if (options.segments < 1 || options.segments > 100000)
-    throw InputError(source, field_prefix + "segments", fmt::format("{}", options.segments),
-                     "an integer number of linear segments in 1..100000");
-  form_ = PiecewiseLinearForm::powerLawSecants(beta, 1.5, d_max, options.segments);
+  form_ = checkedPowerLawSecants(beta, 1.5, d_max, options.segments, source, field_prefix);
 }
 
 double JankowskiLaw::dampingRatioForRestitution(double e) {
@@ -40,14 +33,8 @@ double JankowskiLaw::dashpotAt(double d) const {
 }
 
 double JankowskiLaw::doDampingCoefficient() const {
-  if (!(committed_.d > committed_.d_before)) return 0.0;  // restitution (or open)
-  if (options_.linearisation == Linearisation::kCommitted) return dashpotAt(committed_.d);
-  return dashpotAt(std::max(0.0, 2.0 * committed_.d - committed_.d_before));
-}
-
-void JankowskiLaw::DoSetTrialPenetration(double d) {
-  // Open: the pair forgets its penetrations (the next contact starts undamped).
-  trial_ = d > 0.0 ? History{d, committed_.d} : History{};
+  if (!history_.approaching()) return 0.0;  // restitution (or open)
+  return dashpotAt(history_.linearisationPoint(options_.linearisation));
 }
 
 }  // namespace abut::materials

@@ -16,9 +16,10 @@
 //
 // Linearisation in abut (as materials/normal_law_hunt_crossley.hpp):
 //  * beta d^1.5 by its secant interpolation through d_j = j d_max / N;
-//  * per step a linear dashpot with a coefficient from the COMMITTED state: the phase
-//    from the sign of the last committed change of d (approach: d_n > d_{n-1}; the first
-//    step of a contact has c = 0 anyway, as d_n = 0), and
+//  * per step a linear dashpot with a coefficient from the COMMITTED state
+//    (materials/penetration_dashpot.hpp): the phase from the sign of the last committed
+//    change of d (approach: d_n > d_{n-1}; the first step of a contact has c = 0 anyway,
+//    as d_n = 0), and
 //      kCommitted:    c_n = 2 xi sqrt(beta sqrt(d_n) m)
 //      kExtrapolated: the same at max(0, 2 d_n - d_{n-1})
 //    first and second order in dt respectively for the dashpot's coefficient; the phase
@@ -27,12 +28,13 @@
 #include <string>
 
 #include "materials/normal_law.hpp"
+#include "materials/penetration_dashpot.hpp"
 
 namespace abut::materials {
 
 class JankowskiLaw final : public NormalLaw {
  public:
-  enum class Linearisation { kCommitted, kExtrapolated };
+  using Linearisation = DashpotLinearisation;
   struct Options {
     int segments = 20;  // N >= 1 (at most 100000)
     Linearisation linearisation = Linearisation::kCommitted;
@@ -55,22 +57,17 @@ class JankowskiLaw final : public NormalLaw {
   [[nodiscard]] double reducedMass() const { return m_; }
 
  private:
-  // The committed penetrations d_n and d_{n-1}; both 0 while open.
-  struct History {
-    double d = 0.0, d_before = 0.0;
-  };
-
   [[nodiscard]] const PiecewiseLinearForm& doPiecewise() const override { return form_; }
   [[nodiscard]] double doDampingCoefficient() const override;
   [[nodiscard]] bool doHasDamping() const override { return xi_ > 0.0; }
-  void DoSetTrialPenetration(double d) override;
-  void DoCommit() override { committed_ = trial_; }
-  void DoRevert() override { trial_ = committed_; }
+  void DoSetTrialPenetration(double d) override { history_.SetTrial(d); }
+  void DoCommit() override { history_.Commit(); }
+  void DoRevert() override { history_.Revert(); }
 
   double beta_, xi_, m_;
   Options options_;
   PiecewiseLinearForm form_;
-  History committed_, trial_;
+  PenetrationHistory history_;  // d_n, d_{n-1}
 };
 
 }  // namespace abut::materials

@@ -12,6 +12,7 @@
 #include "materials/normal_law_kelvin_voigt.hpp"
 #include "materials/normal_law_linear_elastic.hpp"
 #include "materials/normal_law_piecewise_linear.hpp"
+#include "materials/normal_law_power_dashpot.hpp"
 #include "materials/tangential_law_coulomb_friction.hpp"
 
 namespace abut::materials {
@@ -77,17 +78,29 @@ std::pair<double, double> RestitutionTarget(LawParameters& p) {
   return {e, v0};
 }
 
+// "linearisation": "committed" (default) | "extrapolated" (materials/penetration_dashpot.hpp).
+DashpotLinearisation ReadLinearisation(LawParameters& p) {
+  return p.choice("linearisation", {"committed", "extrapolated"}, "committed") == "committed"
+             ? DashpotLinearisation::kCommitted
+             : DashpotLinearisation::kExtrapolated;
+}
+
+// The secants and dashpot linearisation of a penetration-dependent dashpot law's Options.
+template <class Options>
+Options ReadSecantDashpotOptions(LawParameters& p) {
+  Options o;
+  o.segments = p.integer("segments", o.segments);
+  o.linearisation = ReadLinearisation(p);
+  return o;
+}
+
 // k, n, d_max, segments, linearisation, and chi directly or from damping_model, e and v0.
 std::unique_ptr<NormalLaw> MakeHuntCrossley(LawParameters& p) {
   using Law = HuntCrossleyLaw;
   const double k = p.number("k");
   const double d_max = p.number("d_max");
-  Law::Options o;
+  auto o = ReadSecantDashpotOptions<Law::Options>(p);
   o.n = p.number("n", o.n);
-  o.segments = p.integer("segments", o.segments);
-  o.linearisation = p.choice("linearisation", {"committed", "extrapolated"}, "committed") == "committed"
-                        ? Law::Linearisation::kCommitted
-                        : Law::Linearisation::kExtrapolated;
   if (p.has("chi")) {
     for (const char* other : {"damping_model", "e", "v0"})
       p.Check(!p.has(other), other, "either chi, or damping_model with e and v0, not both (chi is given)");
@@ -112,11 +125,7 @@ std::unique_ptr<NormalLaw> MakeJankowski(LawParameters& p) {
   const double beta = p.number("beta");
   const double m = p.number("m");
   const double d_max = p.number("d_max");
-  Law::Options o;
-  o.segments = p.integer("segments", o.segments);
-  o.linearisation = p.choice("linearisation", {"committed", "extrapolated"}, "committed") == "committed"
-                        ? Law::Linearisation::kCommitted
-                        : Law::Linearisation::kExtrapolated;
+  const auto o = ReadSecantDashpotOptions<Law::Options>(p);
   if (p.has("xi")) {
     p.Check(!p.has("e"), "e", "either xi or a target restitution e, not both (xi is given)");
     return std::make_unique<Law>(beta, p.number("xi"), m, d_max, o, p.source(), p.prefix());
@@ -125,6 +134,18 @@ std::unique_ptr<NormalLaw> MakeJankowski(LawParameters& p) {
   const double e = p.number("e");
   p.Check(e > 0.0 && e <= 1.0, "e", "a coefficient of restitution in (0, 1]");
   return std::make_unique<Law>(beta, Law::dampingRatioForRestitution(e), m, d_max, o, p.source(), p.prefix());
+}
+
+// k, p, alpha, the reduced mass m, d_max, segments, linearisation.
+std::unique_ptr<NormalLaw> MakePowerDashpot(LawParameters& p) {
+  using Law = PowerDashpotLaw;
+  const double k = p.number("k");
+  const double exponent = p.number("p");
+  const double alpha = p.number("alpha");
+  const double m = p.number("m");
+  const double d_max = p.number("d_max");
+  const auto o = ReadSecantDashpotOptions<Law::Options>(p);
+  return std::make_unique<Law>(k, exponent, alpha, m, d_max, o, p.source(), p.prefix());
 }
 
 // k1, k2, delta_y directly, or the design equations from k_h, e, delta_m and a (one way only).
@@ -177,6 +198,10 @@ void RegisterBuiltins(Registry<NormalLaw>& r) {
   r.Add("jankowski",
         "Jankowski beta d^1.5 + c d' on approach, c = 2 xi sqrt(beta sqrt(d) m), xi or from e; reduced mass m, d_max",
         MakeJankowski);
+  r.Add("power_dashpot",
+        "power-law dashpot k d^p + alpha sqrt(m k) d^((p-1)/2) d' (p in [1, 3], in secant segments up to d_max; "
+        "e depends on p and alpha only), reduced mass m",
+        MakePowerDashpot);
   r.Add("bilinear_impact",
         "Muthukumar-DesRoches bilinear hysteresis (OpenSees ImpactMaterial): k1, k2, delta_y, or k_h, e, delta_m, a",
         MakeBilinearImpact);

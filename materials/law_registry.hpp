@@ -27,6 +27,8 @@
 //                       velocity v0 > 0 (materials/normal_law_hunt_crossley.hpp)
 //   "jankowski":        beta, m (reduced mass), d_max (required), segments (20), linearisation,
 //                       and xi, or a target e in (0, 1] (materials/normal_law_jankowski.hpp)
+//   "power_dashpot":    k, p in [1, 3], alpha >= 0, m (reduced mass), d_max (required), segments
+//                       (20), linearisation (materials/normal_law_power_dashpot.hpp)
 //   "bilinear_impact":  k1 > k2 >= 0, delta_y (required), or the design from k_h, e in (0, 1],
 //                       delta_m and a (0.1) (materials/normal_law_bilinear_impact.hpp)
 // Built-in tangential laws:

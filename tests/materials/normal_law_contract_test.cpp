@@ -15,6 +15,7 @@
 #include "materials/normal_law_kelvin_voigt.hpp"
 #include "materials/normal_law_linear_elastic.hpp"
 #include "materials/normal_law_piecewise_linear.hpp"
+#include "materials/normal_law_power_dashpot.hpp"
 
 namespace abut::contracts {
 namespace {
@@ -28,6 +29,7 @@ using materials::LinearElasticLaw;
 using materials::NormalLaw;
 using materials::PiecewiseLinearForm;
 using materials::PiecewiseLinearLaw;
+using materials::PowerDashpotLaw;
 
 struct Linear {
   static std::unique_ptr<NormalLaw> make() { return std::make_unique<LinearElasticLaw>(1e6, LinearElasticLaw::Options{.damping = 50.0}); }
@@ -70,6 +72,18 @@ struct Jankowski {
 };
 using JankowskiCommitted = Jankowski<JankowskiLaw::Linearisation::kCommitted>;
 using JankowskiExtrapolated = Jankowski<JankowskiLaw::Linearisation::kExtrapolated>;
+// The power-law dashpot, k = 3.16e7 kN/m^p in 12 secants to 5 mm, alpha = 0.5, m = 50 t:
+// p = 1.5 (c(0) = 0, both linearisations) and p = 1 (c constant, also while open).
+template <int TenthsOfP, PowerDashpotLaw::Linearisation L>
+struct PowerDashpot {
+  static std::unique_ptr<NormalLaw> make() {
+    return std::make_unique<PowerDashpotLaw>(3.16e7, 0.1 * TenthsOfP, 0.5, 50.0, 0.005,
+                                             PowerDashpotLaw::Options{.segments = 12, .linearisation = L});
+  }
+};
+using PowerDashpotCommitted = PowerDashpot<15, PowerDashpotLaw::Linearisation::kCommitted>;
+using PowerDashpotExtrapolated = PowerDashpot<15, PowerDashpotLaw::Linearisation::kExtrapolated>;
+using PowerDashpotLinear = PowerDashpot<10, PowerDashpotLaw::Linearisation::kCommitted>;
 // The bilinear impact law designed for k_h = 3.16e7 kN/m^1.5, e = 0.6, delta_m = 4 mm (delta_y = 0.4 mm).
 struct BilinearImpact {
   static std::unique_ptr<NormalLaw> make() {
@@ -95,7 +109,8 @@ struct PiecewiseExtended {
 };
 
 using BuiltInLaws = ::testing::Types<Linear, Hertz, KelvinVoigt, KelvinVoigtTension, HuntCrossleyCommitted, HuntCrossleyExtrapolated,
-                                     JankowskiCommitted, JankowskiExtrapolated, BilinearImpact, Crushing,
+                                     JankowskiCommitted, JankowskiExtrapolated, PowerDashpotCommitted,
+                                     PowerDashpotExtrapolated, PowerDashpotLinear, BilinearImpact, Crushing,
                                      CrushingWithFractureMemory, PiecewiseExtended>;
 INSTANTIATE_TYPED_TEST_SUITE_P(BuiltIn, NormalLawContract, BuiltInLaws);
 
@@ -103,6 +118,7 @@ INSTANTIATE_TYPED_TEST_SUITE_P(BuiltIn, NormalLawContract, BuiltInLaws);
 TEST(NormalLawContractCoverage, EveryBuiltInNameIsInstantiated) {
   const std::set<std::string> covered = {Linear::make()->name(), Hertz::make()->name(), KelvinVoigt::make()->name(),
                                          HuntCrossleyCommitted::make()->name(), JankowskiCommitted::make()->name(),
+                                         PowerDashpotCommitted::make()->name(),
                                          BilinearImpact::make()->name(), Crushing::make()->name()};
   for (const std::string& name : materials::NormalLawRegistry::instance().names())
     if (name != "hertzdamp") {  // (the example's law registers itself)

@@ -38,6 +38,7 @@ const std::map<std::string, json>& lawCases() {
       {"hunt_crossley",
        {{"k", 3.16e7}, {"d_max", 0.01}, {"damping_model", "lankarani_nikravesh"}, {"e", 0.6}, {"v0", 0.3}}},
       {"jankowski", {{"beta", 3.16e7}, {"m", 75.0}, {"d_max", 0.01}, {"e", 0.6}}},
+      {"power_dashpot", {{"k", 3.16e7}, {"p", 1.5}, {"alpha", 0.5}, {"m", 75.0}, {"d_max", 0.01}}},
       {"bilinear_impact", {{"k_h", 3.16e7}, {"e", 0.6}, {"delta_m", 0.003}}},
   };
   return cases;
@@ -86,7 +87,8 @@ TEST_P(TwoOscillatorsWithLaw, RunsAndGivesFinitePlausiblePeaks) {
 
 INSTANTIATE_TEST_SUITE_P(EveryLaw, TwoOscillatorsWithLaw,
                          ::testing::Values("linear", "piecewise_linear", "hertz", "kelvin_voigt",
-                                           "kelvin_voigt:tension", "hunt_crossley", "jankowski", "bilinear_impact"));
+                                           "kelvin_voigt:tension", "hunt_crossley", "jankowski", "power_dashpot",
+                                           "bilinear_impact"));
 
 TEST(TwoOscillatorsWithLawCoverage, EveryBuiltInNormalLawHasACase) {
   for (const std::string& name : materials::NormalLawRegistry::instance().names())

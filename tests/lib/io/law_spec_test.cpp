@@ -234,6 +234,10 @@ TEST(LawRegistry, HuntCrossleyAndJankowskiFromTheirParametersOrFromRestitution) 
   const auto jk = createLawFromSpec(reg, json{{"type", "jankowski"}, {"beta", 1e7}, {"m", 50.0}, {"d_max", 0.01}, {"e", 0.5}});
   EXPECT_EQ(jk->name(), "jankowski");
   EXPECT_TRUE(jk->hasDamping());
+  const auto pd = createLawFromSpec(reg, json{{"type", "power_dashpot"}, {"k", 1e7}, {"p", 2.0}, {"alpha", 0.3},
+                                              {"m", 50.0}, {"d_max", 0.01}, {"linearisation", "extrapolated"}});
+  EXPECT_EQ(pd->name(), "power_dashpot");
+  EXPECT_TRUE(pd->hasDamping());
   const std::tuple<std::string, json, std::string> bad[] = {
       {"hunt_crossley", {{"k", 1e7}, {"d_max", 0.01}}, "/law/chi"},  // neither chi nor a model
       {"hunt_crossley", {{"k", 1e7}, {"d_max", 0.01}, {"chi", 1.0}, {"e", 0.5}}, "/law/e"},  // both
@@ -253,6 +257,13 @@ TEST(LawRegistry, HuntCrossleyAndJankowskiFromTheirParametersOrFromRestitution) 
       {"jankowski", {{"beta", 1e7}, {"m", 50.0}, {"d_max", 0.01}, {"xi", 0.2}, {"e", 0.5}}, "/law/e"},
       {"jankowski", {{"beta", 1e7}, {"m", 0.0}, {"d_max", 0.01}, {"xi", 0.2}}, "/law/m"},
       {"jankowski", {{"beta", -1.0}, {"m", 5.0}, {"d_max", 0.01}, {"xi", 0.2}}, "/law/beta"},
+      {"power_dashpot", {{"k", 1e7}, {"p", 1.5}, {"m", 5.0}, {"d_max", 0.01}}, "/law/alpha"},  // missing
+      {"power_dashpot", {{"k", 1e7}, {"p", 3.5}, {"alpha", 0.2}, {"m", 5.0}, {"d_max", 0.01}}, "/law/p"},
+      {"power_dashpot", {{"k", 1e7}, {"p", 1.5}, {"alpha", -0.2}, {"m", 5.0}, {"d_max", 0.01}}, "/law/alpha"},
+      {"power_dashpot", {{"k", 0.0}, {"p", 1.5}, {"alpha", 0.2}, {"m", 5.0}, {"d_max", 0.01}}, "/law/k"},
+      {"power_dashpot", {{"k", 1e7}, {"p", 1.5}, {"alpha", 0.2}, {"m", 0.0}, {"d_max", 0.01}}, "/law/m"},
+      {"power_dashpot", {{"k", 1e7}, {"p", 1.5}, {"alpha", 0.2}, {"m", 5.0}, {"d_max", 0.01}, {"linearisation", "x"}},
+       "/law/linearisation"},
   };
   for (const auto& [name, params, field] : bad) {
     try {

@@ -31,6 +31,7 @@
 #include "materials/normal_law_hertz.hpp"
 #include "materials/normal_law_kelvin_voigt.hpp"
 #include "materials/normal_law_linear_elastic.hpp"
+#include "tests/support/impact_closed_forms.hpp"
 
 namespace abut {
 namespace {
@@ -43,23 +44,8 @@ using std::numbers::pi;
 constexpr double kK = 1e6;  // kN/m
 constexpr double kM1 = 100.0, kM2 = 100.0, kV0 = 1.0;
 
-struct ClosedForm {
-  double e, t_c;
-};
-
-// Tension allowed: the contact ends when d returns to 0 (half a damped cycle).
-ClosedForm kelvinVoigtClassical(double xi, double omega) {
-  const double s = std::sqrt(1.0 - xi * xi);
-  return {std::exp(-pi * xi / s), pi / (omega * s)};
-}
-
-// No tension: the contact ends when k d + c d' returns to 0, at omega_d t = pi - atan(2 xi s / (1 - 2 xi^2)).
-ClosedForm kelvinVoigtNoTension(double xi, double omega) {
-  const double s = std::sqrt(1.0 - xi * xi);
-  const double phi = pi - std::atan2(2.0 * xi * s, 1.0 - 2.0 * xi * xi);
-  const double t = phi / (omega * s);
-  return {std::exp(-xi * omega * t) * std::abs(std::cos(phi) - xi / s * std::sin(phi)), t};
-}
+using testing_support::kelvinVoigtClassical;
+using testing_support::kelvinVoigtNoTension;
 
 // The checks every case passes: energy and momentum balance.
 void ExpectBalances(const ImpactResult& r, double m1, double m2, double v0) {
@@ -96,7 +82,7 @@ TEST_P(KelvinVoigtImpact, RestitutionAndContactTimeAreTheNoTensionClosedForm) {
   const KelvinVoigtLaw law(kK, 2.0 * xi * std::sqrt(kK * m_r));
   const ImpactResult r = RunImpact(law, kM1, kM2, kV0);
   ASSERT_TRUE(r.converged);
-  const ClosedForm nt = kelvinVoigtNoTension(xi, omega), cl = kelvinVoigtClassical(xi, omega);
+  const testing_support::ImpactClosedForm nt = kelvinVoigtNoTension(xi, omega), cl = kelvinVoigtClassical(xi, omega);
   fmt::print("kelvin_voigt xi {}: e {:.6f} (no tension {:.6f}, classical {:.6f})  t_c {:.6e} (no tension {:.6e}, "
              "classical {:.6e})  dt {:.3e} err {:.1e}\n",
              xi, r.restitution, nt.e, cl.e, r.contact_time, nt.t_c, cl.t_c, r.dt, r.estimated_error);

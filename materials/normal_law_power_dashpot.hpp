@@ -30,8 +30,8 @@
 //  * per step a linear dashpot c_n = c(d*) from the COMMITTED state, in both phases:
 //      kCommitted:    d* = d_n                     (first order in dt)
 //      kExtrapolated: d* = max(0, 2 d_n - d_{n-1}) (second order for constant steps and
-//                     smooth c; c ~ d^((p-1)/2) is not differentiable at d = 0 for p < 3,
-//                     which lowers the order, as for Jankowski)
+//                     smooth c; c ~ d^((p-1)/2) is not differentiable at d = 0 for p < 3:
+//                     order (p + 1) / 2, measured 1.27 for p = 1.5 and 1.61 for p = 2)
 //    For p = 1 c is constant and both are exact: the dashpot's force then jumps to c v0
 //    at impact, and RunImpact converges at first order (lib/studies/two_mass_impact.hpp).
 //  * a pair that opens forgets its penetrations (c_n = c(0) again: 0 for p > 1).

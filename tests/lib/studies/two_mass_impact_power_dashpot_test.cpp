@@ -12,7 +12,7 @@
 // for p = 1, where the dashpot force jumps to c v0 at impact: the estimate is the finest
 // run's error; order 5/4 and above for p > 1, where it overestimates it), and with the exact
 // law within that plus twice the secant effect |e_ode(secants) - e_ode(exact)|.
-// Also: e independent of v0 (d_max scaled with v0^(2/(p+1))), energy and momentum balances,
+// Also: the orders of the linearisations, e independent of v0 (d_max scaled with v0^(2/(p+1))), energy and momentum balances,
 // damping in both phases from the committed state, and bad input naming the field.
 #include <gtest/gtest.h>
 
@@ -21,6 +21,7 @@
 #include <fmt/format.h>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "lib/core/errors.hpp"
 #include "lib/studies/two_mass_impact.hpp"
@@ -177,6 +178,40 @@ TEST(PowerDashpotImpact, RestitutionIsIndependentOfTheImpactVelocity) {
           << p << " " << v0;
       ExpectBalances(r, v0);
     }
+  }
+}
+
+// Against the ODE of the same secant law, dt0 = t_c,est / 400 halved 4 times. committed:
+// first order. extrapolated: c ~ d^((p-1)/2) is not differentiable at d = 0, so in the
+// first steps (d ~ v0 dt) the extrapolated coefficient is off by O(dt^((p-1)/2)) over O(1)
+// steps, an impulse error O(dt^((p+1)/2)): order 5/4 for p = 1.5 (as Jankowski's), 3/2 for
+// p = 2. Measured: p = 1.5 committed 0.70 0.96 0.99 1.00, extrapolated 0.84 1.32 1.29 1.27;
+// p = 2 committed 0.58 0.57 0.86 0.94, extrapolated 0.95 0.52 1.65 1.61 (the pre-asymptotic
+// range is longer for p = 2). Checked: p = 1.5 the last three orders +- 0.1, p = 2 the last +- 0.15.
+TEST(PowerDashpotImpact, TheDampingLinearisationConvergesAtItsOrder) {
+  for (const auto& [p, lin, order] :
+       {std::tuple{1.5, Linearisation::kCommitted, 1.0}, std::tuple{1.5, Linearisation::kExtrapolated, 1.25},
+        std::tuple{2.0, Linearisation::kCommitted, 1.0}, std::tuple{2.0, Linearisation::kExtrapolated, 1.5}}) {
+    const PowerDashpotLaw law = makeLaw(p, 0.5, kV0, lin);
+    const double reference = odeRestitution(law, kV0, true);
+    double dt = contactTimeEstimate(law, kM1, kM2) / 400.0;
+    std::vector<double> err;
+    for (int i = 0; i < 5; ++i, dt /= 2.0) err.push_back(MeasureImpact(law, kM1, kM2, kV0, dt).restitution - reference);
+    std::string line =
+        fmt::format("p {} {}: e - e_ode(secants)", p, lin == Linearisation::kCommitted ? "committed" : "extrapolated");
+    for (double x : err) line += fmt::format(" {:+.2e}", x);
+    line += "; orders";
+    for (std::size_t i = 1; i < err.size(); ++i) {
+      const double observed = std::log2(std::abs(err[i - 1] / err[i]));
+      line += fmt::format(" {:.2f}", observed);
+      if (p == 1.5 && i >= 2) {
+        EXPECT_NEAR(observed, order, 0.1) << line;
+      }
+      if (p == 2.0 && i == err.size() - 1) {
+        EXPECT_NEAR(observed, order, 0.15) << line;
+      }
+    }
+    fmt::print("{}\n", line);
   }
 }
 

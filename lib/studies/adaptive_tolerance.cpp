@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <utility>
 
 #include "lib/core/errors.hpp"
 
@@ -31,21 +32,11 @@ AdaptiveToleranceResult RunAdaptiveToTolerance(const PeakFunction& peaks, const 
     tol /= o.refinement;
     const std::vector<double> fine = checked(peaks(tol));
     res.tolerances.push_back(tol);
-    std::vector<double> scales(fine.size());
-    if (scale_of) {
-      scales = scale_of(fine);
-      if (scales.size() != fine.size())
-        throw InputError(src, "scales", fmt::format("{} values", scales.size()), fmt::format("{} (peaks)", fine.size()));
-    } else {
-      for (std::size_t i = 0; i < fine.size(); ++i) scales[i] = std::abs(fine[i]);
-    }
-    std::vector<double> est(fine.size(), 0.0);
-    for (std::size_t i = 0; i < fine.size(); ++i)
-      if (scales[i] > o.absolute_floor) est[i] = std::abs(fine[i] - coarse[i]) / (o.refinement - 1.0) / scales[i];
+    PeakErrorEstimate e = estimatePeakErrors(coarse, fine, o.refinement - 1.0, o.absolute_floor, scale_of, src);
     res.peaks = fine;
-    res.scales = scales;
-    res.estimated_error = est;
-    res.max_estimated_error = est.empty() ? 0.0 : *std::max_element(est.begin(), est.end());
+    res.scales = std::move(e.scales);
+    res.estimated_error = std::move(e.estimated_error);
+    res.max_estimated_error = e.max_estimated_error;
     if (res.max_estimated_error <= o.tolerance) {
       res.converged = true;
       return res;

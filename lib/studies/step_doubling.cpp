@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <utility>
 
 #include "lib/core/errors.hpp"
 
@@ -19,6 +20,24 @@ std::vector<double> errorScales(const std::vector<PeakKind>& kinds, const std::v
   std::vector<double> scales;
   for (const PeakKind k : kinds) scales.push_back(k == PeakKind::kShear ? shear : k == PeakKind::kTorque ? torque : normal);
   return scales;
+}
+
+PeakErrorEstimate estimatePeakErrors(const std::vector<double>& coarse, const std::vector<double>& fine,
+                                     double factor, double absolute_floor, const ScaleFunction& scale_of,
+                                     const std::string& source) {
+  PeakErrorEstimate e;
+  if (scale_of) {
+    e.scales = scale_of(fine);
+    if (e.scales.size() != fine.size())
+      throw InputError(source, "scales", fmt::format("{} values", e.scales.size()), fmt::format("{} (peaks)", fine.size()));
+  } else {
+    for (const double q : fine) e.scales.push_back(std::abs(q));
+  }
+  e.estimated_error.assign(fine.size(), 0.0);
+  for (std::size_t i = 0; i < fine.size(); ++i)
+    if (e.scales[i] > absolute_floor) e.estimated_error[i] = std::abs(fine[i] - coarse[i]) / factor / e.scales[i];
+  if (!fine.empty()) e.max_estimated_error = *std::max_element(e.estimated_error.begin(), e.estimated_error.end());
+  return e;
 }
 
 StepDoublingResult RunToTolerance(const PeakFunction& peaks, const std::vector<std::string>& names,
@@ -47,21 +66,12 @@ StepDoublingResult RunToTolerance(const PeakFunction& peaks, const std::vector<s
     if (fine.size() != names.size())
       throw InputError(src, "peaks", fmt::format("{} values", fine.size()), fmt::format("{} (names)", names.size()));
     res.dts.push_back(h);
-    std::vector<double> scales(fine.size());
-    if (scale_of) {
-      scales = scale_of(fine);
-      if (scales.size() != fine.size())
-        throw InputError(src, "scales", fmt::format("{} values", scales.size()), fmt::format("{} (peaks)", fine.size()));
-    } else {
-      for (std::size_t i = 0; i < fine.size(); ++i) scales[i] = std::abs(fine[i]);
-    }
-    std::vector<double> est(fine.size(), 0.0);
-    for (std::size_t i = 0; i < fine.size(); ++i)
-      if (scales[i] > o.absolute_floor) est[i] = std::abs(fine[i] - coarse[i]) / factor / scales[i];
-    const double worst = est.empty() ? 0.0 : *std::max_element(est.begin(), est.end());
+    PeakErrorEstimate e = estimatePeakErrors(coarse, fine, factor, o.absolute_floor, scale_of, src);
+    const std::vector<double>& est = e.estimated_error;
+    const double worst = e.max_estimated_error;
     res.dt = h;
     res.peaks = fine;
-    res.scales = scales;
+    res.scales = std::move(e.scales);
     res.estimated_error = est;
     res.max_estimated_error = worst;
     // In the asymptotic range every estimate drops by ~2^p per halving; with

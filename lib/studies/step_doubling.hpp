@@ -60,6 +60,19 @@ constexpr double kTorqueArm = 1.0;  // [m] S_M >= S_H x kTorqueArm
 // The scene rule above.
 [[nodiscard]] std::vector<double> errorScales(const std::vector<PeakKind>& kinds, const std::vector<double>& peaks);
 
+// The Richardson estimate of every peak from a coarse and a finer run (step doubling,
+// and the adaptive runs of lib/studies/adaptive_tolerance.hpp): the scales S
+// (scale_of(fine), or |fine| when null; InputError(source, "scales") for a wrong count)
+// and |fine - coarse| / factor / S per peak, 0 where S <= absolute_floor.
+struct PeakErrorEstimate {
+  std::vector<double> scales;
+  std::vector<double> estimated_error;
+  double max_estimated_error = 0.0;
+};
+[[nodiscard]] PeakErrorEstimate estimatePeakErrors(const std::vector<double>& coarse, const std::vector<double>& fine,
+                                                   double factor, double absolute_floor, const ScaleFunction& scale_of,
+                                                   const std::string& source);
+
 struct StepDoublingResult {
   double dt = 0.0;                      // the step of the reported peaks
   std::vector<std::string> names;       // one per peak

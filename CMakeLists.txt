@@ -14,6 +14,17 @@ endif()
 option(ABUT_BUILD_TESTS "Build the unit tests" ON)
 option(ABUT_BUILD_APPS "Build the command line program, model scripts and benchmarks" ON)
 option(ABUT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+# Unity build: each folder's sources are compiled in batches of 8 files per translation
+# unit. Most of a file's compile time is instantiating Eigen's and GoogleTest's
+# templates, which a batch does once: the clean build (the larger part of a CI run)
+# takes about a third less. Helpers of a source file therefore need names unique
+# within its folder: the test files keep theirs in a namespace named after the file
+# rather than an anonymous one (which the batch would share).
+option(ABUT_UNITY_BUILD "Compile each folder in batches of source files (faster clean builds)" ON)
+if(ABUT_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

@@ -26,7 +26,7 @@ namespace abut::cli {
 
 namespace {
 
-void PrintHelp(std::ostream& out) {
+void PrintAccuracyHelp(std::ostream& out) {
   out << "usage: abut accuracy --integrator NAME [--dt-over-T X[,X...]]... [--rho-inf R] [--json]\n"
          "       abut accuracy --integrator NAME --scene SCENE.json [--dt S] [--json]\n\n"
          "Period elongation (T_num - T)/T, amplitude decay per cycle (fraction of the\n"
@@ -61,7 +61,7 @@ int RunAccuracy(const Args& args, std::ostream& out, std::ostream&) {
   for (Arguments cursor(args); cursor.Next();) {
     const std::string& a = cursor.current();
     if (a == "--help" || a == "-h") {
-      PrintHelp(out);
+      PrintAccuracyHelp(out);
       return 0;
     } else if (a == "--integrator") {
       name = cursor.Value();

@@ -30,7 +30,7 @@ namespace abut::cli {
 
 namespace {
 
-void PrintHelp(std::ostream& out) {
+void PrintDesignHelp(std::ostream& out) {
   out << "usage: abut design DESIGN.json --out DIR [--jobs N] [--json]\n\n"
          "DESIGN.json is a study file (docs/study-format.md) with a \"design\" member:\n"
          "  {\"variable\": {\"name\": \"gap\", \"pointer\": \"/interfaces/*/pairs/*/gap\", \"range\": [0, 0.05]},\n"
@@ -121,7 +121,7 @@ int RunDesignCommand(const Args& args, std::ostream& out, std::ostream& err) {
   for (Arguments a(args); a.Next();) {
     const std::string& o = a.current();
     if (o == "--help" || o == "-h") {
-      PrintHelp(out);
+      PrintDesignHelp(out);
       return 0;
     } else if (o == "--out") {
       dir = a.Value();

@@ -43,7 +43,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void PrintHelp(std::ostream& out) {
+void PrintExampleHelp(std::ostream& out) {
   out << "usage: abut example liolios --out DIR [--integrator NAME] [--dt S]\n"
          "                            [--step-control accept|locate] [--sweep-gap FROM:TO:STEP]\n\n"
          "The seed paper's example: two adjacent one-storey RC buildings A (symmetric) and B\n"
@@ -244,7 +244,7 @@ ExampleOptions parseArgs(const Args& args, std::ostream& out, bool* help) {
   *help = false;
   if (args.empty()) throw InputError(kCommandLine, "example", "", "an example name: liolios");
   if (args[0] == "--help" || args[0] == "-h") {
-    PrintHelp(out);
+    PrintExampleHelp(out);
     *help = true;
     return o;
   }
@@ -252,7 +252,7 @@ ExampleOptions parseArgs(const Args& args, std::ostream& out, bool* help) {
   for (Arguments cursor(args, 1); cursor.Next();) {
     const std::string& a = cursor.current();
     if (a == "--help" || a == "-h") {
-      PrintHelp(out);
+      PrintExampleHelp(out);
       *help = true;
       return o;
     } else if (a == "--out") {

@@ -26,7 +26,7 @@ namespace abut::cli {
 
 namespace {
 
-void PrintHelp(std::ostream& out) {
+void PrintFragilityHelp(std::ostream& out) {
   out << "usage: abut fragility DIR --measure COLUMN --limit X --intensity AXIS [--record AXIS]\n"
          "                      [--method stripes|ida] [--where AXIS=VALUE]... [--failed exclude|exceed]\n"
          "                      [--confidence C] [--json] [--out FOLDER]\n\n"
@@ -212,7 +212,7 @@ Figure fragilityFigure(const FragilityArguments& p, const LognormalFragility& f,
 int RunFragilityCommand(const Args& args, std::ostream& out, std::ostream& err) {
   const FragilityArguments p = ParseArguments(args);
   if (p.help) {
-    PrintHelp(out);
+    PrintFragilityHelp(out);
     return 0;
   }
   std::optional<AtomicOutput> output;

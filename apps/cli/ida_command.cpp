@@ -25,7 +25,7 @@ namespace abut::cli {
 
 namespace {
 
-void PrintHelp(std::ostream& out) {
+void PrintIdaHelp(std::ostream& out) {
   out << "usage: abut ida IDA.json --out DIR [--jobs N] [--json]\n\n"
          "IDA.json is a study file (docs/study-format.md, a product of axes) with an \"ida\" member:\n"
          "  {\"intensity\": {\"name\": \"sa\", \"pointer\": \"/ground_motions/0/scale_to/sa\", \"first\": 1, \"step\": 1,\n"
@@ -53,7 +53,7 @@ int RunIdaCommand(const Args& args, std::ostream& out, std::ostream& err) {
   for (Arguments a(args); a.Next();) {
     const std::string& o = a.current();
     if (o == "--help" || o == "-h") {
-      PrintHelp(out);
+      PrintIdaHelp(out);
       return 0;
     } else if (o == "--out") {
       dir = a.Value();

@@ -24,7 +24,7 @@ namespace abut::cli {
 
 namespace {
 
-void PrintHelp(std::ostream& out) {
+void PrintImpactHelp(std::ostream& out) {
   out << "usage: abut impact --law JSON --m1 M --m2 M --v0 V [--tolerance TOL] [--json]\n\n"
          "The impact test of a normal law: mass m1 [t] moving at v0 [m/s] towards mass m2 [t] at rest,\n"
          "touching at t = 0, the two free otherwise; integrated by abut's transient analysis (Newmark\n"
@@ -55,7 +55,7 @@ int RunImpactCommand(const Args& args, std::ostream& out, std::ostream& /*err*/)
   for (Arguments cursor(args); cursor.Next();) {
     const std::string& a = cursor.current();
     if (a == "--help" || a == "-h") {
-      PrintHelp(out);
+      PrintImpactHelp(out);
       return 0;
     } else if (a == "--law") {
       law_text = cursor.Value();

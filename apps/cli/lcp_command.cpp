@@ -23,7 +23,7 @@ namespace abut::cli {
 
 namespace {
 
-void PrintHelp(std::ostream& out) {
+void PrintLcpHelp(std::ostream& out) {
   const auto& solvers = contact::lcpSolverRegistry();
   std::string names, list;
   for (const auto& e : solvers.entries()) {
@@ -69,7 +69,7 @@ int RunLcp(const Args& args, std::ostream& out, std::ostream&) {
   for (Arguments cursor(args); cursor.Next();) {
     const std::string& a = cursor.current();
     if (a == "--help" || a == "-h") {
-      PrintHelp(out);
+      PrintLcpHelp(out);
       return 0;
     } else if (a == "--solver") {
       solver_name = cursor.Value();

@@ -64,7 +64,7 @@ namespace abut::cli {
 
 namespace {
 
-void PrintHelp(std::ostream& out) {
+void PrintRunHelp(std::ostream& out) {
   out << "usage: abut run SCENE.json --out DIR [--dt S | --tolerance TOL [--tolerance-method adaptive|doubling]\n"
          "                [--initial-dt S] [--max-halvings N]] [--adaptive TOL] [--duration S] [--integrator NAME]\n"
          "                [--step-control accept|locate|adaptive]\n"
@@ -254,7 +254,7 @@ int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
   for (Arguments cursor(args); cursor.Next();) {
     const std::string& a = cursor.current();
     if (a == "--help" || a == "-h") {
-      PrintHelp(out);
+      PrintRunHelp(out);
       return 0;
     } else if (a == "--out") {
       out_dir = cursor.Value();

@@ -36,7 +36,7 @@ namespace {
 
 constexpr const char* kDefaultPeriods = "0.05:5:50";
 
-void PrintHelp(std::ostream& out) {
+void PrintSpectrumHelp(std::ostream& out) {
   out << "usage: abut spectrum RECORD [--damping ZETA] [--periods FROM:TO:N | T,T,...] [--format at2|plain]\n"
          "                     [--dt S] [--in-g] [--g G] [--record-only] [--json] [--out DIR]\n\n"
          "The elastic response spectrum of a ground-acceleration record: for every period T the peak\n"
@@ -165,7 +165,7 @@ int RunSpectrumCommand(const Args& args, std::ostream& out, std::ostream& err) {
   for (Arguments cursor(args); cursor.Next();) {
     const std::string& a = cursor.current();
     if (a == "--help" || a == "-h") {
-      PrintHelp(out);
+      PrintSpectrumHelp(out);
       return 0;
     } else if (a == "--damping") {
       damping = parseNumber(a, cursor.Value(), {.min = 0.0, .max = 1.0, .max_open = true});

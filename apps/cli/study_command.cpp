@@ -35,7 +35,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void PrintHelp(std::ostream& out) {
+void PrintStudyHelp(std::ostream& out) {
   out << "usage: abut study STUDY.json --out DIR [--jobs N] [--task I --of N] [--no-progress]\n"
          "       mpirun -np N abut study STUDY.json --out DIR\n"
          "       abut study merge DIR [DIR...] [--out DIR]\n"
@@ -129,7 +129,7 @@ int RunStudyRuns(const Args& args, std::ostream& out, std::ostream& err) {
   for (Arguments a(args); a.Next();) {
     const std::string& o = a.current();
     if (o == "--help" || o == "-h") {
-      PrintHelp(out);
+      PrintStudyHelp(out);
       return 0;
     } else if (o == "--out") {
       dir = a.Value();

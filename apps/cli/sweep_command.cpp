@@ -32,7 +32,7 @@ namespace abut::cli {
 
 namespace {
 
-void PrintHelp(std::ostream& out) {
+void PrintSweepHelp(std::ostream& out) {
   out << "usage: abut sweep SCENE.json --gap FROM:TO:STEP [--out DIR] [--dt S]\n\n"
          "Gap study of a scene file: runs it once uncoupled (interfaces ignored, everything else as in\n"
          "the file, e.g. P-Delta) and coupled once per gap FROM, FROM+STEP, ..., TO [m] (every pair of\n"
@@ -55,7 +55,7 @@ int RunSweep(const Args& args, std::ostream& out, std::ostream& err) {
   for (Arguments cursor(args); cursor.Next();) {
     const std::string& a = cursor.current();
     if (a == "--help" || a == "-h") {
-      PrintHelp(out);
+      PrintSweepHelp(out);
       return 0;
     } else if (a == "--gap") {
       gap_text = cursor.Value();

@@ -16,9 +16,9 @@ namespace abut::models {
 
 namespace {
 
-constexpr double kE = 3.0e7;       // concrete [kN/m^2]
-constexpr double kG = kE / 2.4;    // [kN/m^2]
-constexpr double kGravity = 9.81;  // [m/s^2]
+constexpr double kConcreteModulus = 3.0e7;       // concrete [kN/m^2]
+constexpr double kConcreteShearModulus = kConcreteModulus / 2.4;    // [kN/m^2]
+constexpr double kStandardGravity = 9.81;  // [m/s^2]
 
 void Require(bool ok, const std::string& field, double value, const std::string& expected) {
   if (!ok) throw InputError("<api> CityBlockSpec", field, fmt::format("{}", value), expected);
@@ -58,8 +58,8 @@ Scene buildCityBlock(const CityBlockSpec& spec) {
     const int li = i % row;
     const double a = spec.column_side * (1.0 + 0.25 * ((li % 3) - 1));
     const double ms = spec.floor_mass * (1.0 + 0.2 * ((li % 2) ? 1.0 : -1.0));
-    const auto column = materials::rectangularSection(a, a, kE, kG);
-    const auto beam = materials::rectangularSection(0.3, 0.6, kE, kG);
+    const auto column = materials::rectangularSection(a, a, kConcreteModulus, kConcreteShearModulus);
+    const auto beam = materials::rectangularSection(0.3, 0.6, kConcreteModulus, kConcreteShearModulus);
     const double x0 = i * Lx, x1 = (i + 1) * Lx;
     // Perimeter order of the 6 grid points (counter-clockwise).
     const std::vector<std::pair<double, double>> grid = {{x0, 0},  {x1, 0},  {x1, Ly / 2},
@@ -70,7 +70,7 @@ Scene buildCityBlock(const CityBlockSpec& spec) {
       d.FixAll(base);
       below.push_back(base);
     }
-    const double floor_weight = ms * kGravity;
+    const double floor_weight = ms * kStandardGravity;
     for (int k = 1; k <= S; ++k) {
       std::vector<NodeId> tops;
       for (std::size_t c = 0; c < grid.size(); ++c) {

@@ -18,7 +18,7 @@ namespace {
 
 using nlohmann::json;
 
-IdaSpec SpecOf(const json& ida, const std::string& path, const Study& base) {
+IdaSpec IdaSpecOf(const json& ida, const std::string& path, const Study& base) {
   ObjectReader r(ida, path, "/ida");
   IdaSpec spec;
   ObjectReader in(r.required("intensity", "{\"name\", \"pointer\", \"first\", \"step\", \"max\"}"), path,
@@ -119,7 +119,7 @@ IdaFile ReadIdaFile(const std::string& path) {
   const json ida = document["ida"];
   document.erase("ida");
   IdaFile file{path, document, ParseStudy(document.dump(2), path), {}};
-  file.spec = SpecOf(ida, path, file.base);
+  file.spec = IdaSpecOf(ida, path, file.base);
   return file;
 }
 

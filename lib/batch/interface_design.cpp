@@ -28,7 +28,7 @@ std::string ReadText(const std::string& path) {
   return text.str();
 }
 
-DesignSpec SpecOf(const json& design, const std::string& path, const Study& study) {
+DesignSpec DesignSpecOf(const json& design, const std::string& path, const Study& study) {
   ObjectReader r(design, path, "/design");
   DesignSpec spec;
   ObjectReader v(r.required("variable", "{\"name\", \"pointer\", \"range\": [low, high]}"), path, r.pointer("variable"));
@@ -130,7 +130,7 @@ DesignFile ReadDesignFile(const std::string& path) {
   const json design = document["design"];
   document.erase("design");
   DesignFile file{ParseStudy(document.dump(2), path), {}};
-  file.spec = SpecOf(design, path, file.study);
+  file.spec = DesignSpecOf(design, path, file.study);
   return file;
 }
 

@@ -10,7 +10,7 @@
 #include "apps/cli/command.hpp"
 
 namespace abut::cli {
-namespace {
+namespace accuracy_command_test {
 
 TEST(AccuracyCommand, JsonForOneRatioMatchesTheNewmarkClosedForm) {
   std::ostringstream out, err;
@@ -82,11 +82,11 @@ TEST(AccuracyCommand, BadInputIsExitCodeTwoNamingTheOption) {
   }
 }
 
-}  // namespace
+}  // namespace accuracy_command_test
 }  // namespace abut::cli
 
 namespace abut::cli {
-namespace {
+namespace accuracy_command_test {
 
 // Per mode of a scene: every structure's modes, dt / T_i, in the JSON array.
 TEST(AccuracyCommandScene, EveryModeOfTheLioliosScene) {
@@ -106,5 +106,5 @@ TEST(AccuracyCommandScene, EveryModeOfTheLioliosScene) {
   EXPECT_EQ(RunMain({"accuracy", "--integrator", "houbolt", "--dt", "0.01"}, out2, err2), 2);
 }
 
-}  // namespace
+}  // namespace accuracy_command_test
 }  // namespace abut::cli

@@ -12,7 +12,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut::cli {
-namespace {
+namespace arguments_test {
 
 // The message of the InputError `f` throws ("" if it throws none).
 std::string InputErrorOf(const std::function<void()>& f) {
@@ -143,5 +143,5 @@ TEST(parseChoice, AcceptsOneOfTheChoicesAndListsThemOtherwise) {
   EXPECT_NE(InputErrorOf([] { (void)parseChoice("--step-control", "Accept", {"accept", "locate"}); }), "");  // exact
 }
 
-}  // namespace
+}  // namespace arguments_test
 }  // namespace abut::cli

@@ -16,7 +16,7 @@
 #include "lib/recorders/response_quantity.hpp"
 
 namespace abut::models {
-namespace {
+namespace city_block_test {
 
 #if defined(__SANITIZE_ADDRESS__)
 constexpr bool kSanitized = true;
@@ -467,5 +467,5 @@ TEST(CityBlock, GroupingThroughStructuresEqualsGroupingThroughW) {
   }
 }
 
-}  // namespace
+}  // namespace city_block_test
 }  // namespace abut::models

@@ -5,7 +5,7 @@
 #include "apps/cli/command.hpp"
 
 namespace abut::cli {
-namespace {
+namespace cli_test {
 
 TEST(Cli, UnknownCommandIsBadInput) {
   std::ostringstream out, err;
@@ -25,5 +25,5 @@ TEST(Cli, HelpListsCommands) {
   for (const auto& c : commands()) EXPECT_NE(out.str().find(c.name), std::string::npos);
 }
 
-}  // namespace
+}  // namespace cli_test
 }  // namespace abut::cli

@@ -14,7 +14,7 @@
 #include "tests/support/cli_test.hpp"
 
 namespace abut::cli {
-namespace {
+namespace design_command_test {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -97,5 +97,5 @@ TEST_F(DesignCommandTest, NoValueInTheRangeIsExitOneAndBadFilesExitTwo) {
   expect({{"variable", Gap()}, {"measure", "A.Ux"}, {"goal", "minimise"}, {"tolerance", 1}}, "/design/tolerance");
 }
 
-}  // namespace
+}  // namespace design_command_test
 }  // namespace abut::cli

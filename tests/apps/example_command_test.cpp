@@ -20,7 +20,7 @@
 #include "tests/support/temp_folder.hpp"
 
 namespace abut::cli {
-namespace {
+namespace example_command_test {
 
 namespace fs = std::filesystem;
 using abut::testing::TempFolder;
@@ -259,5 +259,5 @@ TEST(GapSweep, parseGapRange) {
     EXPECT_THROW((void)parseGapRange(bad, "src", "--gap"), InputError) << bad;
 }
 
-}  // namespace
+}  // namespace example_command_test
 }  // namespace abut::cli

@@ -14,7 +14,7 @@
 #include "tests/support/cli_test.hpp"
 
 namespace abut::cli {
-namespace {
+namespace fragility_command_test {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -128,5 +128,5 @@ TEST_F(FragilityCommandTest, BadInputExitsTwoNamingTheOption) {
   expect({d, "--measure", "A.Ux", "--limit", "0.004", "--intensity", "u0", "--where", "omega"}, "AXIS=VALUE");
 }
 
-}  // namespace
+}  // namespace fragility_command_test
 }  // namespace abut::cli

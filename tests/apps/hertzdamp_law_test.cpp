@@ -5,7 +5,7 @@
 #include "tests/contracts/normal_law_contract.hpp"
 
 namespace abut::contracts {
-namespace {
+namespace hertzdamp_law_test {
 
 // The parameters of hertzdamp_pounding.cpp (m_eff of the two oscillators, 75 t).
 struct ExampleHertzdamp {
@@ -17,5 +17,5 @@ struct ExampleHertzdamp {
 
 INSTANTIATE_TYPED_TEST_SUITE_P(Example, NormalLawContract, ::testing::Types<ExampleHertzdamp>);
 
-}  // namespace
+}  // namespace hertzdamp_law_test
 }  // namespace abut::contracts

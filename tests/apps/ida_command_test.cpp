@@ -13,7 +13,7 @@
 #include "tests/support/cli_test.hpp"
 
 namespace abut::cli {
-namespace {
+namespace ida_command_test {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -120,5 +120,5 @@ TEST_F(IdaCommandTest, BadIdaFilesExitTwoNamingTheField) {
   expect(s, "/ida/fill");
 }
 
-}  // namespace
+}  // namespace ida_command_test
 }  // namespace abut::cli

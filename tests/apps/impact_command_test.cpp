@@ -14,7 +14,7 @@
 #include "tests/support/cli_test.hpp"
 
 namespace abut::cli {
-namespace {
+namespace impact_command_test {
 
 using nlohmann::json;
 using std::numbers::pi;
@@ -142,5 +142,5 @@ TEST_F(ImpactCommand, IsListedInTheHelp) {
   EXPECT_NE(h.out.find("kelvin_voigt"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace impact_command_test
 }  // namespace abut::cli

@@ -18,7 +18,7 @@
 
 #include "tests/support/cli_test.hpp"
 
-namespace {
+namespace interrupt_test {
 
 namespace fs = std::filesystem;
 const std::string kOscillators = std::string(ABUT_SOURCE_DIR) + "/scenes/two-oscillators.json";
@@ -102,4 +102,4 @@ TEST_F(Interrupt, SigintStopsASweepExit130) {
   ExpectEarlierSetAlone(out);
 }
 
-}  // namespace
+}  // namespace interrupt_test

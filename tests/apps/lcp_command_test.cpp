@@ -10,7 +10,7 @@
 #include "tests/support/temp_folder.hpp"
 
 namespace abut::cli {
-namespace {
+namespace lcp_command_test {
 
 std::string siconos(const char* file) { return std::string(ABUT_SHARED_DIR) + "/lcp-cases/siconos/" + file; }
 
@@ -101,5 +101,5 @@ TEST(LcpCommand, AnEndlessFileIsRefusedAtTheSizeLimit) {
   EXPECT_EQ(run({"lcp", siconos("lcp_ortiz.dat"), "--max-order", "4"}).code, 0);
 }
 
-}  // namespace
+}  // namespace lcp_command_test
 }  // namespace abut::cli

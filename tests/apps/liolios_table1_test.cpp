@@ -12,7 +12,7 @@
 #include "lib/scene/scene_runner.hpp"
 
 namespace abut::cli {
-namespace {
+namespace liolios_table1_test {
 
 // Stored with Houbolt, dt = 1 ms, 0-5 s, Lemke (12 significant digits).
 constexpr Table1Row kGoldenU0{9.020359104521e+02, 0.0, 0.0, 3.080818730527e+03, 5.934556036986e+02,
@@ -123,5 +123,5 @@ TEST(LioliosTable1, FormattedTableHasAllColumns) {
     EXPECT_NE(t.find(s), std::string::npos) << s << "\n" << t;
 }
 
-}  // namespace
+}  // namespace liolios_table1_test
 }  // namespace abut::cli

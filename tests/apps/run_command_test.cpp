@@ -22,7 +22,7 @@
 #include "tests/support/cli_test.hpp"
 
 namespace abut::cli {
-namespace {
+namespace run_command_test {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -548,5 +548,5 @@ TEST_F(RunCommand, ANumberBeyondADoubleIsExitTwoWithFileAndField) {
   EXPECT_NE(r.err.find("overflow.json: field '/analysis/dt' has value '1e400'"), std::string::npos) << r.err;
 }
 
-}  // namespace
+}  // namespace run_command_test
 }  // namespace abut::cli

@@ -7,7 +7,7 @@
 #include "lib/io/scene_file.hpp"
 
 namespace abut::cli {
-namespace {
+namespace run_plots_test {
 
 const std::string kScenes = std::string(ABUT_SOURCE_DIR) + "/scenes/";
 
@@ -39,5 +39,5 @@ TEST(RunPlots, PanelsFollowTheStructuresAndTheClosedPairs) {
   EXPECT_FALSE(pairForceFigure(alone).has_value());
 }
 
-}  // namespace
+}  // namespace run_plots_test
 }  // namespace abut::cli

@@ -20,7 +20,7 @@
 #include "tests/support/two_oscillators.hpp"
 
 namespace abut {
-namespace {
+namespace scene_files_test {
 
 const std::string kScenes = std::string(ABUT_SOURCE_DIR) + "/scenes/";
 
@@ -292,5 +292,5 @@ TEST(LioliosSceneFile, FractureTimeIsTheFirstStepWithABrokenPair) {
   for (const auto& p : before.pairs) EXPECT_TRUE(std::isnan(p.fracture_time)) << p.name << " " << p.fracture_time;
 }
 
-}  // namespace
+}  // namespace scene_files_test
 }  // namespace abut

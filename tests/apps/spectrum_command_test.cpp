@@ -15,7 +15,7 @@
 #include "tests/support/cli_test.hpp"
 
 namespace abut::cli {
-namespace {
+namespace spectrum_command_test {
 
 using nlohmann::json;
 namespace fs = std::filesystem;
@@ -140,5 +140,5 @@ TEST_F(SpectrumCommand, BadInputNamesTheOptionAndTheValue) {
   EXPECT_FALSE(fs::exists(root_ / "never"));
 }
 
-}  // namespace
+}  // namespace spectrum_command_test
 }  // namespace abut::cli

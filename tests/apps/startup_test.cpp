@@ -13,7 +13,7 @@
 #include "lib/batch/mpi_workers.hpp"
 
 namespace abut {
-namespace {
+namespace startup_test {
 
 std::string Output(const std::string& command) {
   std::string text;
@@ -42,5 +42,5 @@ TEST(Startup, TheMpiModuleLoadsWhenTheBuildHasMpi) {
 #endif
 }
 
-}  // namespace
+}  // namespace startup_test
 }  // namespace abut

@@ -22,7 +22,7 @@
 #include "tests/support/study_results.hpp"
 
 namespace abut::cli {
-namespace {
+namespace study_command_test {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -232,5 +232,5 @@ TEST_F(StudyCommandTest, ShowListsTasksAndPlotDrawsPeaksAgainstAnAxis) {
   EXPECT_GT(fs::file_size(root_ / "out" / "A.Hx+AB.N-vs-gap.png"), 1000u);
 }
 
-}  // namespace
+}  // namespace study_command_test
 }  // namespace abut::cli

@@ -13,7 +13,7 @@
 #include "tests/support/cli_test.hpp"
 
 namespace abut::cli {
-namespace {
+namespace study_scaling_test {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -63,5 +63,5 @@ TEST_F(StudyScalingTest, RowsCarryTheScaleFactorAndTheTarget) {
   EXPECT_NE(b.err.find("-3"), std::string::npos) << b.err;
 }
 
-}  // namespace
+}  // namespace study_scaling_test
 }  // namespace abut::cli

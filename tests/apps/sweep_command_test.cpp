@@ -15,7 +15,7 @@
 #include "tests/support/cli_test.hpp"
 
 namespace abut::cli {
-namespace {
+namespace sweep_command_test {
 
 namespace fs = std::filesystem;
 const std::string kScenes = std::string(ABUT_SOURCE_DIR) + "/scenes/";
@@ -66,5 +66,5 @@ TEST_F(SweepCli, AnUnusableOutputIsExitTwoBeforeTheSweep) {
   }
 }
 
-}  // namespace
+}  // namespace sweep_command_test
 }  // namespace abut::cli

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 namespace abut::contact {
-namespace {
+namespace active_set_cache_test {
 
 Matrix mat2(double a, double b, double c, double d) {
   Matrix M(2, 2);
@@ -25,13 +25,13 @@ LcpResult solved(const Vector& v) {
   return r;
 }
 
-constexpr double kTol = 1e-12;
+constexpr double kCacheTol = 1e-12;
 
 TEST(ActiveSetCache, EmptyCacheMissesAndIgnoresUnsolvedAnswers) {
   ActiveSetCache cache;
   LcpResult sol;
   EXPECT_FALSE(cache.valid());
-  EXPECT_FALSE(cache.Try(mat2(2, 1, 1, 2), vec2(-1, 1), kTol, sol));
+  EXPECT_FALSE(cache.Try(mat2(2, 1, 1, 2), vec2(-1, 1), kCacheTol, sol));
   LcpResult failed = solved(vec2(0.5, 0.0));
   failed.status = LcpStatus::kNoConvergence;
   cache.Remember(failed);
@@ -46,7 +46,7 @@ TEST(ActiveSetCache, HitSolvesOnTheRememberedSet) {
   ASSERT_TRUE(cache.valid());
   LcpResult sol;
   sol.iterations = 7;
-  ASSERT_TRUE(cache.Try(M, vec2(-2, 1), kTol, sol));  // v = (1, 0), w = (0, 2)
+  ASSERT_TRUE(cache.Try(M, vec2(-2, 1), kCacheTol, sol));  // v = (1, 0), w = (0, 2)
   EXPECT_EQ(sol.status, LcpStatus::kSolved);
   EXPECT_DOUBLE_EQ(sol.v[0], 1.0);
   EXPECT_EQ(sol.v[1], 0.0);
@@ -61,12 +61,12 @@ TEST(ActiveSetCache, MissWhenTheSetNoLongerFits) {
   cache.Remember(solved(vec2(0.5, 0.0)));
   LcpResult sol;
   // v_0 = -0.5 < 0.
-  EXPECT_FALSE(cache.Try(M, vec2(1, -1), kTol, sol));
+  EXPECT_FALSE(cache.Try(M, vec2(1, -1), kCacheTol, sol));
   // v_0 = 0.5 >= 0 but w_1 = 0.5 - 3 < 0: the validation refuses it.
-  EXPECT_FALSE(cache.Try(M, vec2(-1, -3), kTol, sol));
+  EXPECT_FALSE(cache.Try(M, vec2(-1, -3), kCacheTol, sol));
   // A miss keeps the set: the next fitting q hits again.
   EXPECT_TRUE(cache.valid());
-  EXPECT_TRUE(cache.Try(M, vec2(-1, 1), kTol, sol));
+  EXPECT_TRUE(cache.Try(M, vec2(-1, 1), kCacheTol, sol));
 }
 
 TEST(ActiveSetCache, EmptySetHitsOnlyForNonnegativeQ) {
@@ -74,10 +74,10 @@ TEST(ActiveSetCache, EmptySetHitsOnlyForNonnegativeQ) {
   ActiveSetCache cache;
   cache.Remember(solved(vec2(0.0, 0.0)));
   LcpResult sol;
-  ASSERT_TRUE(cache.Try(M, vec2(1, 3), kTol, sol));
+  ASSERT_TRUE(cache.Try(M, vec2(1, 3), kCacheTol, sol));
   EXPECT_EQ(sol.v, vec2(0, 0));
   EXPECT_EQ(sol.active, (std::vector<bool>{false, false}));
-  EXPECT_FALSE(cache.Try(M, vec2(-1, 3), kTol, sol));
+  EXPECT_FALSE(cache.Try(M, vec2(-1, 3), kCacheTol, sol));
 }
 
 TEST(ActiveSetCache, ChangedSetRefactorsTheBlock) {
@@ -86,9 +86,9 @@ TEST(ActiveSetCache, ChangedSetRefactorsTheBlock) {
   ActiveSetCache cache;
   LcpResult sol;
   cache.Remember(solved(vec2(0.5, 0.0)));
-  ASSERT_TRUE(cache.Try(M, vec2(-1, 1), kTol, sol));  // factors M_AA for A = {0}
+  ASSERT_TRUE(cache.Try(M, vec2(-1, 1), kCacheTol, sol));  // factors M_AA for A = {0}
   cache.Remember(solved(vec2(0.0, 0.5)));
-  ASSERT_TRUE(cache.Try(M, vec2(1, -2), kTol, sol));  // A = {1}: v_1 = 2 / 4
+  ASSERT_TRUE(cache.Try(M, vec2(1, -2), kCacheTol, sol));  // A = {1}: v_1 = 2 / 4
   EXPECT_EQ(sol.v[0], 0.0);
   EXPECT_DOUBLE_EQ(sol.v[1], 0.5);
   EXPECT_DOUBLE_EQ(sol.w[0], 1.5);
@@ -99,14 +99,14 @@ TEST(ActiveSetCache, InvalidateForgetsTheSetAndItsFactorization) {
   ActiveSetCache cache;
   LcpResult sol;
   cache.Remember(solved(vec2(0.5, 0.0)));
-  ASSERT_TRUE(cache.Try(mat2(2, 1, 1, 4), vec2(-1, 1), kTol, sol));
+  ASSERT_TRUE(cache.Try(mat2(2, 1, 1, 4), vec2(-1, 1), kCacheTol, sol));
   cache.Invalidate();
   EXPECT_FALSE(cache.valid());
-  EXPECT_FALSE(cache.Try(mat2(2, 1, 1, 4), vec2(-1, 1), kTol, sol));
+  EXPECT_FALSE(cache.Try(mat2(2, 1, 1, 4), vec2(-1, 1), kCacheTol, sol));
   // The same set remembered for a new M: M_00 = 4 now (the stale 2 would give v_0 = 2).
   cache.Remember(solved(vec2(0.5, 0.0)));
   const Matrix M2 = mat2(4, 1, 1, 4);
-  ASSERT_TRUE(cache.Try(M2, vec2(-4, 1), kTol, sol));
+  ASSERT_TRUE(cache.Try(M2, vec2(-4, 1), kCacheTol, sol));
   EXPECT_DOUBLE_EQ(sol.v[0], 1.0);
 }
 
@@ -114,9 +114,9 @@ TEST(ActiveSetCache, SingularBlockForgetsTheSet) {
   ActiveSetCache cache;
   LcpResult sol;
   cache.Remember(solved(vec2(0.5, 0.5)));
-  EXPECT_FALSE(cache.Try(mat2(1, 1, 1, 1), vec2(-1, -1), kTol, sol));
+  EXPECT_FALSE(cache.Try(mat2(1, 1, 1, 1), vec2(-1, -1), kCacheTol, sol));
   EXPECT_FALSE(cache.valid());
 }
 
-}  // namespace
+}  // namespace active_set_cache_test
 }  // namespace abut::contact

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 namespace abut::contact {
-namespace {
+namespace component_partition_test {
 
 using Ints = std::vector<int>;
 
@@ -96,5 +96,5 @@ TEST(ComponentPartition, BothWaysAgreeOnAChainOfBuildings) {
   EXPECT_EQ(a.roots(), (Ints{0, 2}));
 }
 
-}  // namespace
+}  // namespace component_partition_test
 }  // namespace abut::contact

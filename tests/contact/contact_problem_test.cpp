@@ -28,7 +28,7 @@
 #include "materials/tangential_law_coulomb_friction.hpp"
 
 namespace abut::contact {
-namespace {
+namespace contact_problem_test {
 
 using materials::CoulombFriction;
 using materials::HertzLaw;
@@ -898,5 +898,5 @@ TEST(ContactProblem, RejectsBadInputs) {
   EXPECT_THROW((void)c2.Solve(0.0, Vector::Zero(2), asym, enumeration()), InputError);
 }
 
-}  // namespace
+}  // namespace contact_problem_test
 }  // namespace abut::contact

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 namespace abut::contact {
-namespace {
+namespace interface_status_test {
 
 PairStatus contact(int segment, TangentialState t = TangentialState::kNone, int face = -1) {
   PairStatus s;
@@ -40,5 +40,5 @@ TEST(InterfaceStatus, AnyFieldChangeIsAnEvent) {
   EXPECT_NE(a, b);
 }
 
-}  // namespace
+}  // namespace interface_status_test
 }  // namespace abut::contact

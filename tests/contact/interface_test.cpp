@@ -8,7 +8,7 @@
 #include "materials/tangential_law_coulomb_friction.hpp"
 
 namespace abut::contact {
-namespace {
+namespace interface_test {
 
 std::unique_ptr<materials::NormalLaw> linear() { return std::make_unique<materials::LinearElasticLaw>(1e6); }
 std::unique_ptr<materials::TangentialLaw> coulomb(int tangents) {
@@ -171,5 +171,5 @@ TEST(Interface, RejectsInconsistentPairs) {
   EXPECT_THROW((void)itf.kinematics(Vector::Zero(3)), InputError);
 }
 
-}  // namespace
+}  // namespace interface_test
 }  // namespace abut::contact

@@ -9,7 +9,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut::contact {
-namespace {
+namespace lcp_block_principal_pivoting_solver_test {
 
 TEST(BlockPrincipalPivotingSolver, WarmStartFromTheExactActiveSetTakesOneIteration) {
   std::mt19937 rng(17);
@@ -117,5 +117,5 @@ TEST(BlockPrincipalPivotingSolver, OptionsAreChecked) {
   EXPECT_THROW(BlockPrincipalPivotingSolver{o}, InputError);
 }
 
-}  // namespace
+}  // namespace lcp_block_principal_pivoting_solver_test
 }  // namespace abut::contact

@@ -12,13 +12,13 @@
 #include "materials/tangential_law_coulomb_friction.hpp"
 
 namespace abut::contact {
-namespace {
+namespace lcp_builder_test {
 
 using materials::CoulombFriction;
 using materials::LinearElasticLaw;
 using materials::PiecewiseLinearLaw;
 
-constexpr double kTol = 1e-13;
+constexpr double kBuilderTol = 1e-13;
 
 Matrix rows(std::initializer_list<std::initializer_list<double>> r) {
   Matrix M(static_cast<Eigen::Index>(r.size()), static_cast<Eigen::Index>(r.begin()->size()));
@@ -80,9 +80,9 @@ TEST(LcpBuilder, TwoFrictionlessPairsMatchTheHandAssembledLcp) {
                          {0.02, 1.5, -0.75, 0.25},
                          {0, -1, 1, 0},
                          {0, 0, -1, 1}});
-  EXPECT_LE((lcp.M() - M).lpNorm<Eigen::Infinity>(), kTol) << lcp.M();
+  EXPECT_LE((lcp.M() - M).lpNorm<Eigen::Infinity>(), kBuilderTol) << lcp.M();
   // q = (-(3e-3 - 1e-3), -(5e-3 - 0), 0.01, 0.02), divided by its largest entry 0.02.
-  EXPECT_LE((lcp.q() - vec({-0.1, -0.25, 0.5, 1.0})).lpNorm<Eigen::Infinity>(), kTol) << lcp.q();
+  EXPECT_LE((lcp.q() - vec({-0.1, -0.25, 0.5, 1.0})).lpNorm<Eigen::Infinity>(), kBuilderTol) << lcp.q();
   EXPECT_EQ(lcp.normalVariables(), (std::vector<int>{0, 1, 2, 3}));
 
   // Forces of v' = (1, 0.5, 0.25, 0): v = 0.02 v', p = P v.
@@ -104,7 +104,7 @@ TEST(LcpBuilder, OnlyTheFlaggedPairsEnterTheLcp) {
   lcp.FormQ(0.0, nullptr);
   // Only W_11 = 5e-5 acts: the row 1 + 5e-5 P of the crushing pair alone.
   const Matrix M = rows({{1.5, -0.75, 0.25}, {-1, 1, 0}, {0, -1, 1}});
-  EXPECT_LE((lcp.M() - M).lpNorm<Eigen::Infinity>(), kTol) << lcp.M();
+  EXPECT_LE((lcp.M() - M).lpNorm<Eigen::Infinity>(), kBuilderTol) << lcp.M();
   // Pair 0 untouched by the forces: r is zero outside F.
   Vector r = Vector::Constant(2, -7.0);
   lcp.Forces(vec({1, 0, 0}), r);
@@ -128,9 +128,9 @@ TEST(LcpBuilder, DampedPairGetsAScaledMuRow) {
   lcp.Gather(0.0, vec({2e-3}), rows({{1e-4}}), 100.0);
   const Vector offset = vec({0.1});
   lcp.FormQ(100.0, &offset);
-  EXPECT_LE((lcp.M() - rows({{1, 0.1}, {-1, 1.5}})).lpNorm<Eigen::Infinity>(), kTol) << lcp.M();
+  EXPECT_LE((lcp.M() - rows({{1, 0.1}, {-1, 1.5}})).lpNorm<Eigen::Infinity>(), kBuilderTol) << lcp.M();
   // q = (-2e-3, -50 (100 * 2e-3 + 0.1) / 1000 = -0.015) / 0.015.
-  EXPECT_LE((lcp.q() - vec({-2e-3 / 0.015, -1.0})).lpNorm<Eigen::Infinity>(), kTol) << lcp.q();
+  EXPECT_LE((lcp.q() - vec({-2e-3 / 0.015, -1.0})).lpNorm<Eigen::Infinity>(), kBuilderTol) << lcp.q();
   EXPECT_EQ(lcp.normalVariables(), (std::vector<int>{0, 1}));
   Vector r(1);
   lcp.Forces(vec({0.3, 0.2}), r);  // p = mu = 0.015 * 1000 * 0.2
@@ -186,7 +186,7 @@ TEST(LcpBuilder, StructureIsRebuiltOnlyWhenItsInputsChange) {
   Matrix W = kW2;
   W(0, 1) = W(1, 0) = 3e-5;
   EXPECT_TRUE(lcp.Gather(0.3, vec({1e-3, 2e-3}), W, 0.0));
-  EXPECT_NEAR(lcp.M()(0, 1), 3e-5 * 1e4, kTol);  // the new W_01 times pair 1's k_0
+  EXPECT_NEAR(lcp.M()(0, 1), 3e-5 * 1e4, kBuilderTol);  // the new W_01 times pair 1's k_0
   lcp.Invalidate();
   EXPECT_TRUE(lcp.Gather(0.4, vec({1e-3, 2e-3}), W, 0.0));
   lcp.Collect({true, false}, {false, false});  // another layout
@@ -194,5 +194,5 @@ TEST(LcpBuilder, StructureIsRebuiltOnlyWhenItsInputsChange) {
   EXPECT_EQ(lcp.assemblies(), 4);
 }
 
-}  // namespace
+}  // namespace lcp_builder_test
 }  // namespace abut::contact

@@ -11,7 +11,7 @@
 #include "contact/lcp_solver_registry.hpp"
 
 namespace abut::contracts {
-namespace {
+namespace lcp_contract_test {
 
 // Pivoting methods are exact on every P-matrix; PGS only converges on symmetric
 // positive definite M and on H-matrices with positive diagonal (lcp_projected_gauss_seidel_solver.hpp).
@@ -72,5 +72,5 @@ TEST(LcpSolverContractCanFail, ASloppySolverFailsTheConditionsAndTheComparison) 
   EXPECT_FALSE(lcp::isSolution(M, q, v, lcp::acceptance(q)));
 }
 
-}  // namespace
+}  // namespace lcp_contract_test
 }  // namespace abut::contracts

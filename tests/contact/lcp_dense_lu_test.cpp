@@ -18,9 +18,9 @@
 #include <random>
 
 namespace abut::contact::detail {
-namespace {
+namespace lcp_dense_lu_test {
 
-constexpr double kEps = std::numeric_limits<double>::epsilon();
+constexpr double kLuEps = std::numeric_limits<double>::epsilon();
 
 Matrix randomWellConditioned(int n, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -52,12 +52,12 @@ TEST(LcpDenseLu, ExchangePivotFollowsItsFormula) {
   ExchangePivot(T.data(), T.rows(), rows, cols, r, c);
   for (int j = 0; j < cols; ++j)
     for (int i = 0; i < rows; ++i)
-      EXPECT_NEAR(T(i, j), expected(i, j), 4 * kEps * (1.0 + std::abs(expected(i, j)))) << i << "," << j;
+      EXPECT_NEAR(T(i, j), expected(i, j), 4 * kLuEps * (1.0 + std::abs(expected(i, j)))) << i << "," << j;
   // Pivoting back on the same entry restores the tableau.
   ExchangePivot(T.data(), T.rows(), rows, cols, r, c);
   ExchangePivot(T.data(), T.rows(), rows, cols, r, c);
   for (int j = 0; j < cols; ++j)
-    for (int i = 0; i < rows; ++i) EXPECT_NEAR(T(i, j), expected(i, j), 1e2 * kEps * (1.0 + std::abs(expected(i, j))));
+    for (int i = 0; i < rows; ++i) EXPECT_NEAR(T(i, j), expected(i, j), 1e2 * kLuEps * (1.0 + std::abs(expected(i, j))));
 }
 
 TEST(LcpDenseLu, AffineIsMvPlusQ) {
@@ -66,7 +66,7 @@ TEST(LcpDenseLu, AffineIsMvPlusQ) {
   Vector q = Vector::LinSpaced(6, -1.0, 1.0), v = Vector::Zero(6), w;
   v[1] = 0.5, v[4] = -2.0;  // mostly zeros, as in contact problems
   Affine(M, q, v, w);
-  EXPECT_LE((w - (M * v + q)).lpNorm<Eigen::Infinity>(), 1e2 * kEps);
+  EXPECT_LE((w - (M * v + q)).lpNorm<Eigen::Infinity>(), 1e2 * kLuEps);
 }
 
 TEST(LcpDenseLu, FactorAndSolveAgreeWithEigen) {
@@ -80,7 +80,7 @@ TEST(LcpDenseLu, FactorAndSolveAgreeWithEigen) {
     ASSERT_FALSE(info.singular) << n;
     Vector x = b;
     LuSolve(LU, perm, x);
-    EXPECT_LE((A * x - b).lpNorm<Eigen::Infinity>(), 1e3 * kEps * A.lpNorm<Eigen::Infinity>() * x.lpNorm<Eigen::Infinity>())
+    EXPECT_LE((A * x - b).lpNorm<Eigen::Infinity>(), 1e3 * kLuEps * A.lpNorm<Eigen::Infinity>() * x.lpNorm<Eigen::Infinity>())
         << n;
     // The determinant's sign matches Eigen's.
     EXPECT_EQ(info.det_sign, A.determinant() > 0 ? 1 : -1) << n;
@@ -118,7 +118,7 @@ TEST(LcpDenseLu, PrincipalSubsystemSolvesMAlphaAlpha) {
     for (int b = 0; b < 3; ++b) Ma(a, b) = M(s.index[a], s.index[b]);
   }
   const Vector x = s.b.head(3);
-  EXPECT_LE((Ma * x + qa).lpNorm<Eigen::Infinity>(), 1e3 * kEps * (Ma.lpNorm<Eigen::Infinity>() * x.lpNorm<Eigen::Infinity>() + 1.0));
+  EXPECT_LE((Ma * x + qa).lpNorm<Eigen::Infinity>(), 1e3 * kLuEps * (Ma.lpNorm<Eigen::Infinity>() * x.lpNorm<Eigen::Infinity>() + 1.0));
 }
 
 TEST(LcpDenseLu, PolishingRecoversTheBasicSolutionAndNeverWorsens) {
@@ -135,12 +135,12 @@ TEST(LcpDenseLu, PolishingRecoversTheBasicSolutionAndNeverWorsens) {
   const double before = complementarityResidual(M, q, v);
   const double after = PolishOnSupport(M, q, v, 0.0, s, w, kDefaultPivotTolerance);
   EXPECT_LT(after, before);
-  EXPECT_LE((v - v_star).lpNorm<Eigen::Infinity>(), 1e2 * kEps * 5.0);
+  EXPECT_LE((v - v_star).lpNorm<Eigen::Infinity>(), 1e2 * kLuEps * 5.0);
   // Already exact (residual below the threshold): untouched.
   Vector exact = v_star;
   (void)PolishOnSupport(M, q, exact, 1.0, s, w, kDefaultPivotTolerance);
   EXPECT_EQ(exact, v_star);
 }
 
-}  // namespace
+}  // namespace lcp_dense_lu_test
 }  // namespace abut::contact::detail

@@ -5,7 +5,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut::contact {
-namespace {
+namespace lcp_enumeration_solver_test {
 
 // Tolerance of comparisons with hand solutions: the LU solve of an order <= 3
 // system with O(1) entries is exact to a few eps.
@@ -87,5 +87,5 @@ TEST(EnumerationSolver, SingularButFeasibleIsUndecidedNotInfeasible) {
   EXPECT_EQ(EnumerationSolver().Solve(M, q).status, LcpStatus::kSingularPivot);
 }
 
-}  // namespace
+}  // namespace lcp_enumeration_solver_test
 }  // namespace abut::contact

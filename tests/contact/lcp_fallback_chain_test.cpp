@@ -10,7 +10,7 @@
 #include "lib/io/lcp_file.hpp"
 
 namespace abut::contact {
-namespace {
+namespace lcp_fallback_chain_test {
 
 std::string siconos(const char* file) { return std::string(ABUT_SHARED_DIR) + "/lcp-cases/siconos/" + file; }
 
@@ -112,5 +112,5 @@ TEST(LcpRescueCounts, SumAndNames) {
   EXPECT_THROW(LcpFallbackChain(LcpFallbackChain::Options{true, 21}), InputError);
 }
 
-}  // namespace
+}  // namespace lcp_fallback_chain_test
 }  // namespace abut::contact

@@ -6,7 +6,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut::contact {
-namespace {
+namespace lcp_lemke_solver_test {
 
 TEST(LemkeSolver, ZeroPivotsWhenQIsNonnegative) {
   const LcpResult r = LemkeSolver().Solve(Matrix::Identity(3, 3), (Vector(3) << 0, 1, 2).finished());
@@ -83,5 +83,5 @@ TEST(LemkeSolver, PivotLimitReportsNoConvergence) {
   EXPECT_EQ(r.iterations, 10);
 }
 
-}  // namespace
+}  // namespace lcp_lemke_solver_test
 }  // namespace abut::contact

@@ -5,7 +5,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut::contact {
-namespace {
+namespace lcp_murty_pivoting_solver_test {
 
 TEST(MurtyPivotingSolver, DetectsANonPMatrixByANonPositivePivot) {
   // M = [[1, 2], [2, 1]], q = (-1, -3): the least index 0 pivots first (T_00 = 1),
@@ -43,5 +43,5 @@ TEST(MurtyPivotingSolver, OptionsAreChecked) {
   EXPECT_THROW(MurtyPivotingSolver{o}, InputError);
 }
 
-}  // namespace
+}  // namespace lcp_murty_pivoting_solver_test
 }  // namespace abut::contact

@@ -5,7 +5,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut::contact {
-namespace {
+namespace lcp_projected_gauss_seidel_solver_test {
 
 // The 1D Laplacian-like SPD matrix tridiag(-1, 2.05, -1): slow for Gauss-Seidel,
 // the classic case where over-relaxation pays.
@@ -74,5 +74,5 @@ TEST(ProjectedGaussSeidelSolver, OptionsAreChecked) {
   EXPECT_THROW(ProjectedGaussSeidelSolver{o}, InputError);
 }
 
-}  // namespace
+}  // namespace lcp_projected_gauss_seidel_solver_test
 }  // namespace abut::contact

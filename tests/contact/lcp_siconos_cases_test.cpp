@@ -11,7 +11,7 @@
 #include "lib/io/lcp_file.hpp"
 
 namespace abut::contact {
-namespace {
+namespace lcp_siconos_cases_test {
 
 enum class Kind {
   kSpd,          // symmetric positive definite: every solver must solve (PGS converges)
@@ -150,5 +150,5 @@ TEST(SiconosCases, ContinuumOfCps1) {
   }
 }
 
-}  // namespace
+}  // namespace lcp_siconos_cases_test
 }  // namespace abut::contact

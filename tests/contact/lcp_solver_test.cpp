@@ -10,7 +10,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut::contact {
-namespace {
+namespace lcp_solver_test {
 
 // A solver that returns a fixed v and claims kSolved: Solve() must check it.
 class FixedAnswer final : public LcpSolver {
@@ -106,5 +106,5 @@ TEST(LcpSolver, EmptyProblemIsSolved) {
   EXPECT_EQ(r.v.size(), 0);
 }
 
-}  // namespace
+}  // namespace lcp_solver_test
 }  // namespace abut::contact

@@ -9,7 +9,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut::contact {
-namespace {
+namespace p_matrix_test {
 
 TEST(PMatrix, SmallExactCases) {
   EXPECT_EQ(isPMatrix(Matrix::Identity(3, 3)).verdict, PMatrixVerdict::kYes);
@@ -216,5 +216,5 @@ TEST(PMatrix, BadInput) {
   EXPECT_THROW((void)isPMatrix(Matrix::Identity(2, 2), o), InputError);
 }
 
-}  // namespace
+}  // namespace p_matrix_test
 }  // namespace abut::contact

@@ -12,13 +12,13 @@
 #include "materials/tangential_law_coulomb_friction.hpp"
 
 namespace abut::contact {
-namespace {
+namespace pair_classifier_test {
 
 using materials::CoulombFriction;
 using materials::LinearElasticLaw;
 using materials::PiecewiseLinearLaw;
 
-constexpr double kTol = 1e-6;  // status tolerance [m]
+constexpr double kStatusTol = 1e-6;  // status tolerance [m]
 
 std::unique_ptr<materials::TangentialLaw> coulomb(double f, int tangents) {
   CoulombFriction::Options o;
@@ -60,7 +60,7 @@ TEST(PairClassifier, OpenAtZeroOrNegativePenetration) {
   Interface itf = onePair(std::make_unique<LinearElasticLaw>(1e6), coulomb(0.4, 1), 1);
   const ContactPair& pair = itf.pair(PairId(0));
   for (double d : {0.0, -1e-3}) {
-    const PairStatus st = classifyPair(pair, d, 0.0, slip1(1.0), kTol);
+    const PairStatus st = classifyPair(pair, d, 0.0, slip1(1.0), kStatusTol);
     EXPECT_EQ(st, PairStatus{}) << d;  // open, segment -1, no tangential state
     EXPECT_EQ(st.normal, NormalState::kOpen);
   }
@@ -74,7 +74,7 @@ TEST(PairClassifier, ContactOnEachSegmentOfTheLaw) {
   const std::vector<std::pair<double, int>> cases = {{1e-9, 0}, {0.005, 0}, {0.01, 0}, {0.02, 1}, {0.03, 1},
                                                      {0.04, 2}};
   for (const auto& [d, segment] : cases) {
-    const PairStatus st = classifyPair(pair, d, 50.0, Vector(), kTol);
+    const PairStatus st = classifyPair(pair, d, 50.0, Vector(), kStatusTol);
     EXPECT_EQ(st.normal, NormalState::kContact) << d;
     EXPECT_EQ(st.segment, segment) << d;
     EXPECT_EQ(st.tangential, TangentialState::kNone) << d;  // frictionless
@@ -89,18 +89,18 @@ TEST(PairClassifier, BrokenInTheTrialAndAfterCommit) {
                           coulomb(0.4, 1), 1);
   ContactPair& pair = itf.pair(PairId(0));
   SetPairTrialState(pair, 0.02, slip1(0.0));
-  EXPECT_EQ(classifyPair(pair, 0.02, 50.0, slip1(0.0), kTol).normal, NormalState::kContact);
+  EXPECT_EQ(classifyPair(pair, 0.02, 50.0, slip1(0.0), kStatusTol).normal, NormalState::kContact);
   SetPairTrialState(pair, 0.04, slip1(0.0));  // past d_break = 0.03
   EXPECT_TRUE(pair.normalLaw().trialBroken());
   PairStatus broken;
   broken.normal = NormalState::kBroken;
-  EXPECT_EQ(classifyPair(pair, 0.04, 0.0, slip1(1.0), kTol), broken);  // no segment, no slip
+  EXPECT_EQ(classifyPair(pair, 0.04, 0.0, slip1(1.0), kStatusTol), broken);  // no segment, no slip
   pair.normalLaw().Commit();
   // Committed: broken whatever the penetration, and the law's state is no longer set.
   SetPairTrialState(pair, -1.0, slip1(0.0));
   EXPECT_TRUE(pair.normalLaw().trialBroken());
-  EXPECT_EQ(classifyPair(pair, -1.0, 0.0, slip1(0.0), kTol), broken);
-  EXPECT_EQ(classifyPair(pair, 0.005, 50.0, slip1(0.0), kTol), broken);
+  EXPECT_EQ(classifyPair(pair, -1.0, 0.0, slip1(0.0), kStatusTol), broken);
+  EXPECT_EQ(classifyPair(pair, 0.005, 50.0, slip1(0.0), kStatusTol), broken);
 }
 
 TEST(PairClassifier, TrialStateGoesToBothLaws) {
@@ -116,14 +116,14 @@ TEST(PairClassifier, StickAndSlipAgainstTheCommittedSlip2D) {
   ContactPair& pair = itf.pair(PairId(0));
   pair.tangentialLaw()->SetTrialSlip(slip1(1e-3));
   pair.tangentialLaw()->Commit();  // s_n = 1 mm
-  auto status = [&](double s, double p) { return classifyPair(pair, 1e-3, p, slip1(s), kTol); };
+  auto status = [&](double s, double p) { return classifyPair(pair, 1e-3, p, slip1(s), kStatusTol); };
   EXPECT_EQ(status(1e-3, 10.0).tangential, TangentialState::kStick);
-  EXPECT_EQ(status(1e-3 + 0.5 * kTol, 10.0).tangential, TangentialState::kStick);
-  EXPECT_EQ(status(1e-3 + 2 * kTol, 10.0).tangential, TangentialState::kSlip);
-  EXPECT_EQ(status(1e-3 + 2 * kTol, 10.0).slip_face, 0);  // slip+
-  EXPECT_EQ(status(1e-3 - 2 * kTol, 10.0).slip_face, 1);  // slip-
+  EXPECT_EQ(status(1e-3 + 0.5 * kStatusTol, 10.0).tangential, TangentialState::kStick);
+  EXPECT_EQ(status(1e-3 + 2 * kStatusTol, 10.0).tangential, TangentialState::kSlip);
+  EXPECT_EQ(status(1e-3 + 2 * kStatusTol, 10.0).slip_face, 0);  // slip+
+  EXPECT_EQ(status(1e-3 - 2 * kStatusTol, 10.0).slip_face, 1);  // slip-
   EXPECT_EQ(status(0.0, 10.0).slip_face, 1);              // back towards 0: slip-
-  EXPECT_EQ(status(1e-3 + 2 * kTol, 10.0).segment, 0);
+  EXPECT_EQ(status(1e-3 + 2 * kStatusTol, 10.0).segment, 0);
   EXPECT_EQ(status(1e-3, 10.0).slip_face, -1);
   // No normal force: no tangential state, however far it slid.
   const PairStatus free = status(5e-3, 0.0);
@@ -140,12 +140,12 @@ TEST(PairClassifier, SlipFaceIsTheMostAlignedPolygonNormal3D) {
                                                      {slip2(-1e-3, -1e-3), 5}, {slip2(1e-3, -0.9e-3), 7},
                                                      {slip2(-1e-3, 1e-4), 4}};
   for (const auto& [s, face] : cases) {
-    const PairStatus st = classifyPair(pair, 1e-3, 10.0, s, kTol);
+    const PairStatus st = classifyPair(pair, 1e-3, 10.0, s, kStatusTol);
     EXPECT_EQ(st.tangential, TangentialState::kSlip) << s.transpose();
     EXPECT_EQ(st.slip_face, face) << s.transpose();
   }
-  EXPECT_EQ(classifyPair(pair, 1e-3, 10.0, slip2(0.5 * kTol, -0.5 * kTol), kTol).tangential, TangentialState::kStick);
+  EXPECT_EQ(classifyPair(pair, 1e-3, 10.0, slip2(0.5 * kStatusTol, -0.5 * kStatusTol), kStatusTol).tangential, TangentialState::kStick);
 }
 
-}  // namespace
+}  // namespace pair_classifier_test
 }  // namespace abut::contact

@@ -10,7 +10,7 @@
 #include "materials/normal_law_piecewise_linear.hpp"
 
 namespace abut::contact {
-namespace {
+namespace uniqueness_check_test {
 
 using materials::LinearElasticLaw;
 using materials::PiecewiseLinearLaw;
@@ -117,5 +117,5 @@ TEST(UniquenessCheck, EnumerationTellsSeveralFromUnique) {
   EXPECT_EQ(unique.solutions, 1);
 }
 
-}  // namespace
+}  // namespace uniqueness_check_test
 }  // namespace abut::contact

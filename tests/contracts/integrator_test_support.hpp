@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 #include <complex>
 #include <functional>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <utility>
@@ -15,6 +16,9 @@
 #include "integrators/transient_integrator.hpp"
 
 namespace abut::integrators::testing {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 // Long loops (1e5 steps) are shortened under AddressSanitizer (Debug CI run).
 #if defined(__SANITIZE_ADDRESS__)

@@ -6,7 +6,7 @@
 #include "lib/core/types.hpp"
 
 namespace abut {
-namespace {
+namespace errors_test {
 
 TEST(InputError, MessageNamesSourceFieldValueAndExpectation) {
   const InputError e("scene.json", "/interfaces/0/pairs/1/law/points", "[[0,1]]", "points starting at (0, 0)");
@@ -60,5 +60,5 @@ TEST(Logging, RejectsUnknownLevel) {
   SetLogLevel("warn");
 }
 
-}  // namespace
+}  // namespace errors_test
 }  // namespace abut

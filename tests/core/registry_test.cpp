@@ -10,7 +10,7 @@
 #include "lib/core/parameter_set.hpp"
 
 namespace abut {
-namespace {
+namespace registry_test {
 
 struct Shape {
   virtual ~Shape() = default;
@@ -122,5 +122,5 @@ TEST(Parameters, TypedAccessorsCheckIntegersChoicesAndPairs) {
   EXPECT_NO_THROW(p.RejectUnread());  // every key was read
 }
 
-}  // namespace
+}  // namespace registry_test
 }  // namespace abut

@@ -10,7 +10,7 @@
 #include "lib/core/parameter_set.hpp"
 
 namespace abut::elements {
-namespace {
+namespace element_context_test {
 
 class TwoNodeContext final : public ElementContext {
  public:
@@ -52,5 +52,5 @@ TEST(ElementContext, TwoNodesResolvesBothEndsAndNamesTheBadOne) {
   EXPECT_THROW((void)twoNodes(three, context), InputError);
 }
 
-}  // namespace
+}  // namespace element_context_test
 }  // namespace abut::elements

@@ -13,7 +13,7 @@
 #include "materials/elastic_section.hpp"
 
 namespace abut::contracts {
-namespace {
+namespace element_contract_test {
 
 using elements::Element;
 using elements::ElementGeometry;
@@ -146,5 +146,5 @@ TEST(ElementContractCanFail, EachFaultIsCaught) {
   EXPECT_FALSE(element::endForcesAndAxialForceAreLinear(broken<Fault::kOwnAxialForce>()));
 }
 
-}  // namespace
+}  // namespace element_contract_test
 }  // namespace abut::contracts

@@ -14,7 +14,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut::elements {
-namespace {
+namespace element_registry_test {
 
 // Nodes "a" (0, 0, 0) and "b" (0, 0, 3) with 6 DOFs, "p", "q" with 3 (planar),
 // section "col".
@@ -170,5 +170,5 @@ TEST(ElementRegistry, CallersRegisterTheirOwnKinds) {
   EXPECT_EQ(r.names(), std::vector<std::string>{"anchors"});
 }
 
-}  // namespace
+}  // namespace element_registry_test
 }  // namespace abut::elements

@@ -9,7 +9,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut::elements {
-namespace {
+namespace element_test {
 
 // A user-defined storey shear spring (ux only) between two 3-DOF nodes.
 class ShearSpring final : public Element {
@@ -87,5 +87,5 @@ TEST(LumpedMass, DiagonalMassNoStiffness) {
   EXPECT_THROW(LumpedMass(NodeId(0), Vector::Constant(3, -1.0)), InputError);
 }
 
-}  // namespace
+}  // namespace element_test
 }  // namespace abut::elements

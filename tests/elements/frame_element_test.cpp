@@ -11,7 +11,7 @@
 #include "materials/elastic_section.hpp"
 
 namespace abut::elements {
-namespace {
+namespace frame_element_test {
 
 using materials::ElasticSection;
 using materials::rectangularSection;
@@ -201,5 +201,5 @@ TEST(FrameElement, RejectsBadInput) {
   EXPECT_THROW((void)e.endForces(columnGeometry(), Vector::Zero(6)), InputError);
 }
 
-}  // namespace
+}  // namespace frame_element_test
 }  // namespace abut::elements

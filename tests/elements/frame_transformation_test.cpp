@@ -6,7 +6,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut::elements {
-namespace {
+namespace frame_transformation_test {
 
 // Rotations are built from unit vectors with a few flops: entries exact to a
 // few ulps of 1.
@@ -53,5 +53,5 @@ TEST(FrameTransformation, RejectsDegenerateInput) {
   EXPECT_THROW((void)t.rotation({1, 1, 1}, {1, 1, 1}), InputError);  // zero length
 }
 
-}  // namespace
+}  // namespace frame_transformation_test
 }  // namespace abut::elements

@@ -6,7 +6,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut::elements {
-namespace {
+namespace rigid_slab_test {
 
 TEST(RigidSlab, ConstraintIsTheInPlaneRigidBodyMotion) {
   const RigidSlab slab(NodeId(9), Vec3(-7.5, 25.5, 4), {NodeId(0), NodeId(1)}, 305.5, 18616.7);
@@ -37,5 +37,5 @@ TEST(RigidSlab, RejectsBadInput) {
   EXPECT_THROW(RigidSlab(NodeId(9), Vec3::Zero(), {NodeId(1)}, 1, -1), InputError);
 }
 
-}  // namespace
+}  // namespace rigid_slab_test
 }  // namespace abut::elements

@@ -22,10 +22,9 @@
 #include "tests/integrators/builtin_integrator_cases.hpp"
 
 namespace abut::integrators {
-namespace {
+namespace accuracy_test {
 
 using namespace abut::integrators::testing;
-constexpr double kPi = std::numbers::pi;
 const std::vector<double> kRatios = {0.01, 0.05, 0.1, 0.2, 0.5};
 
 struct Spectral {
@@ -171,5 +170,5 @@ TEST(Accuracy, NonOscillatoryRootsAreReported) {
   EXPECT_TRUE(std::isnan(r.amplitude_decay));
 }
 
-}  // namespace
+}  // namespace accuracy_test
 }  // namespace abut::integrators

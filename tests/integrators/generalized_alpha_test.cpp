@@ -12,10 +12,9 @@
 #include "tests/contracts/integrator_test_support.hpp"
 
 namespace abut::integrators {
-namespace {
+namespace generalized_alpha_test {
 
 using namespace abut::integrators::testing;
-constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 TEST(GeneralizedAlpha, ParametersFromRhoInf) {
   const GeneralizedAlpha g(GeneralizedAlpha::Options{0.5});
@@ -60,5 +59,5 @@ TEST(GeneralizedAlpha, BalanceAtTheAlphaPointsIncludesThePreviousContactForce) {
   }
 }
 
-}  // namespace
+}  // namespace generalized_alpha_test
 }  // namespace abut::integrators

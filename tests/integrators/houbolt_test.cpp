@@ -14,11 +14,9 @@
 #include "tests/contracts/integrator_test_support.hpp"
 
 namespace abut::integrators {
-namespace {
+namespace houbolt_test {
 
 using namespace abut::integrators::testing;
-constexpr double kPi = std::numbers::pi;
-constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 TEST(Houbolt, StartUpAndRegularCoefficients) {
   const OwnedSystem sys = sdof(2.0 * kPi, 0.05);
@@ -253,5 +251,5 @@ TEST(Houbolt, HistoryIsTheLastThreeDisplacements) {
   EXPECT_EQ(hist(0, 2), tr.u[3][0]);
 }
 
-}  // namespace
+}  // namespace houbolt_test
 }  // namespace abut::integrators

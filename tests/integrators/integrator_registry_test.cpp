@@ -6,7 +6,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut::integrators {
-namespace {
+namespace integrator_registry_test {
 
 TEST(IntegratorFactory, BuildsEveryListedName) {
   for (const auto& name : integratorNames()) EXPECT_EQ(makeIntegrator(name)->name(), name);
@@ -26,5 +26,5 @@ TEST(IntegratorFactory, UnknownNameIsAnInputErrorListingTheValidOnes) {
   }
 }
 
-}  // namespace
+}  // namespace integrator_registry_test
 }  // namespace abut::integrators

@@ -14,7 +14,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut::integrators {
-namespace {
+namespace local_error_estimate_test {
 
 // Undamped SDOF m = 1, k = w^2, u(t) = cos(w t): one step of size h from the exact
 // state at t0 (w t0 = 1, where u''' = w^3 sin(w t0) is far from zero). Returns
@@ -196,5 +196,5 @@ TEST(LocalErrorEstimate, SchemesWithoutAnEstimateSayAndRefuse) {
   EXPECT_EQ(h.localErrorEstimate(0.1, Vector::Ones(1))(0), 0.0);
 }
 
-}  // namespace
+}  // namespace local_error_estimate_test
 }  // namespace abut::integrators

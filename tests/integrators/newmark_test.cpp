@@ -13,10 +13,9 @@
 #include "tests/contracts/integrator_test_support.hpp"
 
 namespace abut::integrators {
-namespace {
+namespace newmark_test {
 
 using namespace abut::integrators::testing;
-constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 TEST(Newmark, OptionsAndNames) {
   EXPECT_EQ(Newmark().name(), "newmark");
@@ -119,5 +118,5 @@ TEST(Newmark, GammaAboveOneHalfDamps) {
   EXPECT_LT(std::abs(tr.u.back()[0]) + std::abs(tr.v.back()[0]) / (2 * std::numbers::pi), 0.9);
 }
 
-}  // namespace
+}  // namespace newmark_test
 }  // namespace abut::integrators

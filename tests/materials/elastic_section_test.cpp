@@ -7,7 +7,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut::materials {
-namespace {
+namespace elastic_section_test {
 
 constexpr double kE = 3.0e7;
 constexpr double kG = kE / 2.4;
@@ -67,5 +67,5 @@ TEST(rectangularSection, RejectsNonPositiveInput) {
   }
 }
 
-}  // namespace
+}  // namespace elastic_section_test
 }  // namespace abut::materials

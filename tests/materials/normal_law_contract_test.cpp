@@ -18,7 +18,7 @@
 #include "materials/normal_law_power_dashpot.hpp"
 
 namespace abut::contracts {
-namespace {
+namespace normal_law_contract_test {
 
 using materials::HertzLaw;
 using materials::BilinearImpactLaw;
@@ -224,5 +224,5 @@ TEST(NormalLawContractCanFail, TensionAndAMisplacedFirstKink) {
   EXPECT_FALSE(normal_law::forceIsItsPiecewiseForm(unordered));
 }
 
-}  // namespace
+}  // namespace normal_law_contract_test
 }  // namespace abut::contracts

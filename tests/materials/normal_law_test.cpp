@@ -13,7 +13,7 @@
 #include "materials/normal_law_piecewise_linear.hpp"
 
 namespace abut::materials {
-namespace {
+namespace normal_law_test {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
@@ -216,5 +216,5 @@ TEST(HertzLaw, SecantLinearisationConvergesWithOrderThreeHalves) {
   EXPECT_THROW(HertzLaw(-kh, d_max), InputError);
 }
 
-}  // namespace
+}  // namespace normal_law_test
 }  // namespace abut::materials

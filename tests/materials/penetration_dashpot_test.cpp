@@ -13,7 +13,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut::materials {
-namespace {
+namespace penetration_dashpot_test {
 
 constexpr auto kCommitted = DashpotLinearisation::kCommitted;
 constexpr auto kExtrapolated = DashpotLinearisation::kExtrapolated;
@@ -78,5 +78,5 @@ TEST(CheckedPowerLawSecants, AreTheSharedChordsAndRefuseBadChordsNamingTheField)
   EXPECT_EQ(field(0.01, 100000), "no error");
 }
 
-}  // namespace
+}  // namespace penetration_dashpot_test
 }  // namespace abut::materials

@@ -11,7 +11,7 @@
 #include "materials/tangential_law_coulomb_friction.hpp"
 
 namespace abut::contracts {
-namespace {
+namespace tangential_law_contract_test {
 
 using materials::CoulombFriction;
 using materials::TangentialLaw;
@@ -90,5 +90,5 @@ TEST(TangentialLawContractCanFail, BadParametersAndAForgetfulClone) {
   EXPECT_FALSE(tangential_law::cloneKeepsState(forgetful));
 }
 
-}  // namespace
+}  // namespace tangential_law_contract_test
 }  // namespace abut::contracts

@@ -11,7 +11,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut::materials {
-namespace {
+namespace tangential_law_test {
 
 // A user law: a square friction set |q_T,i| <= f p in 2D, elastic or rigid stick.
 class SquareFriction final : public TangentialLaw {
@@ -72,5 +72,5 @@ TEST(TangentialLaw, RejectsWrongSizeAndNonFiniteSlips) {
   EXPECT_EQ(law.trialSlip(), Vector::Zero(2));  // nothing recorded on error
 }
 
-}  // namespace
+}  // namespace tangential_law_test
 }  // namespace abut::materials

@@ -17,7 +17,7 @@
 #include "tests/support/two_oscillators.hpp"
 
 namespace abut {
-namespace {
+namespace contact_coupling_test {
 
 using testing::paperGroundAcc;
 // tests/support/two_oscillators.hpp, variant D (5 % mass-proportional damping) by default.
@@ -116,11 +116,11 @@ TEST(ContactCoupling, PeaksOfBothBuildingsMatchExact) {
   EXPECT_NEAR(r.peak_force_time, exact.peak_force_time[0], 1e-3);
 }
 
-}  // namespace
+}  // namespace contact_coupling_test
 }  // namespace abut
 
 namespace abut {
-namespace {
+namespace contact_coupling_test {
 
 // Component mode keeps each component's W block while the compliance id stays the
 // same. The id holds for one Solve() only: a later Solve() with another W and no
@@ -154,11 +154,11 @@ TEST(ContactCoupling, ComplianceIdHoldsForOneSolveOnly) {
   EXPECT_GT((r2 - r1).norm(), 1e-3 * r1.norm());  // W2 does give other forces
 }
 
-}  // namespace
+}  // namespace contact_coupling_test
 }  // namespace abut
 
 namespace abut {
-namespace {
+namespace contact_coupling_test {
 
 // Component mode reverts only the pairs its trial visited. Solve, Revert, Solve
 // and Commit must leave the laws as Solve and Commit alone does: the next steps
@@ -207,5 +207,5 @@ TEST(ContactCoupling, RevertInComponentModeLeavesTheCommittedState) {
   EXPECT_GT(contact_steps, 4);
 }
 
-}  // namespace
+}  // namespace contact_coupling_test
 }  // namespace abut

@@ -9,7 +9,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut {
-namespace {
+namespace effective_stiffness_test {
 
 // Two uncoupled "structures" of sizes 3 and 4 with random SPD M, K, C blocks, and
 // interface columns joining them.
@@ -101,5 +101,5 @@ TEST(EffectiveStiffness, RejectsBlocksThatDoNotCover) {
   EXPECT_THROW(EffectiveStiffness(s.M, s.C, s.K, {{0, 3, "A"}}, s.B), InputError);
 }
 
-}  // namespace
+}  // namespace effective_stiffness_test
 }  // namespace abut

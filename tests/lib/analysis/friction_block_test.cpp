@@ -26,7 +26,7 @@
 #include "materials/tangential_law_coulomb_friction.hpp"
 
 namespace abut {
-namespace {
+namespace friction_block_test {
 
 constexpr double kG = 9.81, kMass = 10.0, kF = 0.3, kStiff = 1e7, kT1 = 0.5;
 
@@ -162,5 +162,5 @@ TEST(FrictionBlock, FrictionlessBlockFollowsTheGroundFreely) {
   EXPECT_EQ(r.max_ratio, 0.0);
 }
 
-}  // namespace
+}  // namespace friction_block_test
 }  // namespace abut

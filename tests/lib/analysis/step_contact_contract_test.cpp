@@ -14,7 +14,7 @@
 #include "materials/tangential_law_coulomb_friction.hpp"
 
 namespace abut::contracts {
-namespace {
+namespace step_contact_contract_test {
 
 // Two bodies of 3 DOFs each (A: 0-2, B: 3-5). Pair "crush": normal 0 - 3, tangent
 // 1 - 4, the paper's crushing law with fracture memory and Coulomb friction, gap
@@ -118,5 +118,5 @@ TEST(StepContactContractCanFail, EachFaultIsCaught) {
   { auto r = faulty(Fault::kDrifts); EXPECT_FALSE(step_contact::solveIsRepeatable(r)); }
 }
 
-}  // namespace
+}  // namespace step_contact_contract_test
 }  // namespace abut::contracts

@@ -12,7 +12,7 @@
 #include "lib/analysis/transient_analysis.hpp"
 
 namespace abut {
-namespace {
+namespace step_contact_test {
 
 // A one-column "interface" that never pushes (r = 0), recording what it is told.
 class IdleContact final : public StepContact {
@@ -67,5 +67,5 @@ TEST(StepContact, TheAnalysisSaysWhetherEventFunctionsAreNeeded) {
   }
 }
 
-}  // namespace
+}  // namespace step_contact_test
 }  // namespace abut

@@ -6,7 +6,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut {
-namespace {
+namespace step_ladder_test {
 
 TEST(StepLadder, RungsAreHalvingsDownToDtMin) {
   const StepLadder l({.dt_max = 0.004, .dt_min = 0.0005});
@@ -45,5 +45,5 @@ TEST(StepLadder, BadOptionsAreInputErrors) {
   EXPECT_THROW(StepLadder({.dt_max = 1.0, .dt_min = 0.1, .order = 0}), InputError);
 }
 
-}  // namespace
+}  // namespace step_ladder_test
 }  // namespace abut

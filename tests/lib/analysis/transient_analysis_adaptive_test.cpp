@@ -17,7 +17,7 @@
 #include "tests/support/two_oscillators.hpp"
 
 namespace abut {
-namespace {
+namespace transient_analysis_adaptive_test {
 
 using testing::paperGroundAcc;
 
@@ -166,5 +166,5 @@ TEST(AdaptiveStepping, IntegratorsWithoutAnEstimateAreRefused) {
   EXPECT_THROW((void)RunOscillators("newmark", o), InputError);
 }
 
-}  // namespace
+}  // namespace transient_analysis_adaptive_test
 }  // namespace abut

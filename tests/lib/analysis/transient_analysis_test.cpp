@@ -12,7 +12,7 @@
 #include "tests/support/two_oscillators.hpp"
 
 namespace abut {
-namespace {
+namespace transient_analysis_test {
 
 using testing::paperGroundAcc;
 
@@ -141,5 +141,5 @@ TEST(TransientAnalysis, DivergenceIsReportedWithTime) {
   EXPECT_THROW((void)analysis.Run(env), DivergenceError);
 }
 
-}  // namespace
+}  // namespace transient_analysis_test
 }  // namespace abut

@@ -22,7 +22,7 @@
 #include "tests/support/two_oscillators.hpp"
 
 namespace abut {
-namespace {
+namespace two_oscillators_every_law_test {
 
 using nlohmann::json;
 
@@ -97,5 +97,5 @@ TEST(TwoOscillatorsWithLawCoverage, EveryBuiltInNormalLawHasACase) {
     }
 }
 
-}  // namespace
+}  // namespace two_oscillators_every_law_test
 }  // namespace abut

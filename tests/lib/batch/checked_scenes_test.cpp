@@ -8,7 +8,7 @@
 #include "lib/ground/ground_motion_tabulated_acceleration.hpp"
 
 namespace abut {
-namespace {
+namespace checked_scenes_test {
 
 Scene sceneWithRecord(std::size_t samples) {
   Scene scene;
@@ -48,5 +48,5 @@ TEST(CheckedScenes, KeepsNoMoreThanTheBudget) {
   EXPECT_EQ(none.kept(), 0u);
 }
 
-}  // namespace
+}  // namespace checked_scenes_test
 }  // namespace abut

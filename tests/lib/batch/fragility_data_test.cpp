@@ -11,7 +11,7 @@
 #include "tests/support/temp_folder.hpp"
 
 namespace abut::batch {
-namespace {
+namespace fragility_data_test {
 
 using Kind = StudyColumn::Kind;
 
@@ -161,5 +161,5 @@ TEST_F(FragilityDataTest, AnAxisLeftVaryingOrAMissingColumnIsNamed) {
   EXPECT_NE(message(q, false).find("a peak column"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace fragility_data_test
 }  // namespace abut::batch

@@ -15,7 +15,7 @@
 #include "tests/support/temp_folder.hpp"
 
 namespace abut {
-namespace {
+namespace study_plan_test {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -105,5 +105,5 @@ TEST(StudyRows, AResultBecomesARowAndWhatARunLacksIsNull) {
   EXPECT_THROW((void)studyRowOf({0, true, "", 0, 0, {{"nowhere.Hx", 1, false}}}, s, plan), LogicError);
 }
 
-}  // namespace
+}  // namespace study_plan_test
 }  // namespace abut

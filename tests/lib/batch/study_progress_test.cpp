@@ -8,7 +8,7 @@
 #include <thread>
 
 namespace abut {
-namespace {
+namespace study_progress_test {
 
 TEST(StudyProgress, DurationsReadAsAnEngineerWritesThem) {
   EXPECT_EQ(durationText(0.4), "0 s");
@@ -45,5 +45,5 @@ TEST(StudyProgress, ATerminalLineIsRedrawnInPlace) {
   EXPECT_NE(s.find("\r\033[K2/2 runs, 0 failed"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace study_progress_test
 }  // namespace abut

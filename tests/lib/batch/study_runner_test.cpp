@@ -23,7 +23,7 @@
 #include "tests/support/temp_folder.hpp"
 
 namespace abut {
-namespace {
+namespace study_runner_test {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -190,5 +190,5 @@ TEST_F(StudyRunnerTest, AnInvalidTaskStopsTheStudyBeforeAnyRun) {
   EXPECT_FALSE(fs::exists(root_ / "out"));
 }
 
-}  // namespace
+}  // namespace study_runner_test
 }  // namespace abut

@@ -12,7 +12,7 @@
 #include <fstream>
 
 namespace abut {
-namespace {
+namespace study_task_test {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -55,5 +55,5 @@ TEST(StudyTask, TasksOfOneVariantShareTheirStructuralDocument) {
   EXPECT_EQ(runner.reuses(), 6u);
 }
 
-}  // namespace
+}  // namespace study_task_test
 }  // namespace abut

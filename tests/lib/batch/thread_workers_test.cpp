@@ -17,7 +17,7 @@
 #include "tests/support/temp_folder.hpp"
 
 namespace abut {
-namespace {
+namespace thread_workers_test {
 
 namespace fs = std::filesystem;
 
@@ -84,5 +84,5 @@ TEST(ThreadWorkers, AnInterruptStopsTheStudyAfterTheFinishedResults) {
   EXPECT_LT(written, 400);
 }
 
-}  // namespace
+}  // namespace thread_workers_test
 }  // namespace abut

@@ -8,7 +8,7 @@
 #include "lib/ground/ground_motion_tabulated_acceleration.hpp"
 
 namespace abut::contracts {
-namespace {
+namespace ground_motion_contract_test {
 
 struct PaperMotion {
   static constexpr bool kDefinedBeyondDuration = true;
@@ -80,5 +80,5 @@ TEST(GroundMotionContractCanFail, EachFaultIsCaught) {
   EXPECT_FALSE(ground_motion::beyondTheRecordAsStated(BrokenMotion(Fault::kNone), true));
 }
 
-}  // namespace
+}  // namespace ground_motion_contract_test
 }  // namespace abut::contracts

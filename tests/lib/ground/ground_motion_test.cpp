@@ -20,7 +20,7 @@
 #include "tests/support/temp_folder.hpp"
 
 namespace abut {
-namespace {
+namespace ground_motion_test {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 const std::string kDir = std::string(ABUT_SHARED_DIR) + "/ground-motions/";
@@ -249,5 +249,5 @@ TEST(ElCentroSdof, ChopraPeaksWithNewmarkAndHoubolt) {
   }
 }
 
-}  // namespace
+}  // namespace ground_motion_test
 }  // namespace abut

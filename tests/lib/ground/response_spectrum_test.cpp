@@ -18,7 +18,7 @@
 #include "lib/io/ground_motion_io.hpp"
 
 namespace abut {
-namespace {
+namespace response_spectrum_test {
 
 using std::numbers::pi;
 
@@ -304,5 +304,5 @@ TEST(RecordScaling, ScaledRecordHitsItsTarget) {
   }
 }
 
-}  // namespace
+}  // namespace response_spectrum_test
 }  // namespace abut

@@ -25,7 +25,7 @@
 #include "tests/support/temp_folder.hpp"
 
 namespace abut {
-namespace {
+namespace atomic_output_test {
 
 namespace fs = std::filesystem;
 
@@ -249,5 +249,5 @@ TEST_F(AtomicOutputTest, WriteFileAtomicallyReplacesTheWholeFile) {
   EXPECT_THROW(WriteFileAtomically(root_ / "missing-folder" / "f.txt", "x"), InputError);
 }
 
-}  // namespace
+}  // namespace atomic_output_test
 }  // namespace abut

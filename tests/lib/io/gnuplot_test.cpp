@@ -10,7 +10,7 @@
 #include <sstream>
 
 namespace abut {
-namespace {
+namespace gnuplot_test {
 
 namespace fs = std::filesystem;
 
@@ -112,5 +112,5 @@ TEST(Gnuplot, LogarithmicAxesArePerPanel) {
   EXPECT_EQ(s.find("\nset logscale x"), std::string::npos) << s;
 }
 
-}  // namespace
+}  // namespace gnuplot_test
 }  // namespace abut

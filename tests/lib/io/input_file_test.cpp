@@ -13,7 +13,7 @@
 #include "tests/support/temp_folder.hpp"
 
 namespace abut::io {
-namespace {
+namespace input_file_test {
 
 namespace fs = std::filesystem;
 
@@ -38,5 +38,5 @@ TEST(InputFile, AnEndlessFileIsRefusedAtTheLimit) {
   EXPECT_THROW((void)ReadInputFile("/nonexistent/file.json"), InputError);
 }
 
-}  // namespace
+}  // namespace input_file_test
 }  // namespace abut::io

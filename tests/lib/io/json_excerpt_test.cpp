@@ -7,7 +7,7 @@
 #include <string>
 
 namespace abut::io {
-namespace {
+namespace json_excerpt_test {
 
 using nlohmann::json;
 
@@ -40,5 +40,5 @@ TEST(JsonExcerpt, InvalidUtf8IsReplacedNotThrown) {
   EXPECT_NO_THROW((void)jsonExcerpt(bad));
 }
 
-}  // namespace
+}  // namespace json_excerpt_test
 }  // namespace abut::io

@@ -11,7 +11,7 @@
 #include "lib/core/parameters.hpp"
 
 namespace abut::io {
-namespace {
+namespace json_parameters_test {
 
 using nlohmann::json;
 
@@ -93,5 +93,5 @@ TEST(ToParameterSet, KeepsValuesAndNamesTheFieldOfABadOne) {
   }
 }
 
-}  // namespace
+}  // namespace json_parameters_test
 }  // namespace abut::io

@@ -8,7 +8,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut {
-namespace {
+namespace json_pointer_pattern_test {
 
 using nlohmann::json;
 
@@ -63,5 +63,5 @@ TEST(JsonPointerPattern, MissingPartsNameTheSourceFieldAndWhere) {
   EXPECT_NE(message("/a~2").find("'~'"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace json_pointer_pattern_test
 }  // namespace abut

@@ -18,7 +18,7 @@
 #include "tests/contracts/normal_law_contract.hpp"
 
 namespace abut::materials {
-namespace {
+namespace law_spec_test {
 
 using io::createLaw;
 using io::createLawFromSpec;
@@ -275,9 +275,9 @@ TEST(LawRegistry, HuntCrossleyAndJankowskiFromTheirParametersOrFromRestitution) 
   }
 }
 
-}  // namespace
+}  // namespace law_spec_test
 }  // namespace abut::materials
 
 namespace abut::contracts {
-INSTANTIATE_TYPED_TEST_SUITE_P(UserLaw, NormalLawContract, ::testing::Types<materials::UserHertzDamp>);
+INSTANTIATE_TYPED_TEST_SUITE_P(UserLaw, NormalLawContract, ::testing::Types<materials::law_spec_test::UserHertzDamp>);
 }  // namespace abut::contracts

@@ -8,7 +8,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut::contact {
-namespace {
+namespace lcp_file_test {
 
 std::string siconos(const char* file) { return std::string(ABUT_SHARED_DIR) + "/lcp-cases/siconos/" + file; }
 
@@ -103,11 +103,11 @@ TEST(LcpFile, SiconosErrorsNameFileLineAndField) {
   EXPECT_NE(errorOf([] { (void)ReadLcpFile("/nonexistent/x.dat"); }).find("/nonexistent/x.dat"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace lcp_file_test
 }  // namespace abut::contact
 
 namespace abut::contact {
-namespace {
+namespace lcp_file_test {
 
 TEST(LcpFile, OrderAndSizeBeyondTheLimitsAreRefusedBeforeAllocating) {
   // n = 100000 was accepted: a dense M of 80 GB (std::bad_alloc or the OOM killer).
@@ -133,5 +133,5 @@ TEST(LcpFile, OrderAndSizeBeyondTheLimitsAreRefusedBeforeAllocating) {
             std::string::npos);
 }
 
-}  // namespace
+}  // namespace lcp_file_test
 }  // namespace abut::contact

@@ -15,7 +15,7 @@
 #include "tests/support/temp_folder.hpp"
 
 namespace abut {
-namespace {
+namespace record_cache_test {
 
 namespace fs = std::filesystem;
 
@@ -50,5 +50,5 @@ TEST(RecordCache, AMotionFromCachedSamplesIsTheMotionFromTheFile) {
   for (double t = 0.0; t < 41.0; t += 0.0037) ASSERT_EQ(cached->acceleration(t), direct->acceleration(t)) << t;
 }
 
-}  // namespace
+}  // namespace record_cache_test
 }  // namespace abut

@@ -13,7 +13,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut::scene_file {
-namespace {
+namespace scene_file_model_test {
 
 DampingModel damping(const std::string& text) {
   const nlohmann::json j = parseJsonText(text, "t.json");
@@ -177,5 +177,5 @@ TEST(SceneFileModel, NoStructuresIsAnError) {
   EXPECT_THROW((void)ReadModel(root, scene), InputError);
 }
 
-}  // namespace
+}  // namespace scene_file_model_test
 }  // namespace abut::scene_file

@@ -20,7 +20,7 @@
 #include "tests/support/temp_folder.hpp"
 
 namespace abut {
-namespace {
+namespace scene_file_scaling_test {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -239,5 +239,5 @@ TEST(SceneFileScalingBadInput, StructurePeriods) {
   }
 }
 
-}  // namespace
+}  // namespace scene_file_scaling_test
 }  // namespace abut

@@ -26,7 +26,7 @@
 #include "tests/support/temp_folder.hpp"
 
 namespace abut {
-namespace {
+namespace scene_file_test {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -635,5 +635,5 @@ TEST(ObjectReader, PointersEscapeAndUnknownKeysAreReported) {
   }
 }
 
-}  // namespace
+}  // namespace scene_file_test
 }  // namespace abut

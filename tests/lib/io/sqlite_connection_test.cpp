@@ -14,7 +14,7 @@
 #include "tests/support/temp_folder.hpp"
 
 namespace abut::io {
-namespace {
+namespace sqlite_connection_test {
 
 namespace fs = std::filesystem;
 
@@ -131,5 +131,5 @@ TEST(SqliteIdentifier, IsQuotedWithInnerQuotesDoubled) {
   EXPECT_EQ(quotedIdentifier("a\"b"), "\"a\"\"b\"");
 }
 
-}  // namespace
+}  // namespace sqlite_connection_test
 }  // namespace abut::io

@@ -22,7 +22,7 @@
 #include "tests/support/temp_folder.hpp"
 
 namespace abut::io {
-namespace {
+namespace study_database_test {
 
 namespace fs = std::filesystem;
 using Kind = StudyColumn::Kind;
@@ -476,5 +476,5 @@ TEST_F(StudyDatabaseTest, InsertCostNormalAndFull) {
   measure("normal_batch", "NORMAL", true);
 }
 
-}  // namespace
+}  // namespace study_database_test
 }  // namespace abut::io

@@ -16,7 +16,7 @@
 #include "tests/support/temp_folder.hpp"
 
 namespace abut {
-namespace {
+namespace study_file_test {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -201,5 +201,5 @@ TEST_F(StudyFileTest, TaskDocumentWithoutModelIsTheFullOneLessTheModel) {
   EXPECT_EQ(w.taskDocumentWithoutModel(0).at("name"), "replaced");
 }
 
-}  // namespace
+}  // namespace study_file_test
 }  // namespace abut

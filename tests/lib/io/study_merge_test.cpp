@@ -22,7 +22,7 @@
 #include "tests/support/temp_folder.hpp"
 
 namespace abut::io {
-namespace {
+namespace study_merge_test {
 
 namespace fs = std::filesystem;
 using Kind = StudyColumn::Kind;
@@ -277,5 +277,5 @@ TEST_F(StudyMergeTest, AMergeKilledAtAnyMomentLeavesNoHalfDatabase) {
   EXPECT_EQ(fileCount(out.parent_path()), 2u) << files;  // the database and its CSV, nothing a killed merge left
 }
 
-}  // namespace
+}  // namespace study_merge_test
 }  // namespace abut::io

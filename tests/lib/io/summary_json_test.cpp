@@ -7,7 +7,7 @@
 #include <limits>
 
 namespace abut {
-namespace {
+namespace summary_json_test {
 
 TEST(summaryJson, HasTheDocumentedKeysAndValues) {
   SceneResult r;
@@ -72,5 +72,5 @@ TEST(summaryJson, HasTheDocumentedKeysAndValues) {
   EXPECT_EQ(nlohmann::json::parse(j.dump()), j);
 }
 
-}  // namespace
+}  // namespace summary_json_test
 }  // namespace abut

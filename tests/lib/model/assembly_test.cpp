@@ -8,7 +8,7 @@
 #include "tests/support/test_models.hpp"
 
 namespace abut {
-namespace {
+namespace assembly_test {
 
 using testing::ColumnAt;
 using testing::kE;
@@ -152,5 +152,5 @@ TEST(Assembly, MassOfNodesElementsAndSlabs) {
   EXPECT_TRUE(rm.structure(s).centre.head<2>().isApprox(Eigen::Vector2d(1, 2)));
 }
 
-}  // namespace
+}  // namespace assembly_test
 }  // namespace abut

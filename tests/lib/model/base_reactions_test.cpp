@@ -10,7 +10,7 @@
 #include "tests/support/test_models.hpp"
 
 namespace abut {
-namespace {
+namespace base_reactions_test {
 
 using testing::ColumnAt;
 using testing::kH;
@@ -88,5 +88,5 @@ TEST(BaseReactions, PlanarPortalReactions) {
   EXPECT_LT(r1(0), 0.0);  // the supports push back against the load
 }
 
-}  // namespace
+}  // namespace base_reactions_test
 }  // namespace abut

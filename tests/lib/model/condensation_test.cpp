@@ -12,7 +12,7 @@
 #include "tests/support/test_models.hpp"
 
 namespace abut {
-namespace {
+namespace condensation_test {
 
 using testing::kE;
 using testing::kG;
@@ -135,5 +135,5 @@ TEST(Condensation, MechanismIsReportedWithStructureAndDof) {
   EXPECT_THROW((void)assemble(d, o), NumericalError);  // from the condensation itself
 }
 
-}  // namespace
+}  // namespace condensation_test
 }  // namespace abut

@@ -10,7 +10,7 @@
 #include "tests/support/test_models.hpp"
 
 namespace abut {
-namespace {
+namespace damping_test {
 
 using testing::ColumnAt;
 using testing::kH;
@@ -84,5 +84,5 @@ TEST(Damping, RejectsBadInput) {
   EXPECT_THROW(SetDamping(rm, d.findStructure("A"), ModalDamping{{1.5}}), InputError);
 }
 
-}  // namespace
+}  // namespace damping_test
 }  // namespace abut

@@ -11,7 +11,7 @@
 #include "materials/elastic_section.hpp"
 
 namespace abut {
-namespace {
+namespace domain_test {
 
 const materials::ElasticSection kSection = materials::rectangularSection(0.3, 0.3, 3e7, 1.25e7);
 
@@ -102,5 +102,5 @@ TEST(DofMap, NumbersByStructureAndEliminatesFixedAndSlaved) {
   EXPECT_EQ(T.row(m.fullIndex(a0, Dof::kUx)).norm(), 0.0);
 }
 
-}  // namespace
+}  // namespace domain_test
 }  // namespace abut

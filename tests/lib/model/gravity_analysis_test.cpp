@@ -8,7 +8,7 @@
 #include "tests/support/test_models.hpp"
 
 namespace abut {
-namespace {
+namespace gravity_analysis_test {
 
 using testing::ColumnAt;
 using testing::kH;
@@ -71,5 +71,5 @@ TEST(GravityAnalysis, RejectsBadLoadsAndMechanisms) {
   EXPECT_THROW((void)RunGravityAnalysis(d, {{st.tops[0], Dof::kUz, -1.0}}), LossOfDefinitenessError);
 }
 
-}  // namespace
+}  // namespace gravity_analysis_test
 }  // namespace abut

@@ -21,7 +21,7 @@
 #include "materials/elastic_section.hpp"
 
 namespace abut {
-namespace {
+namespace liolios_buildings_test {
 
 constexpr double kE = 3.0e7, kG = kE / 2.4, kH = 4.0, kGravity = 9.81;
 
@@ -269,5 +269,5 @@ TEST(LioliosBuildings, ContactPointKinematics) {
   EXPECT_EQ(b_point.middleCols(ra.offset, 3).norm(), 0.0);
 }
 
-}  // namespace
+}  // namespace liolios_buildings_test
 }  // namespace abut

@@ -12,7 +12,7 @@
 #include "tests/support/test_models.hpp"
 
 namespace abut {
-namespace {
+namespace modal_analysis_test {
 
 using testing::ColumnAt;
 using testing::kG;
@@ -80,5 +80,5 @@ TEST(ModalAnalysis, RejectsSingularMassAndIndefiniteStiffness) {
   EXPECT_THROW((void)ModalAnalysis(K, Matrix::Identity(2, 2), Matrix()), NumericalError);
 }
 
-}  // namespace
+}  // namespace modal_analysis_test
 }  // namespace abut

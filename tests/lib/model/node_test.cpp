@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 namespace abut {
-namespace {
+namespace node_test {
 
 TEST(Node, DofNamesAndIndicesFollowTheConvention) {
   EXPECT_EQ(dofName(Dof::kUx), "ux");
@@ -37,5 +37,5 @@ TEST(Node, FixityQueries) {
   EXPECT_FALSE(n.isFixed(0));
 }
 
-}  // namespace
+}  // namespace node_test
 }  // namespace abut

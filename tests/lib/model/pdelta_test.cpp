@@ -12,7 +12,7 @@
 #include "tests/support/test_models.hpp"
 
 namespace abut {
-namespace {
+namespace pdelta_test {
 
 using testing::ColumnAt;
 using testing::kE;
@@ -118,5 +118,5 @@ TEST(PDelta, CriticalLoadFactorEdgeCases) {
   EXPECT_THROW(CheckPositiveDefinite(K, -5 * Matrix::Identity(2, 2), "X"), LossOfDefinitenessError);
 }
 
-}  // namespace
+}  // namespace pdelta_test
 }  // namespace abut

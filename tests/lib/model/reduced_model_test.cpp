@@ -12,7 +12,7 @@
 #include "tests/support/test_models.hpp"
 
 namespace abut {
-namespace {
+namespace reduced_model_test {
 
 struct Building {
   Domain d;
@@ -98,5 +98,5 @@ TEST(ReducedModel, LookupsOfUnknownThingsAreErrors) {
   EXPECT_EQ(rm.effectiveStiffness().nonZeros(), SparseMatrix(rm.K + rm.G).nonZeros());
 }
 
-}  // namespace
+}  // namespace reduced_model_test
 }  // namespace abut

@@ -14,7 +14,7 @@
 #include "tests/support/two_oscillators.hpp"
 
 namespace abut {
-namespace {
+namespace energy_recorder_test {
 
 struct Balance {
   double max_error, max_energy, damping, input;
@@ -62,5 +62,5 @@ TEST(EnergyRecorder, HouboltDissipationShowsAsBalanceError) {
   EXPECT_LT(h2.max_error, h1.max_error / 4.0);
 }
 
-}  // namespace
+}  // namespace energy_recorder_test
 }  // namespace abut

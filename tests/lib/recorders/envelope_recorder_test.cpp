@@ -8,7 +8,7 @@
 #include <vector>
 
 namespace abut::recorders {
-namespace {
+namespace envelope_recorder_test {
 
 // A recorder of one quantity whose value at each sample is taken from `values`.
 std::vector<Envelope> envelopesOf(const std::vector<double>& values) {
@@ -42,5 +42,5 @@ TEST(EnvelopeRecorder, ANonFiniteValueBecomesThePeakAndStays) {
   EXPECT_DOUBLE_EQ(b.time, 0.1);
 }
 
-}  // namespace
+}  // namespace envelope_recorder_test
 }  // namespace abut::recorders

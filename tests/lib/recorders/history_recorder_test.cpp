@@ -14,7 +14,7 @@
 #include <vector>
 
 namespace abut {
-namespace {
+namespace history_recorder_test {
 
 TEST(HistoryRecorder, HeaderQuotesNamesWithCommasOrQuotes) {
   HistoryRecorder h({ResponseQuantity::time(), {"N a,b", "kN", [](const StepSample&) { return 1.0; }},
@@ -64,5 +64,5 @@ TEST(HistoryRecorder, NumbersArePrintfsSixFixedAndNineSignificantDigits) {
   EXPECT_FALSE(std::getline(lines, line));
 }
 
-}  // namespace
+}  // namespace history_recorder_test
 }  // namespace abut

@@ -9,7 +9,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut {
-namespace {
+namespace progress_recorder_test {
 
 TEST(ProgressRecorder, DrawsEachPercentOnceAndEndsTheLine) {
   std::ostringstream out;
@@ -47,5 +47,5 @@ TEST(ProgressRecorder, RejectsBadOptions) {
   EXPECT_THROW(ProgressRecorder(out, {1.0, 0, ""}), InputError);
 }
 
-}  // namespace
+}  // namespace progress_recorder_test
 }  // namespace abut

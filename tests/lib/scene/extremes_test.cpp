@@ -25,7 +25,7 @@
 #include "tests/support/two_oscillators.hpp"
 
 namespace abut {
-namespace {
+namespace extremes_test {
 
 #if defined(__SANITIZE_ADDRESS__)
 constexpr bool kSanitized = true;
@@ -383,5 +383,5 @@ TEST(Extremes, MillionStepsKeepMemoryFlatAndEnergyConstant) {
   EXPECT_LT(energy.emax / energy.emin - 1.0, 1e-8);
 }
 
-}  // namespace
+}  // namespace extremes_test
 }  // namespace abut

@@ -25,7 +25,7 @@
 #include "lib/scene/scene_runner.hpp"
 
 namespace abut {
-namespace {
+namespace robustness_matrix_test {
 
 using nlohmann::json;
 
@@ -268,5 +268,5 @@ TEST(RobustnessMatrix, FullGridHasNoFailure) {
   EXPECT_TRUE(t.failures.empty());
 }
 
-}  // namespace
+}  // namespace robustness_matrix_test
 }  // namespace abut

@@ -9,7 +9,7 @@
 #include "materials/normal_law_linear_elastic.hpp"
 
 namespace abut {
-namespace {
+namespace run_size_test {
 
 TEST(RunSize, evenHistoryInterval) {
   EXPECT_TRUE(evenHistoryInterval(0.0, 0.001));     // every step
@@ -77,5 +77,5 @@ TEST(RunSize, HistoryValuesAreRowsTimesColumnsOrNone) {
   EXPECT_EQ(historyValues(s, 0.0005), 0.0);
 }
 
-}  // namespace
+}  // namespace run_size_test
 }  // namespace abut

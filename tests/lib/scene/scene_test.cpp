@@ -11,7 +11,7 @@
 #include "tests/support/test_models.hpp"
 
 namespace abut {
-namespace {
+namespace scene_test {
 
 TEST(Scene, Defaults) {
   const Scene s;
@@ -71,5 +71,5 @@ TEST(Scene, PairRowsAreTheRelativeMotionAlongNormalAndTangents) {
   }
 }
 
-}  // namespace
+}  // namespace scene_test
 }  // namespace abut

@@ -13,7 +13,7 @@
 #include "lib/scene/scene_runner.hpp"
 
 namespace abut {
-namespace {
+namespace step_size_check_test {
 
 constexpr double kTwoPi = 6.283185307179586;
 const std::string kScenes = std::string(ABUT_SOURCE_DIR) + "/scenes/";
@@ -94,5 +94,5 @@ TEST(StepSizeCheck, PaperSceneAtItsStepHasNoWarning) {
   EXPECT_TRUE(w.empty()) << w.at(0);
 }
 
-}  // namespace
+}  // namespace step_size_check_test
 }  // namespace abut

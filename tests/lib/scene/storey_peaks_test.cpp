@@ -15,7 +15,7 @@
 #include "lib/studies/exact_pounding_solver.hpp"
 
 namespace abut {
-namespace {
+namespace storey_peaks_test {
 
 const std::string kScenes = std::string(ABUT_SOURCE_DIR) + "/scenes/";
 
@@ -161,5 +161,5 @@ TEST(StoreyPeaks, TwoStoreyShearBuildingMatchesItsExactResponse) {
   EXPECT_NEAR(st[0].shear_x.peak, r.structures[0].Hx.peak, 1e-9 * r.structures[0].Hx.peak);
 }
 
-}  // namespace
+}  // namespace storey_peaks_test
 }  // namespace abut

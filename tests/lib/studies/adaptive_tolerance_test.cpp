@@ -20,7 +20,7 @@
 #include "tests/support/two_oscillators.hpp"
 
 namespace abut {
-namespace {
+namespace adaptive_tolerance_test {
 
 using testing::paperGroundAcc;
 
@@ -119,5 +119,5 @@ TEST(AdaptiveTolerance, BoundsTheTrueErrorsOfTheOscillatorsAndAgreesWithStepDoub
   }
 }
 
-}  // namespace
+}  // namespace adaptive_tolerance_test
 }  // namespace abut

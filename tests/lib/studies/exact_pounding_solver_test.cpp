@@ -10,7 +10,7 @@
 #include "tests/support/two_oscillators.hpp"
 
 namespace abut {
-namespace {
+namespace exact_pounding_solver_test {
 
 // tests/support/two_oscillators.hpp as dense matrices, variant U (no damping) by
 // default, or D (C set by the test).
@@ -99,5 +99,5 @@ TEST(ExactPounding, RejectsBadInput) {
   EXPECT_THROW(ExactPoundingSolver::decayingSine(s.M, s.C, s.K, s.iota, {bad}), InputError);
 }
 
-}  // namespace
+}  // namespace exact_pounding_solver_test
 }  // namespace abut

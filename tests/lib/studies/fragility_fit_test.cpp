@@ -9,7 +9,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut {
-namespace {
+namespace fragility_fit_test {
 
 double inverseNormal(double p) { return boost::math::quantile(boost::math::normal(), p); }
 
@@ -175,5 +175,5 @@ TEST(FragilityFit, DataWithoutAMaximumAreRefusedSayingWhy) {
   EXPECT_NO_THROW((void)fitStripes({{0.25, 10, 0}, {0.5, 10, 3}, {1.0, 10, 9}}));
 }
 
-}  // namespace
+}  // namespace fragility_fit_test
 }  // namespace abut

@@ -13,7 +13,7 @@
 #include "lib/io/scene_file.hpp"
 
 namespace abut {
-namespace {
+namespace gap_sweep_test {
 
 const std::string kScenes = std::string(ABUT_SOURCE_DIR) + "/scenes/";
 
@@ -90,5 +90,5 @@ TEST(GapSweep, TwoOscillatorsTakeEachStructuresOwnDamping) {
   EXPECT_NEAR(r.separation[0].T_a, 2 * M_PI * std::sqrt(100.0 / 40000.0), 1e-12);
 }
 
-}  // namespace
+}  // namespace gap_sweep_test
 }  // namespace abut

@@ -13,7 +13,7 @@
 #include "lib/io/scene_file.hpp"
 
 namespace abut {
-namespace {
+namespace run_peaks_test {
 
 const std::string kScenes = std::string(ABUT_SOURCE_DIR) + "/scenes/";
 
@@ -87,5 +87,5 @@ TEST(RunPeaks, ReuseRefusesADifferentInterfaceGeometry) {
   EXPECT_THROW(PreparedScene(prepared, moved), LogicError);
 }
 
-}  // namespace
+}  // namespace run_peaks_test
 }  // namespace abut

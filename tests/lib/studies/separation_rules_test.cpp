@@ -9,7 +9,7 @@
 #include "lib/core/errors.hpp"
 
 namespace abut {
-namespace {
+namespace separation_rules_test {
 
 // Closed forms of a few flops: relative round-off a few eps.
 constexpr double kRel = 1e-14;
@@ -96,5 +96,5 @@ TEST(modalCorrelation, UndampedLimits) {
   EXPECT_DOUBLE_EQ(r.ddc, r.srss);  // rho = 0
 }
 
-}  // namespace
+}  // namespace separation_rules_test
 }  // namespace abut

@@ -16,7 +16,7 @@
 #include "tests/support/two_oscillators.hpp"
 
 namespace abut {
-namespace {
+namespace step_doubling_test {
 
 using testing::paperGroundAcc;
 
@@ -141,5 +141,5 @@ TEST(StepDoubling, MeetsTheToleranceOnTheExactPoundingSolution) {
   EXPECT_LT(ratio, 3.0) << "estimate " << r.max_estimated_error << " true " << worst_true << " dt " << r.dt;
 }
 
-}  // namespace
+}  // namespace step_doubling_test
 }  // namespace abut

@@ -21,7 +21,7 @@
 #include "materials/normal_law_bilinear_impact.hpp"
 
 namespace abut {
-namespace {
+namespace two_mass_impact_bilinear_test {
 
 using materials::BilinearImpactLaw;
 
@@ -138,5 +138,5 @@ TEST(BilinearImpactLaw, RejectsBadParametersNamingThem) {
   }
 }
 
-}  // namespace
+}  // namespace two_mass_impact_bilinear_test
 }  // namespace abut

@@ -26,7 +26,7 @@
 #include "tests/support/impact_ode.hpp"
 
 namespace abut {
-namespace {
+namespace two_mass_impact_hunt_crossley_test {
 
 using materials::HuntCrossleyLaw;
 using Model = HuntCrossleyLaw::DampingModel;
@@ -214,5 +214,5 @@ TEST(HuntCrossleyImpact, RestitutionIsIndependentOfTheImpactVelocity) {
   EXPECT_LT(faster.restitution, base.restitution - 0.1);  // 4 times the dashpot speed: far more loss
 }
 
-}  // namespace
+}  // namespace two_mass_impact_hunt_crossley_test
 }  // namespace abut

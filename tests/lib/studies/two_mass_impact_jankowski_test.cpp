@@ -25,7 +25,7 @@
 #include "tests/support/impact_ode.hpp"
 
 namespace abut {
-namespace {
+namespace two_mass_impact_jankowski_test {
 
 using materials::JankowskiLaw;
 using Linearisation = JankowskiLaw::Linearisation;
@@ -162,5 +162,5 @@ TEST(JankowskiImpact, RestitutionIsIndependentOfTheImpactVelocity) {
   }
 }
 
-}  // namespace
+}  // namespace two_mass_impact_jankowski_test
 }  // namespace abut

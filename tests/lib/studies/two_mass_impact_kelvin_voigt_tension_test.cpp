@@ -33,7 +33,7 @@
 #include "materials/normal_law_kelvin_voigt.hpp"
 
 namespace abut {
-namespace {
+namespace two_mass_impact_kelvin_voigt_tension_test {
 
 using materials::KelvinVoigtLaw;
 using std::numbers::pi;
@@ -130,5 +130,5 @@ TEST_P(KelvinVoigtTensionImpact, RestitutionConvergesAtFirstOrderContactTimeAtSe
   fmt::print("{}\n", line);
 }
 
-}  // namespace
+}  // namespace two_mass_impact_kelvin_voigt_tension_test
 }  // namespace abut

@@ -30,7 +30,7 @@
 #include "tests/support/impact_ode.hpp"
 
 namespace abut {
-namespace {
+namespace two_mass_impact_power_dashpot_test {
 
 using materials::PowerDashpotLaw;
 using Linearisation = PowerDashpotLaw::Linearisation;
@@ -215,5 +215,5 @@ TEST(PowerDashpotImpact, TheDampingLinearisationConvergesAtItsOrder) {
   }
 }
 
-}  // namespace
+}  // namespace two_mass_impact_power_dashpot_test
 }  // namespace abut

@@ -34,7 +34,7 @@
 #include "tests/support/impact_closed_forms.hpp"
 
 namespace abut {
-namespace {
+namespace two_mass_impact_test {
 
 using materials::HertzLaw;
 using materials::KelvinVoigtLaw;
@@ -158,5 +158,5 @@ TEST(TwoMassImpact, RejectsBadInputNamingIt) {
   }
 }
 
-}  // namespace
+}  // namespace two_mass_impact_test
 }  // namespace abut

@@ -31,7 +31,7 @@ EffectiveCoefficients GeneralizedAlpha::doCoefficients(double dt) const {
   return {rm / (beta_ * dt * dt), gamma_ / (beta_ * dt)};
 }
 
-Vector GeneralizedAlpha::doEffectiveLoad(double dt, const Vector& f_next) const {
+void GeneralizedAlpha::DoFormEffectiveLoad(double dt, const Vector& f_next, Vector& rhs) const {
   const double b = beta_, g = gamma_;
   const double rm = (1.0 - am_) / (1.0 - af_);
   const double r = af_ / (1.0 - af_);
@@ -41,15 +41,18 @@ Vector GeneralizedAlpha::doEffectiveLoad(double dt, const Vector& f_next) const 
   const Vector& a = state_.a;
   const SparseMatrix& M = *system().M;
   const SparseMatrix& K = *system().K;
-  Vector rhs = f_next;
-  if (r != 0.0) rhs += r * (f_prev_ - K * u - dampingTimes(v));
+  rhs = f_next;
+  if (r != 0.0) {
+    rhs += r * f_prev_;
+    rhs.noalias() -= r * (K * u);
+    AddDampingTimes(-r, v, rhs);
+  }
   work_ = rm * (c0 * u + v / (b * dt) + (0.5 / b - 1.0) * a) - (am_ / (1.0 - af_)) * a;
   rhs.noalias() += M * work_;
   if (system().C && system().C->nonZeros() > 0) {
     work_ = c1 * u + (g / b - 1.0) * v + dt * (0.5 * g / b - 1.0) * a;
     rhs.noalias() += (*system().C) * work_;
   }
-  return rhs;
 }
 
 void GeneralizedAlpha::DoCommit(double dt, const Vector& u_next, const Vector& f_next_total) {
@@ -61,10 +64,10 @@ void GeneralizedAlpha::DoCommit(double dt, const Vector& u_next, const Vector& f
   f_prev_ = f_next_total;
 }
 
-Vector GeneralizedAlpha::doVelocityAt(double dt, const Vector& u_next) const {
+void GeneralizedAlpha::DoFormVelocityAt(double dt, const Vector& u_next, Vector& v) const {
   const double b = beta_, g = gamma_;
-  const Vector a_next = (u_next - state_.u) / (b * dt * dt) - state_.v / (b * dt) - (0.5 / b - 1.0) * state_.a;
-  return state_.v + dt * ((1.0 - g) * state_.a + g * a_next);
+  v = state_.v + dt * ((1.0 - g) * state_.a +
+                       g * ((u_next - state_.u) / (b * dt * dt) - state_.v / (b * dt) - (0.5 / b - 1.0) * state_.a));
 }
 
 Matrix GeneralizedAlpha::doHistory() const {
@@ -84,10 +87,11 @@ void GeneralizedAlpha::DoSetHistory(const Matrix& h, double) {
 // O(dt^4)): no estimate there.
 bool GeneralizedAlpha::doEstimatesLocalError() const { return std::abs(beta_ - 1.0 / 6.0) > 1e-3; }
 
-Vector GeneralizedAlpha::doLocalErrorEstimate(double dt, const Vector& u_next) const {
+void GeneralizedAlpha::DoFormLocalErrorEstimate(double dt, const Vector& u_next, Vector& e) const {
   const double b = beta_;
-  const Vector a_next = (u_next - state_.u) / (b * dt * dt) - state_.v / (b * dt) - (0.5 / b - 1.0) * state_.a;
-  return (dt * dt * (b - 1.0 / 6.0)) * (a_next - state_.a);
+  // e = dt^2 (beta - 1/6) (a_{n+1} - a_n), a_{n+1} as in DoCommit, in one pass.
+  e = (dt * dt * (b - 1.0 / 6.0)) *
+      ((u_next - state_.u) / (b * dt * dt) - state_.v / (b * dt) - (0.5 / b - 1.0) * state_.a - state_.a);
 }
 
 }  // namespace abut::integrators

@@ -58,14 +58,14 @@ class GeneralizedAlpha final : public TransientIntegrator {
  private:
   void DoStart(const Vector& f0) override;
   EffectiveCoefficients doCoefficients(double dt) const override;
-  Vector doEffectiveLoad(double dt, const Vector& f_next) const override;
+  void DoFormEffectiveLoad(double dt, const Vector& f_next, Vector& rhs) const override;
   void DoCommit(double dt, const Vector& u_next, const Vector& f_next_total) override;
-  Vector doVelocityAt(double dt, const Vector& u_next) const override;
+  void DoFormVelocityAt(double dt, const Vector& u_next, Vector& v) const override;
   int doHistorySize() const override { return 3; }
   Matrix doHistory() const override;
   void DoSetHistory(const Matrix& h, double dt_past) override;
   bool doEstimatesLocalError() const override;
-  Vector doLocalErrorEstimate(double dt, const Vector& u_next) const override;
+  void DoFormLocalErrorEstimate(double dt, const Vector& u_next, Vector& e) const override;
 
   Options options_;
   mutable Vector work_;  // per-step work vector (no allocation once sized)

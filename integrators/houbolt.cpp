@@ -84,7 +84,7 @@ EffectiveCoefficients Houbolt::doCoefficients(double dt) const {
   return {w.a0, w.a1};
 }
 
-Vector Houbolt::doEffectiveLoad(double dt, const Vector& f_next) const {
+void Houbolt::DoFormEffectiveLoad(double dt, const Vector& f_next, Vector& rhs) const {
   const Weights w = weightsFor(dt);
   mass_part_.setZero(f_next.size());
   damp_part_.setZero(f_next.size());
@@ -92,10 +92,9 @@ Vector Houbolt::doEffectiveLoad(double dt, const Vector& f_next) const {
     mass_part_ += w.w2[j] * (*w.known[j].x);
     damp_part_ += w.w1[j] * (*w.known[j].x);
   }
-  Vector rhs = f_next;
+  rhs = f_next;
   rhs.noalias() -= (*system().M) * mass_part_;
-  rhs -= dampingTimes(damp_part_);
-  return rhs;
+  AddDampingTimes(-1.0, damp_part_, rhs);
 }
 
 void Houbolt::DoCommit(double dt, const Vector& u_next, const Vector&) {
@@ -123,8 +122,11 @@ void Houbolt::DoCommit(double dt, const Vector& u_next, const Vector&) {
 
 // Milne's device (header): e = C_c / (C_c + C_p) (u_c - u_p), u_p the previous step's
 // cubic at t_{n+1}, both constants from the actual nodes.
-Vector Houbolt::doLocalErrorEstimate(double dt, const Vector& u_next) const {
-  if (!predictor_ready_) return Vector::Zero(u_next.size());
+void Houbolt::DoFormLocalErrorEstimate(double dt, const Vector& u_next, Vector& e) const {
+  if (!predictor_ready_) {
+    e.setZero();
+    return;
+  }
   const double t_next = t_[0] + dt;
   // The previous step's cubic: the data it interpolated (t_[0], u_[0] = u_n is its new point).
   std::array<Datum, 4> data;
@@ -158,8 +160,10 @@ Vector Houbolt::doLocalErrorEstimate(double dt, const Vector& u_next) const {
     for (int j = 0; j < 4; ++j) predictor_memo_.weights[j] = Ainv(0, j) * std::pow(dt, data[j].order);
   }
   const double c_p = predictor_memo_.c_p;
-  Vector difference = u_next;
-  Vector rounding = u_next.cwiseAbs();
+  Vector& difference = e;
+  Vector& rounding = rounding_;
+  difference = u_next;
+  rounding = u_next.cwiseAbs();
   for (int j = 0; j < 4; ++j) {
     const double weight = predictor_memo_.weights[j];
     difference -= weight * (*data[j].x);
@@ -179,14 +183,13 @@ Vector Houbolt::doLocalErrorEstimate(double dt, const Vector& u_next) const {
   const Weights w = weightsFor(dt);
   const double d1 = t_next - w.known[0].t, d2 = t_next - w.known[1].t, d3 = t_next - w.known[2].t;
   const double c_c = 2.0 * (d1 * d2 + d1 * d3 + d2 * d3) / w.a0;
-  return (c_c / (c_c + c_p)) * difference;
+  difference *= c_c / (c_c + c_p);
 }
 
-Vector Houbolt::doVelocityAt(double dt, const Vector& u_next) const {
+void Houbolt::DoFormVelocityAt(double dt, const Vector& u_next, Vector& v) const {
   const Weights w = weightsFor(dt);
-  Vector v = w.a1 * u_next;
+  v = w.a1 * u_next;
   for (std::size_t j = 0; j < w.known.size(); ++j) v += w.w1[j] * (*w.known[j].x);
-  return v;
 }
 
 Matrix Houbolt::doHistory() const {

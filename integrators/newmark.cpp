@@ -36,20 +36,19 @@ EffectiveCoefficients Newmark::doCoefficients(double dt) const {
   return {1.0 / (b * dt * dt), g / (b * dt)};
 }
 
-Vector Newmark::doEffectiveLoad(double dt, const Vector& f_next) const {
+void Newmark::DoFormEffectiveLoad(double dt, const Vector& f_next, Vector& rhs) const {
   const double b = options_.beta, g = options_.gamma;
   const auto& [a0, a1] = doCoefficients(dt);
   const Vector& u = state_.u;
   const Vector& v = state_.v;
   const Vector& a = state_.a;
   work_ = a0 * u + v / (b * dt) + (0.5 / b - 1.0) * a;
-  Vector rhs = f_next;
+  rhs = f_next;
   rhs.noalias() += (*system().M) * work_;
   if (system().C && system().C->nonZeros() > 0) {
     work_ = a1 * u + (g / b - 1.0) * v + dt * (0.5 * g / b - 1.0) * a;
     rhs.noalias() += (*system().C) * work_;
   }
-  return rhs;
 }
 
 void Newmark::DoCommit(double dt, const Vector& u_next, const Vector&) {
@@ -60,10 +59,11 @@ void Newmark::DoCommit(double dt, const Vector& u_next, const Vector&) {
   state_.u = u_next;
 }
 
-Vector Newmark::doVelocityAt(double dt, const Vector& u_next) const {
+void Newmark::DoFormVelocityAt(double dt, const Vector& u_next, Vector& v) const {
   const double b = options_.beta, g = options_.gamma;
-  const Vector a_next = (u_next - state_.u) / (b * dt * dt) - state_.v / (b * dt) - (0.5 / b - 1.0) * state_.a;
-  return state_.v + dt * ((1.0 - g) * state_.a + g * a_next);
+  // v = v_n + dt ((1 - g) a_n + g a_{n+1}), a_{n+1} as in DoCommit, in one pass.
+  v = state_.v + dt * ((1.0 - g) * state_.a +
+                       g * ((u_next - state_.u) / (b * dt * dt) - state_.v / (b * dt) - (0.5 / b - 1.0) * state_.a));
 }
 
 Matrix Newmark::doHistory() const {
@@ -83,10 +83,11 @@ void Newmark::DoSetHistory(const Matrix& h, double) {
 // O(dt^4)): no estimate there.
 bool Newmark::doEstimatesLocalError() const { return std::abs(options_.beta - 1.0 / 6.0) > 1e-3; }
 
-Vector Newmark::doLocalErrorEstimate(double dt, const Vector& u_next) const {
+void Newmark::DoFormLocalErrorEstimate(double dt, const Vector& u_next, Vector& e) const {
   const double b = options_.beta;
-  const Vector a_next = (u_next - state_.u) / (b * dt * dt) - state_.v / (b * dt) - (0.5 / b - 1.0) * state_.a;
-  return (dt * dt * (b - 1.0 / 6.0)) * (a_next - state_.a);
+  // e = dt^2 (beta - 1/6) (a_{n+1} - a_n), a_{n+1} as in DoCommit, in one pass.
+  e = (dt * dt * (b - 1.0 / 6.0)) *
+      ((u_next - state_.u) / (b * dt * dt) - state_.v / (b * dt) - (0.5 / b - 1.0) * state_.a - state_.a);
 }
 
 }  // namespace abut::integrators

@@ -56,7 +56,8 @@ void TransientIntegrator::Start(const SecondOrderSystem& system, double t0, cons
 
   // Consistent initial acceleration M a0 = f0 - C v0 - K u0 (done once per run;
   // sparse LU accepts any non-singular M, lumped or consistent).
-  const Vector rhs = f0 - dampingTimes(v0) - (*system.K) * u0;
+  Vector rhs = f0 - (*system.K) * u0;
+  AddDampingTimes(-1.0, v0, rhs);
   Eigen::SparseLU<SparseMatrix> lu;
   lu.compute(*system.M);
   if (lu.info() != Eigen::Success)
@@ -81,10 +82,17 @@ EffectiveCoefficients TransientIntegrator::coefficients(double dt) const {
 }
 
 Vector TransientIntegrator::effectiveLoad(double dt, const Vector& f_next) const {
+  Vector rhs;
+  FormEffectiveLoad(dt, f_next, rhs);
+  return rhs;
+}
+
+void TransientIntegrator::FormEffectiveLoad(double dt, const Vector& f_next, Vector& rhs) const {
   RequireStarted("effectiveLoad");
   CheckStep("effectiveLoad", dt);
   CheckVector("effectiveLoad", "f_next", f_next);
-  return doEffectiveLoad(dt, f_next);
+  rhs.resize(state_.u.size());
+  DoFormEffectiveLoad(dt, f_next, rhs);
 }
 
 void TransientIntegrator::Commit(double dt, const Vector& u_next, const Vector& f_next_total) {
@@ -101,23 +109,37 @@ void TransientIntegrator::Commit(double dt, const Vector& u_next, const Vector& 
 }
 
 Vector TransientIntegrator::velocityAt(double dt, const Vector& u_next) const {
+  Vector v;
+  FormVelocityAt(dt, u_next, v);
+  return v;
+}
+
+void TransientIntegrator::FormVelocityAt(double dt, const Vector& u_next, Vector& v) const {
   RequireStarted("velocityAt");
   CheckStep("velocityAt", dt);
   CheckVector("velocityAt", "u_next", u_next);
-  return doVelocityAt(dt, u_next);
+  v.resize(state_.u.size());
+  DoFormVelocityAt(dt, u_next, v);
 }
 
 Vector TransientIntegrator::localErrorEstimate(double dt, const Vector& u_next) const {
+  Vector e;
+  FormLocalErrorEstimate(dt, u_next, e);
+  return e;
+}
+
+void TransientIntegrator::FormLocalErrorEstimate(double dt, const Vector& u_next, Vector& e) const {
   RequireStarted("localErrorEstimate");
   CheckStep("localErrorEstimate", dt);
   CheckVector("localErrorEstimate", "u_next", u_next);
   if (!doEstimatesLocalError())
     throw InputError("<api>", where(*this, "localErrorEstimate"), name(),
                      "an integrator with a local error estimate (houbolt, newmark with beta != 1/6, generalized-alpha)");
-  return doLocalErrorEstimate(dt, u_next);
+  e.resize(state_.u.size());
+  DoFormLocalErrorEstimate(dt, u_next, e);
 }
 
-Vector TransientIntegrator::doLocalErrorEstimate(double, const Vector&) const {
+void TransientIntegrator::DoFormLocalErrorEstimate(double, const Vector&, Vector&) const {
   throw InputError("<api>", where(*this, "localErrorEstimate"), name(), "an integrator with a local error estimate");
 }
 
@@ -137,10 +159,13 @@ void TransientIntegrator::SetHistory(const Matrix& h, double dt_past) {
   DoSetHistory(h, dt_past);
 }
 
-Vector TransientIntegrator::dampingTimes(const Vector& x) const {
-  if (!has_damping_) return Vector::Zero(x.size());
-  if (c_symmetric_) return system_.C->transpose() * x;
-  return c_rows_ * x;
+void TransientIntegrator::AddDampingTimes(double s, const Vector& x, Vector& y) const {
+  if (!has_damping_) return;
+  if (c_symmetric_) {
+    y.noalias() += s * (system_.C->transpose() * x);
+  } else {
+    y.noalias() += s * (c_rows_ * x);
+  }
 }
 
 void TransientIntegrator::RequireStarted(const char* fn) const {

@@ -20,7 +20,9 @@
 // abstract system (M, C, K), never the Domain.
 //
 // Call order: Start() once, then per step coefficients(dt), effectiveLoad(dt, f),
-// Commit(dt, u, f_total). The public functions are non-virtual and check their
+// Commit(dt, u, f_total). effectiveLoad and velocityAt have Form... twins that write
+// into a caller's vector: the analysis' stepping loop uses them, so that a step
+// allocates nothing (for a small system an allocation costs as much as the step). The public functions are non-virtual and check their
 // inputs (sizes, dt > 0 and finite, Start() called, u_next finite) before calling
 // the private virtual Do...() of the scheme (NVI).
 //
@@ -75,6 +77,8 @@ class TransientIntegrator {
 
   // F_hat of (2) for the next step of size dt, given the known load f(t_n + dt).
   Vector effectiveLoad(double dt, const Vector& f_next) const;
+  // The same into rhs (resized to size()).
+  void FormEffectiveLoad(double dt, const Vector& f_next, Vector& rhs) const;
 
   // Accepts u_{n+1} at t_n + dt with the total load f_next_total = f(t_{n+1}) + f_x.
   void Commit(double dt, const Vector& u_next, const Vector& f_next_total);
@@ -84,6 +88,8 @@ class TransientIntegrator {
   // u'_{n+1} = a1 u_next + velocityAt(dt, 0). The contact layer uses it as the
   // rate map of viscous contact damping (zdot = a1 z + B^T velocityAt(dt, 0)).
   Vector velocityAt(double dt, const Vector& u_next) const;
+  // The same into v (resized to size()).
+  void FormVelocityAt(double dt, const Vector& u_next, Vector& v) const;
 
   // Local error estimate of a step of size dt that would commit u_{n+1} = u_next:
   // an estimate of u_{n+1} - u(t_n + dt), u the exact solution through the committed
@@ -95,6 +101,8 @@ class TransientIntegrator {
   // extrapolated (integrators/houbolt.hpp).
   bool estimatesLocalError() const { return doEstimatesLocalError(); }
   Vector localErrorEstimate(double dt, const Vector& u_next) const;
+  // The same into e (resized to size()).
+  void FormLocalErrorEstimate(double dt, const Vector& u_next, Vector& e) const;
   // Whether the next step has an estimate (only asked of schemes with
   // estimatesLocalError()): false while a multistep scheme lacks the history its
   // estimate needs (Houbolt's first step after Start() or SetHistory()); the
@@ -127,21 +135,22 @@ class TransientIntegrator {
 
  protected:
   const SecondOrderSystem& system() const { return system_; }
-  // C x, or zero when C is empty (0 x 0 or without entries).
-  Vector dampingTimes(const Vector& x) const;
+  // y += s C x (nothing when C is empty: 0 x 0 or without entries).
+  void AddDampingTimes(double s, const Vector& x, Vector& y) const;
   State state_;
 
  private:
   virtual void DoStart(const Vector& f0) = 0;
   virtual EffectiveCoefficients doCoefficients(double dt) const = 0;
-  virtual Vector doEffectiveLoad(double dt, const Vector& f_next) const = 0;
+  // rhs and v arrive with size(); they never alias f_next, u_next or the scheme's state.
+  virtual void DoFormEffectiveLoad(double dt, const Vector& f_next, Vector& rhs) const = 0;
   virtual void DoCommit(double dt, const Vector& u_next, const Vector& f_next_total) = 0;
-  virtual Vector doVelocityAt(double dt, const Vector& u_next) const = 0;
+  virtual void DoFormVelocityAt(double dt, const Vector& u_next, Vector& v) const = 0;
   virtual int doHistorySize() const = 0;
   virtual Matrix doHistory() const = 0;
   virtual void DoSetHistory(const Matrix& h, double dt_past) = 0;
   virtual bool doEstimatesLocalError() const { return false; }
-  virtual Vector doLocalErrorEstimate(double dt, const Vector& u_next) const;
+  virtual void DoFormLocalErrorEstimate(double dt, const Vector& u_next, Vector& e) const;
   virtual bool doLocalErrorEstimateAvailable() const { return true; }
   virtual LocalErrorMeasure doLocalErrorMeasure() const { return LocalErrorMeasure::kDisplacement; }
 

@@ -104,11 +104,14 @@ void TransientAnalysis::TrialStep(double h, Trial& trial) {
   ++stats_.trial_steps;
   const auto& factor = stiffness_.factor(integrator_.coefficients(h));
   Load(t_ + h, trial.f, trial.ag);
-  stiffness_.Solve(factor, integrator_.effectiveLoad(h, trial.f), trial.u_hat);
+  integrator_.FormEffectiveLoad(h, trial.f, trial.rhs);
+  stiffness_.Solve(factor, trial.rhs, trial.u_hat);
   if (contact_) {
     if (contact_->needsRate()) {
       // zdot_{n+1} = a1 z_{n+1} + B^T u'_{n+1}(u = 0): the integrator's affine velocity map.
-      trial.zdot_offset.noalias() = Bt_ * integrator_.velocityAt(h, Vector::Zero(system_.size()));
+      if (trial.zero.size() != system_.size()) trial.zero = Vector::Zero(system_.size());
+      integrator_.FormVelocityAt(h, trial.zero, trial.velocity);
+      trial.zdot_offset.noalias() = Bt_ * trial.velocity;
       contact_->SetRate(factor.coefficients.a1, trial.zdot_offset);
     }
     trial.z.noalias() = Bt_ * trial.u_hat;
@@ -298,7 +301,11 @@ void TransientAnalysis::RunAdaptive(Trial& trial, Recorder& recorder) {
       continue;
     }
     const double u_scale = std::max({scale, trial.u.lpNorm<Eigen::Infinity>(), options_.displacement_floor});
-    const double error = estimated ? integrator_.localErrorEstimate(h, trial.u).lpNorm<Eigen::Infinity>() : 0.0;
+    double error = 0.0;
+    if (estimated) {
+      integrator_.FormLocalErrorEstimate(h, trial.u, trial.error);
+      error = trial.error.lpNorm<Eigen::Infinity>();
+    }
     // kVelocity (Houbolt): the step's phase error is |e| / (h V), not |e| / U (TransientIntegrator::localErrorMeasure).
     const double eta = velocity_measure
                            ? error / h / (options_.tolerance * std::max(v_scale, options_.velocity_floor) * h / T)

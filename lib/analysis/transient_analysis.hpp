@@ -163,6 +163,7 @@ class TransientAnalysis final {
  private:
   struct Trial {
     Vector u_hat, u, f, z, ag, zdot_offset;
+    Vector rhs, velocity, zero, error;  // work vectors: a step allocates nothing once they are sized
     const StepContactResult* contact = nullptr;
   };
   // Evaluates a step of size h from the committed state (nothing committed).

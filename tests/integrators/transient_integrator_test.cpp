@@ -11,7 +11,7 @@
 #include "tests/integrators/builtin_integrator_cases.hpp"
 
 namespace abut::contracts {
-namespace {
+namespace transient_integrator_test {
 
 using integrators::EffectiveCoefficients;
 using integrators::TransientIntegrator;
@@ -37,11 +37,11 @@ class BackwardEuler final : public TransientIntegrator {
  private:
   void DoStart(const Vector&) override {}
   EffectiveCoefficients doCoefficients(double dt) const override { return {1.0 / (dt * dt), 1.0 / dt}; }
-  Vector doEffectiveLoad(double dt, const Vector& f) const override {
+  void DoFormEffectiveLoad(double dt, const Vector& f, Vector& rhs) const override {
     const Vector& u = state_.u;
     const Vector& v = state_.v;
-    const Vector mv = *system().M * Vector((u + dt * v) / (dt * dt));
-    return f + mv + dampingTimes(u / dt);
+    rhs = f + *system().M * Vector((u + dt * v) / (dt * dt));
+    AddDampingTimes(1.0 / dt, u, rhs);
   }
   void DoCommit(double dt, const Vector& u, const Vector&) override {
     const Vector v = (u - state_.u) / dt;
@@ -49,7 +49,7 @@ class BackwardEuler final : public TransientIntegrator {
     state_.v = v;
     state_.u = u;
   }
-  Vector doVelocityAt(double dt, const Vector& u) const override { return (u - state_.u) / dt; }
+  void DoFormVelocityAt(double dt, const Vector& u, Vector& v) const override { v = (u - state_.u) / dt; }
   int doHistorySize() const override { return 2; }
   Matrix doHistory() const override {
     Matrix h(state_.u.size(), 2);
@@ -88,5 +88,5 @@ TEST(TransientIntegratorContractCanFail, ARestartThatForgetsTheVelocity) {
   EXPECT_FALSE(integrator::restartContinuesTheTrajectory(forgetful, 0));
 }
 
-}  // namespace
+}  // namespace transient_integrator_test
 }  // namespace abut::contracts

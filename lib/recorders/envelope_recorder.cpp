@@ -1,34 +1,63 @@
 #include "lib/recorders/envelope_recorder.hpp"
 
 #include <cmath>
+#include <fmt/format.h>
 
 #include "lib/core/errors.hpp"
 
 namespace abut::inline recorders {
 
 EnvelopeRecorder::EnvelopeRecorder(std::vector<ResponseQuantity> quantities) {
-  values_.reserve(quantities.size());
-  for (auto& q : quantities) {
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::Index columns = 0;
+  for (std::size_t i = 0; i < quantities.size(); ++i) {
+    auto& q = quantities[i];
     index_.emplace(q.name, envelopes_.size());  // keeps the first of a repeated name
     envelopes_.push_back({q.name, q.unit});
-    values_.push_back(std::move(q.value));
+    if (q.displacement_row) {
+      const auto row = static_cast<Eigen::Index>(linear_of_row_.size());
+      for (SparseVector::InnerIterator it(*q.displacement_row); it; ++it) entries.emplace_back(row, it.index(), it.value());
+      columns = std::max(columns, q.displacement_row->size());
+      linear_of_row_.push_back(i);
+    } else {
+      values_.push_back(std::move(q.value));
+      called_.push_back(i);
+    }
   }
-  extremes_.resize(values_.size());
+  linear_rows_.resize(static_cast<Eigen::Index>(linear_of_row_.size()), columns);
+  linear_rows_.setFromTriplets(entries.begin(), entries.end());
+  linear_rows_.makeCompressed();
+  extremes_.resize(quantities.size());
+}
+
+[[gnu::always_inline]] inline void EnvelopeRecorder::Update(std::size_t i, double q, double t) {
+  auto& e = extremes_[i];
+  // A NaN fails every comparison: it would vanish from the envelope, so the
+  // first non-finite value becomes the peak and stays (NaN > x is never true).
+  if (std::abs(q) > e.peak || (!std::isfinite(q) && std::isfinite(e.peak))) {
+    e.peak = std::abs(q);
+    e.time = t;
+  }
+  e.max = std::max(e.max, q);
+  e.min = std::min(e.min, q);
 }
 
 void EnvelopeRecorder::Record(const StepSample& sample) {
-  for (std::size_t i = 0; i < values_.size(); ++i) {
-    const double q = values_[i](sample);
-    auto& e = extremes_[i];
-    // A NaN fails every comparison: it would vanish from the envelope, so the
-    // first non-finite value becomes the peak and stays (NaN > x is never true).
-    if (std::abs(q) > e.peak || (!std::isfinite(q) && std::isfinite(e.peak))) {
-      e.peak = std::abs(q);
-      e.time = sample.t;
+  if (!linear_of_row_.empty()) {
+    const Vector& u = *sample.u;
+    if (u.size() < linear_rows_.cols())
+      throw InputError("<api>", "EnvelopeRecorder sample.u", fmt::format("{} entries", u.size()),
+                       fmt::format("at least {} (the rows' size)", linear_rows_.cols()));
+    const int* outer = linear_rows_.outerIndexPtr();
+    const int* inner = linear_rows_.innerIndexPtr();
+    const double* value = linear_rows_.valuePtr();
+    for (std::size_t k = 0; k < linear_of_row_.size(); ++k) {
+      double q = 0.0;  // the sum of ResponseQuantity::linear's `value`, term for term
+      for (int p = outer[k]; p < outer[k + 1]; ++p) q += value[p] * u[inner[p]];
+      Update(linear_of_row_[k], q, sample.t);
     }
-    e.max = std::max(e.max, q);
-    e.min = std::min(e.min, q);
   }
+  for (std::size_t k = 0; k < values_.size(); ++k) Update(called_[k], values_[k](sample), sample.t);
 }
 
 const Envelope& EnvelopeRecorder::refreshed(std::size_t i) const {

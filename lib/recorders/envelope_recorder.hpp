@@ -4,7 +4,10 @@
 //
 // A city block records ~3 quantities per interface pair, thousands per step: the
 // per-step data (the value functions and 4 doubles per quantity) is kept apart
-// from the names, so that a step streams through two compact arrays.
+// from the names, so that a step streams through two compact arrays. The quantities
+// linear in u with a sparse row (ResponseQuantity::displacement_row: roof
+// displacements, base forces, drifts, storey shears) are the rows of one sparse
+// matrix, evaluated in one pass; only the others cost a call each.
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -34,7 +37,14 @@ class EnvelopeRecorder final : public Recorder {
   struct Extremes {
     double peak = 0.0, time = 0.0, max = 0.0, min = 0.0;
   };
+  void Update(std::size_t i, double q, double t);
+
+  // Quantity i = linear_of_row_[k] is row k of linear_rows_ (row-major: a row is contiguous).
+  SparseRowMatrix linear_rows_;
+  std::vector<std::size_t> linear_of_row_;
+  // The other quantities: quantity called_[k] is values_[k](sample).
   std::vector<std::function<double(const StepSample&)>> values_;
+  std::vector<std::size_t> called_;
   std::vector<Extremes> extremes_;
   mutable std::vector<Envelope> envelopes_;  // names and units; the numbers copied on read
   const Envelope& refreshed(std::size_t i) const;  // envelopes_[i] with the current numbers

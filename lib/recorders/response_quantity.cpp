@@ -7,12 +7,14 @@ ResponseQuantity ResponseQuantity::linear(std::string name, std::string unit, Ve
 }
 
 ResponseQuantity ResponseQuantity::linear(std::string name, std::string unit, SparseVector row) {
-  return {std::move(name), std::move(unit), [row = std::move(row)](const StepSample& s) {
-            const Vector& u = *s.u;
-            double q = 0.0;
-            for (SparseVector::InnerIterator it(row); it; ++it) q += it.value() * u[it.index()];
-            return q;
-          }};
+  ResponseQuantity q{std::move(name), std::move(unit), [row](const StepSample& s) {
+                       const Vector& u = *s.u;
+                       double q = 0.0;
+                       for (SparseVector::InnerIterator it(row); it; ++it) q += it.value() * u[it.index()];
+                       return q;
+                     }};
+  q.displacement_row = std::move(row);
+  return q;
 }
 
 ResponseQuantity ResponseQuantity::linearVelocity(std::string name, std::string unit, Vector row) {

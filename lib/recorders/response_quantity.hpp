@@ -5,6 +5,7 @@
 // the base reaction matrix) are the common case; interface quantities read the
 // contact forces and kinematics.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,10 @@ struct ResponseQuantity {
   std::string name;  // column name, e.g. "HxA"
   std::string unit;  // e.g. "kN"
   std::function<double(const StepSample&)> value;
+  // Set by linear(name, unit, SparseVector): q = row . u. The EnvelopeRecorder
+  // evaluates all such quantities in one pass over a sparse matrix instead of a
+  // call each (the same sums in the same order as `value`).
+  std::optional<SparseVector> displacement_row = std::nullopt;
 
   // q = row . u (displacements, drifts as differences of rows, base forces R_s u).
   static ResponseQuantity linear(std::string name, std::string unit, Vector row);

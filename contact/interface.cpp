@@ -90,23 +90,9 @@ PairId Interface::AddPair(std::string name, const Vector& b_n, double gap, std::
   return AddPair(std::move(name), b_n, Matrix(ndof_, 0), gap, std::move(normal), nullptr);
 }
 
-void Interface::Check(PairId id) const {
-  if (id.value < 0 || id.value >= numPairs())
-    throw InputError("<api>", fmt::format("interface {}: pair id", name_), fmt::format("{}", id.value),
-                     fmt::format("0..{}", numPairs() - 1));
-}
-
-ContactPair& Interface::pair(PairId id) {
-  Check(id);
-  return pairs_[static_cast<size_t>(id.value)];
-}
-const ContactPair& Interface::pair(PairId id) const {
-  Check(id);
-  return pairs_[static_cast<size_t>(id.value)];
-}
-int Interface::column(PairId id) const {
-  Check(id);
-  return columns_[static_cast<size_t>(id.value)];
+void Interface::ThrowBadId(PairId id) const {
+  throw InputError("<api>", fmt::format("interface {}: pair id", name_), fmt::format("{}", id.value),
+                   fmt::format("0..{}", numPairs() - 1));
 }
 
 PairId Interface::find(const std::string& name) const {

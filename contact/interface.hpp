@@ -94,10 +94,21 @@ class Interface {
   [[nodiscard]] int ndof() const { return ndof_; }
   [[nodiscard]] int numPairs() const { return static_cast<int>(pairs_.size()); }
   [[nodiscard]] int numColumns() const { return num_columns_; }
-  [[nodiscard]] ContactPair& pair(PairId id);
-  [[nodiscard]] const ContactPair& pair(PairId id) const;
+  // Inline: the contact coupling asks for its pairs at every step (out of line, the
+  // calls and checks were 6 % of a two-oscillator step). A bad id throws InputError.
+  [[nodiscard]] ContactPair& pair(PairId id) {
+    Check(id);
+    return pairs_[static_cast<std::size_t>(id.value)];
+  }
+  [[nodiscard]] const ContactPair& pair(PairId id) const {
+    Check(id);
+    return pairs_[static_cast<std::size_t>(id.value)];
+  }
   // Column of b_N,j in B (its tangents follow): the position of p_j in r.
-  [[nodiscard]] int column(PairId id) const;
+  [[nodiscard]] int column(PairId id) const {
+    Check(id);
+    return columns_[static_cast<std::size_t>(id.value)];
+  }
   // The pair of a given name (O(1)); throws InputError if none.
   [[nodiscard]] PairId find(const std::string& name) const;
 
@@ -115,7 +126,11 @@ class Interface {
   [[nodiscard]] Vector nodalForces(const Vector& r) const;
 
  private:
-  void Check(PairId id) const;
+  void Check(PairId id) const {
+    if (id.value < 0 || id.value >= numPairs()) [[unlikely]]
+      ThrowBadId(id);
+  }
+  [[noreturn]] void ThrowBadId(PairId id) const;
   std::string name_;
   int ndof_;
   int num_columns_ = 0;

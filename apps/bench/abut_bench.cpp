@@ -51,6 +51,7 @@
 #include "lib/core/errors.hpp"
 #include "lib/core/logging.hpp"
 #include "lib/io/gnuplot.hpp"
+#include "lib/recorders/envelope_recorder.hpp"
 #include "lib/scene/scene_runner.hpp"
 #include "lib/studies/exact_pounding_solver.hpp"
 #include "materials/normal_law_hertz.hpp"
@@ -115,18 +116,24 @@ struct Oscillators {
   }
 };
 
-// Peaks of |u_0|, |u_1| and of the first interface force (every committed step).
+// Peaks of |u_0|, |u_1|, the first interface force and its tangential part (every
+// committed step; between the samples by EnvelopeRecorder's parabola, as `abut run`).
 class PeakRecorder final : public Recorder {
  public:
-  void Record(const StepSample& s) override {
-    uA = std::max(uA, std::abs((*s.u)(0)));
-    uB = std::max(uB, std::abs((*s.u)(s.u->size() > 3 ? 3 : 1)));
-    if (s.r && s.r->size() > 0) {
-      N = std::max(N, (*s.r)(0));
-      if (s.r->size() >= 3) T = std::max(T, std::hypot((*s.r)(1), (*s.r)(2)));
-    }
-  }
-  double uA = 0, uB = 0, N = 0, T = 0;
+  PeakRecorder()
+      : envelopes_({{"uA", "m", [](const StepSample& s) { return (*s.u)(0); }},
+                    {"uB", "m", [](const StepSample& s) { return (*s.u)(s.u->size() > 3 ? 3 : 1); }},
+                    {"N", "kN", [](const StepSample& s) { return s.r && s.r->size() > 0 ? std::max(0.0, (*s.r)(0)) : 0.0; }},
+                    {"T", "kN",
+                     [](const StepSample& s) { return s.r && s.r->size() >= 3 ? std::hypot((*s.r)(1), (*s.r)(2)) : 0.0; }}}) {}
+  void Record(const StepSample& s) override { envelopes_.Record(s); }
+  double uA() const { return envelopes_["uA"].peak; }
+  double uB() const { return envelopes_["uB"].peak; }
+  double N() const { return envelopes_["N"].peak; }
+  double T() const { return envelopes_["T"].peak; }
+
+ private:
+  EnvelopeRecorder envelopes_;  // the peaks interpolated between the samples, as `abut run` reports them
 };
 
 struct RunStats {
@@ -152,7 +159,7 @@ RunStats RunOscillators(const Oscillators& o, const materials::NormalLaw& law, c
   const double t0 = now();
   out.stats = analysis.Run(peaks);
   out.cpu = now() - t0;
-  out.uA = peaks.uA, out.uB = peaks.uB, out.N = peaks.N;
+  out.uA = peaks.uA(), out.uB = peaks.uB(), out.N = peaks.N();
   return out;
 }
 
@@ -209,7 +216,7 @@ RunStats RunFriction3D(int directions, const contact::LcpSolver& solver, double 
   const double t0 = now();
   out.stats = analysis.Run(peaks);
   out.cpu = now() - t0;
-  out.uA = peaks.uA, out.uB = peaks.uB, out.N = peaks.N, out.T = peaks.T;
+  out.uA = peaks.uA(), out.uB = peaks.uB(), out.N = peaks.N(), out.T = peaks.T();
   return out;
 }
 

@@ -393,6 +393,10 @@ void ReadAnalysis(ObjectReader& a, AnalysisSpec& spec) {
 void ReadOutput(ObjectReader& o, OutputSpec& spec) {
   spec.record_history = o.boolean("history", spec.record_history);
   spec.storey_peaks = o.boolean("storeys", spec.storey_peaks);
+  const bool sampled = spec.peaks == PeakEstimate::kSampled;
+  spec.peaks = o.choice("peaks", {"interpolated", "sampled"}, sampled ? "sampled" : "interpolated") == "sampled"
+                   ? PeakEstimate::kSampled
+                   : PeakEstimate::kInterpolated;
   spec.history_interval = o.number("history_interval", spec.history_interval);
   o.Check(spec.history_interval >= 0.0, "history_interval", "a sampling interval >= 0 [s] (0 = every step)");
   spec.max_history_values = o.number("max_history_values", spec.max_history_values);

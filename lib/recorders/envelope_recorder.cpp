@@ -4,10 +4,12 @@
 #include <fmt/format.h>
 
 #include "lib/core/errors.hpp"
+#include "lib/recorders/peak_interpolation.hpp"
 
 namespace abut::inline recorders {
 
-EnvelopeRecorder::EnvelopeRecorder(std::vector<ResponseQuantity> quantities) {
+EnvelopeRecorder::EnvelopeRecorder(std::vector<ResponseQuantity> quantities, PeakEstimate estimate)
+    : interpolate_(estimate == PeakEstimate::kInterpolated) {
   std::vector<Eigen::Triplet<double>> entries;
   Eigen::Index columns = 0;
   for (std::size_t i = 0; i < quantities.size(); ++i) {
@@ -30,8 +32,7 @@ EnvelopeRecorder::EnvelopeRecorder(std::vector<ResponseQuantity> quantities) {
   extremes_.resize(quantities.size());
 }
 
-[[gnu::always_inline]] inline void EnvelopeRecorder::Update(std::size_t i, double q, double t) {
-  auto& e = extremes_[i];
+[[gnu::always_inline]] inline void EnvelopeRecorder::Extend(Extremes& e, double q, double t) const {
   // A NaN fails every comparison: it would vanish from the envelope, so the
   // first non-finite value becomes the peak and stays (NaN > x is never true).
   if (std::abs(q) > e.peak || (!std::isfinite(q) && std::isfinite(e.peak))) {
@@ -40,6 +41,19 @@ EnvelopeRecorder::EnvelopeRecorder(std::vector<ResponseQuantity> quantities) {
   }
   e.max = std::max(e.max, q);
   e.min = std::min(e.min, q);
+}
+
+[[gnu::always_inline]] inline void EnvelopeRecorder::Update(std::size_t i, double q, double t) {
+  auto& e = extremes_[i];
+  Extend(e, q, t);
+  if (!interpolate_) return;
+  // The previous sample is an extremum of its neighbours (twice a cycle): the
+  // parabola's vertex extends the envelope.
+  const bool extremum = e.last != 0.0 && ((e.last >= e.before && e.last >= q) || (e.last <= e.before && e.last <= q));
+  if (samples_ >= 2 && extremum)
+    if (const auto p = ParabolicPeak(times_[0], e.before, times_[1], e.last, t, q)) Extend(e, p->value, p->time);
+  e.before = e.last;
+  e.last = q;
 }
 
 void EnvelopeRecorder::Record(const StepSample& sample) {
@@ -58,6 +72,9 @@ void EnvelopeRecorder::Record(const StepSample& sample) {
     }
   }
   for (std::size_t k = 0; k < values_.size(); ++k) Update(called_[k], values_[k](sample), sample.t);
+  times_[0] = times_[1];
+  times_[1] = sample.t;
+  ++samples_;
 }
 
 const Envelope& EnvelopeRecorder::refreshed(std::size_t i) const {

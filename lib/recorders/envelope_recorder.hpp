@@ -1,6 +1,9 @@
 #pragma once
 // EnvelopeRecorder: peak absolute value of each quantity over the run and the
 // time it occurs (every committed step and sub-step counts, on the grid or not).
+// By default a peak between two samples is placed by the parabola through the
+// three samples around it (peak_interpolation.hpp); PeakEstimate::kSampled keeps
+// the largest sample, as a recorder of OpenSees reports it.
 //
 // A city block records ~3 quantities per interface pair, thousands per step: the
 // per-step data (the value functions and 4 doubles per quantity) is kept apart
@@ -13,6 +16,7 @@
 #include <vector>
 
 #include "lib/analysis/recorder.hpp"
+#include "lib/recorders/peak_interpolation.hpp"
 #include "lib/recorders/response_quantity.hpp"
 
 namespace abut::inline recorders {
@@ -26,7 +30,8 @@ struct Envelope {
 
 class EnvelopeRecorder final : public Recorder {
  public:
-  explicit EnvelopeRecorder(std::vector<ResponseQuantity> quantities);
+  explicit EnvelopeRecorder(std::vector<ResponseQuantity> quantities,
+                            PeakEstimate estimate = PeakEstimate::kInterpolated);
   void Record(const StepSample& sample) override;
   // The envelopes so far (a snapshot, refreshed by each call).
   const std::vector<Envelope>& envelopes() const;
@@ -36,8 +41,14 @@ class EnvelopeRecorder final : public Recorder {
  private:
   struct Extremes {
     double peak = 0.0, time = 0.0, max = 0.0, min = 0.0;
+    double last = 0.0, before = 0.0;  // the previous two samples, for the interpolation
   };
   void Update(std::size_t i, double q, double t);
+  void Extend(Extremes& e, double q, double t) const;
+
+  bool interpolate_;
+  double times_[2] = {0.0, 0.0};  // the times of the samples `before` and `last`
+  long samples_ = 0;
 
   // Quantity i = linear_of_row_[k] is row k of linear_rows_ (row-major: a row is contiguous).
   SparseRowMatrix linear_rows_;

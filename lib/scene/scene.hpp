@@ -31,6 +31,7 @@
 #include "lib/model/assembly.hpp"
 #include "lib/model/damping.hpp"
 #include "lib/model/domain.hpp"
+#include "lib/recorders/peak_interpolation.hpp"
 #include "materials/normal_law.hpp"
 #include "materials/tangential_law.hpp"
 
@@ -82,6 +83,9 @@ struct OutputSpec {
   // ratios and absolute floor accelerations (StructureResult::storeys). Off by
   // default: four more quantities per storey and step.
   bool storey_peaks = false;
+  // How the envelopes place a peak that falls between two samples: by the parabola
+  // through the three samples around it (the default), or the largest sample.
+  PeakEstimate peaks = PeakEstimate::kInterpolated;
   // History rows x columns beyond this are refused before the run (lib/scene/run_size.hpp):
   // 2e7 values are 160 MB in memory and about 300 MB of history.csv.
   double max_history_values = 2e7;

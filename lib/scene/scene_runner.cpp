@@ -455,7 +455,7 @@ SceneResult PreparedScene::Run(bool coupled, Recorder* extra) const {
         all.push_back(ResponseQuantity::linear(st.names[5], "kN", st.shear_y));
       }
   }
-  EnvelopeRecorder envelopes(std::move(all));
+  EnvelopeRecorder envelopes(std::move(all), scene_.output.peaks);
   PairTracker tracker(normal_columns);
   RecorderList recorders;
   recorders.Add(&envelopes);

@@ -14,11 +14,19 @@
 namespace abut::cli {
 namespace liolios_table1_test {
 
-// Stored with Houbolt, dt = 1 ms, 0-5 s, Lemke (12 significant digits).
-constexpr Table1Row kGoldenU0{9.020359104521e+02, 0.0, 0.0, 3.080818730527e+03, 5.934556036986e+02,
-                              1.211086867047e+04};
-constexpr Table1Row kGoldenCH0{8.125796175157e+02, 1.099850092025e+02, 3.781584365095e+03,
-                               3.199971011726e+03, 7.681597703641e+02, 1.184618339597e+04};
+// Stored with Houbolt, dt = 1 ms, 0-5 s, Lemke (12 significant digits); the peaks
+// interpolated between the samples (OutputSpec::peaks, the default since 2026-12-20).
+constexpr Table1Row kGoldenU0{9.020359502174e+02, 0.0, 0.0, 3.080848072779e+03, 5.934761346286e+02,
+                              1.211119764781e+04};
+constexpr Table1Row kGoldenCH0{8.125836941497e+02, 1.099855631858e+02, 3.781618449751e+03,
+                               3.199971158942e+03, 7.681626662851e+02, 1.184637377187e+04};
+// The same runs with the largest samples as the peaks ("peaks": "sampled"): the rows
+// stored before the interpolation, unchanged, so it is the only change (it moves
+// the peaks by 4e-8 to 3.5e-5 relative at this step).
+constexpr Table1Row kSampledU0{9.020359104521e+02, 0.0, 0.0, 3.080818730527e+03, 5.934556036986e+02,
+                               1.211086867047e+04};
+constexpr Table1Row kSampledCH0{8.125796175157e+02, 1.099850092025e+02, 3.781584365095e+03,
+                                3.199971011726e+03, 7.681597703641e+02, 1.184618339597e+04};
 
 // Tolerances. What may legitimately differ between builds (compiler, -O level,
 // FMA contraction, ASan/Debug) is floating-point round-off. U0 is linear: its
@@ -41,7 +49,7 @@ constexpr bool kSanitized = false;
 #endif
 
 Table1Row run(const std::string& id, const std::string& integrator, double dt, double duration = 5.0,
-              const std::string& solver = "lemke") {
+              const std::string& solver = "lemke", PeakEstimate peaks = PeakEstimate::kInterpolated) {
   models::LioliosSettings s;
   s.integrator = integrator;
   s.dt = dt;
@@ -49,6 +57,7 @@ Table1Row run(const std::string& id, const std::string& integrator, double dt, d
   s.lcp_solver = solver;
   Scene scene = models::buildLioliosScene(models::lioliosCaseById(id), s);
   scene.output.record_history = false;
+  scene.output.peaks = peaks;
   return table1RowOf(RunScene(scene));
 }
 
@@ -76,6 +85,12 @@ TEST(LioliosTable1, UncoupledU0MatchesTheStoredRow) {
 TEST(LioliosTable1, CoupledCH0MatchesTheStoredRow) {
   const Table1Row c = run("C-H-0", "houbolt", 0.001);
   ExpectRow(c, kGoldenCH0, kRelCH0, kGoldenCH0.HxA);
+}
+
+TEST(LioliosTable1, SampledPeaksMatchTheRowsStoredBeforeTheInterpolation) {
+  ExpectRow(run("U0", "houbolt", 0.001, 5.0, "lemke", PeakEstimate::kSampled), kSampledU0, kRelU0, kSampledU0.HxA);
+  ExpectRow(run("C-H-0", "houbolt", 0.001, 5.0, "lemke", PeakEstimate::kSampled), kSampledCH0, kRelCH0,
+            kSampledCH0.HxA);
 }
 
 TEST(LioliosTable1, U0WithinOnePercentOfThePaperAndASymmetric) {

@@ -28,7 +28,8 @@ struct RunResult {
   TransientStatistics stats;
 };
 
-RunResult run(const PoundingScene& s, const std::string& integrator, double dt, StepControl control) {
+RunResult run(const PoundingScene& s, const std::string& integrator, double dt, StepControl control,
+              PeakEstimate peaks = PeakEstimate::kInterpolated) {
   contact::Interface iface("AB", 2);
   iface.AddPair("p", s.bN, s.gap, std::make_unique<materials::LinearElasticLaw>(s.kc));
   const auto solver = contact::makeLcpSolver("lemke");
@@ -42,7 +43,8 @@ RunResult run(const PoundingScene& s, const std::string& integrator, double dt, 
   ea << 1, 0;
   eb << 0, 1;
   EnvelopeRecorder env({ResponseQuantity::linear("uA", "m", ea), ResponseQuantity::linear("uB", "m", eb),
-                        ResponseQuantity::interfaceForce("N", 0)});
+                        ResponseQuantity::interfaceForce("N", 0)},
+                       peaks);
   const auto stats = analysis.Run(env);
   return {env["uA"].peak, env["uB"].peak, env["N"].peak, env["N"].time, stats};
 }
@@ -50,19 +52,26 @@ RunResult run(const PoundingScene& s, const std::string& integrator, double dt, 
 TEST(ContactCoupling, PoundingConvergesToTheExactSolutionAtSecondOrder) {
   const PoundingScene s;
   const auto exact = s.exact();
-  for (auto control : {StepControl::kAccept, StepControl::kLocate}) {
-    std::vector<double> err;
-    for (double dt : {1e-3, 5e-4, 2.5e-4, 1.25e-4}) {
-      const RunResult r = run(s, "newmark", dt, control);
-      err.push_back(std::abs(r.peak_force - exact.peak_force[0]) / exact.peak_force[0]);
+  for (auto peaks : {PeakEstimate::kSampled, PeakEstimate::kInterpolated})
+    for (auto control : {StepControl::kAccept, StepControl::kLocate}) {
+      std::vector<double> err;
+      for (double dt : {1e-3, 5e-4, 2.5e-4, 1.25e-4}) {
+        const RunResult r = run(s, "newmark", dt, control, peaks);
+        err.push_back(std::abs(r.peak_force - exact.peak_force[0]) / exact.peak_force[0]);
+      }
+      // Sampled at the step ends, the peak force's error is mostly the sampling's,
+      // O(dt^2) in both modes (measured over three halvings: 1.99 fixed, 2.27
+      // located; single halvings 1.5 - 2.8 as the grid phase of the peak changes).
+      // Interpolated (O(dt^3)), what is left is the integration's error: second
+      // order with located events, but only first order (measured 1.3, from 6x
+      // smaller errors at 1 ms) when the impacts fall inside the steps.
+      const bool located = control == StepControl::kLocate;
+      const double order = std::log2(err.front() / err.back()) / 3.0;
+      const double least = peaks == PeakEstimate::kSampled || located ? 1.8 : 1.0;
+      EXPECT_GT(order, least) << "control " << int(control) << " peaks " << int(peaks);
+      EXPECT_LT(err.back(), peaks == PeakEstimate::kSampled ? 3e-5 : 1.5e-5) << "control " << int(control);
+      if (peaks == PeakEstimate::kInterpolated) EXPECT_LT(err.front(), located ? 2e-4 : 3e-4);
     }
-    // The peak force is sampled at step ends, so both modes converge at second
-    // order (measured: 1.99 fixed, 2.27 located over three halvings); single
-    // halvings are noisy (1.5 - 2.8) because the grid phase of the peak changes.
-    const double order = std::log2(err.front() / err.back()) / 3.0;
-    EXPECT_GT(order, 1.8) << "control " << int(control);
-    EXPECT_LT(err.back(), 3e-5);
-  }
 }
 
 // Records the first time the interface force is positive.

@@ -218,7 +218,7 @@ TEST(SceneFile, AnalysisOutputAndDampingOptions) {
                      {"lcp_solver", "murty"},
                      {"lcp_solver_options", {{"tolerance", 1e-12}, {"max_pivots", 50}}},
                      {"contact", {{"continue_on_non_p", true}, {"p_exact_max", 4}}}};
-  doc["output"] = {{"history", false}, {"history_interval", 0.01}};
+  doc["output"] = {{"history", false}, {"history_interval", 0.01}, {"peaks", "sampled"}};
   doc["structures"][0]["damping"] = {
       {"type", "rayleigh"}, {"targets", {{{"omega", 10.0}, {"zeta", 0.05}}, {{"omega", 30.0}, {"zeta", 0.05}}}}};
   doc["damping"] = {{"type", "modal"}, {"ratios", {0.02}}};
@@ -239,6 +239,9 @@ TEST(SceneFile, AnalysisOutputAndDampingOptions) {
   EXPECT_EQ(s.analysis.contact.p_exact_max, 4);
   EXPECT_FALSE(s.output.record_history);
   EXPECT_EQ(s.output.history_interval, 0.01);
+  EXPECT_EQ(s.output.peaks, PeakEstimate::kSampled);
+  EXPECT_EQ(ReadSceneFile(Write(dir.path(), "d.json", oscillatorsDocument().dump()).string()).output.peaks,
+            PeakEstimate::kInterpolated);
   const RayleighDamping r = std::get<RayleighDamping>(s.structure_damping.at("A"));
   const RayleighDamping expected = RayleighDamping::fromRatios(10.0, 0.05, 30.0, 0.05);
   EXPECT_EQ(r.alpha, expected.alpha);
@@ -512,6 +515,12 @@ TEST(SceneFileBadInput, RunsBeyondTheStepLimitAreRefused) {
   }
   doc["analysis"]["max_steps"] = 500;
   EXPECT_EQ(ParseScene(doc, "s.json", ".").analysis.transient.max_steps, 500);
+}
+
+TEST(SceneFileBadInput, PeakEstimateIsOneOfTheNamedOnes) {
+  json doc = oscillatorsDocument();
+  doc["output"] = {{"peaks", "nearest"}};
+  ExpectBadInput(doc, "/output/peaks", "nearest");
 }
 
 TEST(SceneFileBadInput, HistoryIntervalIsAMultipleOfDt) {

@@ -173,18 +173,16 @@ void TransientIntegrator::RequireStarted(const char* fn) const {
     throw InputError("<api>", where(*this, fn), "called before Start()", "Start() to be called first");
 }
 
-void TransientIntegrator::CheckStep(const char* fn, double dt) const {
-  if (!(dt > 0.0) || !std::isfinite(dt))
-    throw InputError("<api>", where(*this, fn) + ".dt", fmt::format("{}", dt), "a finite step size > 0 s");
+void TransientIntegrator::ThrowBadStep(const char* fn, double dt) const {
+  throw InputError("<api>", where(*this, fn) + ".dt", fmt::format("{}", dt), "a finite step size > 0 s");
 }
 
-void TransientIntegrator::CheckVector(const char* fn, const char* field, const Vector& x) const {
+void TransientIntegrator::ThrowBadVector(const char* fn, const char* field, const Vector& x) const {
   const Eigen::Index n = system_.M->rows();
   if (x.size() != n)
     throw InputError("<api>", fmt::format("{}.{}", where(*this, fn), field), fmt::format("size {}", x.size()),
                      fmt::format("size {} (the system size)", n));
-  if (!x.allFinite())
-    throw InputError("<api>", fmt::format("{}.{}", where(*this, fn), field), "non-finite entries", "finite values");
+  throw InputError("<api>", fmt::format("{}.{}", where(*this, fn), field), "non-finite entries", "finite values");
 }
 
 }  // namespace abut::integrators

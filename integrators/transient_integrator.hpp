@@ -33,6 +33,7 @@
 // overwrites it (past steps of size dt_past where the scheme needs their times).
 //
 // Units: whatever the system uses consistently (abut: kN, m, s, tonne).
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -155,8 +156,15 @@ class TransientIntegrator {
   virtual LocalErrorMeasure doLocalErrorMeasure() const { return LocalErrorMeasure::kDisplacement; }
 
   void RequireStarted(const char* where) const;
-  void CheckStep(const char* where, double dt) const;
-  void CheckVector(const char* where, const char* field, const Vector& x) const;
+  // Inline: called several times a step; the messages are built out of line.
+  void CheckStep(const char* where, double dt) const {
+    if (!(dt > 0.0) || !std::isfinite(dt)) ThrowBadStep(where, dt);
+  }
+  void CheckVector(const char* where, const char* field, const Vector& x) const {
+    if (x.size() != system_.M->rows() || !x.allFinite()) ThrowBadVector(where, field, x);
+  }
+  [[noreturn]] void ThrowBadStep(const char* where, double dt) const;
+  [[noreturn]] void ThrowBadVector(const char* where, const char* field, const Vector& x) const;
 
   SecondOrderSystem system_;
   bool started_ = false;

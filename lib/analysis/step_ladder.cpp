@@ -18,20 +18,26 @@ StepLadder::StepLadder(const StepLadderOptions& o) : options_(o) {
   if (o.order < 1) throw InputError("<api>", "order", fmt::format("{}", o.order), "an order >= 1");
   // Relative slack: dt_min = dt_max / 2^k exactly is a rung.
   while (lowest_ < 60 && step(lowest_ + 1) >= o.dt_min * (1.0 - 1e-12)) ++lowest_;
+  grow_below_ = std::pow(o.safety / 2.0, o.order);
+  // More halvings than rungs are clamped to the lowest rung anyway.
+  for (int k = 0; k <= lowest_ + 1; ++k) halvings_below_.push_back(std::pow(o.safety * std::exp2(k + 1e-12), o.order));
 }
 
 double StepLadder::step(int rung) const { return std::ldexp(options_.dt_max, -rung); }
 
 int StepLadder::halvings(double eta) const {
-  // target / h = safety eta^(-1/p); halvings = ceil(log2(h / target)).
+  // target / h = safety eta^(-1/p); halvings = ceil(log2(h / target)), the smallest
+  // k with eta <= (safety 2^k)^p. A NaN is no halving; an infinite eta all of them.
   if (!(eta > 0.0)) return 0;
-  const double ratio = std::pow(eta, 1.0 / options_.order) / options_.safety;
-  return ratio <= 1.0 ? 0 : static_cast<int>(std::ceil(std::log2(ratio) - 1e-12));
+  int k = 0;
+  const int n = static_cast<int>(halvings_below_.size());
+  while (k < n && !(eta <= halvings_below_[static_cast<std::size_t>(k)])) ++k;
+  return k;
 }
 
 int StepLadder::afterAccepted(int rung, double eta) const {
-  const double grow = options_.safety * std::pow(std::max(eta, 1e-300), -1.0 / options_.order);
-  if (grow >= 2.0) return std::max(rung - 1, 0);
+  // safety eta^(-1/p) >= 2: the doubled step still meets the target.
+  if (eta <= grow_below_) return std::max(rung - 1, 0);
   return std::min(rung + halvings(eta), lowest_);
 }
 

@@ -49,6 +49,12 @@ class StepLadder final {
 
   StepLadderOptions options_;
   int lowest_ = 0;
+  // The controller's decisions as thresholds on eta, so that a step costs
+  // comparisons, not a pow() and a log2(): grow when eta <= grow_below_ =
+  // (safety / 2)^p; k halvings when eta <= halvings_below_[k] = (safety 2^k)^p
+  // (the smallest such k; with the relative slack 2^(1e-12) of the rounded log2).
+  double grow_below_ = 0.0;
+  std::vector<double> halvings_below_;
 };
 
 }  // namespace abut::analysis

@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include "lib/core/errors.hpp"
 
 namespace abut {
@@ -36,6 +40,30 @@ TEST(StepLadder, RejectGoesDownAtLeastOneRungAndAsFarAsTheTargetNeeds) {
   EXPECT_EQ(l.afterRejected(2, 100.0), 6);
   EXPECT_EQ(l.afterRejected(9, 1e6), 10);  // bounded by the lowest rung
   EXPECT_EQ(l.lowest(), 10);
+}
+
+// The controller's thresholds against its formula (target / h = safety eta^(-1/p),
+// grow when >= 2, else ceil(log2(h / target)) halvings), over eta from 1e-9 to 1e9.
+TEST(StepLadder, ThresholdsDecideAsTheFormula) {
+  for (int order : {1, 2, 3})
+    for (double safety : {0.5, 0.8, 0.9, 1.0}) {
+      const StepLadder l({.dt_max = 1.0, .dt_min = 1.0 / 4096, .safety = safety, .order = order});
+      for (int i = 0; i <= 1800; ++i) {
+        const double eta = std::pow(10.0, -9.0 + 0.01 * i);
+        const double target = safety * std::pow(eta, -1.0 / order);
+        const double ratio = 1.0 / target;
+        const int halvings = ratio <= 1.0 ? 0 : static_cast<int>(std::ceil(std::log2(ratio) - 1e-12));
+        const int rung = 6;
+        const int accepted = target >= 2.0 ? rung - 1 : std::min(rung + halvings, l.lowest());
+        EXPECT_EQ(l.afterAccepted(rung, eta), accepted) << "p " << order << " safety " << safety << " eta " << eta;
+        if (eta > 1.0)
+          EXPECT_EQ(l.afterRejected(rung, eta), std::min(rung + std::max(1, halvings), l.lowest())) << eta;
+      }
+    }
+  const StepLadder l({.dt_max = 1.0, .dt_min = 1.0 / 1024});
+  EXPECT_EQ(l.afterAccepted(3, std::numeric_limits<double>::infinity()), l.lowest());
+  EXPECT_EQ(l.afterRejected(3, std::numeric_limits<double>::infinity()), l.lowest());
+  EXPECT_EQ(l.afterAccepted(3, std::nan("")), 3);
 }
 
 TEST(StepLadder, BadOptionsAreInputErrors) {

@@ -122,14 +122,16 @@ PMatrixReport isPMatrix(const Matrix& M, const PMatrixOptions& options) {
     }
 
   // The sufficient tests (O(n^3)) prove "yes" for the common case, a stable
-  // structure with monotone laws. Above kExactFirstMax they go first: the exact
-  // test costs O(2^n n), and the interface problems of a city block ask it of
-  // every new component (up to 16 pairs: 2^16 nodes).
-  constexpr int kExactFirstMax = 8;
+  // structure with monotone laws, and go first: the exact test costs O(2^n n)
+  // (about 11 k instructions at the paper scene's n <= 8, against 1-2 k for the
+  // Cholesky factor), and a run with event location or adaptive steps asks it of
+  // every new step size (1164 times in a 3000-step adaptive run of the paper
+  // scene), a city block of every new component (up to 16 pairs: 2^16 nodes).
+  // Their margin makes their "yes" the exact test's.
   const auto sufficient = [&] { return sufficientlyP(M, threshold, report.method); };
 
   if (n <= options.exact_max_size) {
-    if (n > kExactFirstMax && sufficient()) {
+    if (sufficient()) {
       report.verdict = PMatrixVerdict::kYes;
       return report;
     }

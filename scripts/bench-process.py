@@ -34,9 +34,18 @@ paper = os.path.join(root, "scenes", "liolios-two-buildings.json")
 out = tempfile.mkdtemp(prefix="abut-bench-process-")
 robust = ["--integrator", "newmark", "--dt", repr(5.0 / 5500), "--step-control", "locate", "--no-plots",
           "--no-progress"]
+# The peaks interpolated between the samples (the default since 2026-12-20):
+# `abut_bench --only=osc` (e) finds these the cheapest robust settings.
+located = ["--integrator", "newmark", "--dt", "0.002", "--step-control", "locate", "--no-plots", "--no-progress"]
+adaptive = ["--integrator", "newmark", "--dt", "0.005", "--adaptive", "0.08", "--no-plots", "--no-progress"]
 commands = [
     ("abut --help", [abut, "--help"]),
-    ("two oscillators, robust 0.1 %, no history", [abut, "run", osc, "--out", out + "/a", "--no-history"] + robust),
+    ("two oscillators, robust 0.1 % with sampled peaks (newmark, located, 5500 steps), no history",
+     [abut, "run", osc, "--out", out + "/a", "--no-history"] + robust),
+    ("two oscillators, robust 0.1 % (newmark, located, 2500 steps), no history",
+     [abut, "run", osc, "--out", out + "/d", "--no-history"] + located),
+    ("two oscillators, robust 0.1 % (newmark, adaptive, tolerance 0.08), no history",
+     [abut, "run", osc, "--out", out + "/e", "--no-history"] + adaptive),
     ("two oscillators, scene as shipped (houbolt, 0.5 ms, history)",
      [abut, "run", osc, "--out", out + "/b", "--no-plots", "--no-progress"]),
     ("paper scene C-H-0 as shipped (history)", [abut, "run", paper, "--out", out + "/c", "--no-plots", "--no-progress"]),

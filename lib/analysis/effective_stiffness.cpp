@@ -67,6 +67,27 @@ EffectiveStiffness::EffectiveStiffness(const SparseMatrix& M, const SparseMatrix
   }
   if (next != n) throw InputError("<api>", "EffectiveStiffness blocks", std::to_string(next), std::to_string(n));
   if (options_.cache_capacity < 1) options_.cache_capacity = 1;
+  Bt_ = B_.transpose();
+  block_of_.resize(static_cast<std::size_t>(n));
+  for (std::size_t k = 0; k < blocks_.size(); ++k) {
+    std::fill_n(block_of_.begin() + blocks_[k].offset, blocks_[k].size, static_cast<int>(k));
+    all_dense_ = all_dense_ && blocks_[k].size <= options_.dense_block_limit;
+  }
+}
+
+Matrix EffectiveStiffness::denseBlock(const DofBlock& b, const integrators::EffectiveCoefficients& c) const {
+  Matrix A = Matrix::Zero(b.size, b.size);
+  const int first = b.offset, last = b.offset + b.size;
+  // Entries outside the block are dropped, as Khat.block() drops them.
+  const auto add = [&](const SparseMatrix& X, double s, bool scaled) {
+    for (int j = first; j < last; ++j)
+      for (SparseMatrix::InnerIterator it(X, j); it; ++it)
+        if (it.row() >= first && it.row() < last) A(it.row() - first, j - first) += scaled ? s * it.value() : it.value();
+  };
+  add(M_, c.a0, true);
+  add(K_, 1.0, false);
+  if (C_.nonZeros() > 0) add(C_, c.a1, true);
+  return A;
 }
 
 const EffectiveStiffness::Factor& EffectiveStiffness::factor(const integrators::EffectiveCoefficients& c) {
@@ -94,12 +115,14 @@ std::unique_ptr<EffectiveStiffness::Factor> EffectiveStiffness::build(
   auto f = std::make_unique<Factor>();
   f->coefficients = c;
   f->id = next_id++;
-  SparseMatrix Khat = c.a0 * M_ + K_;
-  if (C_.nonZeros() > 0) Khat += c.a1 * C_;
+  SparseMatrix Khat;  // only for sparse blocks
+  if (!all_dense_) {
+    Khat = c.a0 * M_ + K_;
+    if (C_.nonZeros() > 0) Khat += c.a1 * C_;
+  }
   for (const auto& b : blocks_) {
-    const SparseMatrix block = Khat.block(b.offset, b.offset, b.size, b.size);
     if (b.size <= options_.dense_block_limit) {
-      f->dense.emplace_back(Matrix(block));
+      f->dense.emplace_back(denseBlock(b, c));
       f->sparse.emplace_back(nullptr);
       if (f->dense.back().info() != Eigen::Success)
         throw LossOfDefinitenessError(b.name, -1.0,
@@ -108,6 +131,7 @@ std::unique_ptr<EffectiveStiffness::Factor> EffectiveStiffness::build(
                                                   c.a0, c.a1));
     } else {
       f->dense.emplace_back(Matrix(0, 0));  // a valid (empty) factor: a default LLT has no info
+      const SparseMatrix block = Khat.block(b.offset, b.offset, b.size, b.size);
       auto ldlt = std::make_unique<Eigen::SimplicialLDLT<SparseMatrix>>(block);
       if (ldlt->info() != Eigen::Success || (ldlt->vectorD().array() <= 0.0).any())
         throw LossOfDefinitenessError(b.name, -1.0,
@@ -120,36 +144,37 @@ std::unique_ptr<EffectiveStiffness::Factor> EffectiveStiffness::build(
   // Phi column by column, only on the blocks the column touches: the column's
   // nonzeros name them (O(nnz(B) + sum of the touched blocks' solves), never a
   // scan of every block for every column).
+  // The columns are filled in order, each block's rows ascending: Phi is written
+  // in its compressed form directly (no triplets to sort).
   const int n = size(), nc = interfaceColumns();
-  std::vector<int> block_of(static_cast<std::size_t>(n));
-  for (std::size_t k = 0; k < blocks_.size(); ++k)
-    std::fill_n(block_of.begin() + blocks_[k].offset, blocks_[k].size, static_cast<int>(k));
-  std::vector<Triplet> phi;
   std::vector<int> touched;
+  f->Phi.resize(n, nc);
+  f->Phi.reserve(B_.nonZeros());
+  Vector rhs, xb;
   for (int j = 0; j < nc; ++j) {
+    f->Phi.startVec(j);
     touched.clear();
-    for (SparseMatrix::InnerIterator it(B_, j); it; ++it) touched.push_back(block_of[static_cast<std::size_t>(it.row())]);
+    for (SparseMatrix::InnerIterator it(B_, j); it; ++it) touched.push_back(block_of_[static_cast<std::size_t>(it.row())]);
     std::sort(touched.begin(), touched.end());
     touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
     for (const int k : touched) {
       const auto& b = blocks_[static_cast<std::size_t>(k)];
-      Vector rhs = Vector::Zero(b.size);
+      rhs.setZero(b.size);
       for (SparseMatrix::InnerIterator it(B_, j); it; ++it)
-        if (block_of[static_cast<std::size_t>(it.row())] == k) rhs(it.row() - b.offset) = it.value();
+        if (block_of_[static_cast<std::size_t>(it.row())] == k) rhs(it.row() - b.offset) = it.value();
       const auto ks = static_cast<std::size_t>(k);
-      const Vector xb = f->sparse[ks] ? Vector(f->sparse[ks]->solve(rhs)) : Vector(f->dense[ks].solve(rhs));
+      if (f->sparse[ks])
+        xb = f->sparse[ks]->solve(rhs);
+      else
+        xb = f->dense[ks].solve(rhs);
       for (int i = 0; i < b.size; ++i)
-        if (xb(i) != 0.0) phi.emplace_back(b.offset + i, j, xb(i));
+        if (xb(i) != 0.0) f->Phi.insertBack(b.offset + i, j) = xb(i);
     }
   }
-  f->Phi.resize(n, nc);
-  f->Phi.setFromTriplets(phi.begin(), phi.end());
+  f->Phi.finalize();
   // W = B^T Phi by the plain sparse product (Eigen's pruning product, `.pruned()`
   // on the product, is several times slower), then exact zeros dropped in place.
-  {
-    const SparseMatrix Bt = B_.transpose();
-    f->W = Bt * f->Phi;
-  }
+  f->W = Bt_ * f->Phi;
   f->W.makeCompressed();
   SymmetrizeInPlace(f->W);
   f->W.prune(0.0, 0.0);

@@ -78,6 +78,9 @@ class EffectiveStiffness final {
 
  private:
   std::unique_ptr<Factor> build(const integrators::EffectiveCoefficients& c) const;
+  // Block b of K_hat = (a0 M + K) + a1 C as a dense matrix, straight from the
+  // sparse columns (the same sums, in the same order, as the sparse expression).
+  Matrix denseBlock(const DofBlock& b, const integrators::EffectiveCoefficients& c) const;
 
   const SparseMatrix& M_;
   const SparseMatrix& C_;
@@ -85,6 +88,11 @@ class EffectiveStiffness final {
   std::vector<DofBlock> blocks_;
   const SparseMatrix& B_;
   Options options_;
+  // Fixed for the object's life, so not redone per factorization (event location
+  // factorizes for every trial step size).
+  SparseMatrix Bt_;            // B^T
+  std::vector<int> block_of_;  // DOF -> its block
+  bool all_dense_ = true;      // every block at most dense_block_limit DOFs
   std::list<std::unique_ptr<Factor>> cache_;  // most recently used first
   int factorizations_ = 0;
   double factorization_seconds_ = 0.0;

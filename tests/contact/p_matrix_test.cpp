@@ -13,7 +13,8 @@ namespace p_matrix_test {
 
 TEST(PMatrix, SmallExactCases) {
   EXPECT_EQ(isPMatrix(Matrix::Identity(3, 3)).verdict, PMatrixVerdict::kYes);
-  EXPECT_EQ(isPMatrix(Matrix::Identity(3, 3)).method, "all principal minors");
+  // Certified by the sufficient test, which goes first at every size.
+  EXPECT_EQ(isPMatrix(Matrix::Identity(3, 3)).method, "positive definite symmetric part");
   // Non-symmetric P with a non-definite symmetric part: [[1, -3], [0, 1]] (minors 1, 1, 1).
   Matrix T(2, 2);
   T << 1, -3, 0, 1;
@@ -118,19 +119,19 @@ TEST(PMatrix, ExactAgreesWithBruteForceDeterminants) {
   EXPECT_GT(no, 30);
 }
 
-// 8 < n <= 16: the sufficient tests run before the exact one. The verdict must
+// The sufficient tests run before the exact one at every size. The verdict must
 // still be the exact one: "yes" only for P-matrices (including P-matrices that
 // neither sufficient test certifies: then the exact test decides), "no" with an
 // exact failing minor.
-TEST(PMatrix, SufficientTestsFirstKeepTheExactVerdictFromNineOn) {
+TEST(PMatrix, SufficientTestsFirstKeepTheExactVerdict) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int yes = 0, no = 0, by_sufficient = 0, by_exact_yes = 0;
-  for (int trial = 0; trial < 120; ++trial) {
-    const int n = 9 + trial % 3;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 2 + trial % 10;
     Matrix M(n, n);
     // Diagonal shifts from 0.9 to 4: few P (small shift) to most P (large).
-    const double shift = 0.9 + 3.1 * (trial % 10) / 9.0;
+    const double shift = 0.9 + 3.1 * ((trial / 10) % 10) / 9.0;  // independent of n
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) M(i, j) = u(rng) * (i < j ? 1.6 : 0.5) + (i == j ? shift : 0.0);
     const bool brute = allPrincipalMinorsAbove(M, 1e-12);
@@ -151,8 +152,8 @@ TEST(PMatrix, SufficientTestsFirstKeepTheExactVerdictFromNineOn) {
 
 // A P-matrix only within rounding: a 3-cycle -(1 - delta) in the identity has every
 // minor of order <= 2 equal to 1, but det of {0, 1, 2} = 1 - (1 - delta)^3 ~ 3 delta,
-// below the exact test's threshold. The sufficient tests (tried first from n = 9 on)
-// must not certify it: the verdict may not depend on the size the block is padded to.
+// below the exact test's threshold. The sufficient tests (tried first) must not
+// certify it: the verdict may not depend on the size the block is padded to.
 TEST(PMatrix, NearlySingularMinorIsNoAtEverySize) {
   const double delta = 2e-14;
   for (const int n : {3, 8, 9, 12, 16}) {

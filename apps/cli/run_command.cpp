@@ -68,7 +68,8 @@ void PrintRunHelp(std::ostream& out) {
   out << "usage: abut run SCENE.json --out DIR [--dt S | --tolerance TOL [--tolerance-method adaptive|doubling]\n"
          "                [--initial-dt S] [--max-halvings N]] [--adaptive TOL] [--duration S] [--integrator NAME]\n"
          "                [--step-control accept|locate|adaptive]\n"
-         "                [--uncoupled] [--no-pdelta] [--no-progress] [--no-plots] [--history | --no-history]\n\n"
+         "                [--uncoupled] [--no-pdelta] [--no-progress] [--no-plots] [--history | --no-history]\n"
+         "                [--peaks interpolated|sampled]\n\n"
          "Runs the scene file and writes DIR/summary.json (peaks and their times of the base\n"
          "forces Hx, Hy [kN], Mz [kNm] and roof displacements Ux, Uy [m], Rz [rad] of every\n"
          "structure, the periods, every pair's peak forces N, T [kN], penetration [m], impacts\n"
@@ -108,7 +109,10 @@ void PrintRunHelp(std::ostream& out) {
          "  --no-plots           no PNG plots (they need gnuplot and a history)\n"
          "  --history            record history.csv (\"output\": {\"history\": true}; off by default: the summary\n"
          "                       alone is what most runs need, and writing the history can cost more than the run)\n"
-         "  --no-history         no history.csv, whatever the scene asks\n\n"
+         "  --no-history         no history.csv, whatever the scene asks\n"
+         "  --peaks P            interpolated (default): a peak between two steps from the parabola through\n"
+         "                       the three samples around it; sampled: the largest sample, as OpenSees'\n"
+         "                       recorders report it (\"peaks\" in \"output\")\n\n"
          "Exit codes: 0 success, 1 numerical failure, 2 bad input. Units: kN, m, s, t.\n";
 }
 
@@ -245,7 +249,7 @@ int stepDoublingHalvings(const Scene& scene, const StepDoublingOptions& options,
 }  // namespace
 
 int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
-  std::optional<std::string> scene_path, out_dir, integrator, step_control, tolerance_text, tolerance_method;
+  std::optional<std::string> scene_path, out_dir, integrator, step_control, tolerance_text, tolerance_method, peaks;
   std::optional<double> dt, duration, tolerance, initial_dt, adaptive;
   std::optional<int> max_halvings, max_steps, max_law_segments;
   std::optional<double> max_history_values;
@@ -293,12 +297,14 @@ int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
       with_plots = false;
     } else if (a == "--history" || a == "--no-history") {
       history = a == "--history";
+    } else if (a == "--peaks") {
+      peaks = parseChoice(a, cursor.Value(), {"interpolated", "sampled"});
     } else if (!a.empty() && a[0] == '-') {
       throw InputError(kCommandLine, "argument", a,
                        "--out, --dt, --tolerance, --tolerance-method, --adaptive, --initial-dt, --max-halvings, "
                        "--duration, --max-steps, --max-history-values, --max-law-segments, --integrator, "
-                       "--step-control, --uncoupled, --no-pdelta, --no-progress, --no-plots, --history, --no-history or "
-                       "--help");
+                       "--step-control, --uncoupled, --no-pdelta, --no-progress, --no-plots, --history, --no-history, "
+                       "--peaks or --help");
     } else if (scene_path) {
       throw InputError(kCommandLine, "argument", a, "one scene file (a second one was given)");
     } else {
@@ -358,6 +364,10 @@ int RunRun(const Args& args, std::ostream& out, std::ostream& err) {
   if (history) {
     if (document.is_object() && !document.contains("output")) document["output"] = nlohmann::json::object();
     overrides.push_back({"/output/history", *history});
+  }
+  if (peaks) {
+    if (document.is_object() && !document.contains("output")) document["output"] = nlohmann::json::object();
+    overrides.push_back({"/output/peaks", *peaks});
   }
   if (max_law_segments) overrides.push_back({"/analysis/max_law_segments", *max_law_segments});
   if (uncoupled) overrides.push_back({"/coupled", false});

@@ -154,6 +154,47 @@ TEST_F(RunCommand, ARerunReplacesTheFiles) {
   EXPECT_EQ(siblings, 0);
 }
 
+// --peaks: the pair force's peak at dt = 2 ms (located events) against the exact
+// 2045.658028 kN of ../shared/peers: the largest sample misses it by 2.0e-3, the
+// parabola through the three samples around it by 5.4e-4 (measured); sampled, it
+// is the largest value of history.csv's column (every step, 9 digits).
+TEST_F(RunCommand, PeaksAreInterpolatedUnlessSampledIsAsked) {
+  const auto peakN = [&](const std::vector<std::string>& extra, const std::string& name) {
+    const fs::path out = root_ / name;
+    std::vector<std::string> args = {"run", kOscillators, "--out", out.string(), "--integrator", "newmark", "--dt",
+                                     "0.002", "--step-control", "locate", "--no-plots", "--history"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const Outcome r = Run(args);
+    EXPECT_EQ(r.code, 0) << r.err;
+    return ReadJson(out / "summary.json")["pairs"].begin().value()["N"]["peak"].get<double>();
+  };
+  const double exact = 2045.658028;
+  const double interpolated = peakN({}, "interpolated"), sampled = peakN({"--peaks", "sampled"}, "sampled");
+  EXPECT_EQ(peakN({"--peaks", "interpolated"}, "asked"), interpolated);
+  EXPECT_LT(std::abs(interpolated / exact - 1), 1e-3);
+  EXPECT_GT(std::abs(sampled / exact - 1), 1.5e-3);
+  EXPECT_GT(interpolated, sampled);
+  // The sampled peak is history.csv's largest N.
+  std::ifstream csv(root_ / "sampled" / "history.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  std::vector<std::string> names;
+  for (std::stringstream hs(header); std::getline(hs, line, ',');) names.push_back(line);
+  const auto column = std::find_if(names.begin(), names.end(), [](const std::string& n) { return n.rfind("N ", 0) == 0; });
+  ASSERT_NE(column, names.end()) << header;
+  double largest = 0.0;
+  while (std::getline(csv, line)) {
+    std::stringstream ls(line);
+    std::string cell;
+    for (auto k = names.begin(); std::getline(ls, cell, ','); ++k)
+      if (k == column) largest = std::max(largest, std::stod(cell));
+  }
+  EXPECT_NEAR(sampled, largest, 1e-8 * largest);
+  const Outcome bad = Run({"run", kOscillators, "--out", (root_ / "bad").string(), "--peaks", "nearest"});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--peaks"), std::string::npos) << bad.err;
+}
+
 TEST_F(RunCommand, ABadSceneIsExitTwoAndWritesNothing) {
   const std::string scene = SceneWith("/interfaces/0/pairs/0/normal_law/stiffness", 5);
   const fs::path out = root_ / "bad";

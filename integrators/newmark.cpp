@@ -42,13 +42,26 @@ void Newmark::DoFormEffectiveLoad(double dt, const Vector& f_next, Vector& rhs) 
   const Vector& u = state_.u;
   const Vector& v = state_.v;
   const Vector& a = state_.a;
-  work_ = a0 * u + v / (b * dt) + (0.5 / b - 1.0) * a;
-  rhs = f_next;
-  rhs.noalias() += (*system().M) * work_;
-  if (system().C && system().C->nonZeros() > 0) {
-    work_ = a1 * u + (g / b - 1.0) * v + dt * (0.5 * g / b - 1.0) * a;
-    rhs.noalias() += (*system().C) * work_;
+  const bool damped = system().C && system().C->nonZeros() > 0;
+  if (const Vector* m = diagonalMass()) {
+    // One pass, the same sums as the sparse products below: f + M w (+ C w').
+    const Vector* c = diagonalDamping();
+    const double bdt = b * dt, ka = 0.5 / b - 1.0, kv = g / b - 1.0, kc = dt * (0.5 * g / b - 1.0);
+    rhs.resize(f_next.size());
+    for (Eigen::Index i = 0; i < rhs.size(); ++i) {
+      double r = f_next[i] + (*m)[i] * (a0 * u[i] + v[i] / bdt + ka * a[i]);
+      if (c) r += (*c)[i] * (a1 * u[i] + kv * v[i] + kc * a[i]);
+      rhs[i] = r;
+    }
+    if (!damped || c) return;
+  } else {
+    work_ = a0 * u + v / (b * dt) + (0.5 / b - 1.0) * a;
+    rhs = f_next;
+    rhs.noalias() += (*system().M) * work_;
+    if (!damped) return;
   }
+  work_ = a1 * u + (g / b - 1.0) * v + dt * (0.5 * g / b - 1.0) * a;
+  rhs.noalias() += (*system().C) * work_;
 }
 
 void Newmark::DoCommit(double dt, const Vector& u_next, const Vector&) {

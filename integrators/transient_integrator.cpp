@@ -10,6 +10,18 @@
 namespace abut::integrators {
 
 namespace {
+
+// Whether A is diagonal by its stored entries (explicit zeros off the diagonal
+// count as entries: the sparse product would add them); its diagonal into d.
+bool DiagonalOf(const SparseMatrix& A, Vector& d) {
+  d = Vector::Zero(A.rows());
+  for (int j = 0; j < A.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(A, j); it; ++it) {
+      if (it.row() != j) return false;
+      d[j] += it.value();
+    }
+  return true;
+}
 std::string where(const TransientIntegrator& self, const char* fn) { return fmt::format("{}::{}", self.name(), fn); }
 }  // namespace
 
@@ -50,6 +62,8 @@ void TransientIntegrator::Start(const SecondOrderSystem& system, double t0, cons
                    std::equal(C.valuePtr(), C.valuePtr() + nnz, Ct.valuePtr());
     if (!c_symmetric_) c_rows_ = *system.C;
   }
+  m_diagonal_ = DiagonalOf(*system.M, m_diag_);
+  c_diagonal_ = has_damping_ && DiagonalOf(*system.C, c_diag_);
   CheckVector("Start", "u0", u0);
   CheckVector("Start", "v0", v0);
   CheckVector("Start", "f0", f0);
@@ -161,7 +175,10 @@ void TransientIntegrator::SetHistory(const Matrix& h, double dt_past) {
 
 void TransientIntegrator::AddDampingTimes(double s, const Vector& x, Vector& y) const {
   if (!has_damping_) return;
-  if (c_symmetric_) {
+  if (c_diagonal_) {
+    // The symmetric branch's sums for a diagonal C: y_i += s (c_i x_i).
+    for (Eigen::Index i = 0; i < y.size(); ++i) y[i] += s * (c_diag_[i] * x[i]);
+  } else if (c_symmetric_) {
     y.noalias() += s * (system_.C->transpose() * x);
   } else {
     y.noalias() += s * (c_rows_ * x);

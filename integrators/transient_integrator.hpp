@@ -136,6 +136,11 @@ class TransientIntegrator {
 
  protected:
   const SecondOrderSystem& system() const { return system_; }
+  // M and C as vectors when they are diagonal (lumped masses, mass-proportional
+  // damping), else null: a scheme's effective load is then one fused loop instead
+  // of sparse products, whose set-up dominates for a few DOFs. Read at Start().
+  const Vector* diagonalMass() const { return m_diagonal_ ? &m_diag_ : nullptr; }
+  const Vector* diagonalDamping() const { return c_diagonal_ ? &c_diag_ : nullptr; }
   // y += s C x (nothing when C is empty: 0 x 0 or without entries).
   void AddDampingTimes(double s, const Vector& x, Vector& y) const;
   State state_;
@@ -175,6 +180,9 @@ class TransientIntegrator {
   // (the same sums in the same order as C * x). Read at Start().
   bool c_symmetric_ = false;
   SparseRowMatrix c_rows_;
+
+  bool m_diagonal_ = false, c_diagonal_ = false;
+  Vector m_diag_, c_diag_;
 };
 
 }  // namespace abut::integrators

@@ -50,13 +50,20 @@ EnvelopeRecorder::EnvelopeRecorder(std::vector<ResponseQuantity> quantities, Pea
   // The previous sample is an extremum of its neighbours (twice a cycle): the
   // parabola's vertex extends the envelope.
   const bool extremum = e.last != 0.0 && ((e.last >= e.before && e.last >= q) || (e.last <= e.before && e.last <= q));
-  if (samples_ >= 2 && extremum)
+  if (samples_ >= 2 && extremum && !changed_last_ && !changed_now_)
     if (const auto p = ParabolicPeak(times_[0], e.before, times_[1], e.last, t, q)) Extend(e, p->value, p->time);
   e.before = e.last;
   e.last = q;
 }
 
 void EnvelopeRecorder::Record(const StepSample& sample) {
+  if (interpolate_) {
+    changed_now_ = false;
+    if (sample.contact_status) {
+      changed_now_ = samples_ > 0 && *sample.contact_status != last_status_;
+      last_status_ = *sample.contact_status;
+    }
+  }
   if (!linear_of_row_.empty()) {
     const Vector& u = *sample.u;
     if (u.size() < linear_rows_.cols())
@@ -74,6 +81,7 @@ void EnvelopeRecorder::Record(const StepSample& sample) {
   for (std::size_t k = 0; k < values_.size(); ++k) Update(called_[k], values_[k](sample), sample.t);
   times_[0] = times_[1];
   times_[1] = sample.t;
+  changed_last_ = changed_now_;
   ++samples_;
 }
 

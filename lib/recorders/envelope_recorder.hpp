@@ -3,7 +3,11 @@
 // time it occurs (every committed step and sub-step counts, on the grid or not).
 // By default a peak between two samples is placed by the parabola through the
 // three samples around it (peak_interpolation.hpp); PeakEstimate::kSampled keeps
-// the largest sample, as a recorder of OpenSees reports it.
+// the largest sample, as a recorder of OpenSees reports it. No parabola spans a
+// change of the contact status (a pair opening, closing, sticking, slipping or
+// entering another segment of its law): there the response has a kink (a force
+// peaks at a law's corner, which a located event makes a sample), and a parabola
+// across it would overshoot.
 //
 // A city block records ~3 quantities per interface pair, thousands per step: the
 // per-step data (the value functions and 4 doubles per quantity) is kept apart
@@ -49,6 +53,9 @@ class EnvelopeRecorder final : public Recorder {
   bool interpolate_;
   double times_[2] = {0.0, 0.0};  // the times of the samples `before` and `last`
   long samples_ = 0;
+  // Whether the contact status changed into the sample `last` and into this one.
+  bool changed_last_ = false, changed_now_ = false;
+  contact::InterfaceStatus last_status_;
 
   // Quantity i = linear_of_row_[k] is row k of linear_rows_ (row-major: a row is contiguous).
   SparseRowMatrix linear_rows_;

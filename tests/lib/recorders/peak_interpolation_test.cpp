@@ -111,5 +111,31 @@ TEST(PeakInterpolation, SampledKeepsTheLargestSample) {
   EXPECT_DOUBLE_EQ(e.time, 0.53);
 }
 
+// A force that peaks at a corner of its law: it rises at slope 4, then softens at
+// slope -1 from the corner at t = 0.5, where a located event puts a sample and the
+// pair's status changes (segment 0 -> 1). The parabola through the samples around
+// the corner would overshoot the corner's force; with the status change the
+// envelope keeps the sample, exact.
+TEST(PeakInterpolation, NoParabolaAcrossAContactStatusChange) {
+  const auto force = [](double t) { return t <= 0.5 ? 1.0 + 4.0 * (t - 0.5) : 1.0 - (t - 0.5); };
+  const auto envelope = [&](bool with_status) {
+    EnvelopeRecorder r({ResponseQuantity{"N", "kN", [&](const StepSample& s) { return force(s.t); }}});
+    contact::InterfaceStatus status(1);
+    for (const double t : {0.3, 0.4, 0.5, 0.6, 0.7}) {
+      status[0].normal = contact::NormalState::kContact;
+      status[0].segment = t < 0.5 ? 0 : 1;  // the event's sample is the first of segment 1
+      StepSample s{};
+      s.t = t;
+      s.contact_status = with_status ? &status : nullptr;
+      r.Record(s);
+    }
+    return r.envelopes()[0];
+  };
+  const Envelope kept = envelope(true);
+  EXPECT_EQ(kept.peak, 1.0);
+  EXPECT_DOUBLE_EQ(kept.time, 0.5);
+  EXPECT_NEAR(envelope(false).peak, 1.0225, 1e-12);  // the parabola through 0.4, 0.5, 0.6: 2.25 % over
+}
+
 }  // namespace peak_interpolation_test
 }  // namespace abut::recorders

@@ -22,7 +22,7 @@
 //   - M an H-matrix with positive diagonal: the comparison matrix <M>
 //     (|m_ii| on the diagonal, -|m_ij| off it) is a nonsingular M-matrix, certified
 //     by x > 0 with <M> x > 0 (x = <M>^-1 1); this covers strict diagonal dominance.
-// Otherwise the answer is kUnknown. For 8 < n <= exact_max_size the two
+// Otherwise the answer is kUnknown. For every n <= exact_max_size the two
 // sufficient tests are tried before the exact one (same verdict, O(n^3) instead
 // of O(2^n n) when they succeed; a "no" is still found and named exactly).
 #include <string>

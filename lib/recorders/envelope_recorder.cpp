@@ -59,9 +59,9 @@ EnvelopeRecorder::EnvelopeRecorder(std::vector<ResponseQuantity> quantities, Pea
 void EnvelopeRecorder::Record(const StepSample& sample) {
   if (interpolate_) {
     changed_now_ = false;
-    if (sample.contact_status) {
-      changed_now_ = samples_ > 0 && *sample.contact_status != last_status_;
-      last_status_ = *sample.contact_status;
+    if (sample.contact_status && *sample.contact_status != last_status_) {
+      changed_now_ = samples_ > 0;
+      last_status_ = *sample.contact_status;  // copied only when it changed
     }
   }
   if (!linear_of_row_.empty()) {

@@ -79,14 +79,15 @@ Matrix EffectiveStiffness::denseBlock(const DofBlock& b, const integrators::Effe
   Matrix A = Matrix::Zero(b.size, b.size);
   const int first = b.offset, last = b.offset + b.size;
   // Entries outside the block are dropped, as Khat.block() drops them.
-  const auto add = [&](const SparseMatrix& X, double s, bool scaled) {
+  // (1.0 * x is x exactly: K is added unscaled, as in the sparse sum.)
+  const auto add = [&](const SparseMatrix& X, double s) {
     for (int j = first; j < last; ++j)
       for (SparseMatrix::InnerIterator it(X, j); it; ++it)
-        if (it.row() >= first && it.row() < last) A(it.row() - first, j - first) += scaled ? s * it.value() : it.value();
+        if (it.row() >= first && it.row() < last) A(it.row() - first, j - first) += s * it.value();
   };
-  add(M_, c.a0, true);
-  add(K_, 1.0, false);
-  if (C_.nonZeros() > 0) add(C_, c.a1, true);
+  add(M_, c.a0);
+  add(K_, 1.0);
+  if (C_.nonZeros() > 0) add(C_, c.a1);
   return A;
 }
 

@@ -43,14 +43,14 @@ EnvelopeRecorder::EnvelopeRecorder(std::vector<ResponseQuantity> quantities, Pea
   e.min = std::min(e.min, q);
 }
 
-[[gnu::always_inline]] inline void EnvelopeRecorder::Update(std::size_t i, double q, double t, bool interpolate) {
+[[gnu::always_inline]] inline void EnvelopeRecorder::Update(std::size_t i, double q, double t) {
   auto& e = extremes_[i];
   Extend(e, q, t);
   if (!interpolate_) return;
   // The previous sample is an extremum of its neighbours (twice a cycle): the
   // parabola's vertex extends the envelope.
   const bool extremum = e.last != 0.0 && ((e.last >= e.before && e.last >= q) || (e.last <= e.before && e.last <= q));
-  if (interpolate && extremum)
+  if (samples_ >= 2 && extremum && !changed_last_ && !changed_now_)
     if (const auto p = ParabolicPeak(times_[0], e.before, times_[1], e.last, t, q)) Extend(e, p->value, p->time);
   e.before = e.last;
   e.last = q;
@@ -64,8 +64,6 @@ void EnvelopeRecorder::Record(const StepSample& sample) {
       last_status_ = *sample.contact_status;  // copied only when it changed
     }
   }
-  // Three samples and no status change into the last two: a parabola may be drawn.
-  const bool interpolate = interpolate_ && samples_ >= 2 && !changed_last_ && !changed_now_;
   if (!linear_of_row_.empty()) {
     const Vector& u = *sample.u;
     if (u.size() < linear_rows_.cols())
@@ -77,10 +75,10 @@ void EnvelopeRecorder::Record(const StepSample& sample) {
     for (std::size_t k = 0; k < linear_of_row_.size(); ++k) {
       double q = 0.0;  // the sum of ResponseQuantity::linear's `value`, term for term
       for (int p = outer[k]; p < outer[k + 1]; ++p) q += value[p] * u[inner[p]];
-      Update(linear_of_row_[k], q, sample.t, interpolate);
+      Update(linear_of_row_[k], q, sample.t);
     }
   }
-  for (std::size_t k = 0; k < values_.size(); ++k) Update(called_[k], values_[k](sample), sample.t, interpolate);
+  for (std::size_t k = 0; k < values_.size(); ++k) Update(called_[k], values_[k](sample), sample.t);
   times_[0] = times_[1];
   times_[1] = sample.t;
   changed_last_ = changed_now_;

@@ -47,8 +47,7 @@ class EnvelopeRecorder final : public Recorder {
     double peak = 0.0, time = 0.0, max = 0.0, min = 0.0;
     double last = 0.0, before = 0.0;  // the previous two samples, for the interpolation
   };
-  // interpolate: whether this sample may end a parabola (decided once per sample).
-  void Update(std::size_t i, double q, double t, bool interpolate);
+  void Update(std::size_t i, double q, double t);
   void Extend(Extremes& e, double q, double t) const;
 
   bool interpolate_;
